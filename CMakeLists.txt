@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.25)
+project(flourish VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(FLOURISH_BUILD_TESTS "Build the tests" ON)
+option(FLOURISH_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# --- core: GLM only -------------------------------------------------------------------
+add_library(flourish_core
+  src/core/curve.cpp
+  src/core/sampling.cpp
+  src/core/occupancy.cpp
+  src/core/seeding.cpp
+  src/core/scatter.cpp
+  src/core/balance.cpp
+  src/core/mapping.cpp
+  src/core/layout.cpp)
+add_library(flourish::core ALIAS flourish_core)
+target_include_directories(flourish_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(flourish_core PUBLIC glm::glm)
+set_target_properties(flourish_core PROPERTIES EXPORT_NAME core OUTPUT_NAME flourish_core)
+
+# --- scene: the scene model and its JSON ------------------------------------------------
+add_library(flourish_scene
+  src/scene/scene.cpp
+  src/scene/scene_json.cpp
+  src/scene/layout_json.cpp
+  src/scene/json_reader.cpp)
+add_library(flourish::scene ALIAS flourish_scene)
+target_link_libraries(flourish_scene PUBLIC flourish_core PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(flourish_scene PRIVATE
+  FLOURISH_MOTIFS_BUILD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/motifs"
+  FLOURISH_MOTIFS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/flourish/motifs")
+set_target_properties(flourish_scene PROPERTIES EXPORT_NAME scene OUTPUT_NAME flourish_scene)
+
+# --- the command -----------------------------------------------------------------------
+add_executable(flourish src/cli/main.cpp)
+target_link_libraries(flourish PRIVATE flourish_scene CLI11::CLI11)
+target_compile_definitions(flourish PRIVATE FLOURISH_VERSION="${PROJECT_VERSION}")
+
+if(FLOURISH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# --- install and the CMake package -----------------------------------------------------
+# `cmake --install` puts the command, the libraries with their public headers, a CMake
+# package (find_package(flourish) gives flourish::core and flourish::scene) and the
+# built-in motifs under the prefix.
+include(CMakePackageConfigHelpers)
+
+# The public headers use C++20 (defaulted comparisons), so consumers need it too.
+target_compile_features(flourish_core PUBLIC cxx_std_20)
+
+install(TARGETS flourish_core flourish_scene EXPORT flourishTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS flourish RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/flourish DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY motifs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/flourish/motifs)
+
+set(FLOURISH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/flourish)
+# A static flourish_scene carries its PRIVATE nlohmann_json as $<LINK_ONLY:...> in its
+# link interface, so the package must find that dependency too; a shared one does not.
+get_target_property(FLOURISH_SCENE_TYPE flourish_scene TYPE)
+if(FLOURISH_SCENE_TYPE STREQUAL "STATIC_LIBRARY")
+  set(FLOURISH_STATIC ON)
+else()
+  set(FLOURISH_STATIC OFF)
+endif()
+install(EXPORT flourishTargets NAMESPACE flourish:: DESTINATION ${FLOURISH_CMAKE_DIR})
+export(EXPORT flourishTargets NAMESPACE flourish::
+  FILE ${CMAKE_CURRENT_BINARY_DIR}/flourishTargets.cmake)
+configure_package_config_file(cmake/flourishConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/flourishConfig.cmake
+  INSTALL_DESTINATION ${FLOURISH_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/flourishConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/flourishConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/flourishConfigVersion.cmake
+  DESTINATION ${FLOURISH_CMAKE_DIR})

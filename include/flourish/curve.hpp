@@ -1,0 +1,104 @@
+// Catmull-Rom structural curves (thesis 5.2.1) and their arc-length sampling (5.2.3, 6.1).
+// Guarantees: the curve passes through every control point; n points give n-1 segments
+// (n for closed curves); two points give a straight line. No I/O; preconditions are asserts.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "flourish/geometry.hpp"
+
+namespace flourish {
+
+enum class Parameterization { uniform, centripetal };
+
+struct CurveShape {
+  std::vector<Vec2> points;  // control points, canvas units
+  double tension = 0.5;      // Catmull-Rom tau in [0, 1]
+  Parameterization parameterization = Parameterization::uniform;
+  bool closed = false;
+};
+
+// The weights of p[i-1], p[i], p[i+1], p[i+2] at u in [0, 1] for the thesis's
+// tension matrix: [1 u u^2 u^3] * M(tau).
+std::array<double, 4> catmull_rom_basis(double tension, double u);
+
+// A Catmull-Rom spline with its arc length tabulated, so that points can be found by
+// arc length to well under 0.1 % of the length. Consecutive duplicate control points are
+// merged. Precondition: at least two distinct points (three for a closed curve).
+class Curve {
+ public:
+  explicit Curve(const CurveShape& shape);
+
+  std::size_t segment_count() const { return segments_.size(); }
+  bool closed() const { return closed_; }
+  const std::vector<Vec2>& control_points() const { return points_; }
+
+  // Position and derivative on segment `segment` at local parameter u in [0, 1].
+  Vec2 point(std::size_t segment, double u) const;
+  Vec2 derivative(std::size_t segment, double u) const;
+
+  double length() const { return total_length_; }
+  // The point at arc length s from the start, s clamped to [0, length()].
+  Vec2 point_at_length(double s) const;
+  // Unit tangent at arc length s (direction of travel).
+  Vec2 tangent_at_length(double s) const;
+
+ private:
+  struct Segment {
+    std::array<Vec2, 4> c;  // power-basis coefficients: c0 + c1 u + c2 u^2 + c3 u^3
+  };
+  struct LengthTable {
+    std::vector<double> u;  // increasing parameters in [0, 1]
+    std::vector<double> s;  // cumulative arc length at each u, from the segment start
+  };
+  double segment_length_between(std::size_t segment, double u0, double u1) const;
+  std::pair<std::size_t, double> locate(double s) const;
+
+  std::vector<Vec2> points_;
+  bool closed_ = false;
+  std::vector<Segment> segments_;
+  std::vector<LengthTable> tables_;
+  std::vector<double> segment_start_;  // cumulative arc length at each segment start
+  double total_length_ = 0.0;
+};
+
+// One seed point on a curve. `tangent` and `normal` come from the chord between this
+// sample and the preceding one (the following one for the first sample of an open curve);
+// `normal` is the left normal. `foot` is the point of the obstacle polyline a proxy grows
+// from: the curve point midway in arc length between this sample and the preceding one
+// (the thesis computes the normal "from the midpoint"), and `foot_normal` is the exact left
+// normal of the polyline there, so that a proxy along it touches the curve without crossing.
+struct Sample {
+  Vec2 point{};
+  Vec2 tangent{};
+  Vec2 normal{};
+  Vec2 foot{};
+  Vec2 foot_normal{};
+  double arc = 0.0;  // arc length of `point` from the curve start
+  Side side = Side::none;
+};
+
+struct SamplingOptions {
+  double spacing = 10.0;        // arc length between samples, > 0
+  bool interpolate = false;     // halve the spacing: n samples become 2n-1
+  double max_polyline_spacing = 1.0;  // obstacle polyline vertex spacing bound, > 0
+};
+
+struct SampledCurve {
+  std::vector<Sample> samples;
+  // The obstacle polyline: vertices on the curve at most max_polyline_spacing apart, each
+  // sample's foot at the middle of one of its segments. A closed curve repeats its first
+  // vertex at the end.
+  std::vector<Vec2> polyline;
+  double length = 0.0;
+};
+
+SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options);
+
+// Assigns sides by group sizes: [2, 1] gives left, left, right, left, left, right, ...;
+// [1, 0] left only. `swap` exchanges the sides. Precondition: not both sizes zero.
+void assign_sides(std::vector<Sample>& samples, std::array<int, 2> group_sizes, bool swap);
+
+}  // namespace flourish

@@ -1,0 +1,124 @@
+// Layout: proxies seeded along curves or scattered, balanced, and mapped to motifs
+// (thesis 5.2.3, 5.2.5, 6.2). Pure computation on GLM values: no I/O, never throws on hard
+// cases; what could not be placed or balanced is said in Layout::warnings.
+// The same input (and seed) always gives a bit-identical layout.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flourish/curve.hpp"
+#include "flourish/geometry.hpp"
+#include "flourish/occupancy.hpp"
+
+namespace flourish {
+
+enum class SeedingMode { curve, scatter, blue_noise, fill };
+enum class Balance { none, radius, area };
+
+struct LayoutCurve {
+  CurveShape shape;
+  double half_width = 1.5;  // obstacle half-width: half the stroke plus any outline
+  bool obstacle = true;     // false for hidden curves: seeded along, not an obstacle
+};
+
+struct SeedingOptions {
+  SeedingMode mode = SeedingMode::curve;
+  double sample_distance = 10.0;      // [1, 100]
+  bool interpolate = false;
+  std::array<int, 2> group_sizes{1, 1};  // [left, right], 0..100, not both 0
+  bool swap_sides = false;
+  bool hug_curve = true;              // shrink toward the curve (true) or in place
+  double gap = 0.0;                   // space kept between a proxy and anything else, >= 0
+  int scatter_count = 50;             // seeds for scatter/blue_noise; upper bound for fill
+  int candidates = 12;                // best-candidate count for blue_noise
+};
+
+struct MotifRange {
+  double min = 0.0;
+  double max = 0.0;
+  bool enabled = true;
+};
+
+struct LayoutInput {
+  double width = 800.0;
+  double height = 800.0;
+  std::vector<LayoutCurve> curves;
+  std::vector<std::vector<Vec2>> no_draw;  // even-odd polygons
+  bool no_draw_active = true;
+  std::optional<CoverageMask> raster;      // imported artwork's coverage, if any
+  SeedingOptions seeding;
+  double min_radius = 5.0;
+  double max_radius = 40.0;
+  Balance balance = Balance::none;
+  bool orient = true;
+  bool smart_ranges = true;
+  std::vector<MotifRange> motifs;
+  std::uint64_t seed = 1;
+};
+
+struct Proxy {
+  Vec2 center{};
+  double radius = 0.0;
+  Side side = Side::none;
+  int curve = -1;             // index of the curve it grew from; -1 when scattered
+  std::optional<Vec2> foot;   // curve point it grew from (along-curve only)
+  bool tangent = false;       // touches its curve at `foot` (false when shrunk in place)
+  std::optional<std::size_t> motif;  // index into LayoutInput::motifs, or none
+  double angle = 0.0;         // degrees clockwise, 0 = motif upright
+  bool flip = false;          // mirrored about the motif's vertical axis before rotation
+};
+
+struct Totals {
+  Balance by = Balance::none;
+  double left = 0.0;
+  double right = 0.0;
+  double before_left = 0.0;
+  double before_right = 0.0;
+  bool balanced = false;  // the totals are equal after balancing
+};
+
+struct Layout {
+  std::vector<Proxy> proxies;
+  std::vector<std::vector<Vec2>> curve_polylines;  // obstacle polylines, per curve
+  std::vector<SampledCurve> sampled;               // samples (with sides), per curve
+  Totals totals;
+  std::vector<std::string> warnings;
+};
+
+// Runs the whole pipeline: grid, seeding, balancing, mapping, element transforms.
+// Preconditions (asserts): valid ranges as the scene validator enforces them.
+Layout layout(const LayoutInput& input);
+
+// The stages, for tests and front ends that need them apart.
+
+// Builds the grid of everything but proxies: curves that are obstacles, active no-draw
+// polygons, the raster mask and the canvas edge.
+OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled);
+std::vector<SampledCurve> sample_curves(const LayoutInput& input);
+
+// Seeds along every curve in order, all sharing `grid` (proxies are added to it).
+std::vector<Proxy> seed_along_curves(const LayoutInput& input,
+                                     const std::vector<SampledCurve>& sampled,
+                                     OccupancyGrid& grid);
+std::vector<Proxy> scatter(const LayoutInput& input, OccupancyGrid& grid,
+                           std::vector<std::string>& warnings);
+
+// Balances left against right in place (thesis 5.2.5). Returns the totals.
+Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius,
+                       double gap, const std::vector<LayoutCurve>& curves,
+                       std::vector<std::string>& warnings);
+
+// The effective ranges after smart ranges (thesis 6.2), one per motif, in list order.
+std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs,
+                                         bool smart_ranges, double min_radius,
+                                         double max_radius);
+// Sets Proxy::motif for every proxy; counts the unmapped in a warning.
+void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
+                bool smart_ranges, double min_radius, double max_radius,
+                std::vector<std::string>& warnings);
+
+}  // namespace flourish

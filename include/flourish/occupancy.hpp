@@ -1,0 +1,66 @@
+// The occupancy grid: what is already taken on the canvas, as a signed distance.
+// Analytic obstacles (curve strokes, placed circles, even-odd no-draw polygons, the canvas
+// rectangle) are answered exactly; a raster coverage mask (imported artwork) is answered
+// conservatively, never reporting more room than there is and at most one raster cell less.
+// Queries cost the same with ten obstacles or a million: obstacles live in a uniform bucket
+// grid and a query only looks at buckets that can hold its answer. GLM only, no I/O.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "flourish/geometry.hpp"
+
+namespace flourish {
+
+// A coverage mask laid over the canvas: cell (i, j) covers
+// [origin.x + i*cell, origin.x + (i+1)*cell) x [origin.y + j*cell, ...). Any cell with
+// coverage above zero is taken whole.
+struct CoverageMask {
+  int width = 0;
+  int height = 0;
+  double cell = 1.0;  // canvas units per cell, > 0
+  Vec2 origin{};
+  std::vector<std::uint8_t> coverage;  // row-major, width * height, 0 = empty
+};
+
+class OccupancyGrid {
+ public:
+  // `bucket_size` is the side of one index bucket in canvas units: a size near the typical
+  // query radius is fastest; any positive value gives the same answers.
+  OccupancyGrid(double width, double height, double bucket_size);
+  ~OccupancyGrid();
+  OccupancyGrid(OccupancyGrid&&) noexcept;
+  OccupancyGrid& operator=(OccupancyGrid&&) noexcept;
+
+  // A stroke: every point within `half_width` of the polyline is taken.
+  void add_polyline(std::span<const Vec2> points, double half_width);
+  void add_circle(Vec2 center, double radius);
+  // An even-odd polygon (self-intersections allowed); its inside is taken. Closed implicitly.
+  void add_polygon(std::span<const Vec2> points);
+  void set_raster(const CoverageMask& mask);
+
+  // Signed distance from p to the nearest taken point: negative inside an obstacle or
+  // outside the canvas. Exact for analytic obstacles (to rounding).
+  double clearance(Vec2 p) const;
+  // The same, but only looks as far as `limit`: the answer is exact when it is below
+  // `limit`, and otherwise some value >= limit. This is what makes queries local.
+  double clearance(Vec2 p, double limit) const;
+  // Whether a circle fits without overlapping anything: clearance(center) >= radius.
+  bool is_free(Vec2 center, double radius) const;
+  // Signed distance to the strokes added with add_polyline only (not the canvas edge,
+  // circles, polygons or raster); +infinity when there are none within `limit`.
+  double stroke_clearance(Vec2 p, double limit) const;
+
+  double width() const;
+  double height() const;
+  std::size_t obstacle_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flourish

@@ -1,0 +1,167 @@
+// Catmull-Rom segments in power basis, with a per-segment arc-length table built by
+// adaptive Gauss-Legendre quadrature so that arc length is known to ~1e-10 relative.
+#include "flourish/curve.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace flourish {
+namespace {
+
+// Five-point Gauss-Legendre nodes and weights on [-1, 1].
+constexpr std::array<double, 5> kGaussNodes{0.0, -0.5384693101056831, 0.5384693101056831,
+                                            -0.9061798459386640, 0.9061798459386640};
+constexpr std::array<double, 5> kGaussWeights{0.5688888888888889, 0.4786286704993665,
+                                              0.4786286704993665, 0.2369268850561891,
+                                              0.2369268850561891};
+
+constexpr int kTableIntervals = 16;  // initial table subdivisions per segment
+constexpr double kLengthTolerance = 1e-11;
+constexpr int kMaxDepth = 12;
+
+// Hermite tangents (scaled to u in [0, 1]) at p1 and p2 for the segment p1 -> p2.
+std::pair<Vec2, Vec2> tangents(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3,
+                               double tension, Parameterization param) {
+  if (param == Parameterization::uniform) {
+    return {tension * (p2 - p0), tension * (p3 - p1)};
+  }
+  // Centripetal: knot spacing |p_{i+1} - p_i|^(1/2); tension 1/2 gives the standard curve.
+  const double d0 = std::sqrt(glm::length(p1 - p0));
+  const double d1 = std::sqrt(glm::length(p2 - p1));
+  const double d2 = std::sqrt(glm::length(p3 - p2));
+  const Vec2 m1 = ((p1 - p0) / d0 - (p2 - p0) / (d0 + d1) + (p2 - p1) / d1) * d1;
+  const Vec2 m2 = ((p2 - p1) / d1 - (p3 - p1) / (d1 + d2) + (p3 - p2) / d2) * d1;
+  return {2.0 * tension * m1, 2.0 * tension * m2};
+}
+
+}  // namespace
+
+std::array<double, 4> catmull_rom_basis(double t, double u) {
+  const double u2 = u * u;
+  const double u3 = u2 * u;
+  return {-t * u + 2.0 * t * u2 - t * u3, 1.0 + (t - 3.0) * u2 + (2.0 - t) * u3,
+          t * u + (3.0 - 2.0 * t) * u2 + (t - 2.0) * u3, -t * u2 + t * u3};
+}
+
+Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
+  for (const Vec2& p : shape.points) {
+    if (points_.empty() || p != points_.back()) points_.push_back(p);
+  }
+  if (closed_ && points_.size() > 1 && points_.front() == points_.back()) points_.pop_back();
+  assert(points_.size() >= (closed_ ? 3u : 2u));
+
+  const std::size_t n = points_.size();
+  const std::size_t count = closed_ ? n : n - 1;
+  auto at = [&](std::ptrdiff_t i) -> Vec2 {
+    const auto sn = static_cast<std::ptrdiff_t>(n);
+    if (closed_) return points_[static_cast<std::size_t>(((i % sn) + sn) % sn)];
+    if (i < 0) return 2.0 * points_[0] - points_[1];  // phantom end points
+    if (i >= sn) return 2.0 * points_[n - 1] - points_[n - 2];
+    return points_[static_cast<std::size_t>(i)];
+  };
+  segments_.reserve(count);
+  for (std::size_t s = 0; s < count; ++s) {
+    const auto i = static_cast<std::ptrdiff_t>(s);
+    const Vec2 p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
+    const auto [m1, m2] = tangents(p0, p1, p2, p3, shape.tension, shape.parameterization);
+    segments_.push_back({{p1, m1, -3.0 * p1 - 2.0 * m1 + 3.0 * p2 - m2,
+                          2.0 * p1 + m1 - 2.0 * p2 + m2}});
+  }
+
+  tables_.resize(count);
+  segment_start_.resize(count);
+  for (std::size_t s = 0; s < count; ++s) {
+    LengthTable& t = tables_[s];
+    t.u.push_back(0.0);
+    t.s.push_back(0.0);
+    for (int k = 1; k <= kTableIntervals; ++k) {
+      const double u = static_cast<double>(k) / kTableIntervals;
+      t.s.push_back(t.s.back() + segment_length_between(s, t.u.back(), u));
+      t.u.push_back(u);
+    }
+    segment_start_[s] = total_length_;
+    total_length_ += t.s.back();
+  }
+}
+
+Vec2 Curve::point(std::size_t segment, double u) const {
+  const auto& c = segments_[segment].c;
+  return c[0] + u * (c[1] + u * (c[2] + u * c[3]));
+}
+
+Vec2 Curve::derivative(std::size_t segment, double u) const {
+  const auto& c = segments_[segment].c;
+  return c[1] + u * (2.0 * c[2] + u * 3.0 * c[3]);
+}
+
+double Curve::segment_length_between(std::size_t segment, double u0, double u1) const {
+  auto gauss = [&](double a, double b) {
+    const double h = 0.5 * (b - a), m = 0.5 * (a + b);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < kGaussNodes.size(); ++k) {
+      sum += kGaussWeights[k] * glm::length(derivative(segment, m + h * kGaussNodes[k]));
+    }
+    return sum * h;
+  };
+  // Adaptive: split until halves agree with the whole (cusps make the speed non-smooth).
+  auto adapt = [&](auto&& self, double a, double b, double whole, int depth) -> double {
+    const double m = 0.5 * (a + b);
+    const double left = gauss(a, m), right = gauss(m, b);
+    if (depth >= kMaxDepth || std::abs(left + right - whole) <= kLengthTolerance * (1.0 + whole)) {
+      return left + right;
+    }
+    return self(self, a, m, left, depth + 1) + self(self, m, b, right, depth + 1);
+  };
+  if (u1 <= u0) return 0.0;
+  return adapt(adapt, u0, u1, gauss(u0, u1), 0);
+}
+
+std::pair<std::size_t, double> Curve::locate(double s) const {
+  s = std::clamp(s, 0.0, total_length_);
+  auto it = std::upper_bound(segment_start_.begin(), segment_start_.end(), s);
+  std::size_t seg = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
+      0, std::distance(segment_start_.begin(), it) - 1));
+  const LengthTable& t = tables_[seg];
+  double local = std::clamp(s - segment_start_[seg], 0.0, t.s.back());
+  auto jt = std::upper_bound(t.s.begin(), t.s.end(), local);
+  std::size_t k = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(std::distance(t.s.begin(), jt) - 1, 0,
+                                 static_cast<std::ptrdiff_t>(t.s.size()) - 2));
+  double lo = t.u[k], hi = t.u[k + 1];
+  const double target = local - t.s[k];
+  const double span = t.s[k + 1] - t.s[k];
+  if (span <= 0.0) return {seg, lo};
+  // Newton on the arc length from the table node, safeguarded by bisection.
+  double u = lo + (hi - lo) * (target / span);
+  for (int iter = 0; iter < 50; ++iter) {
+    const double f = segment_length_between(seg, t.u[k], u) - target;
+    if (std::abs(f) <= 1e-12 * (1.0 + total_length_)) break;
+    if (f > 0) hi = u; else lo = u;
+    const double speed = glm::length(derivative(seg, u));
+    double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo < 1e-15) break;
+    u = next;
+  }
+  return {seg, u};
+}
+
+Vec2 Curve::point_at_length(double s) const {
+  const auto [seg, u] = locate(s);
+  return point(seg, u);
+}
+
+Vec2 Curve::tangent_at_length(double s) const {
+  const auto [seg, u] = locate(s);
+  Vec2 d = derivative(seg, u);
+  if (glm::length(d) == 0.0) {  // a cusp: use a nearby chord
+    const double e = 1e-6;
+    d = point(seg, std::min(1.0, u + e)) - point(seg, std::max(0.0, u - e));
+  }
+  return glm::normalize(d);
+}
+
+}  // namespace flourish

@@ -1,0 +1,52 @@
+// Radius-to-motif mapping (thesis 6.2). With smart ranges the enabled motifs' ranges are
+// made to tile [min, max] in list order: the first starts at the minimum, each starts where
+// the previous enabled one ends, the last ends at the maximum; so disabling a motif widens
+// its neighbour and every proxy gets a motif. Without, ranges are as given and the lowest
+// index wins an overlap.
+#include <algorithm>
+
+#include "flourish/layout.hpp"
+
+namespace flourish {
+
+std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, bool smart_ranges,
+                                         double min_radius, double max_radius) {
+  std::vector<MotifRange> out = motifs;
+  if (!smart_ranges) return out;
+  double lower = min_radius;
+  std::ptrdiff_t last = -1;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!out[i].enabled) continue;
+    out[i].min = lower;
+    out[i].max = std::clamp(out[i].max, lower, max_radius);
+    lower = out[i].max;
+    last = static_cast<std::ptrdiff_t>(i);
+  }
+  if (last >= 0) out[static_cast<std::size_t>(last)].max = max_radius;
+  return out;
+}
+
+void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
+                bool smart_ranges, double min_radius, double max_radius,
+                std::vector<std::string>& warnings) {
+  const std::vector<MotifRange> ranges =
+      effective_ranges(motifs, smart_ranges, min_radius, max_radius);
+  std::size_t unmapped = 0;
+  for (Proxy& p : proxies) {
+    p.motif.reset();
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+      if (ranges[i].enabled && p.radius >= ranges[i].min && p.radius <= ranges[i].max) {
+        p.motif = i;
+        break;
+      }
+    }
+    if (!p.motif) ++unmapped;
+  }
+  if (unmapped > 0) {
+    warnings.push_back(std::to_string(unmapped) + (unmapped == 1 ? " proxy has" : " proxies have") +
+                       " no motif: no enabled motif's range holds " +
+                       (unmapped == 1 ? "its radius" : "their radii"));
+  }
+}
+
+}  // namespace flourish

@@ -1,0 +1,529 @@
+// Occupancy grid: analytic obstacles in a uniform bucket index, plus a raster layer.
+//
+// Strokes and polygon outlines are stored as runs of up to kRunLength segments, each run
+// bounded by a capsule around its chord: a query tests the capsule first and the segments
+// only when the capsule could hold the answer. Every obstacle is registered in each bucket
+// its bounding box meets, so after searching the buckets within distance d of a point, any
+// obstacle not yet seen is at least d away: the search grows ring by ring and stops as
+// soon as that bound reaches the best answer (or the caller's limit).
+//
+// Polygons are even-odd. Each bucket stores which polygons hold its centre; a point's
+// parity is the centre's, flipped by each polygon edge in the bucket that crosses the
+// segment from the centre to the point.
+//
+// The raster layer keeps, on the lattice of half-cell points, the exact distance to the
+// union of taken cells (a lattice point's nearest point on a lattice-aligned square is a
+// lattice point, so a Euclidean distance transform over lattice points is exact there).
+// A query subtracts its distance to the nearest lattice point: a lower bound, at most
+// sqrt(2)/2 cells below the truth.
+#include "flourish/occupancy.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace flourish {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kRunLength = 16;
+constexpr std::size_t kMaxBuckets = std::size_t{1} << 22;
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  double t = len2 > 0.0 ? glm::dot(p - a, ab) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return glm::length(p - (a + t * ab));
+}
+
+double orient(Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+
+// Whether segment c-p crosses segment a-b, with half-open rules on both so that parity
+// stays consistent where the path passes through a vertex.
+bool crosses(Vec2 c, Vec2 p, Vec2 a, Vec2 b) {
+  if ((orient(c, p, a) > 0.0) == (orient(c, p, b) > 0.0)) return false;
+  return (orient(a, b, c) > 0.0) != (orient(a, b, p) > 0.0);
+}
+
+// Squared Euclidean distance transform of one line (Felzenszwalb & Huttenlocher).
+void edt_1d(const float* f, float* d, int n, std::vector<int>& v, std::vector<float>& z) {
+  v.resize(static_cast<std::size_t>(n));
+  z.resize(static_cast<std::size_t>(n) + 1);
+  int k = 0;
+  const float big = std::numeric_limits<float>::max();
+  int first = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] < big) {
+      first = q;
+      break;
+    }
+  }
+  if (first < 0) {
+    for (int q = 0; q < n; ++q) d[q] = big;
+    return;
+  }
+  v[0] = first;
+  z[0] = -big;
+  z[1] = big;
+  for (int q = first + 1; q < n; ++q) {
+    if (!(f[q] < big)) continue;
+    float s;
+    for (;;) {
+      const int r = v[static_cast<std::size_t>(k)];
+      s = ((f[q] + static_cast<float>(q) * q) - (f[r] + static_cast<float>(r) * r)) /
+          (2.0f * static_cast<float>(q - r));
+      if (s <= z[static_cast<std::size_t>(k)] && k > 0) {
+        --k;
+      } else {
+        break;
+      }
+    }
+    if (s <= z[static_cast<std::size_t>(k)]) {  // k == 0 and the new parabola wins everywhere
+      v[0] = q;
+      z[0] = -big;
+      z[1] = big;
+      continue;
+    }
+    ++k;
+    v[static_cast<std::size_t>(k)] = q;
+    z[static_cast<std::size_t>(k)] = s;
+    z[static_cast<std::size_t>(k) + 1] = big;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[static_cast<std::size_t>(k) + 1] < static_cast<float>(q)) ++k;
+    const int r = v[static_cast<std::size_t>(k)];
+    d[q] = static_cast<float>(q - r) * static_cast<float>(q - r) + f[r];
+  }
+}
+
+}  // namespace
+
+struct OccupancyGrid::Impl {
+  struct Run {
+    Vec2 a{}, b{};        // chord from the first to the last vertex
+    double bound = 0.0;   // every point of the run's shape is within `bound` of the chord
+    double half_width = 0.0;
+    std::uint32_t first = 0, last = 0;  // vertex range in `points`
+    std::int32_t polygon = -1;          // -1 for strokes
+  };
+  struct Circle {
+    Vec2 c{};
+    double r = 0.0;
+  };
+  struct Raster {
+    int lw = 0, lh = 0;   // lattice size: 2w+1 by 2h+1
+    double step = 0.5;    // lattice spacing in canvas units
+    Vec2 origin{};
+    std::vector<float> dist;  // canvas units; +inf where nothing is taken
+  };
+
+  double width, height, bucket;
+  int nx, ny;
+  std::vector<Vec2> points;
+  std::vector<Run> runs;
+  std::vector<Circle> circles;
+  std::vector<std::vector<std::uint32_t>> buckets;  // (index << 1) | is_circle
+  // Polygon parity: each bucket's reference point (its centre, nudged off any polygon edge)
+  // and the polygons that hold it.
+  std::vector<std::vector<Vec2>> polygons;
+  std::vector<Vec2> reference;
+  std::vector<std::uint8_t> nudged;
+  std::vector<std::vector<std::uint32_t>> centre_inside;
+  std::size_t polygon_count = 0;
+  std::optional<Raster> raster;
+
+  Impl(double w, double h, double bucket_size) : width(w), height(h) {
+    assert(w > 0.0 && h > 0.0 && bucket_size > 0.0);
+    bucket = bucket_size;
+    while ((std::ceil(w / bucket) * std::ceil(h / bucket)) > static_cast<double>(kMaxBuckets)) {
+      bucket *= 2.0;
+    }
+    nx = std::max(1, static_cast<int>(std::ceil(w / bucket)));
+    ny = std::max(1, static_cast<int>(std::ceil(h / bucket)));
+    buckets.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
+  }
+
+  int bucket_x(double x) const { return std::clamp(static_cast<int>(std::floor(x / bucket)), 0, nx - 1); }
+  int bucket_y(double y) const { return std::clamp(static_cast<int>(std::floor(y / bucket)), 0, ny - 1); }
+
+  // Registers `entry` in every bucket meeting the box, unless the box misses the canvas.
+  void insert(Vec2 lo, Vec2 hi, std::uint32_t entry) {
+    if (hi.x < 0.0 || hi.y < 0.0 || lo.x > width || lo.y > height) return;
+    const int x0 = bucket_x(lo.x), x1 = bucket_x(hi.x);
+    const int y0 = bucket_y(lo.y), y1 = bucket_y(hi.y);
+    for (int j = y0; j <= y1; ++j) {
+      for (int i = x0; i <= x1; ++i) {
+        buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)]
+            .push_back(entry);
+      }
+    }
+  }
+
+  void add_runs(std::span<const Vec2> pts, double half_width, std::int32_t polygon) {
+    if (pts.size() < 2) return;
+    const auto base = static_cast<std::uint32_t>(points.size());
+    points.insert(points.end(), pts.begin(), pts.end());
+    const std::size_t segs = pts.size() - 1;
+    for (std::size_t s = 0; s < segs; s += kRunLength) {
+      Run run;
+      run.first = base + static_cast<std::uint32_t>(s);
+      run.last = base + static_cast<std::uint32_t>(std::min(segs, s + kRunLength));
+      run.a = points[run.first];
+      run.b = points[run.last];
+      run.half_width = half_width;
+      run.polygon = polygon;
+      double dev = 0.0;
+      Vec2 lo = run.a, hi = run.a;
+      for (std::uint32_t i = run.first; i <= run.last; ++i) {
+        dev = std::max(dev, segment_distance(points[i], run.a, run.b));
+        lo = glm::min(lo, points[i]);
+        hi = glm::max(hi, points[i]);
+      }
+      run.bound = dev + half_width;
+      const auto id = static_cast<std::uint32_t>(runs.size());
+      runs.push_back(run);
+      insert(lo - half_width, hi + half_width, id << 1);
+    }
+  }
+
+  double run_distance(const Run& run, Vec2 p) const {
+    double d = kInf;
+    for (std::uint32_t i = run.first; i < run.last; ++i) {
+      d = std::min(d, segment_distance(p, points[i], points[i + 1]));
+    }
+    return d - run.half_width;
+  }
+
+  double canvas_clearance(Vec2 p) const {
+    const double dx = std::max(-p.x, p.x - width);
+    const double dy = std::max(-p.y, p.y - height);
+    if (dx <= 0.0 && dy <= 0.0) return std::min({p.x, width - p.x, p.y, height - p.y});
+    return -std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+  }
+
+  double raster_clearance(Vec2 p) const {
+    const Raster& r = *raster;
+    // Outside the mask, measure from the nearest point v of its box: every taken point q is
+    // in the box, so |p - q|^2 >= |p - v|^2 + |v - q|^2 (v is p's projection on a convex set).
+    const Vec2 top = r.origin + Vec2{r.lw - 1, r.lh - 1} * r.step;
+    const Vec2 v = glm::clamp(p, r.origin, top);
+    const int i = std::clamp(static_cast<int>(std::lround((v.x - r.origin.x) / r.step)), 0, r.lw - 1);
+    const int j = std::clamp(static_cast<int>(std::lround((v.y - r.origin.y) / r.step)), 0, r.lh - 1);
+    const float d = r.dist[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) +
+                           static_cast<std::size_t>(i)];
+    if (!(d < std::numeric_limits<float>::max())) return kInf;
+    const Vec2 lattice = r.origin + Vec2{i, j} * r.step;
+    // float storage: step down by its rounding so the bound stays a lower bound.
+    const double at_v = static_cast<double>(d) * (1.0 - 1e-6) - glm::length(v - lattice);
+    if (v == p) return at_v;
+    const double out = glm::length(p - v), in = std::max(0.0, at_v);
+    return std::sqrt(out * out + in * in);
+  }
+
+  // Polygons (indices) whose even-odd inside holds p.
+  void polygons_holding(Vec2 p, int bx, int by, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    if (polygon_count == 0) return;
+    const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) +
+                          static_cast<std::size_t>(bx);
+    const Vec2 c = reference[b];
+    std::vector<std::uint32_t> candidates = centre_inside.empty() ? std::vector<std::uint32_t>{}
+                                                                  : centre_inside[b];
+    for (std::uint32_t e : buckets[b]) {
+      if ((e & 1u) == 0 && runs[e >> 1].polygon >= 0) {
+        candidates.push_back(static_cast<std::uint32_t>(runs[e >> 1].polygon));
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    for (std::uint32_t k : candidates) {
+      bool inside = !centre_inside.empty() &&
+                    std::binary_search(centre_inside[b].begin(), centre_inside[b].end(), k);
+      for (std::uint32_t e : buckets[b]) {
+        if ((e & 1u) != 0) continue;
+        const Run& run = runs[e >> 1];
+        if (run.polygon != static_cast<std::int32_t>(k)) continue;
+        for (std::uint32_t i = run.first; i < run.last; ++i) {
+          if (crosses(c, p, points[i], points[i + 1])) inside = !inside;
+        }
+      }
+      if (inside) out.push_back(k);
+    }
+  }
+
+  double query(Vec2 p, double limit, bool strokes_only) const {
+    double best = kInf;
+    if (!strokes_only) {
+      best = canvas_clearance(p);
+      if (raster) best = std::min(best, raster_clearance(p));
+    }
+    const int bx = bucket_x(p.x), by = bucket_y(p.y);
+    thread_local std::vector<std::uint32_t> holding;
+    thread_local std::vector<double> holding_dist;
+    if (strokes_only) {
+      holding.clear();
+    } else {
+      polygons_holding(p, bx, by, holding);
+    }
+    holding_dist.assign(holding.size(), kInf);
+    auto holding_index = [&](std::int32_t polygon) -> int {
+      for (std::size_t k = 0; k < holding.size(); ++k) {
+        if (holding[k] == static_cast<std::uint32_t>(polygon)) return static_cast<int>(k);
+      }
+      return -1;
+    };
+    // How far the search must reach for the answer to be exact.
+    auto needed = [&]() {
+      if (holding.empty()) return std::min(limit, best);
+      return *std::max_element(holding_dist.begin(), holding_dist.end());
+    };
+
+    for (int ring = 0;; ++ring) {
+      const int x0 = bx - ring, x1 = bx + ring, y0 = by - ring, y1 = by + ring;
+      for (int j = std::max(0, y0); j <= std::min(ny - 1, y1); ++j) {
+        const bool edge_row = (j == y0 || j == y1);
+        for (int i = std::max(0, x0); i <= std::min(nx - 1, x1); ++i) {
+          if (!edge_row && i != x0 && i != x1) continue;
+          // Skip buckets that cannot hold anything nearer than what is needed.
+          const double dx = std::max({i * bucket - p.x, p.x - (i + 1) * bucket, 0.0});
+          const double dy = std::max({j * bucket - p.y, p.y - (j + 1) * bucket, 0.0});
+          const double need = needed();
+          if (dx * dx + dy * dy >= need * need && need >= 0.0) continue;
+          for (std::uint32_t e : buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                                         static_cast<std::size_t>(i)]) {
+            if ((e & 1u) != 0) {
+              if (strokes_only) continue;
+              const Circle& c = circles[e >> 1];
+              best = std::min(best, glm::length(p - c.c) - c.r);
+              continue;
+            }
+            const Run& run = runs[e >> 1];
+            if (strokes_only && run.polygon >= 0) continue;
+            const double lower = segment_distance(p, run.a, run.b) - run.bound;
+            const int h = run.polygon >= 0 ? holding_index(run.polygon) : -1;
+            double& target = h >= 0 ? holding_dist[static_cast<std::size_t>(h)] : best;
+            if (lower < target) target = std::min(target, run_distance(run, p));
+          }
+        }
+      }
+      // Distance from p to the edge of the searched square, on the sides still open.
+      double reach = kInf;
+      if (x0 > 0) reach = std::min(reach, p.x - x0 * bucket);
+      if (x1 < nx - 1) reach = std::min(reach, (x1 + 1) * bucket - p.x);
+      if (y0 > 0) reach = std::min(reach, p.y - y0 * bucket);
+      if (y1 < ny - 1) reach = std::min(reach, (y1 + 1) * bucket - p.y);
+      if (reach == kInf || reach >= needed()) break;
+    }
+    for (double d : holding_dist) best = std::min(best, -d);
+    return best;
+  }
+};
+
+OccupancyGrid::OccupancyGrid(double width, double height, double bucket_size)
+    : impl_(std::make_unique<Impl>(width, height, bucket_size)) {}
+OccupancyGrid::~OccupancyGrid() = default;
+OccupancyGrid::OccupancyGrid(OccupancyGrid&&) noexcept = default;
+OccupancyGrid& OccupancyGrid::operator=(OccupancyGrid&&) noexcept = default;
+
+void OccupancyGrid::add_polyline(std::span<const Vec2> points, double half_width) {
+  assert(half_width >= 0.0);
+  if (points.size() == 1) {
+    add_circle(points[0], half_width);
+    return;
+  }
+  impl_->add_runs(points, half_width, -1);
+}
+
+void OccupancyGrid::add_circle(Vec2 center, double radius) {
+  assert(radius >= 0.0);
+  Impl& m = *impl_;
+  const auto id = static_cast<std::uint32_t>(m.circles.size());
+  m.circles.push_back({center, radius});
+  m.insert(center - radius, center + radius, (id << 1) | 1u);
+}
+
+namespace {
+
+// Even-odd parity of q by a ray to +x, half-open in y so that vertices count once.
+bool ray_parity(Vec2 q, const std::vector<Vec2>& poly) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 a = poly[i], b = poly[j];
+    if ((a.y > q.y) != (b.y > q.y) && a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y) > q.x) in = !in;
+  }
+  return in;
+}
+
+// Reference points sit off the centre by odd fractions, so that round coordinates typed by a
+// person do not land on them; when an edge does pass through one, it moves.
+constexpr double kReferenceOffset[2] = {0.0731, 0.0419};
+
+}  // namespace
+
+void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
+  Impl& m = *impl_;
+  if (points.size() < 3) return;
+  const auto k = static_cast<std::uint32_t>(m.polygon_count++);
+  m.polygons.emplace_back(points.begin(), points.end());
+  const std::vector<Vec2>& poly = m.polygons.back();
+  std::vector<Vec2> ring(points.begin(), points.end());
+  ring.push_back(points.front());
+  m.add_runs(ring, 0.0, static_cast<std::int32_t>(k));
+
+  const std::size_t nbuckets = m.buckets.size();
+  const auto nx = static_cast<std::size_t>(m.nx);
+  if (m.reference.empty()) {
+    m.centre_inside.resize(nbuckets);
+    m.nudged.assign(nbuckets, 0);
+    m.reference.resize(nbuckets);
+    for (std::size_t b = 0; b < nbuckets; ++b) {
+      m.reference[b] = {(static_cast<double>(b % nx) + 0.5 + kReferenceOffset[0]) * m.bucket,
+                        (static_cast<double>(b / nx) + 0.5 + kReferenceOffset[1]) * m.bucket};
+    }
+  }
+  // Move reference points that this polygon's edges pass through (or nearly).
+  const double eps = 1e-9 * m.bucket;
+  for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
+    const Vec2 a = ring[e], b = ring[e + 1];
+    const Vec2 lo = glm::min(a, b) - eps, hi = glm::max(a, b) + eps;
+    if (hi.x < 0.0 || hi.y < 0.0 || lo.x > m.width || lo.y > m.height) continue;
+    for (int j = m.bucket_y(lo.y); j <= m.bucket_y(hi.y); ++j) {
+      for (int i = m.bucket_x(lo.x); i <= m.bucket_x(hi.x); ++i) {
+        const std::size_t bi = static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i);
+        if (segment_distance(m.reference[bi], a, b) > eps) continue;
+        const Vec2 corner{i * m.bucket, j * m.bucket};
+        for (int attempt = 1;; ++attempt) {
+          // Walk a irrational-ish spiral inside the bucket until clear of every edge there.
+          const double t = attempt * 2.399963229728653;
+          const double rad = 0.05 + 0.4 * std::fmod(attempt * 0.618033988749895, 1.0);
+          const Vec2 q = corner + m.bucket * Vec2{0.5 + rad * std::cos(t), 0.5 + rad * std::sin(t)};
+          bool clear = true;
+          for (std::uint32_t entry : m.buckets[bi]) {
+            if ((entry & 1u) != 0 || m.runs[entry >> 1].polygon < 0) continue;
+            const auto& run = m.runs[entry >> 1];
+            for (std::uint32_t v = run.first; v < run.last && clear; ++v) {
+              clear = segment_distance(q, m.points[v], m.points[v + 1]) > eps;
+            }
+            if (!clear) break;
+          }
+          if (clear || attempt > 64) {
+            m.reference[bi] = q;
+            break;
+          }
+        }
+        m.nudged[bi] = 1;
+        auto& list = m.centre_inside[bi];
+        list.clear();
+        for (std::uint32_t p = 0; p < k; ++p) {
+          if (ray_parity(m.reference[bi], m.polygons[p])) list.push_back(p);
+        }
+      }
+    }
+  }
+  // Parity of this polygon at each reference point: a sweep along each row's reference line
+  // for the points still where they started, a ray of their own for the nudged ones.
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.ny));
+  const double row_offset = 0.5 + kReferenceOffset[1];
+  for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
+    const Vec2 a = ring[e], b = ring[e + 1];
+    const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+    const int j0 = std::max(0, static_cast<int>(std::ceil(lo / m.bucket - row_offset)) - 1);
+    const int j1 = std::min(m.ny - 1, static_cast<int>(std::floor(hi / m.bucket - row_offset)) + 1);
+    for (int j = j0; j <= j1; ++j) {
+      const double yc = (j + row_offset) * m.bucket;
+      if ((a.y > yc) == (b.y > yc)) continue;
+      rows[static_cast<std::size_t>(j)].push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+  }
+  for (int j = 0; j < m.ny; ++j) {
+    auto& xs = rows[static_cast<std::size_t>(j)];
+    std::sort(xs.begin(), xs.end());
+    std::size_t next = 0;  // first crossing right of the reference point, moving right
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t bi = static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i);
+      bool inside;
+      if (m.nudged[bi]) {
+        inside = ray_parity(m.reference[bi], poly);
+      } else {
+        while (next < xs.size() && xs[next] <= m.reference[bi].x) ++next;
+        inside = (xs.size() - next) % 2 == 1;
+      }
+      if (inside) m.centre_inside[bi].push_back(k);  // ids grow, so each list stays sorted
+    }
+  }
+}
+
+void OccupancyGrid::set_raster(const CoverageMask& mask) {
+  assert(mask.width >= 0 && mask.height >= 0 && mask.cell > 0.0);
+  assert(mask.coverage.size() == static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height));
+  Impl& m = *impl_;
+  m.raster.reset();
+  if (mask.width == 0 || mask.height == 0) return;
+  Impl::Raster r;
+  r.lw = 2 * mask.width + 1;
+  r.lh = 2 * mask.height + 1;
+  r.step = mask.cell / 2.0;
+  r.origin = mask.origin;
+  const float big = std::numeric_limits<float>::max();
+  std::vector<float> f(static_cast<std::size_t>(r.lw) * static_cast<std::size_t>(r.lh), big);
+  bool any = false;
+  for (int j = 0; j < mask.height; ++j) {
+    for (int i = 0; i < mask.width; ++i) {
+      if (mask.coverage[static_cast<std::size_t>(j) * static_cast<std::size_t>(mask.width) +
+                        static_cast<std::size_t>(i)] == 0) {
+        continue;
+      }
+      any = true;
+      for (int dj = 0; dj <= 2; ++dj) {
+        for (int di = 0; di <= 2; ++di) {
+          f[static_cast<std::size_t>(2 * j + dj) * static_cast<std::size_t>(r.lw) +
+            static_cast<std::size_t>(2 * i + di)] = 0.0f;
+        }
+      }
+    }
+  }
+  if (!any) return;
+  // Columns, then rows.
+  std::vector<float> in(static_cast<std::size_t>(std::max(r.lw, r.lh)));
+  std::vector<float> out(in.size());
+  std::vector<int> v;
+  std::vector<float> z;
+  for (int i = 0; i < r.lw; ++i) {
+    for (int j = 0; j < r.lh; ++j) in[static_cast<std::size_t>(j)] = f[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) + static_cast<std::size_t>(i)];
+    edt_1d(in.data(), out.data(), r.lh, v, z);
+    for (int j = 0; j < r.lh; ++j) f[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) + static_cast<std::size_t>(i)] = out[static_cast<std::size_t>(j)];
+  }
+  for (int j = 0; j < r.lh; ++j) {
+    float* row = f.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw);
+    std::copy(row, row + r.lw, in.begin());
+    edt_1d(in.data(), row, r.lw, v, z);
+  }
+  r.dist.resize(f.size());
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    r.dist[k] = f[k] < big ? static_cast<float>(std::sqrt(static_cast<double>(f[k])) * r.step) : big;
+  }
+  m.raster = std::move(r);
+}
+
+double OccupancyGrid::clearance(Vec2 p) const { return impl_->query(p, kInf, false); }
+double OccupancyGrid::clearance(Vec2 p, double limit) const { return impl_->query(p, limit, false); }
+bool OccupancyGrid::is_free(Vec2 center, double radius) const {
+  return impl_->query(center, radius, false) >= radius;
+}
+double OccupancyGrid::stroke_clearance(Vec2 p, double limit) const {
+  return impl_->query(p, limit, true);
+}
+double OccupancyGrid::width() const { return impl_->width; }
+double OccupancyGrid::height() const { return impl_->height; }
+std::size_t OccupancyGrid::obstacle_count() const {
+  return impl_->runs.size() + impl_->circles.size();
+}
+
+}  // namespace flourish

@@ -1,0 +1,104 @@
+// Seeding along the curve (thesis 5.2.3).
+//
+// The thesis starts each proxy at the largest radius and shrinks it one pixel at a time
+// until it no longer intersects anything. Here the clearance is 1-Lipschitz: while a
+// hugging proxy shrinks by d its centre moves by d, so its violation (radius + gap minus
+// clearance) falls by at most 2d, and a jump of half the violation can never pass over a
+// radius that fits. The search therefore finds the first fitting radius from the top, as
+// the pixel search does, in a handful of queries instead of one per pixel.
+#include <cmath>
+
+#include "flourish/layout.hpp"
+#include "tolerance.hpp"
+
+namespace flourish {
+namespace {
+
+constexpr double kMinStep = 1.0 / 16.0;  // smallest jump: the result is within this of exact
+constexpr int kMaxIterations = 4096;
+
+}  // namespace
+
+std::vector<SampledCurve> sample_curves(const LayoutInput& input) {
+  std::vector<SampledCurve> out;
+  out.reserve(input.curves.size());
+  for (const LayoutCurve& c : input.curves) {
+    Curve curve(c.shape);
+    SampledCurve s = sample_curve(curve, {.spacing = input.seeding.sample_distance,
+                                          .interpolate = input.seeding.interpolate,
+                                          .max_polyline_spacing = 1.0});
+    assign_sides(s.samples, input.seeding.group_sizes, input.seeding.swap_sides);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled) {
+  const double bucket = std::max(2.0, input.max_radius / 2.0);
+  OccupancyGrid grid(input.width, input.height, bucket);
+  for (std::size_t i = 0; i < input.curves.size(); ++i) {
+    if (input.curves[i].obstacle) grid.add_polyline(sampled[i].polyline, input.curves[i].half_width);
+  }
+  if (input.no_draw_active) {
+    for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
+  }
+  if (input.raster) grid.set_raster(*input.raster);
+  return grid;
+}
+
+std::vector<Proxy> seed_along_curves(const LayoutInput& input,
+                                     const std::vector<SampledCurve>& sampled,
+                                     OccupancyGrid& grid) {
+  const double min_r = input.min_radius, max_r = input.max_radius;
+  const double gap = input.seeding.gap;
+  const double tol = detail::touch_tolerance(std::max({input.width, input.height, max_r}));
+  std::vector<Proxy> proxies;
+  for (std::size_t ci = 0; ci < input.curves.size(); ++ci) {
+    const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
+    for (const Sample& s : sampled[ci].samples) {
+      const Vec2 n = s.side == Side::left ? s.foot_normal : -s.foot_normal;
+      Proxy proxy;
+      proxy.side = s.side;
+      proxy.curve = static_cast<int>(ci);
+      proxy.foot = s.foot;
+      bool placed = false;
+      if (input.seeding.hug_curve) {
+        double r = max_r;
+        bool tried_min = false;
+        for (int iter = 0; iter < kMaxIterations; ++iter) {
+          const Vec2 c = s.foot + n * (r + hw + gap);
+          const double violation = r + gap - grid.clearance(c, r + gap);
+          if (violation <= tol) {
+            proxy.center = c;
+            proxy.radius = r;
+            proxy.tangent = true;
+            placed = true;
+            break;
+          }
+          double next = r - std::max(0.5 * violation, kMinStep);
+          if (next < min_r) {
+            if (tried_min || r <= min_r) break;
+            next = min_r;
+            tried_min = true;
+          }
+          r = next;
+        }
+      } else {
+        const Vec2 c = s.foot + n * (max_r + hw + gap);
+        const double r = std::min(max_r, grid.clearance(c, max_r + gap) - gap);
+        if (r >= min_r - tol) {
+          proxy.center = c;
+          proxy.radius = std::max(r, min_r);
+          proxy.tangent = r >= max_r;
+          placed = true;
+        }
+      }
+      if (!placed) continue;
+      grid.add_circle(proxy.center, proxy.radius);
+      proxies.push_back(proxy);
+    }
+  }
+  return proxies;
+}
+
+}  // namespace flourish

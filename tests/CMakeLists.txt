@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The thesis's pixel-buffer algorithm: oracle for tests and baseline for benchmarks.
+# It lives here, never in the library.
+file(GLOB FLOURISH_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+if(FLOURISH_REFERENCE_SOURCES)
+  add_library(flourish_reference STATIC ${FLOURISH_REFERENCE_SOURCES})
+  target_include_directories(flourish_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  target_link_libraries(flourish_reference PUBLIC flourish_core)
+endif()
+
+# One test binary per file under unit/: tests/unit/<name>_test.cpp.
+file(GLOB FLOURISH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+foreach(source ${FLOURISH_UNIT_TESTS})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE flourish_scene GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  if(TARGET flourish_reference)
+    target_link_libraries(${name} PRIVATE flourish_reference)
+  endif()
+  target_compile_definitions(${name} PRIVATE
+    FLOURISH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    FLOURISH_BINARY="$<TARGET_FILE:flourish>"
+    FLOURISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} flourish)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(FLOURISH_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  file(GLOB FLOURISH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  if(benchmark_FOUND AND FLOURISH_BENCH_SOURCES AND TARGET flourish_reference)
+    add_executable(flourish_bench ${FLOURISH_BENCH_SOURCES})
+    target_link_libraries(flourish_bench PRIVATE flourish_core flourish_reference benchmark::benchmark)
+  endif()
+endif()

@@ -1,0 +1,360 @@
+// Seeding, balancing and mapping: hand-checked cases and the thesis's worked examples.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "flourish/layout.hpp"
+#include "geometry_oracle.hpp"
+
+namespace flourish {
+namespace {
+
+LayoutInput line_scene() {
+  LayoutInput in;
+  in.width = 400;
+  in.height = 200;
+  in.curves.push_back({.shape = {.points = {{20, 100}, {380, 100}}}, .half_width = 1.5});
+  in.min_radius = 5;
+  in.max_radius = 20;
+  in.seeding.sample_distance = 10;
+  in.motifs = {{5, 20}};
+  return in;
+}
+
+double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+TEST(Seeding, LeftOnlyProxiesSitAboveARightwardLineTangentToIt) {
+  LayoutInput in = line_scene();
+  in.seeding.group_sizes = {1, 0};
+  const Layout l = layout(in);
+  ASSERT_FALSE(l.proxies.empty());
+  for (const Proxy& p : l.proxies) {
+    EXPECT_EQ(p.side, Side::left);
+    EXPECT_LT(p.center.y, 100.0);  // left of a rightward walk is up on screen
+    ASSERT_TRUE(p.foot);
+    EXPECT_NEAR(distance(p.center, *p.foot), p.radius + 1.5, 1e-9);
+    EXPECT_NEAR(p.center.y, 100.0 - 1.5 - p.radius, 1e-9);
+    EXPECT_NEAR(p.angle, 0.0, 1e-9);  // upright: facing away from the curve
+  }
+  // The first proxy has the whole room: the largest radius, at the curve's start.
+  EXPECT_NEAR(l.proxies[0].radius, 20.0, 1e-12);
+  // Neighbours along a straight line touch: each is as large as the space allows.
+  for (std::size_t i = 1; i < l.proxies.size(); ++i) {
+    const Proxy& a = l.proxies[i - 1];
+    const Proxy& b = l.proxies[i];
+    EXPECT_GE(distance(a.center, b.center), a.radius + b.radius - 1e-9);
+  }
+}
+
+TEST(Seeding, RightOnlyAndSwapPutProxiesBelow) {
+  for (auto [sizes, swap] : {std::pair{std::array<int, 2>{0, 1}, false},
+                             std::pair{std::array<int, 2>{1, 0}, true}}) {
+    LayoutInput in = line_scene();
+    in.seeding.group_sizes = sizes;
+    in.seeding.swap_sides = swap;
+    const Layout l = layout(in);
+    ASSERT_FALSE(l.proxies.empty());
+    for (const Proxy& p : l.proxies) {
+      EXPECT_EQ(p.side, Side::right);
+      EXPECT_GT(p.center.y, 100.0);
+      EXPECT_NEAR(p.angle, 180.0, 1e-9);
+    }
+  }
+}
+
+TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {
+  LayoutInput in = line_scene();
+  in.seeding.gap = 3;
+  const Layout l = layout(in);
+  ASSERT_GT(l.proxies.size(), 4u);
+  for (std::size_t i = 0; i < l.proxies.size(); ++i) {
+    const Proxy& a = l.proxies[i];
+    EXPECT_NEAR(distance(a.center, *a.foot), a.radius + 1.5 + 3.0, 1e-9);
+    for (std::size_t j = i + 1; j < l.proxies.size(); ++j) {
+      const Proxy& b = l.proxies[j];
+      EXPECT_GE(distance(a.center, b.center), a.radius + b.radius + 3.0 - 1e-9);
+    }
+  }
+}
+
+TEST(Seeding, HiddenCurvesAreNotObstacles) {
+  LayoutInput in = line_scene();
+  in.curves[0].obstacle = false;
+  in.seeding.group_sizes = {1, 1};
+  const Layout l = layout(in);
+  ASSERT_FALSE(l.proxies.empty());
+  for (const Proxy& p : l.proxies) EXPECT_NEAR(distance(p.center, *p.foot), p.radius, 1e-9);
+  // A second, visible curve crossing the hidden one still blocks.
+  LayoutInput both = line_scene();
+  both.curves[0].obstacle = false;
+  both.curves.push_back({.shape = {.points = {{200, 10}, {200, 190}}}, .half_width = 1.5});
+  const Layout lb = layout(both);
+  for (const Proxy& p : lb.proxies) {
+    EXPECT_GE(testing::polyline_distance(p.center, lb.curve_polylines[1]), p.radius + 1.5 - 1e-9);
+  }
+}
+
+TEST(Seeding, ShrinkingInPlaceKeepsTheStartingCentre) {
+  LayoutInput in = line_scene();
+  in.seeding.hug_curve = false;
+  in.seeding.group_sizes = {1, 0};
+  const Layout l = layout(in);
+  ASSERT_GT(l.proxies.size(), 2u);
+  bool some_shrunk = false;
+  for (const Proxy& p : l.proxies) {
+    EXPECT_NEAR(p.center.y, 100.0 - 1.5 - 20.0, 1e-9);  // always at the largest radius's centre
+    EXPECT_EQ(p.tangent, p.radius >= 20.0 - 1e-12);
+    some_shrunk = some_shrunk || p.radius < 19.0;
+  }
+  EXPECT_TRUE(some_shrunk);
+}
+
+TEST(Seeding, ProxiesThatCannotReachTheMinimumAreSkipped) {
+  LayoutInput in = line_scene();
+  in.seeding.sample_distance = 1;
+  in.seeding.group_sizes = {1, 0};
+  const Layout l = layout(in);
+  // Samples every unit, radius at least 5: far fewer proxies than samples.
+  EXPECT_LT(l.proxies.size(), l.sampled[0].samples.size() / 4);
+  for (const Proxy& p : l.proxies) EXPECT_GE(p.radius, 5.0);
+}
+
+// The 1-unit-step search of the thesis, on the same grid as flourish at each step: the
+// radius found by jumping must be within one unit of it.
+TEST(Seeding, JumpsFindTheSameRadiusAsOneUnitStepsToWithinOneUnit) {
+  for (int variant = 0; variant < 6; ++variant) {
+    LayoutInput in;
+    in.width = in.height = 600;
+    in.curves.push_back({.shape = {.points = {{40, 500}, {150, 120}, {300, 420}, {450, 90},
+                                              {560, 480}}},
+                         .half_width = 1.0 + variant * 0.5});
+    in.no_draw.push_back({{250, 250}, {330, 230}, {320, 330}});
+    in.min_radius = 2 + variant;
+    in.max_radius = 25 + 5 * variant;
+    in.seeding.sample_distance = 3 + 4 * variant;
+    in.seeding.group_sizes = {1 + variant % 2, 1 + variant % 3};
+    in.seeding.gap = variant % 2 ? 1.5 : 0.0;
+    const Layout l = layout(in);
+    const auto sampled = sample_curves(in);
+    OccupancyGrid g = make_grid(in, sampled);
+    const double hw = in.curves[0].half_width, gap = in.seeding.gap;
+    std::size_t next = 0;
+    int compared = 0;
+    for (const Sample& s : sampled[0].samples) {
+      const Vec2 n = s.side == Side::left ? s.foot_normal : -s.foot_normal;
+      double r = in.max_radius;
+      bool found = false;
+      for (; r >= in.min_radius; r -= 1.0) {
+        const Vec2 c = s.foot + n * (r + hw + gap);
+        if (g.clearance(c, r + gap) >= r + gap - 1e-9) {
+          found = true;
+          break;
+        }
+      }
+      const bool placed = next < l.proxies.size() && distance(*l.proxies[next].foot, s.foot) < 1e-12;
+      if (placed) {
+        const Proxy& p = l.proxies[next++];
+        if (found) {
+          EXPECT_NEAR(p.radius, r, 1.0) << "variant " << variant;
+          ++compared;
+        } else {
+          EXPECT_LT(p.radius, in.min_radius + 1.0);  // the step search stepped past it
+        }
+        g.add_circle(p.center, p.radius);
+      } else {
+        EXPECT_FALSE(found && r >= in.min_radius + 1.0) << "variant " << variant;
+      }
+    }
+    EXPECT_EQ(next, l.proxies.size());
+    EXPECT_GT(compared, 10);
+  }
+}
+
+Proxy sided(Side side, double r) {
+  Proxy p;
+  p.side = side;
+  p.radius = r;
+  return p;
+}
+
+TEST(Balance, ThesisImpossibilityExampleWarnsAndBalancesAsFarAsPossible) {
+  // 5.2.5: max 55, min 5, 1 left against 12 right.
+  std::vector<Proxy> ps{sided(Side::left, 55)};
+  for (int i = 0; i < 12; ++i) ps.push_back(sided(Side::right, 30));
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::radius, 5, 0, {}, warnings);
+  EXPECT_FALSE(t.balanced);
+  EXPECT_DOUBLE_EQ(t.before_left, 55.0);
+  EXPECT_DOUBLE_EQ(t.before_right, 360.0);
+  EXPECT_DOUBLE_EQ(t.left, 55.0);
+  EXPECT_DOUBLE_EQ(t.right, 60.0);  // every right proxy at the minimum
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("cannot be fully balanced (balanced as much as possible)"),
+            std::string::npos);
+  EXPECT_NE(warnings[0].find("left 55"), std::string::npos);
+  EXPECT_NE(warnings[0].find("right 60"), std::string::npos);
+}
+
+TEST(Balance, ByRadiusShrinksTheHeavierSideInTurnAndFinishesExactly) {
+  std::vector<Proxy> ps{sided(Side::left, 10), sided(Side::left, 10), sided(Side::right, 16),
+                        sided(Side::right, 12)};
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::radius, 5, 0, {}, warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_TRUE(t.balanced);
+  EXPECT_DOUBLE_EQ(t.left, 20.0);
+  EXPECT_DOUBLE_EQ(t.right, 20.0);
+  // In turn, one unit each: 16,12 -> 15,11 -> 14,10 -> 13,9 -> 12,8 (= 20).
+  EXPECT_DOUBLE_EQ(ps[2].radius, 12.0);
+  EXPECT_DOUBLE_EQ(ps[3].radius, 8.0);
+}
+
+TEST(Balance, ByAreaGivesTheLastProxyTheExactRadius) {
+  // left: one of 10 (area 100 pi); right: two of 8 (128 pi). Right shrinks 8 -> 7 (113 pi),
+  // then the second would go to 7 (98 pi < 100 pi): it gets sqrt(100 - 49) instead.
+  std::vector<Proxy> ps{sided(Side::left, 10), sided(Side::right, 8), sided(Side::right, 8)};
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::area, 2, 0, {}, warnings);
+  EXPECT_TRUE(t.balanced);
+  EXPECT_NEAR(ps[1].radius, 7.0, 1e-12);
+  EXPECT_NEAR(ps[2].radius, std::sqrt(51.0), 1e-12);
+  EXPECT_NEAR(t.left, 100.0 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(t.right, t.left, 1e-9 * t.left);
+}
+
+TEST(Balance, ShrunkProxiesStayTangentAtTheirFeet) {
+  LayoutInput in = line_scene();
+  in.seeding.group_sizes = {1, 3};
+  in.balance = Balance::radius;
+  const Layout l = layout(in);
+  ASSERT_TRUE(l.totals.balanced);
+  EXPECT_NEAR(l.totals.left, l.totals.right, 1e-9 * l.totals.left);
+  EXPECT_GT(l.totals.before_right, l.totals.right);
+  for (const Proxy& p : l.proxies) {
+    EXPECT_NEAR(distance(p.center, *p.foot), p.radius + 1.5, 1e-9);
+    EXPECT_GE(p.radius, in.min_radius);
+  }
+}
+
+TEST(Balance, ScatteredProxiesAreNotBalancedAndSaySo) {
+  LayoutInput in = line_scene();
+  in.seeding.mode = SeedingMode::scatter;
+  in.balance = Balance::area;
+  const Layout l = layout(in);
+  ASSERT_FALSE(l.warnings.empty());
+  EXPECT_NE(l.warnings[0].find("not balanced"), std::string::npos);
+}
+
+TEST(Mapping, SmartRangesCoverTheWholeSpanAndDisablingWidensTheNext) {
+  const std::vector<MotifRange> motifs{{5, 12}, {12, 25, false}, {25, 40}};
+  const auto r = effective_ranges(motifs, true, 5, 40);
+  EXPECT_DOUBLE_EQ(r[0].min, 5);
+  EXPECT_DOUBLE_EQ(r[0].max, 12);
+  EXPECT_DOUBLE_EQ(r[2].min, 12);  // takes over the disabled motif's range
+  EXPECT_DOUBLE_EQ(r[2].max, 40);
+  std::vector<Proxy> ps{sided(Side::left, 5), sided(Side::left, 11.9), sided(Side::left, 18),
+                        sided(Side::left, 40)};
+  std::vector<std::string> warnings;
+  map_motifs(ps, motifs, true, 5, 40, warnings);
+  EXPECT_EQ(ps[0].motif, 0u);
+  EXPECT_EQ(ps[1].motif, 0u);
+  EXPECT_EQ(ps[2].motif, 2u);
+  EXPECT_EQ(ps[3].motif, 2u);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(Mapping, WithoutSmartRangesTheLowestIndexWinsAndGapsAreCounted) {
+  const std::vector<MotifRange> motifs{{5, 20}, {10, 30}, {35, 40}};
+  std::vector<Proxy> ps{sided(Side::left, 15), sided(Side::left, 25), sided(Side::left, 32),
+                        sided(Side::left, 33), sided(Side::left, 36)};
+  std::vector<std::string> warnings;
+  map_motifs(ps, motifs, false, 5, 40, warnings);
+  EXPECT_EQ(ps[0].motif, 0u);
+  EXPECT_EQ(ps[1].motif, 1u);
+  EXPECT_FALSE(ps[2].motif);
+  EXPECT_FALSE(ps[3].motif);
+  EXPECT_EQ(ps[4].motif, 2u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("2 proxies have no motif"), std::string::npos);
+}
+
+TEST(Mapping, ManyMotifsHaveNoCap) {
+  std::vector<MotifRange> motifs;
+  for (int i = 0; i < 40; ++i) motifs.push_back({1.0 + i, 2.0 + i});
+  std::vector<Proxy> ps{sided(Side::left, 39.5)};
+  std::vector<std::string> warnings;
+  map_motifs(ps, motifs, true, 1, 41, warnings);
+  EXPECT_EQ(ps[0].motif, 38u);
+}
+
+TEST(Layout, SameInputAndSeedGiveABitIdenticalLayout) {
+  for (SeedingMode mode : {SeedingMode::curve, SeedingMode::scatter, SeedingMode::blue_noise,
+                           SeedingMode::fill}) {
+    LayoutInput in = line_scene();
+    in.seeding.mode = mode;
+    in.seeding.scatter_count = 300;
+    in.orient = false;
+    in.seed = 42;
+    const Layout a = layout(in), b = layout(in);
+    ASSERT_EQ(a.proxies.size(), b.proxies.size());
+    ASSERT_FALSE(a.proxies.empty());
+    for (std::size_t i = 0; i < a.proxies.size(); ++i) {
+      const Proxy &p = a.proxies[i], &q = b.proxies[i];
+      EXPECT_EQ(std::memcmp(&p.center, &q.center, sizeof p.center), 0);
+      EXPECT_EQ(std::memcmp(&p.radius, &q.radius, sizeof p.radius), 0);
+      EXPECT_EQ(std::memcmp(&p.angle, &q.angle, sizeof p.angle), 0);
+      EXPECT_EQ(p.flip, q.flip);
+    }
+    in.seed = 43;
+    const Layout c = layout(in);
+    if (mode != SeedingMode::curve && mode != SeedingMode::fill) {
+      EXPECT_NE(c.proxies[0].center, a.proxies[0].center) << "the seed is used";
+    }
+    EXPECT_NE(c.proxies[0].angle, a.proxies[0].angle);
+  }
+}
+
+TEST(Layout, NotOrientedElementsGetRandomAnglesAndFlips) {
+  LayoutInput in = line_scene();
+  in.orient = false;
+  const Layout l = layout(in);
+  int flips = 0;
+  for (const Proxy& p : l.proxies) {
+    EXPECT_GE(p.angle, 0.0);
+    EXPECT_LT(p.angle, 360.0);
+    flips += p.flip;
+  }
+  EXPECT_GT(flips, 0);
+  EXPECT_LT(flips, static_cast<int>(l.proxies.size()));
+}
+
+TEST(Fill, PlacesTheLargestCirclesFirstUntilNoneOfTheMinimumFits) {
+  LayoutInput in;
+  in.width = in.height = 300;
+  in.min_radius = 3;
+  in.max_radius = 30;
+  in.seeding.mode = SeedingMode::fill;
+  in.seeding.scatter_count = 100000;
+  const Layout l = layout(in);
+  ASSERT_GT(l.proxies.size(), 20u);
+  // Largest first, up to what refining between lattice points (half the minimum radius
+  // apart) can add.
+  const double lattice = in.min_radius / 2.0;
+  for (std::size_t i = 1; i < l.proxies.size(); ++i) {
+    EXPECT_LE(l.proxies[i].radius, l.proxies[i - 1].radius + lattice * 0.7072) << i;
+  }
+  OccupancyGrid g(in.width, in.height, 10);
+  for (const Proxy& p : l.proxies) g.add_circle(p.center, p.radius);
+  double most = 0.0;
+  for (double y = 0.25; y < 300; y += 0.5) {
+    for (double x = 0.25; x < 300; x += 0.5) most = std::max(most, g.clearance({x, y}, 10));
+  }
+  EXPECT_LT(most, 3.0 + 0.05) << "a circle of the minimum radius still fits";
+  in.seeding.scatter_count = 10;
+  EXPECT_EQ(layout(in).proxies.size(), 10u);
+}
+
+}  // namespace
+}  // namespace flourish

@@ -1,0 +1,189 @@
+// The occupancy grid against brute force: exact analytic answers, conservative raster.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "flourish/occupancy.hpp"
+#include "geometry_oracle.hpp"
+
+namespace flourish {
+namespace {
+
+using testing::canvas_signed_distance;
+using testing::polygon_signed_distance;
+using testing::polyline_distance;
+
+TEST(Occupancy, EmptyGridMeasuresTheCanvasEdge) {
+  OccupancyGrid g(200, 100, 10);
+  EXPECT_DOUBLE_EQ(g.clearance({50, 30}), 30.0);
+  EXPECT_DOUBLE_EQ(g.clearance({190, 50}), 10.0);
+  EXPECT_LT(g.clearance({-3, 50}), 0.0);
+  EXPECT_NEAR(g.clearance({-3, -4}), -5.0, 1e-12);
+  EXPECT_TRUE(g.is_free({100, 50}, 50));
+  EXPECT_FALSE(g.is_free({100, 50}, 50.001));
+}
+
+TEST(Occupancy, CirclesStrokesAndPolygonsHaveExactSignedDistances) {
+  OccupancyGrid g(1000, 1000, 16);
+  g.add_circle({500, 500}, 40);
+  EXPECT_NEAR(g.clearance({600, 500}), 60.0, 1e-12);
+  EXPECT_NEAR(g.clearance({510, 500}), -30.0, 1e-12);
+  const std::vector<Vec2> line{{100, 100}, {300, 100}};
+  g.add_polyline(line, 1.5);
+  EXPECT_NEAR(g.clearance({200, 110}), 8.5, 1e-12);
+  EXPECT_NEAR(g.clearance({310, 100}), 8.5, 1e-12);  // round end cap
+  EXPECT_NEAR(g.clearance({200, 100.5}), -1.0, 1e-12);
+  const std::vector<Vec2> square{{700, 700}, {800, 700}, {800, 800}, {700, 800}};
+  g.add_polygon(square);
+  EXPECT_NEAR(g.clearance({750, 750}), -50.0, 1e-12);
+  EXPECT_NEAR(g.clearance({750, 690}), 10.0, 1e-12);
+}
+
+TEST(Occupancy, EvenOddPolygonsLeaveTheCentreOfAPentagramFree) {
+  OccupancyGrid g(400, 400, 8);
+  std::vector<Vec2> star;
+  for (int i = 0; i < 5; ++i) {
+    const double a = -M_PI / 2 + i * 4.0 * M_PI / 5.0;
+    star.push_back({200 + 150 * std::cos(a), 200 + 150 * std::sin(a)});
+  }
+  g.add_polygon(star);
+  EXPECT_GT(g.clearance({200, 200}), 0.0);  // the pentagon inside is outside (even-odd)
+  EXPECT_NEAR(g.clearance({200, 200}), polygon_signed_distance({200, 200}, star), 1e-9);
+  const Vec2 tip{200, 80};  // inside one point of the star
+  EXPECT_LT(g.clearance(tip), 0.0);
+}
+
+struct Scene {
+  double w, h;
+  std::vector<std::pair<Vec2, double>> circles;
+  std::vector<std::pair<std::vector<Vec2>, double>> strokes;
+  std::vector<std::vector<Vec2>> polygons;
+};
+
+double brute(const Scene& s, Vec2 p) {
+  double d = canvas_signed_distance(p, s.w, s.h);
+  for (const auto& [c, r] : s.circles) d = std::min(d, std::hypot(p.x - c.x, p.y - c.y) - r);
+  for (const auto& [pts, hw] : s.strokes) d = std::min(d, polyline_distance(p, pts) - hw);
+  for (const auto& poly : s.polygons) d = std::min(d, polygon_signed_distance(p, poly));
+  return d;
+}
+
+Scene random_scene(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  Scene s{200 + 800 * U(rng), 200 + 800 * U(rng), {}, {}, {}};
+  const int nc = static_cast<int>(U(rng) * 60);
+  for (int i = 0; i < nc; ++i) s.circles.push_back({{U(rng) * s.w, U(rng) * s.h}, 1 + 40 * U(rng)});
+  const int ns = static_cast<int>(U(rng) * 4);
+  for (int i = 0; i < ns; ++i) {
+    std::vector<Vec2> pts{{U(rng) * s.w, U(rng) * s.h}};
+    const int n = 2 + static_cast<int>(U(rng) * 200);
+    for (int k = 1; k < n; ++k) {
+      pts.push_back(pts.back() + Vec2{U(rng) * 12 - 6, U(rng) * 12 - 6});
+    }
+    s.strokes.push_back({pts, U(rng) * 4});
+  }
+  const int np = static_cast<int>(U(rng) * 4);
+  for (int i = 0; i < np; ++i) {
+    std::vector<Vec2> poly;
+    const int n = 3 + static_cast<int>(U(rng) * 12);
+    for (int k = 0; k < n; ++k) poly.push_back({U(rng) * s.w, U(rng) * s.h});  // may self-intersect
+    s.polygons.push_back(poly);
+  }
+  return s;
+}
+
+TEST(Occupancy, MatchesBruteForceOnRandomScenesForAnyBucketSize) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int scene = 0; scene < 60; ++scene) {
+    const Scene s = random_scene(rng);
+    for (double bucket : {3.0, 17.0, 120.0}) {
+      OccupancyGrid g(s.w, s.h, bucket);
+      for (const auto& [c, r] : s.circles) g.add_circle(c, r);
+      for (const auto& [pts, hw] : s.strokes) g.add_polyline(pts, hw);
+      for (const auto& poly : s.polygons) g.add_polygon(poly);
+      for (int q = 0; q < 200; ++q) {
+        const Vec2 p{U(rng) * s.w, U(rng) * s.h};
+        const double want = brute(s, p);
+        const double tol = 1e-9 * std::max(s.w, s.h);
+        EXPECT_NEAR(g.clearance(p), want, tol) << "scene " << scene << " bucket " << bucket;
+        const double limit = 30.0 * U(rng);
+        const double limited = g.clearance(p, limit);
+        if (want < limit) {
+          EXPECT_NEAR(limited, want, tol);
+        } else {
+          EXPECT_GE(limited, limit - tol);
+        }
+      }
+    }
+  }
+}
+
+TEST(Occupancy, QueryTouchesOnlyNearbyBucketsSoFarObstaclesDoNotMatter) {
+  // A dense cluster far away must not change a local answer.
+  OccupancyGrid a(2000, 2000, 10), b(2000, 2000, 10);
+  for (int i = 0; i < 20000; ++i) b.add_circle({1500 + (i % 100) * 4.0, 1500 + (i / 100) * 2.0}, 1.0);
+  a.add_circle({100, 100}, 10);
+  b.add_circle({100, 100}, 10);
+  EXPECT_DOUBLE_EQ(a.clearance({130, 100}, 50), b.clearance({130, 100}, 50));
+}
+
+// The true distance from p to the union of taken raster cells.
+double raster_brute(const CoverageMask& m, Vec2 p) {
+  double d = std::numeric_limits<double>::infinity();
+  bool inside = false;
+  for (int j = 0; j < m.height; ++j) {
+    for (int i = 0; i < m.width; ++i) {
+      if (!m.coverage[static_cast<std::size_t>(j * m.width + i)]) continue;
+      const double x0 = m.origin.x + i * m.cell, y0 = m.origin.y + j * m.cell;
+      const double dx = std::max({x0 - p.x, 0.0, p.x - (x0 + m.cell)});
+      const double dy = std::max({y0 - p.y, 0.0, p.y - (y0 + m.cell)});
+      if (dx == 0.0 && dy == 0.0) inside = true;
+      d = std::min(d, std::hypot(dx, dy));
+    }
+  }
+  return inside ? 0.0 : d;
+}
+
+TEST(Occupancy, RasterIsConservativeAndWithinOneCell) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int trial = 0; trial < 8; ++trial) {
+    CoverageMask m;
+    m.width = 40;
+    m.height = 30;
+    m.cell = 0.5 + 3.0 * U(rng);
+    m.origin = {U(rng) * 20, U(rng) * 20};
+    m.coverage.assign(static_cast<std::size_t>(m.width * m.height), 0);
+    for (int k = 0; k < 25; ++k) {
+      m.coverage[static_cast<std::size_t>(rng() % m.coverage.size())] = static_cast<std::uint8_t>(1 + rng() % 255);
+    }
+    OccupancyGrid g(400, 400, 16);
+    g.set_raster(m);
+    for (int q = 0; q < 300; ++q) {
+      const Vec2 p{U(rng) * 200, U(rng) * 200};
+      const double truth = std::min(raster_brute(m, p), canvas_signed_distance(p, 400, 400));
+      const double got = g.clearance(p);
+      EXPECT_LE(got, truth + 1e-9) << "never more room than there is";
+      const bool on_mask = p.x >= m.origin.x && p.y >= m.origin.y &&
+                           p.x <= m.origin.x + m.width * m.cell && p.y <= m.origin.y + m.height * m.cell;
+      if (on_mask) EXPECT_GE(got, truth - m.cell) << "at most one cell less on the mask";
+      if (!on_mask) EXPECT_GT(got, 0.0) << "off the mask nothing is taken";
+    }
+  }
+}
+
+TEST(Occupancy, RasterInkIsNeverFree) {
+  CoverageMask m{.width = 4, .height = 4, .cell = 10.0, .origin = {100, 100},
+                 .coverage = std::vector<std::uint8_t>(16, 0)};
+  m.coverage[5] = 1;  // cell (1, 1): [110, 120) x [110, 120)
+  OccupancyGrid g(400, 400, 16);
+  g.set_raster(m);
+  EXPECT_FALSE(g.is_free({115, 115}, 0.5));
+  EXPECT_FALSE(g.is_free({125, 115}, 5.5));
+  EXPECT_TRUE(g.is_free({135, 115}, 10.0));
+}
+
+}  // namespace
+}  // namespace flourish

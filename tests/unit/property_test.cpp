@@ -1,0 +1,160 @@
+// Invariants over many random scenes: every mode, random curves, random (also
+// self-intersecting) no-draw polygons, random parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/common.hpp>
+
+#include "flourish/layout.hpp"
+#include "geometry_oracle.hpp"
+
+namespace flourish {
+namespace {
+
+using testing::inside_even_odd;
+using testing::polyline_distance;
+
+LayoutInput random_input(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto uniform_int = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1)); };
+  LayoutInput in;
+  in.seed = rng();
+  in.width = 150 + 450 * U(rng);
+  in.height = 150 + 450 * U(rng);
+  const int curves = uniform_int(1, 2);
+  for (int c = 0; c < curves; ++c) {
+    LayoutCurve curve;
+    const int n = uniform_int(2, 50);
+    Vec2 p{U(rng) * in.width, U(rng) * in.height};
+    const double step = 10 + 60 * U(rng);
+    for (int i = 0; i < n; ++i) {
+      curve.shape.points.push_back(p);
+      p += Vec2{(U(rng) - 0.5) * 2 * step, (U(rng) - 0.5) * 2 * step};
+      p = glm::clamp(p, Vec2{-20, -20}, Vec2{in.width + 20, in.height + 20});
+    }
+    curve.shape.tension = U(rng);
+    curve.shape.parameterization = U(rng) < 0.5 ? Parameterization::uniform : Parameterization::centripetal;
+    curve.shape.closed = n >= 3 && U(rng) < 0.15;
+    curve.half_width = U(rng) * 3;
+    curve.obstacle = U(rng) < 0.85;
+    in.curves.push_back(curve);
+  }
+  const int polygons = uniform_int(0, 3);
+  for (int k = 0; k < polygons; ++k) {
+    std::vector<Vec2> poly;
+    const Vec2 c{U(rng) * in.width, U(rng) * in.height};
+    const double size = 20 + 100 * U(rng);
+    const int n = uniform_int(3, 9);
+    for (int i = 0; i < n; ++i) poly.push_back(c + Vec2{(U(rng) - 0.5) * size, (U(rng) - 0.5) * size});
+    in.no_draw.push_back(poly);
+  }
+  in.no_draw_active = U(rng) < 0.8;
+  const double modes = U(rng);
+  in.seeding.mode = modes < 0.55 ? SeedingMode::curve
+                    : modes < 0.7 ? SeedingMode::scatter
+                    : modes < 0.85 ? SeedingMode::blue_noise
+                                   : SeedingMode::fill;
+  in.seeding.sample_distance = 2 + 30 * U(rng);
+  in.seeding.interpolate = U(rng) < 0.3;
+  do {
+    in.seeding.group_sizes = {uniform_int(0, 4), uniform_int(0, 4)};
+  } while (in.seeding.group_sizes[0] + in.seeding.group_sizes[1] == 0);
+  in.seeding.swap_sides = U(rng) < 0.3;
+  in.seeding.hug_curve = U(rng) < 0.8;
+  in.seeding.gap = U(rng) < 0.5 ? 0.0 : 4 * U(rng);
+  in.seeding.scatter_count = uniform_int(1, 150);
+  in.seeding.candidates = uniform_int(1, 20);
+  in.min_radius = 1.5 + 6 * U(rng);
+  in.max_radius = in.min_radius + 40 * U(rng);
+  const double b = U(rng);
+  in.balance = b < 0.4 ? Balance::none : b < 0.7 ? Balance::radius : Balance::area;
+  in.orient = U(rng) < 0.7;
+  in.smart_ranges = U(rng) < 0.7;
+  const int motifs = uniform_int(1, 5);
+  for (int m = 0; m < motifs; ++m) {
+    const double lo = in.min_radius + (in.max_radius - in.min_radius) * U(rng);
+    in.motifs.push_back({lo, lo + 10 * U(rng), U(rng) < 0.9});
+  }
+  return in;
+}
+
+TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
+  std::mt19937_64 rng(20070);
+  int total_proxies = 0, balanced_checked = 0, tangent_checked = 0;
+  for (int scene = 0; scene < 1000; ++scene) {
+    const LayoutInput in = random_input(rng);
+    const Layout l = layout(in);
+    const double tol = testing::overlap_tolerance(std::max({in.width, in.height}));
+    const double gap = in.seeding.gap;
+    total_proxies += static_cast<int>(l.proxies.size());
+    SCOPED_TRACE("scene " + std::to_string(scene));
+    for (std::size_t i = 0; i < l.proxies.size(); ++i) {
+      const Proxy& p = l.proxies[i];
+      ASSERT_GE(p.radius, in.min_radius - tol);
+      ASSERT_LE(p.radius, in.max_radius + tol);
+      // Inside the canvas, with the gap.
+      ASSERT_GE(std::min({p.center.x, in.width - p.center.x, p.center.y, in.height - p.center.y}),
+                p.radius + gap - tol);
+      // No overlap with another proxy.
+      for (std::size_t j = i + 1; j < l.proxies.size(); ++j) {
+        const Proxy& q = l.proxies[j];
+        ASSERT_GE(std::hypot(p.center.x - q.center.x, p.center.y - q.center.y),
+                  p.radius + q.radius + gap - tol)
+            << i << " " << j;
+      }
+      // No crossing of a curve stroke that is an obstacle.
+      for (std::size_t c = 0; c < in.curves.size(); ++c) {
+        if (!in.curves[c].obstacle) continue;
+        ASSERT_GE(polyline_distance(p.center, l.curve_polylines[c]) - in.curves[c].half_width,
+                  p.radius + gap - tol)
+            << "proxy " << i << " crosses curve " << c;
+      }
+      // None in an active no-draw region.
+      if (in.no_draw_active) {
+        for (const auto& poly : in.no_draw) {
+          ASSERT_FALSE(inside_even_odd(p.center, poly));
+          std::vector<Vec2> ring(poly);
+          ring.push_back(poly.front());
+          ASSERT_GE(polyline_distance(p.center, ring), p.radius + gap - tol);
+        }
+      }
+      // Tangent along-curve proxies touch their curve at the foot.
+      if (in.seeding.mode == SeedingMode::curve) {
+        ASSERT_TRUE(p.foot);
+        ASSERT_NE(p.side, Side::none);
+        if (p.tangent) {
+          const auto& curve = in.curves[static_cast<std::size_t>(p.curve)];
+          const double hw = curve.obstacle ? curve.half_width : 0.0;
+          ASSERT_NEAR(std::hypot(p.center.x - p.foot->x, p.center.y - p.foot->y),
+                      p.radius + hw + gap, 1e-6);
+          ++tangent_checked;
+        }
+      } else {
+        ASSERT_FALSE(p.foot);
+        ASSERT_EQ(p.side, Side::none);
+      }
+      ASSERT_GE(p.angle, 0.0);
+      ASSERT_LT(p.angle, 360.0);
+    }
+    // Balanced whenever the check said it was possible.
+    if (in.balance != Balance::none && in.seeding.mode == SeedingMode::curve) {
+      bool impossible = false;
+      for (const auto& w : l.warnings) impossible = impossible || w.find("cannot be fully balanced") != std::string::npos;
+      if (!impossible) {
+        ASSERT_TRUE(l.totals.balanced) << l.totals.left << " vs " << l.totals.right << " before " << l.totals.before_left << " " << l.totals.before_right << " proxies " << l.proxies.size() << " min " << in.min_radius;
+        ASSERT_NEAR(l.totals.left, l.totals.right,
+                    1e-9 * std::max({1.0, l.totals.left, l.totals.right}));
+        ++balanced_checked;
+      }
+    }
+  }
+  // The generator must exercise what it claims to.
+  EXPECT_GT(total_proxies, 20000);
+  EXPECT_GT(balanced_checked, 50);
+  EXPECT_GT(tangent_checked, 5000);
+}
+
+}  // namespace
+}  // namespace flourish
