@@ -104,8 +104,9 @@ std::vector<SampledCurve> sample_curves(const LayoutInput& input);
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,
                                      const std::vector<SampledCurve>& sampled,
                                      OccupancyGrid& grid);
-std::vector<Proxy> scatter(const LayoutInput& input, OccupancyGrid& grid,
-                           std::vector<std::string>& warnings);
+// Seeds without the curve (scatter, blue_noise or fill), sharing `grid` as above.
+std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
+                           OccupancyGrid& grid, std::vector<std::string>& warnings);
 
 // Balances left against right in place (thesis 5.2.5). Returns the totals.
 Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius,

@@ -26,6 +26,16 @@ struct CoverageMask {
   std::vector<std::uint8_t> coverage;  // row-major, width * height, 0 = empty
 };
 
+// Kinds of obstacle, to ask about some of them only.
+enum ObstacleKind : unsigned {
+  kStrokes = 1u,
+  kCircles = 2u,
+  kPolygons = 4u,
+  kRaster = 8u,
+  kCanvasEdge = 16u,
+  kAllObstacles = 31u,
+};
+
 class OccupancyGrid {
  public:
   // `bucket_size` is the side of one index bucket in canvas units: a size near the typical
@@ -50,9 +60,9 @@ class OccupancyGrid {
   double clearance(Vec2 p, double limit) const;
   // Whether a circle fits without overlapping anything: clearance(center) >= radius.
   bool is_free(Vec2 center, double radius) const;
-  // Signed distance to the strokes added with add_polyline only (not the canvas edge,
-  // circles, polygons or raster); +infinity when there are none within `limit`.
-  double stroke_clearance(Vec2 p, double limit) const;
+  // The same as clearance(p, limit), counting only the obstacles of the given kinds (an
+  // ObstacleKind bit set); +infinity when none is within `limit`.
+  double clearance_of(unsigned kinds, Vec2 p, double limit) const;
 
   double width() const;
   double height() const;

@@ -29,7 +29,7 @@ Layout layout(const LayoutInput& input) {
   if (input.seeding.mode == SeedingMode::curve) {
     out.proxies = seed_along_curves(input, out.sampled, grid);
   } else {
-    out.proxies = scatter(input, grid, out.warnings);
+    out.proxies = scatter(input, out.sampled, grid, out.warnings);
   }
   out.totals = balance_proxies(out.proxies, input.balance, input.min_radius, input.seeding.gap,
                                input.curves, out.warnings);

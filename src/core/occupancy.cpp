@@ -258,19 +258,18 @@ struct OccupancyGrid::Impl {
     }
   }
 
-  double query(Vec2 p, double limit, bool strokes_only) const {
+  double query(Vec2 p, double limit, unsigned kinds) const {
     double best = kInf;
-    if (!strokes_only) {
-      best = canvas_clearance(p);
-      if (raster) best = std::min(best, raster_clearance(p));
-    }
+    if (kinds & kCanvasEdge) best = canvas_clearance(p);
+    if (raster && (kinds & kRaster)) best = std::min(best, raster_clearance(p));
+    if (!(kinds & (kStrokes | kCircles | kPolygons))) return best;
     const int bx = bucket_x(p.x), by = bucket_y(p.y);
     thread_local std::vector<std::uint32_t> holding;
     thread_local std::vector<double> holding_dist;
-    if (strokes_only) {
-      holding.clear();
-    } else {
+    if (kinds & kPolygons) {
       polygons_holding(p, bx, by, holding);
+    } else {
+      holding.clear();
     }
     holding_dist.assign(holding.size(), kInf);
     auto holding_index = [&](std::int32_t polygon) -> int {
@@ -299,13 +298,13 @@ struct OccupancyGrid::Impl {
           for (std::uint32_t e : buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
                                          static_cast<std::size_t>(i)]) {
             if ((e & 1u) != 0) {
-              if (strokes_only) continue;
+              if (!(kinds & kCircles)) continue;
               const Circle& c = circles[e >> 1];
               best = std::min(best, glm::length(p - c.c) - c.r);
               continue;
             }
             const Run& run = runs[e >> 1];
-            if (strokes_only && run.polygon >= 0) continue;
+            if (!(kinds & (run.polygon >= 0 ? kPolygons : kStrokes))) continue;
             const double lower = segment_distance(p, run.a, run.b) - run.bound;
             const int h = run.polygon >= 0 ? holding_index(run.polygon) : -1;
             double& target = h >= 0 ? holding_dist[static_cast<std::size_t>(h)] : best;
@@ -512,13 +511,15 @@ void OccupancyGrid::set_raster(const CoverageMask& mask) {
   m.raster = std::move(r);
 }
 
-double OccupancyGrid::clearance(Vec2 p) const { return impl_->query(p, kInf, false); }
-double OccupancyGrid::clearance(Vec2 p, double limit) const { return impl_->query(p, limit, false); }
-bool OccupancyGrid::is_free(Vec2 center, double radius) const {
-  return impl_->query(center, radius, false) >= radius;
+double OccupancyGrid::clearance(Vec2 p) const { return impl_->query(p, kInf, kAllObstacles); }
+double OccupancyGrid::clearance(Vec2 p, double limit) const {
+  return impl_->query(p, limit, kAllObstacles);
 }
-double OccupancyGrid::stroke_clearance(Vec2 p, double limit) const {
-  return impl_->query(p, limit, true);
+bool OccupancyGrid::is_free(Vec2 center, double radius) const {
+  return impl_->query(center, radius, kAllObstacles) >= radius;
+}
+double OccupancyGrid::clearance_of(unsigned kinds, Vec2 p, double limit) const {
+  return impl_->query(p, limit, kinds);
 }
 double OccupancyGrid::width() const { return impl_->width; }
 double OccupancyGrid::height() const { return impl_->height; }
