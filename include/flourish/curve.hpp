@@ -81,8 +81,8 @@ struct Sample {
 };
 
 struct SamplingOptions {
-  double spacing = 10.0;        // arc length between samples, > 0
-  bool interpolate = false;     // halve the spacing: n samples become 2n-1
+  double spacing = 10.0;              // arc length between samples, > 0
+  bool interpolate = false;           // halve the spacing: n samples become 2n-1
   double max_polyline_spacing = 1.0;  // obstacle polyline vertex spacing bound, > 0
 };
 

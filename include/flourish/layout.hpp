@@ -27,14 +27,14 @@ struct LayoutCurve {
 
 struct SeedingOptions {
   SeedingMode mode = SeedingMode::curve;
-  double sample_distance = 10.0;      // [1, 100]
+  double sample_distance = 10.0;  // [1, 100]
   bool interpolate = false;
   std::array<int, 2> group_sizes{1, 1};  // [left, right], 0..100, not both 0
   bool swap_sides = false;
-  bool hug_curve = true;              // shrink toward the curve (true) or in place
-  double gap = 0.0;                   // space kept between a proxy and anything else, >= 0
-  int scatter_count = 50;             // seeds for scatter/blue_noise; upper bound for fill
-  int candidates = 12;                // best-candidate count for blue_noise
+  bool hug_curve = true;   // shrink toward the curve (true) or in place
+  double gap = 0.0;        // space kept between a proxy and anything else, >= 0
+  int scatter_count = 50;  // seeds for scatter/blue_noise; upper bound for fill
+  int candidates = 12;     // best-candidate count for blue_noise
 };
 
 struct MotifRange {
@@ -49,7 +49,7 @@ struct LayoutInput {
   std::vector<LayoutCurve> curves;
   std::vector<std::vector<Vec2>> no_draw;  // even-odd polygons
   bool no_draw_active = true;
-  std::optional<CoverageMask> raster;      // imported artwork's coverage, if any
+  std::optional<CoverageMask> raster;  // imported artwork's coverage, if any
   SeedingOptions seeding;
   double min_radius = 5.0;
   double max_radius = 40.0;
@@ -64,12 +64,12 @@ struct Proxy {
   Vec2 center{};
   double radius = 0.0;
   Side side = Side::none;
-  int curve = -1;             // index of the curve it grew from; -1 when scattered
-  std::optional<Vec2> foot;   // curve point it grew from (along-curve only)
-  bool tangent = false;       // touches its curve at `foot` (false when shrunk in place)
+  int curve = -1;                    // index of the curve it grew from; -1 when scattered
+  std::optional<Vec2> foot;          // curve point it grew from (along-curve only)
+  bool tangent = false;              // touches its curve at `foot` (false when shrunk in place)
   std::optional<std::size_t> motif;  // index into LayoutInput::motifs, or none
-  double angle = 0.0;         // degrees clockwise, 0 = motif upright
-  bool flip = false;          // mirrored about the motif's vertical axis before rotation
+  double angle = 0.0;                // degrees clockwise, 0 = motif upright
+  bool flip = false;                 // mirrored about the motif's vertical axis before rotation
 };
 
 struct Totals {
@@ -102,21 +102,18 @@ std::vector<SampledCurve> sample_curves(const LayoutInput& input);
 
 // Seeds along every curve in order, all sharing `grid` (proxies are added to it).
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,
-                                     const std::vector<SampledCurve>& sampled,
-                                     OccupancyGrid& grid);
+                                     const std::vector<SampledCurve>& sampled, OccupancyGrid& grid);
 // Seeds without the curve (scatter, blue_noise or fill), sharing `grid` as above.
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                            OccupancyGrid& grid, std::vector<std::string>& warnings);
 
 // Balances left against right in place (thesis 5.2.5). Returns the totals.
-Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius,
-                       double gap, const std::vector<LayoutCurve>& curves,
-                       std::vector<std::string>& warnings);
+Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
+                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings);
 
 // The effective ranges after smart ranges (thesis 6.2), one per motif, in list order.
-std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs,
-                                         bool smart_ranges, double min_radius,
-                                         double max_radius);
+std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, bool smart_ranges,
+                                         double min_radius, double max_radius);
 // Sets Proxy::motif for every proxy; counts the unmapped in a warning.
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
                 bool smart_ranges, double min_radius, double max_radius,

@@ -5,10 +5,9 @@
 // keeps its centre), so it can never run into anything new.
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <sstream>
-
-#include <glm/geometric.hpp>
 
 #include "flourish/layout.hpp"
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace flourish {
@@ -67,8 +66,8 @@ Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
     const auto i = static_cast<std::ptrdiff_t>(s);
     const Vec2 p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
     const auto [m1, m2] = tangents(p0, p1, p2, p3, shape.tension, shape.parameterization);
-    segments_.push_back({{p1, m1, -3.0 * p1 - 2.0 * m1 + 3.0 * p2 - m2,
-                          2.0 * p1 + m1 - 2.0 * p2 + m2}});
+    segments_.push_back(
+        {{p1, m1, -3.0 * p1 - 2.0 * m1 + 3.0 * p2 - m2, 2.0 * p1 + m1 - 2.0 * p2 + m2}});
   }
 
   tables_.resize(count);
@@ -122,14 +121,13 @@ double Curve::segment_length_between(std::size_t segment, double u0, double u1) 
 std::pair<std::size_t, double> Curve::locate(double s) const {
   s = std::clamp(s, 0.0, total_length_);
   auto it = std::upper_bound(segment_start_.begin(), segment_start_.end(), s);
-  std::size_t seg = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
-      0, std::distance(segment_start_.begin(), it) - 1));
+  std::size_t seg = static_cast<std::size_t>(
+      std::max<std::ptrdiff_t>(0, std::distance(segment_start_.begin(), it) - 1));
   const LengthTable& t = tables_[seg];
   double local = std::clamp(s - segment_start_[seg], 0.0, t.s.back());
   auto jt = std::upper_bound(t.s.begin(), t.s.end(), local);
-  std::size_t k = static_cast<std::size_t>(
-      std::clamp<std::ptrdiff_t>(std::distance(t.s.begin(), jt) - 1, 0,
-                                 static_cast<std::ptrdiff_t>(t.s.size()) - 2));
+  std::size_t k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+      std::distance(t.s.begin(), jt) - 1, 0, static_cast<std::ptrdiff_t>(t.s.size()) - 2));
   double lo = t.u[k], hi = t.u[k + 1];
   const double target = local - t.s[k];
   const double span = t.s[k + 1] - t.s[k];
@@ -139,7 +137,10 @@ std::pair<std::size_t, double> Curve::locate(double s) const {
   for (int iter = 0; iter < 50; ++iter) {
     const double f = segment_length_between(seg, t.u[k], u) - target;
     if (std::abs(f) <= 1e-12 * (1.0 + total_length_)) break;
-    if (f > 0) hi = u; else lo = u;
+    if (f > 0)
+      hi = u;
+    else
+      lo = u;
     const double speed = glm::length(derivative(seg, u));
     double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);

@@ -1,10 +1,10 @@
 // The whole layout: sampling, grid, seeding, balancing, mapping, element transforms.
+#include "flourish/layout.hpp"
+
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numbers>
 
-#include <glm/geometric.hpp>
-
-#include "flourish/layout.hpp"
 #include "random.hpp"
 
 namespace flourish {

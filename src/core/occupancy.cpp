@@ -21,11 +21,10 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
-#include <optional>
-
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <optional>
 
 namespace flourish {
 namespace {
@@ -42,7 +41,9 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return glm::length(p - (a + t * ab));
 }
 
-double orient(Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+double orient(Vec2 a, Vec2 b, Vec2 c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 // Whether segment c-p crosses segment a-b, with half-open rules on both so that parity
 // stays consistent where the path passes through a vertex.
@@ -107,8 +108,8 @@ void edt_1d(const float* f, float* d, int n, std::vector<int>& v, std::vector<fl
 
 struct OccupancyGrid::Impl {
   struct Run {
-    Vec2 a{}, b{};        // chord from the first to the last vertex
-    double bound = 0.0;   // every point of the run's shape is within `bound` of the chord
+    Vec2 a{}, b{};       // chord from the first to the last vertex
+    double bound = 0.0;  // every point of the run's shape is within `bound` of the chord
     double half_width = 0.0;
     std::uint32_t first = 0, last = 0;  // vertex range in `points`
     std::int32_t polygon = -1;          // -1 for strokes
@@ -118,8 +119,8 @@ struct OccupancyGrid::Impl {
     double r = 0.0;
   };
   struct Raster {
-    int lw = 0, lh = 0;   // lattice size: 2w+1 by 2h+1
-    double step = 0.5;    // lattice spacing in canvas units
+    int lw = 0, lh = 0;  // lattice size: 2w+1 by 2h+1
+    double step = 0.5;   // lattice spacing in canvas units
     Vec2 origin{};
     std::vector<float> dist;  // canvas units; +inf where nothing is taken
   };
@@ -150,8 +151,12 @@ struct OccupancyGrid::Impl {
     buckets.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
   }
 
-  int bucket_x(double x) const { return std::clamp(static_cast<int>(std::floor(x / bucket)), 0, nx - 1); }
-  int bucket_y(double y) const { return std::clamp(static_cast<int>(std::floor(y / bucket)), 0, ny - 1); }
+  int bucket_x(double x) const {
+    return std::clamp(static_cast<int>(std::floor(x / bucket)), 0, nx - 1);
+  }
+  int bucket_y(double y) const {
+    return std::clamp(static_cast<int>(std::floor(y / bucket)), 0, ny - 1);
+  }
 
   // Registers `entry` in every bucket meeting the box, unless the box misses the canvas.
   void insert(Vec2 lo, Vec2 hi, std::uint32_t entry) {
@@ -160,7 +165,8 @@ struct OccupancyGrid::Impl {
     const int y0 = bucket_y(lo.y), y1 = bucket_y(hi.y);
     for (int j = y0; j <= y1; ++j) {
       for (int i = x0; i <= x1; ++i) {
-        buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)]
+        buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                static_cast<std::size_t>(i)]
             .push_back(entry);
       }
     }
@@ -214,8 +220,10 @@ struct OccupancyGrid::Impl {
     // in the box, so |p - q|^2 >= |p - v|^2 + |v - q|^2 (v is p's projection on a convex set).
     const Vec2 top = r.origin + Vec2{r.lw - 1, r.lh - 1} * r.step;
     const Vec2 v = glm::clamp(p, r.origin, top);
-    const int i = std::clamp(static_cast<int>(std::lround((v.x - r.origin.x) / r.step)), 0, r.lw - 1);
-    const int j = std::clamp(static_cast<int>(std::lround((v.y - r.origin.y) / r.step)), 0, r.lh - 1);
+    const int i =
+        std::clamp(static_cast<int>(std::lround((v.x - r.origin.x) / r.step)), 0, r.lw - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::lround((v.y - r.origin.y) / r.step)), 0, r.lh - 1);
     const float d = r.dist[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) +
                            static_cast<std::size_t>(i)];
     if (!(d < std::numeric_limits<float>::max())) return kInf;
@@ -231,11 +239,11 @@ struct OccupancyGrid::Impl {
   void polygons_holding(Vec2 p, int bx, int by, std::vector<std::uint32_t>& out) const {
     out.clear();
     if (polygon_count == 0) return;
-    const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) +
-                          static_cast<std::size_t>(bx);
+    const std::size_t b =
+        static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(bx);
     const Vec2 c = reference[b];
-    std::vector<std::uint32_t> candidates = centre_inside.empty() ? std::vector<std::uint32_t>{}
-                                                                  : centre_inside[b];
+    std::vector<std::uint32_t> candidates =
+        centre_inside.empty() ? std::vector<std::uint32_t>{} : centre_inside[b];
     for (std::uint32_t e : buckets[b]) {
       if ((e & 1u) == 0 && runs[e >> 1].polygon >= 0) {
         candidates.push_back(static_cast<std::uint32_t>(runs[e >> 1].polygon));
@@ -295,8 +303,9 @@ struct OccupancyGrid::Impl {
           const double dy = std::max({j * bucket - p.y, p.y - (j + 1) * bucket, 0.0});
           const double need = needed();
           if (dx * dx + dy * dy >= need * need && need >= 0.0) continue;
-          for (std::uint32_t e : buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
-                                         static_cast<std::size_t>(i)]) {
+          for (std::uint32_t e :
+               buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                       static_cast<std::size_t>(i)]) {
             if ((e & 1u) != 0) {
               if (!(kinds & kCircles)) continue;
               const Circle& c = circles[e >> 1];
@@ -461,7 +470,8 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
 
 void OccupancyGrid::set_raster(const CoverageMask& mask) {
   assert(mask.width >= 0 && mask.height >= 0 && mask.cell > 0.0);
-  assert(mask.coverage.size() == static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height));
+  assert(mask.coverage.size() ==
+         static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height));
   Impl& m = *impl_;
   m.raster.reset();
   if (mask.width == 0 || mask.height == 0) return;
@@ -495,9 +505,14 @@ void OccupancyGrid::set_raster(const CoverageMask& mask) {
   std::vector<int> v;
   std::vector<float> z;
   for (int i = 0; i < r.lw; ++i) {
-    for (int j = 0; j < r.lh; ++j) in[static_cast<std::size_t>(j)] = f[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) + static_cast<std::size_t>(i)];
+    for (int j = 0; j < r.lh; ++j)
+      in[static_cast<std::size_t>(j)] =
+          f[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) +
+            static_cast<std::size_t>(i)];
     edt_1d(in.data(), out.data(), r.lh, v, z);
-    for (int j = 0; j < r.lh; ++j) f[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) + static_cast<std::size_t>(i)] = out[static_cast<std::size_t>(j)];
+    for (int j = 0; j < r.lh; ++j)
+      f[static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw) +
+        static_cast<std::size_t>(i)] = out[static_cast<std::size_t>(j)];
   }
   for (int j = 0; j < r.lh; ++j) {
     float* row = f.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(r.lw);
@@ -506,7 +521,8 @@ void OccupancyGrid::set_raster(const CoverageMask& mask) {
   }
   r.dist.resize(f.size());
   for (std::size_t k = 0; k < f.size(); ++k) {
-    r.dist[k] = f[k] < big ? static_cast<float>(std::sqrt(static_cast<double>(f[k])) * r.step) : big;
+    r.dist[k] =
+        f[k] < big ? static_cast<float>(std::sqrt(static_cast<double>(f[k])) * r.step) : big;
   }
   m.raster = std::move(r);
 }

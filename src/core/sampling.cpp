@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "flourish/curve.hpp"
@@ -32,9 +31,10 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
   std::vector<double> arcs;
   const double eps = 1e-9 * (1.0 + length);
   const auto whole = static_cast<std::size_t>(std::floor((length + eps) / options.spacing));
-  std::size_t n = closed ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(
-                               (length - eps) / options.spacing)))
-                         : whole + 1;
+  std::size_t n =
+      closed ? std::max<std::size_t>(
+                   1, static_cast<std::size_t>(std::ceil((length - eps) / options.spacing)))
+             : whole + 1;
   const double step = options.interpolate ? options.spacing / 2.0 : options.spacing;
   const std::size_t count = options.interpolate ? (closed ? 2 * n : 2 * n - 1) : n;
   arcs.reserve(count);
@@ -78,8 +78,8 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
     foot_order.emplace_back(feet[i], i);
   }
   std::sort(foot_order.begin(), foot_order.end());
-  const double start = closed ? (foot_order.empty() ? 0.0 : foot_order.back().first + half - length)
-                              : 0.0;
+  const double start =
+      closed ? (foot_order.empty() ? 0.0 : foot_order.back().first + half - length) : 0.0;
   const double end = closed ? start + length : length;
   std::vector<double> breaks{start};
   std::vector<std::ptrdiff_t> foot_segment(m, -1);
@@ -87,8 +87,7 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
     const double from = breaks.back();
     const double span = to - from;
     if (span <= 0.0) return;
-    const auto pieces =
-        static_cast<std::size_t>(std::max(1.0, std::ceil(span / spacing)));
+    const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(span / spacing)));
     for (std::size_t k = 1; k <= pieces; ++k) {
       breaks.push_back(k == pieces ? to : from + span * static_cast<double>(k) / pieces);
     }

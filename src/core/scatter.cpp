@@ -2,10 +2,9 @@
 // noise, and a dense fill that always places the largest free circle next.
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <limits>
 #include <span>
-
-#include <glm/common.hpp>
 
 #include "flourish/layout.hpp"
 #include "random.hpp"
@@ -14,7 +13,7 @@
 namespace flourish {
 namespace {
 
-constexpr int kScatterRetries = 50;                 // thesis: fifty chances per seed
+constexpr int kScatterRetries = 50;                        // thesis: fifty chances per seed
 constexpr std::size_t kMaxLattice = std::size_t{1} << 24;  // fill candidates, at most
 
 Vec2 random_point(detail::Random& rng, const LayoutInput& in) {
@@ -239,15 +238,20 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
           hi = glm::max(hi, chain.points[v]);
         }
         const double pad = cap + chain.half_width;
-        const auto i0 = static_cast<std::size_t>(std::clamp(std::floor((lo.x - pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
-        const auto i1 = static_cast<std::size_t>(std::clamp(std::ceil((hi.x + pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
-        const auto j0 = static_cast<std::size_t>(std::clamp(std::floor((lo.y - pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
-        const auto j1 = static_cast<std::size_t>(std::clamp(std::ceil((hi.y + pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
+        const auto i0 = static_cast<std::size_t>(
+            std::clamp(std::floor((lo.x - pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
+        const auto i1 = static_cast<std::size_t>(
+            std::clamp(std::ceil((hi.x + pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
+        const auto j0 = static_cast<std::size_t>(
+            std::clamp(std::floor((lo.y - pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
+        const auto j1 = static_cast<std::size_t>(
+            std::clamp(std::ceil((hi.y + pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
         for (std::size_t b = j0; b <= j1; ++b) {
           for (std::size_t a = i0; a <= i1; ++a) {
             const Vec2 q = point(a, b);
             double d = std::numeric_limits<double>::infinity();
-            for (std::size_t v = s; v < e; ++v) d = std::min(d, segment_distance(q, chain.points[v], chain.points[v + 1]));
+            for (std::size_t v = s; v < e; ++v)
+              d = std::min(d, segment_distance(q, chain.points[v], chain.points[v + 1]));
             float& value = tree.at(a, b);
             value = std::min(value, static_cast<float>(d - chain.half_width));
           }
@@ -267,7 +271,8 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
         std::sort(xs.begin(), xs.end());
         for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
           const double a0 = std::max(0.0, std::ceil(xs[k] / hx - 0.5));
-          const double a1 = std::min(static_cast<double>(nx) - 1.0, std::floor(xs[k + 1] / hx - 0.5));
+          const double a1 =
+              std::min(static_cast<double>(nx) - 1.0, std::floor(xs[k + 1] / hx - 0.5));
           for (double a = a0; a <= a1; a += 1.0) tree.at(static_cast<std::size_t>(a), b) = -1.0f;
         }
       }
@@ -293,7 +298,9 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   const double tol = detail::touch_tolerance(std::max({in.width, in.height, in.max_radius}));
   // A circle of the minimum radius may fit between lattice points: candidates down to
   // this value are searched around before they are given up.
-  const double marginal = need - 0.7072 * std::max(hx, hy);
+  // Never below zero: a candidate inside something is not searched around (that matters only
+  // when a huge canvas forced the lattice coarser than half the minimum radius).
+  const double marginal = std::max(0.0, need - 0.7072 * std::max(hx, hy));
   auto value = [&](std::size_t a, std::size_t b) { return static_cast<double>(tree.at(a, b)); };
   auto set_value = [&](std::size_t a, std::size_t b, double v) {
     tree.at(a, b) = static_cast<float>(v);
@@ -324,8 +331,8 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   };
   std::vector<Proxy> out;
   // At most one proxy per lattice cell of the minimum circle's area.
-  out.reserve(std::min<std::size_t>(static_cast<std::size_t>(in.seeding.scatter_count),
-                                    nx * ny / 12 + 1));
+  out.reserve(
+      std::min<std::size_t>(static_cast<std::size_t>(in.seeding.scatter_count), nx * ny / 12 + 1));
   while (out.size() < static_cast<std::size_t>(in.seeding.scatter_count)) {
     if (static_cast<double>(tree.top()) < marginal) break;
     const auto [i, j] = tree.argmax();
@@ -360,7 +367,10 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
       }
     } else if (may_fit_near(i, j)) {
       // Marginal: a pattern search around the lattice point for room of the minimum.
-      static constexpr Vec2 kDirections[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+      static constexpr Vec2 kDirections[8] = {{1, 0},
+                                              {-1, 0},
+                                              {0, 1},
+                                              {0, -1},
                                               {0.7071067811865476, 0.7071067811865476},
                                               {-0.7071067811865476, 0.7071067811865476},
                                               {0.7071067811865476, -0.7071067811865476},
@@ -394,9 +404,11 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
     // Values are at most `room` now, so only candidates within room of its edge can fall.
     const double reach = proxy.radius + std::min(cap, room);
     const auto i0 = static_cast<std::size_t>(std::max(0.0, std::floor((c.x - reach) / hx)));
-    const auto i1 = std::min(nx - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((c.x + reach) / hx))));
+    const auto i1 =
+        std::min(nx - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((c.x + reach) / hx))));
     const auto j0 = static_cast<std::size_t>(std::max(0.0, std::floor((c.y - reach) / hy)));
-    const auto j1 = std::min(ny - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((c.y + reach) / hy))));
+    const auto j1 =
+        std::min(ny - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((c.y + reach) / hy))));
     for (std::size_t b = j0; b <= j1; ++b) {
       const double dy = (static_cast<double>(b) + 0.5) * hy - c.y;
       for (std::size_t a = i0; a <= i1; ++a) {

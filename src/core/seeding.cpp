@@ -34,10 +34,12 @@ std::vector<SampledCurve> sample_curves(const LayoutInput& input) {
 }
 
 OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled) {
-  const double bucket = std::max({input.max_radius / 2.0, input.min_radius * 4.0, std::hypot(input.width, input.height) / 1024.0});
+  const double bucket = std::max({input.max_radius / 2.0, input.min_radius * 4.0,
+                                  std::hypot(input.width, input.height) / 1024.0});
   OccupancyGrid grid(input.width, input.height, bucket);
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
-    if (input.curves[i].obstacle) grid.add_polyline(sampled[i].polyline, input.curves[i].half_width);
+    if (input.curves[i].obstacle)
+      grid.add_polyline(sampled[i].polyline, input.curves[i].half_width);
   }
   if (input.no_draw_active) {
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);

@@ -26,7 +26,8 @@ inline double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
 inline double polyline_distance(Vec2 p, std::span<const Vec2> pts) {
   double d = std::numeric_limits<double>::infinity();
   if (pts.size() == 1) return std::hypot(p.x - pts[0].x, p.y - pts[0].y);
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) d = std::min(d, segment_distance(p, pts[i], pts[i + 1]));
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    d = std::min(d, segment_distance(p, pts[i], pts[i + 1]));
   return d;
 }
 

@@ -1,10 +1,11 @@
 // Catmull-Rom curves and arc-length sampling: hand-checked values.
+#include "flourish/curve.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "flourish/curve.hpp"
 #include "geometry_oracle.hpp"
 
 namespace flourish {

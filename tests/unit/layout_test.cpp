@@ -1,11 +1,12 @@
 // Seeding, balancing and mapping: hand-checked cases and the thesis's worked examples.
+#include "flourish/layout.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <numbers>
 
-#include "flourish/layout.hpp"
 #include "geometry_oracle.hpp"
 
 namespace flourish {
@@ -49,8 +50,8 @@ TEST(Seeding, LeftOnlyProxiesSitAboveARightwardLineTangentToIt) {
 }
 
 TEST(Seeding, RightOnlyAndSwapPutProxiesBelow) {
-  for (auto [sizes, swap] : {std::pair{std::array<int, 2>{0, 1}, false},
-                             std::pair{std::array<int, 2>{1, 0}, true}}) {
+  for (auto [sizes, swap] :
+       {std::pair{std::array<int, 2>{0, 1}, false}, std::pair{std::array<int, 2>{1, 0}, true}}) {
     LayoutInput in = line_scene();
     in.seeding.group_sizes = sizes;
     in.seeding.swap_sides = swap;
@@ -127,9 +128,9 @@ TEST(Seeding, JumpsFindTheSameRadiusAsOneUnitStepsToWithinOneUnit) {
   for (int variant = 0; variant < 6; ++variant) {
     LayoutInput in;
     in.width = in.height = 600;
-    in.curves.push_back({.shape = {.points = {{40, 500}, {150, 120}, {300, 420}, {450, 90},
-                                              {560, 480}}},
-                         .half_width = 1.0 + variant * 0.5});
+    in.curves.push_back(
+        {.shape = {.points = {{40, 500}, {150, 120}, {300, 420}, {450, 90}, {560, 480}}},
+         .half_width = 1.0 + variant * 0.5});
     in.no_draw.push_back({{250, 250}, {330, 230}, {320, 330}});
     in.min_radius = 2 + variant;
     in.max_radius = 25 + 5 * variant;
@@ -153,7 +154,8 @@ TEST(Seeding, JumpsFindTheSameRadiusAsOneUnitStepsToWithinOneUnit) {
           break;
         }
       }
-      const bool placed = next < l.proxies.size() && distance(*l.proxies[next].foot, s.foot) < 1e-12;
+      const bool placed =
+          next < l.proxies.size() && distance(*l.proxies[next].foot, s.foot) < 1e-12;
       if (placed) {
         const Proxy& p = l.proxies[next++];
         if (found) {
@@ -290,8 +292,8 @@ TEST(Mapping, ManyMotifsHaveNoCap) {
 }
 
 TEST(Layout, SameInputAndSeedGiveABitIdenticalLayout) {
-  for (SeedingMode mode : {SeedingMode::curve, SeedingMode::scatter, SeedingMode::blue_noise,
-                           SeedingMode::fill}) {
+  for (SeedingMode mode :
+       {SeedingMode::curve, SeedingMode::scatter, SeedingMode::blue_noise, SeedingMode::fill}) {
     LayoutInput in = line_scene();
     in.seeding.mode = mode;
     in.seeding.scatter_count = 300;

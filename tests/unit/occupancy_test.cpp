@@ -1,10 +1,11 @@
 // The occupancy grid against brute force: exact analytic answers, conservative raster.
+#include "flourish/occupancy.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "flourish/occupancy.hpp"
 #include "geometry_oracle.hpp"
 
 namespace flourish {
@@ -123,7 +124,8 @@ TEST(Occupancy, MatchesBruteForceOnRandomScenesForAnyBucketSize) {
 TEST(Occupancy, QueryTouchesOnlyNearbyBucketsSoFarObstaclesDoNotMatter) {
   // A dense cluster far away must not change a local answer.
   OccupancyGrid a(2000, 2000, 10), b(2000, 2000, 10);
-  for (int i = 0; i < 20000; ++i) b.add_circle({1500 + (i % 100) * 4.0, 1500 + (i / 100) * 2.0}, 1.0);
+  for (int i = 0; i < 20000; ++i)
+    b.add_circle({1500 + (i % 100) * 4.0, 1500 + (i / 100) * 2.0}, 1.0);
   a.add_circle({100, 100}, 10);
   b.add_circle({100, 100}, 10);
   EXPECT_DOUBLE_EQ(a.clearance({130, 100}, 50), b.clearance({130, 100}, 50));
@@ -157,7 +159,8 @@ TEST(Occupancy, RasterIsConservativeAndWithinOneCell) {
     m.origin = {U(rng) * 20, U(rng) * 20};
     m.coverage.assign(static_cast<std::size_t>(m.width * m.height), 0);
     for (int k = 0; k < 25; ++k) {
-      m.coverage[static_cast<std::size_t>(rng() % m.coverage.size())] = static_cast<std::uint8_t>(1 + rng() % 255);
+      m.coverage[static_cast<std::size_t>(rng() % m.coverage.size())] =
+          static_cast<std::uint8_t>(1 + rng() % 255);
     }
     OccupancyGrid g(400, 400, 16);
     g.set_raster(m);
@@ -167,15 +170,22 @@ TEST(Occupancy, RasterIsConservativeAndWithinOneCell) {
       const double got = g.clearance(p);
       EXPECT_LE(got, truth + 1e-9) << "never more room than there is";
       const bool on_mask = p.x >= m.origin.x && p.y >= m.origin.y &&
-                           p.x <= m.origin.x + m.width * m.cell && p.y <= m.origin.y + m.height * m.cell;
-      if (on_mask) EXPECT_GE(got, truth - m.cell) << "at most one cell less on the mask";
-      if (!on_mask) EXPECT_GT(got, 0.0) << "off the mask nothing is taken";
+                           p.x <= m.origin.x + m.width * m.cell &&
+                           p.y <= m.origin.y + m.height * m.cell;
+      if (on_mask) {
+        EXPECT_GE(got, truth - m.cell) << "at most one cell less on the mask";
+      } else {
+        EXPECT_GT(got, 0.0) << "off the mask nothing is taken";
+      }
     }
   }
 }
 
 TEST(Occupancy, RasterInkIsNeverFree) {
-  CoverageMask m{.width = 4, .height = 4, .cell = 10.0, .origin = {100, 100},
+  CoverageMask m{.width = 4,
+                 .height = 4,
+                 .cell = 10.0,
+                 .origin = {100, 100},
                  .coverage = std::vector<std::uint8_t>(16, 0)};
   m.coverage[5] = 1;  // cell (1, 1): [110, 120) x [110, 120)
   OccupancyGrid g(400, 400, 16);

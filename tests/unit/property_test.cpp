@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
-
 #include <glm/common.hpp>
+#include <random>
 
 #include "flourish/layout.hpp"
 #include "geometry_oracle.hpp"
@@ -18,7 +17,9 @@ using testing::polyline_distance;
 
 LayoutInput random_input(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  auto uniform_int = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1)); };
+  auto uniform_int = [&](int lo, int hi) {
+    return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
+  };
   LayoutInput in;
   in.seed = rng();
   in.width = 150 + 450 * U(rng);
@@ -35,7 +36,8 @@ LayoutInput random_input(std::mt19937_64& rng) {
       p = glm::clamp(p, Vec2{-20, -20}, Vec2{in.width + 20, in.height + 20});
     }
     curve.shape.tension = U(rng);
-    curve.shape.parameterization = U(rng) < 0.5 ? Parameterization::uniform : Parameterization::centripetal;
+    curve.shape.parameterization =
+        U(rng) < 0.5 ? Parameterization::uniform : Parameterization::centripetal;
     curve.shape.closed = n >= 3 && U(rng) < 0.15;
     curve.half_width = U(rng) * 3;
     curve.obstacle = U(rng) < 0.85;
@@ -47,13 +49,14 @@ LayoutInput random_input(std::mt19937_64& rng) {
     const Vec2 c{U(rng) * in.width, U(rng) * in.height};
     const double size = 20 + 100 * U(rng);
     const int n = uniform_int(3, 9);
-    for (int i = 0; i < n; ++i) poly.push_back(c + Vec2{(U(rng) - 0.5) * size, (U(rng) - 0.5) * size});
+    for (int i = 0; i < n; ++i)
+      poly.push_back(c + Vec2{(U(rng) - 0.5) * size, (U(rng) - 0.5) * size});
     in.no_draw.push_back(poly);
   }
   in.no_draw_active = U(rng) < 0.8;
   const double modes = U(rng);
-  in.seeding.mode = modes < 0.55 ? SeedingMode::curve
-                    : modes < 0.7 ? SeedingMode::scatter
+  in.seeding.mode = modes < 0.55   ? SeedingMode::curve
+                    : modes < 0.7  ? SeedingMode::scatter
                     : modes < 0.85 ? SeedingMode::blue_noise
                                    : SeedingMode::fill;
   in.seeding.sample_distance = 2 + 30 * U(rng);
@@ -141,9 +144,13 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
     // Balanced whenever the check said it was possible.
     if (in.balance != Balance::none && in.seeding.mode == SeedingMode::curve) {
       bool impossible = false;
-      for (const auto& w : l.warnings) impossible = impossible || w.find("cannot be fully balanced") != std::string::npos;
+      for (const auto& w : l.warnings)
+        impossible = impossible || w.find("cannot be fully balanced") != std::string::npos;
       if (!impossible) {
-        ASSERT_TRUE(l.totals.balanced) << l.totals.left << " vs " << l.totals.right << " before " << l.totals.before_left << " " << l.totals.before_right << " proxies " << l.proxies.size() << " min " << in.min_radius;
+        ASSERT_TRUE(l.totals.balanced)
+            << l.totals.left << " vs " << l.totals.right << " before " << l.totals.before_left
+            << " " << l.totals.before_right << " proxies " << l.proxies.size() << " min "
+            << in.min_radius;
         ASSERT_NEAR(l.totals.left, l.totals.right,
                     1e-9 * std::max({1.0, l.totals.left, l.totals.right}));
         ++balanced_checked;

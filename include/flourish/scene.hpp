@@ -1,0 +1,182 @@
+// The scene: everything a person decides about one ornament (SCENE.md, version 1), and its
+// JSON form. Loading validates every key and value and throws InputError naming the file
+// and the JSON pointer of the first problem; saving and loading back gives an equal scene.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "flourish/curve.hpp"
+#include "flourish/layout.hpp"
+
+namespace flourish {
+
+enum class CanvasUnit { px, mm, in, pt };
+enum class CurveDisplay { solid, points, hidden };
+enum class Fit { contain, square };
+
+struct Canvas {
+  double width = 800.0;
+  double height = 800.0;
+  CanvasUnit unit = CanvasUnit::px;
+  double dpi = 96.0;
+  std::string background = "#ffffff";
+  bool operator==(const Canvas&) const = default;
+};
+
+struct Outline {
+  bool show = false;
+  double width = 2.0;
+  std::string color = "#ff8800";
+  bool operator==(const Outline&) const = default;
+};
+
+struct SceneCurve {
+  std::vector<Vec2> points;
+  double tension = 0.5;
+  Parameterization parameterization = Parameterization::uniform;
+  bool closed = false;
+  CurveDisplay display = CurveDisplay::solid;
+  double width = 3.0;
+  std::string color = "#000000";
+  Outline outline;
+  bool operator==(const SceneCurve&) const = default;
+  // Obstacle half-width: half the stroke plus the outline on each side when shown.
+  double half_width() const { return width / 2.0 + (outline.show ? outline.width : 0.0); }
+};
+
+struct MotifEntry {
+  std::string file;
+  double min = 0.0;
+  double max = 0.0;
+  bool enabled = true;
+  bool operator==(const MotifEntry&) const = default;
+};
+
+struct Show {
+  bool elements = true;
+  bool curve = true;
+  bool control_points = false;
+  bool proxies = false;
+  bool normals = false;
+  bool grid = false;
+  bool no_draw = false;
+  bool operator==(const Show&) const = default;
+};
+
+struct Import {
+  std::string file;
+  Vec2 at{};
+  double scale = 1.0;
+  double rotate = 0.0;  // degrees clockwise
+  bool operator==(const Import&) const = default;
+};
+
+enum class SceneBalance { none, radius, area, ink };
+
+struct Scene {
+  std::uint64_t seed = 1;
+  Canvas canvas;
+  std::vector<SceneCurve> curves;
+  std::vector<std::vector<Vec2>> no_draw;
+  bool no_draw_active = true;
+  SeedingOptions seeding;
+  double min_radius = 5.0;
+  double max_radius = 40.0;
+  SceneBalance balance = SceneBalance::none;
+  bool orient = true;
+  Fit fit = Fit::contain;
+  std::string style = "floral";
+  bool smart_ranges = true;
+  std::optional<std::vector<MotifEntry>> motifs;  // absent: the style's list
+  Show show;
+  bool invert = false;
+  std::vector<Import> imports;
+
+  bool operator==(const Scene&) const;
+};
+
+// Hard limits beyond SCENE.md's ranges, so that no scene can hang a layout or exhaust
+// memory (docs/scene.md lists them): a file holds at most kMaxSceneBytes; every coordinate
+// lies within kMaxCoordinate of the origin; the curves' control polygons together are at
+// most kMaxCurveLength long (the obstacle polyline has a vertex per canvas unit) and give at
+// most kMaxSamples samples at the scene's sample distance; blue-noise seeding tries at most
+// kMaxCandidateTrials candidates in all (scatter_count x candidates).
+inline constexpr std::size_t kMaxSceneBytes = 64u << 20;
+inline constexpr double kMaxCanvasSize = 100000.0;
+inline constexpr double kMaxCoordinate = 1000000.0;
+inline constexpr double kMaxCurveLength = 1000000.0;
+inline constexpr std::size_t kMaxCurvePoints = 10000;
+inline constexpr std::size_t kMaxCurves = 1000;
+inline constexpr std::size_t kMaxPolygons = 1000;
+inline constexpr std::size_t kMaxPolygonPoints = 10000;
+inline constexpr std::size_t kMaxImports = 1000;
+inline constexpr double kMaxSamples = 100000.0;
+inline constexpr double kMaxCandidateTrials = 20000000.0;
+
+// Parses and validates scene JSON. `name` is the file name used in messages.
+// Throws InputError (file `name`, a JSON pointer or "line L:C", a reason) on the first problem.
+Scene parse_scene(std::string_view text, const std::string& name);
+// Reads and parses a file; a missing or unreadable file is an InputError too. Messages name
+// the file as `path` is spelled.
+Scene load_scene(const std::filesystem::path& path);
+// Canonical JSON of a scene: every key written (motifs.list only when the scene has its own
+// list), two-space indented, SCENE.md's key order, ending in a newline.
+std::string scene_to_json(const Scene& scene);
+
+// The built-in default scene: an S-shaped flourish of 13 points across the 800 x 800
+// canvas, radius 4 to 36, sample distance 10.
+Scene default_scene();
+
+// The folder of the built-in motif library (motifs/<style>/*.svg, motifs/styles/*.json):
+// $FLOURISH_MOTIFS when set, else the source tree's motifs/ when it exists, else the
+// installed one. The folder need not exist.
+std::filesystem::path motif_library_dir();
+
+// The effective motif list of a scene, in order: motifs.list when given; else the style file's
+// list (a built-in name is motif_library_dir()/styles/<name>.json; a path ending .json resolves
+// against `scene_dir`, then the motif library); else, when a built-in style has no file, one
+// motif covering [radius.min, radius.max], with a warning. Throws InputError for a named style
+// file that is missing or invalid (the message names the style file).
+std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& scene_name,
+                                         const std::filesystem::path& scene_dir,
+                                         std::vector<std::string>& warnings);
+
+// What a layout needs from a scene, its motif ranges from effective_motifs() (so that a
+// proxy's motif indexes that list). `scene_dir` is where relative paths resolve.
+// Throws InputError for what the scene asks but this build cannot do yet (ink balance,
+// imports). Warnings (for example, no style file found) are appended to `warnings`.
+LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
+                            const std::filesystem::path& scene_dir,
+                            std::vector<std::string>& warnings);
+
+// The layout output of SCENE.md as JSON text: one key per line at the top level, one array
+// element (curve, polygon, proxy, warning) per line, numbers as they round-trip. Uses
+// layout.warnings as the "warnings" list.
+std::string layout_to_json(const Layout& layout, const LayoutInput& input);
+
+// One scene laid out: what `flourish layout` computes.
+struct SceneLayout {
+  std::string name;  // the scene as messages name it
+  Scene scene;
+  std::vector<MotifEntry> motifs;  // the effective motif list; Proxy::motif indexes it
+  LayoutInput input;
+  Layout layout;  // warnings: the scene's (style lookup) first, then the layout's
+};
+
+// Loads the scene file at `path` (the default scene when empty), resolves its motifs and lays
+// it out. Throws InputError for every bad input; never prints.
+SceneLayout lay_out_scene_file(const std::optional<std::filesystem::path>& path);
+// Lays out a scene already in memory; relative paths resolve against `scene_dir`.
+SceneLayout lay_out_scene(Scene scene, const std::string& name,
+                          const std::filesystem::path& scene_dir);
+
+// A few lines for people: proxies per side and curve, totals, proxies per motif.
+std::string layout_summary(const SceneLayout& result);
+
+}  // namespace flourish

@@ -1,0 +1,165 @@
+// The flourish command. Each command parses its options, makes one library call and prints the
+// result; this file alone prints and chooses exit statuses: 0 done, 1 a failure of the machine
+// (I/O, memory), 2 bad input (a message naming the file and place, on one line of stderr).
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "flourish/error.hpp"
+#include "flourish/scene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// Messages are one line whatever a file name holds.
+void print_error(const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << "error: " << line << '\n';
+}
+
+[[noreturn]] void throw_errno(const std::string& what) {
+  throw std::system_error(errno, std::generic_category(), what);
+}
+
+// Writes `text` to `path` so that `path` is either untouched or complete: the text goes to a
+// new file beside it, which is then renamed over it.
+void write_file_atomically(const fs::path& path, const std::string& text) {
+  fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  fs::path temp;
+  int fd = -1;
+  for (int attempt = 0; fd < 0; ++attempt) {
+    temp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
+                  std::to_string(attempt));
+    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && (errno != EEXIST || attempt > 100)) throw_errno("cannot write " + path.string());
+  }
+  auto fail = [&](const std::string& what) {
+    int saved = errno;
+    ::close(fd);
+    ::unlink(temp.c_str());
+    errno = saved;
+    throw_errno(what);
+  };
+  for (std::size_t done = 0; done < text.size();) {
+    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail("cannot write " + path.string());
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) fail("cannot write " + path.string());
+  if (::close(fd) != 0) {
+    ::unlink(temp.c_str());
+    throw_errno("cannot write " + path.string());
+  }
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    int saved = errno;
+    ::unlink(temp.c_str());
+    errno = saved;
+    throw_errno("cannot write " + path.string());
+  }
+}
+
+void print(const std::string& text) {
+  std::cout << text << std::flush;
+  if (!std::cout) throw std::runtime_error("cannot write to standard output");
+}
+
+// A subcommand and what it does once its options are parsed.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+// flourish layout [SCENE] [--json] [-o FILE]
+struct LayoutOptions {
+  std::string scene;
+  bool json = false;
+  std::string output;
+};
+
+int run_layout(const LayoutOptions& o) {
+  std::optional<fs::path> scene;
+  if (!o.scene.empty()) scene = o.scene;
+  std::error_code ec;
+  if (scene && !o.output.empty() && fs::equivalent(*scene, o.output, ec)) {
+    throw flourish::InputError(o.output, "", "is the scene file itself; name another output");
+  }
+  flourish::SceneLayout result = flourish::lay_out_scene_file(scene);
+  for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
+  std::string json;
+  if (o.json || !o.output.empty()) json = flourish::layout_to_json(result.layout, result.input);
+  if (!o.output.empty()) write_file_atomically(o.output, json);
+  if (o.json) {
+    print(json);
+  } else {
+    print(flourish::layout_summary(result) + (o.output.empty() ? "" : "wrote " + o.output + "\n"));
+  }
+  return kExitOk;
+}
+
+Command add_layout(CLI::App& app) {
+  auto o = std::make_shared<LayoutOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "layout",
+      "Lay out a scene: seed proxies, balance them and map motifs. Prints a summary, or the "
+      "layout as JSON (SCENE.md, \"Layout output\") with --json.");
+  sub->add_option("SCENE", o->scene,
+                  "Scene file (JSON, SCENE.md); the built-in default scene when omitted");
+  sub->add_flag("--json", o->json, "Print the layout JSON instead of a summary");
+  sub->add_option("-o,--output", o->output, "Also write the layout JSON to FILE (atomically)")
+      ->type_name("FILE");
+  return {sub, [o] { return run_layout(*o); }};
+}
+
+int run(const Command& command) {
+  try {
+    return command.run();
+  } catch (const flourish::InputError& e) {
+    print_error(e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
+  app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
+  app.require_subcommand(1);
+  std::vector<Command> commands{add_layout(app)};
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    print_error(std::string(e.what()) + " (see flourish --help)");
+    return kExitBadInput;
+  }
+  for (const Command& command : commands) {
+    if (command.app->parsed()) return run(command);
+  }
+  return kExitOk;
+}

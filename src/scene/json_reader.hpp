@@ -1,0 +1,126 @@
+// A validating reader over parsed JSON, for the scene and style files. Every check either
+// returns a value in range or throws one InputError naming the file, the JSON pointer of the
+// value and what was expected ("expected a whole number from 0 to 100, got -2").
+// Private to src/scene/: the only place besides layout_json.cpp that sees nlohmann types.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "flourish/error.hpp"
+#include "flourish/geometry.hpp"
+#include "scene_detail.hpp"
+
+namespace flourish::detail {
+
+// ordered_json keeps document order, so that the first unknown key reported is the first
+// one written.
+using Json = nlohmann::ordered_json;
+
+// Parses JSON text, rejecting duplicate keys and nesting deeper than kMaxJsonDepth. Syntax
+// errors are reported as "line L:C".
+inline constexpr std::size_t kMaxJsonDepth = 64;
+Json parse_json(std::string_view text, const std::string& name);
+
+// `pointer` extended by one object key or array index (RFC 6901 escaping).
+std::string pointer_to(const std::string& pointer, std::string_view key);
+std::string pointer_to(const std::string& pointer, std::size_t index);
+
+// A value as a message shows it: numbers and short strings as written, containers by size.
+std::string describe(const Json& value);
+
+// The known key nearest to `key`, when it is close enough to be a likely typo; else empty.
+std::string_view nearest_key(std::string_view key, std::initializer_list<std::string_view> known);
+
+// A closed or half-open interval of numbers. `note` explains a bound that is not a constant,
+// e.g. " (the canvas diagonal)".
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;  // lo itself is excluded
+  bool whole = false;    // whole numbers only
+  std::string note{};
+};
+// "a number from 1 to 100", "a whole number ≥ 0", "a number > 0, at most 100000".
+std::string expectation(const Range& range);
+
+class JsonReader {
+ public:
+  explicit JsonReader(std::string file) : file_(std::move(file)) {}
+
+  const std::string& file() const { return file_; }
+  [[noreturn]] void fail(const std::string& pointer, const std::string& reason) const {
+    throw InputError(file_, pointer, reason);
+  }
+
+  // Checks that `value` is an object whose keys are all in `known`.
+  void object(const Json& value, const std::string& pointer,
+              std::initializer_list<std::string_view> known) const;
+  // A member of an object, or nullptr when absent.
+  static const Json* member(const Json& object, std::string_view key);
+  // A member that must be present; `why` says what it is for.
+  const Json& required(const Json& object, const std::string& pointer, std::string_view key,
+                       std::string_view why) const;
+
+  double number(const Json& value, const std::string& pointer, const Range& range) const;
+  int whole(const Json& value, const std::string& pointer, int lo, int hi) const;
+  std::uint64_t unsigned_whole(const Json& value, const std::string& pointer) const;
+  bool boolean(const Json& value, const std::string& pointer) const;
+  std::string string(const Json& value, const std::string& pointer, bool allow_empty) const;
+  // "#rrggbb", any case; returned in lower case.
+  std::string colour(const Json& value, const std::string& pointer) const;
+  // [x, y], each coordinate within kMaxCoordinate of 0.
+  Vec2 point(const Json& value, const std::string& pointer) const;
+  // An array of `lo` to `hi` points; `what` names them ("control points").
+  std::vector<Vec2> points(const Json& value, const std::string& pointer, std::size_t lo,
+                           std::size_t hi, std::string_view what) const;
+  // An array of at most `hi` values (the elements are checked by the caller).
+  const Json& array(const Json& value, const std::string& pointer, std::size_t hi,
+                    std::string_view what) const;
+
+  // One of a fixed set of names.
+  template <class E>
+  E choice(const Json& value, const std::string& pointer,
+           std::span<const std::pair<std::string_view, E>> options) const {
+    std::string list;
+    for (const auto& [name, e] : options) {
+      list += (list.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    }
+    if (value.is_string()) {
+      const auto& text = value.get_ref<const std::string&>();
+      for (const auto& [name, e] : options) {
+        if (text == name) return e;
+      }
+      std::string reason = "expected one of " + list + ", got " + describe(value);
+      std::string_view best;
+      std::size_t best_distance = std::string::npos;
+      for (const auto& [name, e] : options) {
+        std::size_t d = edit_distance(text, name);
+        if (d < best_distance) best_distance = d, best = name;
+      }
+      if (best_distance <= close_enough(best))
+        reason += " (did you mean '" + std::string(best) + "'?)";
+      fail(pointer, reason);
+    }
+    fail(pointer, "expected one of " + list + ", got " + describe(value));
+  }
+
+  static std::size_t edit_distance(std::string_view a, std::string_view b);
+  static std::size_t close_enough(std::string_view known) {
+    return std::max<std::size_t>(2, known.size() / 3);
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace flourish::detail

@@ -1,0 +1,117 @@
+// The layout output of SCENE.md ("Layout output"): written for machines, laid out for people
+// too. Each top-level key is on its own line and each curve, region, proxy and warning on one
+// line of its own, so that the output greps and diffs well. Numbers are nlohmann's shortest
+// round-trip form of each double.
+#include <string>
+#include <vector>
+
+#include "flourish/scene.hpp"
+#include "json_reader.hpp"
+
+namespace flourish {
+namespace {
+
+using detail::Json;
+
+Json point(Vec2 p) { return Json::array({p.x, p.y}); }
+
+Json points(const std::vector<Vec2>& pts) {
+  Json a = Json::array();
+  for (Vec2 p : pts) a.push_back(point(p));
+  return a;
+}
+
+const char* side_name(Side s) {
+  switch (s) {
+    case Side::left:
+      return "left";
+    case Side::right:
+      return "right";
+    default:
+      return "none";
+  }
+}
+
+const char* balance_name(Balance b) {
+  switch (b) {
+    case Balance::radius:
+      return "radius";
+    case Balance::area:
+      return "area";
+    default:
+      return "none";
+  }
+}
+
+std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+// An array with one compact element per line, indented under a top-level key.
+std::string lines(const std::vector<Json>& elements) {
+  if (elements.empty()) return "[]";
+  std::string s = "[\n";
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    s += "    " + dump(elements[i]) + (i + 1 < elements.size() ? ",\n" : "\n");
+  }
+  return s + "  ]";
+}
+
+}  // namespace
+
+std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
+  std::vector<Json> curves;
+  for (std::size_t i = 0; i < input.curves.size(); ++i) {
+    Json c;
+    c["polyline"] =
+        i < layout.curve_polylines.size() ? points(layout.curve_polylines[i]) : Json::array();
+    c["half_width"] = input.curves[i].half_width;
+    c["obstacle"] = input.curves[i].obstacle;
+    curves.push_back(std::move(c));
+  }
+
+  std::vector<Json> no_draw;
+  for (const auto& polygon : input.no_draw) {
+    no_draw.push_back({{"polygon", points(polygon)}, {"active", input.no_draw_active}});
+  }
+
+  std::vector<Json> proxies;
+  for (const Proxy& p : layout.proxies) {
+    Json j;
+    j["x"] = p.center.x;
+    j["y"] = p.center.y;
+    j["r"] = p.radius;
+    j["side"] = side_name(p.side);
+    if (p.curve >= 0) j["curve"] = p.curve;
+    if (p.foot) j["foot"] = point(*p.foot);
+    j["motif"] = p.motif ? Json(*p.motif) : Json(nullptr);
+    j["angle"] = p.angle;
+    j["flip"] = p.flip;
+    proxies.push_back(std::move(j));
+  }
+
+  const Totals& t = layout.totals;
+  Json totals;
+  totals["by"] = balance_name(t.by);
+  totals["left"] = t.left;
+  totals["right"] = t.right;
+  totals["before"] = {{"left", t.before_left}, {"right", t.before_right}};
+  totals["balanced"] = t.balanced;
+
+  std::vector<Json> warnings(layout.warnings.begin(), layout.warnings.end());
+
+  Json canvas;
+  canvas["width"] = input.width;
+  canvas["height"] = input.height;
+
+  std::string s = "{\n";
+  s += "  \"flourish\": 1,\n";
+  s += "  \"canvas\": " + dump(canvas) + ",\n";
+  s += "  \"curves\": " + lines(curves) + ",\n";
+  s += "  \"no_draw\": " + lines(no_draw) + ",\n";
+  s += "  \"proxies\": " + lines(proxies) + ",\n";
+  s += "  \"totals\": " + dump(totals) + ",\n";
+  s += "  \"warnings\": " + lines(warnings) + "\n";
+  s += "}\n";
+  return s;
+}
+
+}  // namespace flourish

@@ -1,0 +1,260 @@
+// The scene model beyond its JSON: equality, the default scene, motif and style lookup, and the
+// mapping to the core's LayoutInput. The only file reads are the scene and its style file.
+#include "flourish/scene.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include "flourish/error.hpp"
+#include "scene_detail.hpp"
+
+namespace flourish {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool same_seeding(const SeedingOptions& a, const SeedingOptions& b) {
+  return a.mode == b.mode && a.sample_distance == b.sample_distance &&
+         a.interpolate == b.interpolate && a.group_sizes == b.group_sizes &&
+         a.swap_sides == b.swap_sides && a.hug_curve == b.hug_curve && a.gap == b.gap &&
+         a.scatter_count == b.scatter_count && a.candidates == b.candidates;
+}
+
+Balance layout_balance(SceneBalance b) {
+  switch (b) {
+    case SceneBalance::radius:
+      return Balance::radius;
+    case SceneBalance::area:
+      return Balance::area;
+    default:
+      return Balance::none;
+  }
+}
+
+// What a scene may ask that this build cannot do yet: said as an error, never ignored.
+void check_supported(const Scene& scene, const std::string& name) {
+  if (scene.balance == SceneBalance::ink) {
+    throw InputError(name, "/balance",
+                     "balance \"ink\" needs motif files, which this build cannot read yet; "
+                     "use none, radius or area");
+  }
+  if (!scene.imports.empty()) {
+    throw InputError(name, "/imports",
+                     "imported artwork is not supported yet; remove the imports or draw them as "
+                     "no_draw polygons");
+  }
+}
+
+LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs) {
+  LayoutInput in;
+  in.width = scene.canvas.width;
+  in.height = scene.canvas.height;
+  for (const SceneCurve& c : scene.curves) {
+    in.curves.push_back({.shape = {.points = c.points,
+                                   .tension = c.tension,
+                                   .parameterization = c.parameterization,
+                                   .closed = c.closed},
+                         .half_width = c.half_width(),
+                         .obstacle = c.display != CurveDisplay::hidden});
+  }
+  in.no_draw = scene.no_draw;
+  in.no_draw_active = scene.no_draw_active;
+  in.seeding = scene.seeding;
+  in.min_radius = scene.min_radius;
+  in.max_radius = scene.max_radius;
+  in.balance = layout_balance(scene.balance);
+  in.orient = scene.orient;
+  in.smart_ranges = scene.smart_ranges;
+  for (const MotifEntry& m : motifs) in.motifs.push_back({m.min, m.max, m.enabled});
+  in.seed = scene.seed;
+  return in;
+}
+
+std::string fixed(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.1f", v);
+  return buffer;
+}
+
+std::string count(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
+bool Scene::operator==(const Scene& o) const {
+  return seed == o.seed && canvas == o.canvas && curves == o.curves && no_draw == o.no_draw &&
+         no_draw_active == o.no_draw_active && same_seeding(seeding, o.seeding) &&
+         min_radius == o.min_radius && max_radius == o.max_radius && balance == o.balance &&
+         orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
+         motifs == o.motifs && show == o.show && invert == o.invert && imports == o.imports;
+}
+
+Scene default_scene() {
+  Scene s;
+  // An S-scroll: a volute at each end, turning opposite ways, joined by a long diagonal.
+  SceneCurve curve;
+  curve.points = {{345, 596}, {308, 665}, {224, 678}, {154, 616}, {152, 509},
+                  {233, 430}, {400, 400}, {567, 370}, {648, 291}, {646, 184},
+                  {576, 122}, {492, 135}, {455, 204}};
+  s.curves.push_back(std::move(curve));
+  s.min_radius = 4.0;
+  s.max_radius = 36.0;
+  s.seeding.sample_distance = 10.0;
+  return s;
+}
+
+fs::path motif_library_dir() {
+  if (const char* env = std::getenv("FLOURISH_MOTIFS"); env != nullptr && *env != '\0') {
+    return fs::path(env);
+  }
+  std::error_code ec;
+  fs::path build = FLOURISH_MOTIFS_BUILD_DIR;
+  if (fs::is_directory(build, ec)) return build;
+  return fs::path(FLOURISH_MOTIFS_INSTALL_DIR);
+}
+
+std::string detail::read_text_file(const fs::path& path, const std::string& name) {
+  std::error_code ec;
+  fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw InputError(name, "", "no such file");
+  if (ec) throw InputError(name, "", "cannot be read: " + ec.message());
+  if (fs::is_directory(status)) throw InputError(name, "", "is a folder, not a file");
+  const std::string too_large =
+      "the file is larger than " + std::to_string(kMaxSceneBytes >> 20) + " MB";
+  if (fs::is_regular_file(status)) {
+    auto size = fs::file_size(path, ec);
+    if (!ec && size > kMaxSceneBytes) throw InputError(name, "", too_large);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(name, "", std::string("cannot be read: ") + std::strerror(errno));
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSceneBytes) throw InputError(name, "", too_large);
+  }
+  if (in.bad()) throw InputError(name, "", "cannot be read: read error");
+  return text;
+}
+
+std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& scene_name,
+                                         const fs::path& scene_dir,
+                                         std::vector<std::string>& warnings) {
+  if (scene.motifs) return *scene.motifs;
+  fs::path library = motif_library_dir();
+  std::error_code ec;
+  fs::path file;
+  if (!scene.style.ends_with(".json") && !detail::is_style_name(scene.style)) {
+    // parse_scene never gives such a scene, but a scene built in code might.
+    throw InputError(
+        scene_name, "/style",
+        "expected a built-in style name or a path ending .json, got \"" + scene.style + "\"");
+  }
+  if (detail::is_style_name(scene.style)) {
+    file = library / "styles" / (scene.style + ".json");
+    if (!fs::exists(file, ec)) {
+      warnings.push_back("style \"" + scene.style + "\" not found (no " + file.string() +
+                         "): laying out with one motif covering radius " +
+                         detail::format_number(scene.min_radius) + "\u2013" +
+                         detail::format_number(scene.max_radius));
+      return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
+    }
+  } else {
+    // A style path resolves against the scene's folder, then the motif library.
+    fs::path style = scene.style;
+    std::vector<fs::path> candidates{style.is_absolute() ? style : scene_dir / style};
+    if (style.is_relative()) candidates.push_back(library / style);
+    for (const fs::path& c : candidates) {
+      if (fs::exists(c, ec)) {
+        file = c;
+        break;
+      }
+    }
+    if (file.empty()) {
+      std::string looked;
+      for (const fs::path& c : candidates) looked += (looked.empty() ? "" : ", ") + c.string();
+      throw InputError(scene_name, "/style", "style file not found (looked for " + looked + ")");
+    }
+  }
+  std::string name = file.string();
+  return detail::parse_style_motifs(detail::read_text_file(file, name), name);
+}
+
+LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
+                            const fs::path& scene_dir, std::vector<std::string>& warnings) {
+  check_supported(scene, scene_name);
+  return make_input(scene, effective_motifs(scene, scene_name, scene_dir, warnings));
+}
+
+SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& scene_dir) {
+  SceneLayout result;
+  result.name = name;
+  std::vector<std::string> warnings;
+  check_supported(scene, name);
+  result.motifs = effective_motifs(scene, name, scene_dir, warnings);
+  result.input = make_input(scene, result.motifs);
+  result.layout = layout(result.input);
+  result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
+  result.scene = std::move(scene);
+  return result;
+}
+
+SceneLayout lay_out_scene_file(const std::optional<fs::path>& path) {
+  if (!path) return lay_out_scene(default_scene(), "default scene", fs::path());
+  return lay_out_scene(load_scene(*path), path->string(), path->parent_path());
+}
+
+std::string layout_summary(const SceneLayout& r) {
+  const Layout& l = r.layout;
+  std::size_t left = 0, right = 0, scattered = 0, unmapped = 0;
+  std::vector<std::size_t> per_motif(r.motifs.size(), 0);
+  for (const Proxy& p : l.proxies) {
+    (p.side == Side::left ? left : p.side == Side::right ? right : scattered) += 1;
+    if (p.motif && *p.motif < per_motif.size()) {
+      ++per_motif[*p.motif];
+    } else {
+      ++unmapped;
+    }
+  }
+  std::string sides;
+  bool along = r.input.seeding.mode == SeedingMode::curve;
+  if (along || left + right > 0) {
+    sides = std::to_string(left) + " left, " + std::to_string(right) + " right";
+  }
+  if (scattered > 0)
+    sides += (sides.empty() ? "" : ", ") + std::to_string(scattered) + " scattered";
+  std::string s = r.name + ": " + count(l.proxies.size(), "proxy", "proxies") +
+                  (sides.empty() ? "" : " (" + sides + ")") + " on a " +
+                  detail::format_number(r.input.width) + " x " +
+                  detail::format_number(r.input.height) + " canvas with " +
+                  count(r.input.curves.size(), "curve", "curves") + "\n";
+
+  const Totals& t = l.totals;
+  if (t.by == Balance::none) {
+    s += "balance: none\n";
+  } else if (left + right == 0) {
+    s += "balance: nothing to balance (no proxy is on a side of a curve)\n";
+  } else {
+    s += std::string("balanced by ") + (t.by == Balance::radius ? "radius" : "area") + ": left " +
+         fixed(t.left) + ", right " + fixed(t.right) + " (before: left " + fixed(t.before_left) +
+         ", right " + fixed(t.before_right) + ")" + (t.balanced ? "" : ", not fully balanced") +
+         "\n";
+  }
+  s += "motifs:";
+  for (std::size_t i = 0; i < r.motifs.size(); ++i) {
+    const MotifEntry& m = r.motifs[i];
+    std::string label = m.file.empty() ? "(no file)" : fs::path(m.file).filename().string();
+    s += (i == 0 ? " " : ", ") + std::to_string(i) + " " + label + " " +
+         std::to_string(per_motif[i]);
+  }
+  if (r.motifs.empty()) s += " none";
+  if (unmapped > 0) s += "; " + std::to_string(unmapped) + " without a motif";
+  s += "\n";
+  return s;
+}
+
+}  // namespace flourish

@@ -1,0 +1,29 @@
+// Helpers shared by the scene layer's files; not part of the public API.
+// No JSON library types appear here, so that only scene_json.cpp and layout_json.cpp see one.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "flourish/scene.hpp"
+
+namespace flourish::detail {
+
+// The whole of a regular file of at most kMaxSceneBytes. Throws InputError naming the file
+// as `name` when it is missing, a folder, too large or unreadable.
+std::string read_text_file(const std::filesystem::path& path, const std::string& name);
+
+// The "motifs" list of a style file (docs/scene.md, "Style files"), validated as strictly as
+// a scene. Throws InputError naming `name`.
+std::vector<MotifEntry> parse_style_motifs(std::string_view text, const std::string& name);
+
+// Whether `style` is a built-in style name: letters, digits, '-' and '_', so that a name can
+// never reach outside the styles folder.
+bool is_style_name(std::string_view style);
+
+// The shortest text that reads back as `value` ("5", "0.1", "1131.3708498984761").
+std::string format_number(double value);
+
+}  // namespace flourish::detail

@@ -1,0 +1,484 @@
+// Scene JSON (SCENE.md, version 1): the validating reader and the canonical writer, and the
+// motif list of style files. The reader checks, in a fixed order, the version, then each
+// object's keys, then its values, and throws at the first problem; a scene it returns meets
+// every range of SCENE.md and docs/scene.md, so a layout of it cannot fail or run away.
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <span>
+#include <utility>
+
+#include "flourish/scene.hpp"
+#include "json_reader.hpp"
+#include "scene_detail.hpp"
+
+namespace flourish {
+namespace {
+
+using detail::Json;
+using detail::JsonReader;
+using detail::pointer_to;
+using detail::Range;
+
+constexpr std::pair<std::string_view, Parameterization> kParameterizations[] = {
+    {"uniform", Parameterization::uniform}, {"centripetal", Parameterization::centripetal}};
+constexpr std::pair<std::string_view, CurveDisplay> kDisplays[] = {
+    {"solid", CurveDisplay::solid},
+    {"points", CurveDisplay::points},
+    {"hidden", CurveDisplay::hidden}};
+constexpr std::pair<std::string_view, CanvasUnit> kUnits[] = {
+    {"px", CanvasUnit::px}, {"mm", CanvasUnit::mm}, {"in", CanvasUnit::in}, {"pt", CanvasUnit::pt}};
+constexpr std::pair<std::string_view, SeedingMode> kModes[] = {
+    {"curve", SeedingMode::curve},
+    {"scatter", SeedingMode::scatter},
+    {"blue_noise", SeedingMode::blue_noise},
+    {"fill", SeedingMode::fill}};
+constexpr std::pair<std::string_view, SceneBalance> kBalances[] = {{"none", SceneBalance::none},
+                                                                   {"radius", SceneBalance::radius},
+                                                                   {"area", SceneBalance::area},
+                                                                   {"ink", SceneBalance::ink}};
+constexpr std::pair<std::string_view, Fit> kFits[] = {{"contain", Fit::contain},
+                                                      {"square", Fit::square}};
+
+template <class E, std::size_t N>
+std::string_view name_of(const std::pair<std::string_view, E> (&table)[N], E value) {
+  for (const auto& [name, e] : table) {
+    if (e == value) return name;
+  }
+  return table[0].first;
+}
+
+// JsonReader::choice over one of the tables above.
+template <class E, std::size_t N>
+E read_choice(const JsonReader& reader, const Json& value, const std::string& pointer,
+              const std::pair<std::string_view, E> (&table)[N]) {
+  return reader.choice(value, pointer, std::span<const std::pair<std::string_view, E>>(table));
+}
+
+bool ends_with_json(std::string_view s) { return s.size() > 5 && s.ends_with(".json"); }
+
+std::size_t distinct_count(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  return std::unique(points.begin(), points.end()) - points.begin();
+}
+
+// A motif list, in a scene (motifs.list) or a style file (motifs).
+std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, const std::string& p) {
+  constexpr std::size_t kMaxMotifs = 1000;
+  r.array(v, p, kMaxMotifs, "motifs");
+  if (v.empty()) r.fail(p, "expected at least one motif, got an empty array");
+  std::vector<MotifEntry> list;
+  Range radius{.lo = 0, .hi = kMaxCoordinate};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string mp = pointer_to(p, i);
+    r.object(v[i], mp, {"file", "min", "max", "enabled"});
+    MotifEntry m;
+    m.file = r.string(r.required(v[i], mp, "file", "the motif's SVG file"), mp + "/file", false);
+    m.min = r.number(r.required(v[i], mp, "min", "the smallest radius it is used for"), mp + "/min",
+                     radius);
+    m.max = r.number(r.required(v[i], mp, "max", "the largest radius it is used for"), mp + "/max",
+                     radius);
+    if (m.min > m.max) {
+      r.fail(mp, "expected min \u2264 max, got min " + detail::format_number(m.min) + " and max " +
+                     detail::format_number(m.max));
+    }
+    if (auto e = JsonReader::member(v[i], "enabled")) m.enabled = r.boolean(*e, mp + "/enabled");
+    list.push_back(std::move(m));
+  }
+  return list;
+}
+
+// Reads one scene, naming the reader's file in messages.
+class SceneParser {
+ public:
+  explicit SceneParser(const JsonReader& reader) : r_(reader) {}
+
+  Scene parse(const Json& root) {
+    if (!root.is_object()) {
+      r_.fail("", "expected a scene object {\"flourish\": 1, ...}, got " + detail::describe(root));
+    }
+    const Json& version = r_.required(root, "", "flourish",
+                                      "a scene starts with \"flourish\": 1, its format version");
+    if (!version.is_number_integer() || version.get<std::int64_t>() != 1) {
+      r_.fail("/flourish",
+              "expected 1 (the only scene format version), got " + detail::describe(version));
+    }
+    r_.object(root, "",
+              {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding",
+               "radius", "balance", "elements", "style", "motifs", "show", "invert", "imports"});
+    if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
+    if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
+    if (auto v = JsonReader::member(root, "curves")) curves(*v);
+    if (auto v = JsonReader::member(root, "no_draw")) no_draw(*v);
+    if (auto v = JsonReader::member(root, "no_draw_active")) {
+      s_.no_draw_active = r_.boolean(*v, "/no_draw_active");
+    }
+    if (auto v = JsonReader::member(root, "seeding")) seeding(*v);
+    if (auto v = JsonReader::member(root, "radius")) radius(*v);
+    if (auto v = JsonReader::member(root, "balance")) {
+      s_.balance = read_choice(r_, *v, "/balance", kBalances);
+    }
+    if (auto v = JsonReader::member(root, "elements")) elements(*v);
+    if (auto v = JsonReader::member(root, "style")) style(*v);
+    if (auto v = JsonReader::member(root, "motifs")) motifs(*v);
+    if (auto v = JsonReader::member(root, "show")) show(*v);
+    if (auto v = JsonReader::member(root, "invert")) s_.invert = r_.boolean(*v, "/invert");
+    if (auto v = JsonReader::member(root, "imports")) imports(*v);
+
+    if (s_.seeding.mode == SeedingMode::curve && s_.curves.empty()) {
+      r_.fail("/curves",
+              "seeding mode \"curve\" needs at least one curve (or set /seeding/mode to "
+              "\"scatter\", \"blue_noise\" or \"fill\")");
+    }
+    limit_work();
+    return std::move(s_);
+  }
+
+ private:
+  double diagonal() const { return std::hypot(s_.canvas.width, s_.canvas.height); }
+  Range up_to_diagonal(double lo, bool lo_open) const {
+    return {.lo = lo, .hi = diagonal(), .lo_open = lo_open, .note = " (the canvas diagonal)"};
+  }
+
+  // The budgets of docs/scene.md: work that grows with these products, not one value.
+  void limit_work() const {
+    const SeedingOptions& o = s_.seeding;
+    double samples = total_length_ / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
+    if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
+      r_.fail("/seeding/sample_distance",
+              "the curves would need about " + detail::format_number(std::round(samples)) +
+                  " samples at sample distance " + detail::format_number(o.sample_distance) +
+                  "; at most " + detail::format_number(kMaxSamples) +
+                  " are allowed (raise the sample distance or shorten the curves)");
+    }
+    double trials = double(o.scatter_count) * double(o.candidates);
+    if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
+      r_.fail("/seeding/candidates",
+              "blue-noise seeding would try " + detail::format_number(trials) +
+                  " candidates (scatter_count x candidates); at most " +
+                  detail::format_number(kMaxCandidateTrials) + " are allowed");
+    }
+  }
+
+  void canvas(const Json& v) {
+    const std::string p = "/canvas";
+    r_.object(v, p, {"width", "height", "unit", "dpi", "background"});
+    Range size{.lo = 0, .hi = kMaxCanvasSize, .lo_open = true};
+    if (auto w = JsonReader::member(v, "width"))
+      s_.canvas.width = r_.number(*w, p + "/width", size);
+    if (auto h = JsonReader::member(v, "height")) {
+      s_.canvas.height = r_.number(*h, p + "/height", size);
+    }
+    if (auto u = JsonReader::member(v, "unit"))
+      s_.canvas.unit = read_choice(r_, *u, p + "/unit", kUnits);
+    if (auto d = JsonReader::member(v, "dpi")) {
+      s_.canvas.dpi = r_.number(*d, p + "/dpi", {.lo = 0, .hi = 100000, .lo_open = true});
+    }
+    if (auto b = JsonReader::member(v, "background")) {
+      s_.canvas.background = r_.colour(*b, p + "/background");
+    }
+  }
+
+  void curves(const Json& v) {
+    r_.array(v, "/curves", kMaxCurves, "curves");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      s_.curves.push_back(curve(v[i], pointer_to("/curves", i)));
+      const auto& pts = s_.curves.back().points;
+      for (std::size_t k = 1; k < pts.size(); ++k)
+        total_length_ += glm::length(pts[k] - pts[k - 1]);
+      if (s_.curves.back().closed) total_length_ += glm::length(pts.front() - pts.back());
+      if (total_length_ > kMaxCurveLength) {
+        r_.fail(pointer_to("/curves", i), "the curves' control polygons are longer than " +
+                                              detail::format_number(kMaxCurveLength) +
+                                              " canvas units in all");
+      }
+    }
+  }
+
+  SceneCurve curve(const Json& v, const std::string& p) {
+    r_.object(v, p,
+              {"points", "tension", "parameterization", "closed", "display", "width", "color",
+               "outline"});
+    SceneCurve c;
+    c.points = r_.points(r_.required(v, p, "points", "a curve needs 2 or more control points"),
+                         p + "/points", 2, kMaxCurvePoints, "control points");
+    if (auto t = JsonReader::member(v, "tension")) {
+      c.tension = r_.number(*t, p + "/tension", {.lo = 0, .hi = 1});
+    }
+    if (auto m = JsonReader::member(v, "parameterization")) {
+      c.parameterization = read_choice(r_, *m, p + "/parameterization", kParameterizations);
+    }
+    if (auto b = JsonReader::member(v, "closed")) c.closed = r_.boolean(*b, p + "/closed");
+    if (auto d = JsonReader::member(v, "display"))
+      c.display = read_choice(r_, *d, p + "/display", kDisplays);
+    Range stroke{.lo = 0, .hi = 1000};
+    if (auto w = JsonReader::member(v, "width")) c.width = r_.number(*w, p + "/width", stroke);
+    if (auto col = JsonReader::member(v, "color")) c.color = r_.colour(*col, p + "/color");
+    if (auto o = JsonReader::member(v, "outline")) {
+      const std::string op = p + "/outline";
+      r_.object(*o, op, {"show", "width", "color"});
+      if (auto s = JsonReader::member(*o, "show")) c.outline.show = r_.boolean(*s, op + "/show");
+      if (auto w = JsonReader::member(*o, "width"))
+        c.outline.width = r_.number(*w, op + "/width", stroke);
+      if (auto col = JsonReader::member(*o, "color"))
+        c.outline.color = r_.colour(*col, op + "/color");
+    }
+    std::size_t distinct = distinct_count(c.points);
+    if (distinct < 2) {
+      r_.fail(p + "/points", "all control points are the same point, so the curve has no length");
+    }
+    if (c.closed && distinct < 3) {
+      r_.fail(p + "/points", "a closed curve needs at least 3 distinct control points, got " +
+                                 std::to_string(distinct));
+    }
+    return c;
+  }
+
+  void no_draw(const Json& v) {
+    r_.array(v, "/no_draw", kMaxPolygons, "no-draw regions");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = pointer_to("/no_draw", i);
+      r_.object(v[i], p, {"polygon"});
+      s_.no_draw.push_back(r_.points(r_.required(v[i], p, "polygon", "the region's outline"),
+                                     p + "/polygon", 3, kMaxPolygonPoints, "points"));
+    }
+  }
+
+  void seeding(const Json& v) {
+    const std::string p = "/seeding";
+    SeedingOptions& o = s_.seeding;
+    r_.object(v, p,
+              {"mode", "sample_distance", "interpolate", "group_sizes", "swap_sides", "hug_curve",
+               "gap", "scatter_count", "candidates"});
+    if (auto m = JsonReader::member(v, "mode")) o.mode = read_choice(r_, *m, p + "/mode", kModes);
+    if (auto d = JsonReader::member(v, "sample_distance")) {
+      o.sample_distance = r_.number(*d, p + "/sample_distance", {.lo = 1, .hi = 100});
+    }
+    if (auto b = JsonReader::member(v, "interpolate"))
+      o.interpolate = r_.boolean(*b, p + "/interpolate");
+    if (auto g = JsonReader::member(v, "group_sizes")) {
+      const std::string gp = p + "/group_sizes";
+      if (!g->is_array() || g->size() != 2) {
+        r_.fail(gp, "expected [left, right] group sizes, got " + detail::describe(*g));
+      }
+      o.group_sizes = {r_.whole((*g)[0], gp + "/0", 0, 100), r_.whole((*g)[1], gp + "/1", 0, 100)};
+      if (o.group_sizes[0] == 0 && o.group_sizes[1] == 0) {
+        r_.fail(gp, "expected at least one side's group size above 0, got [0, 0]");
+      }
+    }
+    if (auto b = JsonReader::member(v, "swap_sides"))
+      o.swap_sides = r_.boolean(*b, p + "/swap_sides");
+    if (auto b = JsonReader::member(v, "hug_curve")) o.hug_curve = r_.boolean(*b, p + "/hug_curve");
+    if (auto g = JsonReader::member(v, "gap"))
+      o.gap = r_.number(*g, p + "/gap", up_to_diagonal(0, false));
+    if (auto n = JsonReader::member(v, "scatter_count")) {
+      o.scatter_count = r_.whole(*n, p + "/scatter_count", 1, 1000000);
+    }
+    if (auto n = JsonReader::member(v, "candidates"))
+      o.candidates = r_.whole(*n, p + "/candidates", 1, 1000);
+  }
+
+  void radius(const Json& v) {
+    const std::string p = "/radius";
+    r_.object(v, p, {"min", "max"});
+    if (auto m = JsonReader::member(v, "min"))
+      s_.min_radius = r_.number(*m, p + "/min", up_to_diagonal(0, true));
+    if (auto m = JsonReader::member(v, "max"))
+      s_.max_radius = r_.number(*m, p + "/max", up_to_diagonal(0, true));
+    if (s_.min_radius > s_.max_radius) {
+      r_.fail(p, "expected min \u2264 max, got min " + detail::format_number(s_.min_radius) +
+                     " and max " + detail::format_number(s_.max_radius));
+    }
+  }
+
+  void elements(const Json& v) {
+    const std::string p = "/elements";
+    r_.object(v, p, {"orient", "fit"});
+    if (auto o = JsonReader::member(v, "orient")) s_.orient = r_.boolean(*o, p + "/orient");
+    if (auto f = JsonReader::member(v, "fit")) s_.fit = read_choice(r_, *f, p + "/fit", kFits);
+  }
+
+  void style(const Json& v) {
+    std::string name = r_.string(v, "/style", false);
+    if (!detail::is_style_name(name) && !ends_with_json(name)) {
+      r_.fail("/style",
+              "expected a built-in style name (letters, digits, '-', '_') or a path ending "
+              ".json, got " +
+                  detail::describe(v));
+    }
+    s_.style = std::move(name);
+  }
+
+  void motifs(const Json& v) {
+    const std::string p = "/motifs";
+    r_.object(v, p, {"smart_ranges", "list"});
+    if (auto s = JsonReader::member(v, "smart_ranges")) {
+      s_.smart_ranges = r_.boolean(*s, p + "/smart_ranges");
+    }
+    if (auto l = JsonReader::member(v, "list")) s_.motifs = read_motif_list(r_, *l, p + "/list");
+  }
+
+  void show(const Json& v) {
+    const std::string p = "/show";
+    r_.object(v, p,
+              {"elements", "curve", "control_points", "proxies", "normals", "grid", "no_draw"});
+    Show& s = s_.show;
+    std::pair<std::string_view, bool*> layers[] = {
+        {"elements", &s.elements}, {"curve", &s.curve},     {"control_points", &s.control_points},
+        {"proxies", &s.proxies},   {"normals", &s.normals}, {"grid", &s.grid},
+        {"no_draw", &s.no_draw}};
+    for (auto [key, flag] : layers) {
+      if (auto b = JsonReader::member(v, key)) *flag = r_.boolean(*b, pointer_to(p, key));
+    }
+  }
+
+  void imports(const Json& v) {
+    r_.array(v, "/imports", kMaxImports, "imports");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = pointer_to("/imports", i);
+      r_.object(v[i], p, {"file", "at", "scale", "rotate"});
+      Import im;
+      im.file = r_.string(r_.required(v[i], p, "file", "the artwork's file"), p + "/file", false);
+      if (auto a = JsonReader::member(v[i], "at")) im.at = r_.point(*a, p + "/at");
+      if (auto s = JsonReader::member(v[i], "scale")) {
+        im.scale = r_.number(*s, p + "/scale", {.lo = 0, .hi = 1000, .lo_open = true});
+      }
+      if (auto a = JsonReader::member(v[i], "rotate")) {
+        im.rotate = r_.number(*a, p + "/rotate", {.lo = -360, .hi = 360});
+      }
+      s_.imports.push_back(std::move(im));
+    }
+  }
+
+ private:
+  const JsonReader& r_;
+  Scene s_;
+  double total_length_ = 0.0;  // of the curves' control polygons
+};
+
+// Whole doubles are written as integers ("800", not "800.0"): scene files are read by people.
+Json number(double v) {
+  if (v == std::floor(v) && std::abs(v) < 9007199254740992.0) return static_cast<std::int64_t>(v);
+  return v;
+}
+
+Json point(Vec2 p) { return Json::array({number(p.x), number(p.y)}); }
+
+Json points(const std::vector<Vec2>& pts) {
+  Json a = Json::array();
+  for (Vec2 p : pts) a.push_back(point(p));
+  return a;
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view text, const std::string& name) {
+  JsonReader reader(name);
+  Json root = detail::parse_json(text, name);
+  return SceneParser(reader).parse(root);
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  std::string name = path.string();
+  return parse_scene(detail::read_text_file(path, name), name);
+}
+
+std::vector<MotifEntry> detail::parse_style_motifs(std::string_view text, const std::string& name) {
+  JsonReader r(name);
+  Json root = parse_json(text, name);
+  r.object(root, "",
+           {"flourish", "name", "description", "motifs", "invert", "curve_color", "outline_color",
+            "background"});
+  if (auto v = JsonReader::member(root, "flourish")) {
+    if (!v->is_number_integer() || v->get<std::int64_t>() != 1) {
+      r.fail("/flourish", "expected 1 (the only style format version), got " + describe(*v));
+    }
+  }
+  for (std::string_view key : {"name", "description"}) {
+    if (auto v = JsonReader::member(root, key)) r.string(*v, pointer_to("", key), true);
+  }
+  if (auto v = JsonReader::member(root, "invert")) r.boolean(*v, "/invert");
+  for (std::string_view key : {"curve_color", "outline_color", "background"}) {
+    if (auto v = JsonReader::member(root, key)) r.colour(*v, pointer_to("", key));
+  }
+  return read_motif_list(
+      r, r.required(root, "", "motifs", "a style is a list of motifs with radius ranges"),
+      "/motifs");
+}
+
+std::string scene_to_json(const Scene& s) {
+  Json root;
+  root["flourish"] = 1;
+  root["seed"] = s.seed;
+  root["canvas"] = {{"width", number(s.canvas.width)},
+                    {"height", number(s.canvas.height)},
+                    {"unit", name_of(kUnits, s.canvas.unit)},
+                    {"dpi", number(s.canvas.dpi)},
+                    {"background", s.canvas.background}};
+  Json curves = Json::array();
+  for (const SceneCurve& c : s.curves) {
+    Json curve;
+    curve["points"] = points(c.points);
+    curve["tension"] = number(c.tension);
+    curve["parameterization"] = name_of(kParameterizations, c.parameterization);
+    curve["closed"] = c.closed;
+    curve["display"] = name_of(kDisplays, c.display);
+    curve["width"] = number(c.width);
+    curve["color"] = c.color;
+    curve["outline"] = {
+        {"show", c.outline.show}, {"width", number(c.outline.width)}, {"color", c.outline.color}};
+    curves.push_back(std::move(curve));
+  }
+  root["curves"] = std::move(curves);
+  Json no_draw = Json::array();
+  for (const auto& polygon : s.no_draw) no_draw.push_back({{"polygon", points(polygon)}});
+  root["no_draw"] = std::move(no_draw);
+  root["no_draw_active"] = s.no_draw_active;
+  const SeedingOptions& o = s.seeding;
+  root["seeding"] = {{"mode", name_of(kModes, o.mode)},
+                     {"sample_distance", number(o.sample_distance)},
+                     {"interpolate", o.interpolate},
+                     {"group_sizes", {o.group_sizes[0], o.group_sizes[1]}},
+                     {"swap_sides", o.swap_sides},
+                     {"hug_curve", o.hug_curve},
+                     {"gap", number(o.gap)},
+                     {"scatter_count", o.scatter_count},
+                     {"candidates", o.candidates}};
+  root["radius"] = {{"min", number(s.min_radius)}, {"max", number(s.max_radius)}};
+  root["balance"] = name_of(kBalances, s.balance);
+  root["elements"] = {{"orient", s.orient}, {"fit", name_of(kFits, s.fit)}};
+  root["style"] = s.style;
+  Json motifs;
+  motifs["smart_ranges"] = s.smart_ranges;
+  if (s.motifs) {
+    Json list = Json::array();
+    for (const MotifEntry& m : *s.motifs) {
+      list.push_back({{"file", m.file},
+                      {"min", number(m.min)},
+                      {"max", number(m.max)},
+                      {"enabled", m.enabled}});
+    }
+    motifs["list"] = std::move(list);
+  }
+  root["motifs"] = std::move(motifs);
+  root["show"] = {{"elements", s.show.elements},
+                  {"curve", s.show.curve},
+                  {"control_points", s.show.control_points},
+                  {"proxies", s.show.proxies},
+                  {"normals", s.show.normals},
+                  {"grid", s.show.grid},
+                  {"no_draw", s.show.no_draw}};
+  root["invert"] = s.invert;
+  Json imports = Json::array();
+  for (const Import& im : s.imports) {
+    imports.push_back({{"file", im.file},
+                       {"at", point(im.at)},
+                       {"scale", number(im.scale)},
+                       {"rotate", number(im.rotate)}});
+  }
+  root["imports"] = std::move(imports);
+  return root.dump(2) + "\n";
+}
+
+}  // namespace flourish

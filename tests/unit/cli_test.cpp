@@ -1,0 +1,254 @@
+// The flourish command as a user meets it: exit statuses, the one-line error, the output file
+// that a failed run never creates or clobbers, and the layout JSON of SCENE.md.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::size_t line_count(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+struct Result {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("flourish_cli_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+
+  // Runs flourish with `args` (already quoted) and an empty motif library, so that the
+  // result does not depend on which styles exist yet.
+  Result flourish(const std::string& args) {
+    fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    std::string command = "FLOURISH_MOTIFS=" + quote((dir_ / "no-motifs").string()) + " " +
+                          quote(FLOURISH_BINARY) + " " + args + " >" + quote(out.string()) + " 2>" +
+                          quote(err.string()) + " </dev/null";
+    int raw = std::system(command.c_str());
+    Result r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = read(out);
+    r.err = read(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  // Files in the test folder, other than those the test wrote itself.
+  std::size_t stray_files(std::initializer_list<std::string> known) {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      std::string name = e.path().filename().string();
+      if (std::find(known.begin(), known.end(), name) == known.end()) ++n;
+    }
+    return n;
+  }
+
+  fs::path dir_;
+};
+
+const char* kBadScene =
+    R"({"flourish": 1, "curves": [{"points": [[100, 100], [700, 600]]}],
+        "seeding": {"group_sizes": [1, -2]}})";
+const char* kGoodScene =
+    R"({"flourish": 1, "curves": [{"points": [[100, 100], [400, 300], [700, 600]]}],
+        "radius": {"min": 5, "max": 30}})";
+
+TEST_F(Cli, VersionAndHelp) {
+  Result v = flourish("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("flourish ", 0), 0u) << v.out;
+  Result h = flourish("--help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("layout"), std::string::npos) << h.out;
+  Result lh = flourish("layout --help");
+  EXPECT_EQ(lh.status, 0);
+  EXPECT_NE(lh.out.find("--json"), std::string::npos) << lh.out;
+  EXPECT_NE(lh.out.find("-o"), std::string::npos) << lh.out;
+}
+
+TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
+  for (const char* args : {"", "frobnicate", "layout --bogus", "layout a.json b.json"}) {
+    Result r = flourish(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(line_count(r.err), 1u) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.out, "") << args;
+  }
+}
+
+TEST_F(Cli, BadSceneExitsTwoWithExactlyOneErrorLine) {
+  fs::path scene = write("bad.json", kBadScene);
+  fs::path output = dir_ / "layout.json";
+  Result r = flourish("layout " + quote(scene.string()) + " --json -o " + quote(output.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + scene.string() +
+                       ": /seeding/group_sizes/1: expected a whole number from 0 to 100, got -2\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(output));
+  EXPECT_EQ(stray_files({"bad.json"}), 0u);  // no temporary file left behind
+}
+
+TEST_F(Cli, FailedRunDoesNotClobberTheOutput) {
+  fs::path scene = write("bad.json", kBadScene);
+  fs::path output = write("layout.json", "precious");
+  Result r = flourish("layout " + quote(scene.string()) + " -o " + quote(output.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(read(output), "precious");
+
+  fs::path ink = write("ink.json", std::string(kGoodScene).insert(1, "\"balance\": \"ink\", "));
+  r = flourish("layout " + quote(ink.string()) + " -o " + quote(output.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + ink.string() +
+                       ": /balance: balance \"ink\" needs motif files, which this build cannot "
+                       "read yet; use none, radius or area\n");
+  EXPECT_EQ(read(output), "precious");
+
+  // The scene itself is never the output.
+  r = flourish("layout " + quote(ink.string()) + " -o " + quote(ink.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1u) << r.err;
+  EXPECT_NE(read(ink).find("\"ink\""), std::string::npos);
+  EXPECT_EQ(stray_files({"bad.json", "layout.json", "ink.json"}), 0u);
+}
+
+TEST_F(Cli, MissingSceneExitsTwo) {
+  fs::path missing = dir_ / "nowhere.json";
+  Result r = flourish("layout " + quote(missing.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + missing.string() + ": no such file\n");
+}
+
+TEST_F(Cli, UnwritableOutputExitsOne) {
+  fs::path scene = write("good.json", kGoodScene);
+  fs::path output = dir_ / "no-such-folder" / "layout.json";
+  Result r = flourish("layout " + quote(scene.string()) + " -o " + quote(output.string()));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(line_count(r.err.substr(r.err.find("error: "))), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST_F(Cli, WarningsGoToStderr) {
+  fs::path scene = write("good.json", kGoodScene);
+  Result r = flourish("layout " + quote(scene.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: style \"floral\" not found"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
+  std::istringstream lines(r.err);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_EQ(line.rfind("warning: ", 0), 0u) << line;
+  }
+}
+
+TEST_F(Cli, SummaryWithoutJson) {
+  fs::path scene = write("good.json", kGoodScene);
+  fs::path output = dir_ / "out.json";
+  Result r = flourish("layout " + quote(scene.string()) + " -o " + quote(output.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(" proxies ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" left, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("motifs:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote " + output.string()), std::string::npos) << r.out;
+  EXPECT_TRUE(json::accept(read(output)));
+  EXPECT_EQ(stray_files({"good.json", "out.json"}), 0u);
+}
+
+TEST_F(Cli, JsonOutputHoldsTheSceneMdKeys) {
+  fs::path output = dir_ / "default.json";
+  Result r = flourish("layout --json -o " + quote(output.string()));  // the default scene
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read(output), r.out);  // the file and stdout are the same layout
+  json j = json::parse(r.out);
+  EXPECT_EQ(j.at("flourish"), 1);
+  EXPECT_TRUE(j.at("canvas").at("width").is_number());
+  EXPECT_TRUE(j.at("canvas").at("height").is_number());
+  ASSERT_EQ(j.at("curves").size(), 1u);
+  const json& curve = j.at("curves")[0];
+  EXPECT_GT(curve.at("polyline").size(), 100u);
+  EXPECT_EQ(curve.at("polyline")[0].size(), 2u);
+  EXPECT_TRUE(curve.at("half_width").is_number());
+  EXPECT_TRUE(curve.at("obstacle").get<bool>());
+  EXPECT_TRUE(j.at("no_draw").is_array());
+  ASSERT_FALSE(j.at("proxies").empty());
+  for (const json& p : j.at("proxies")) {
+    for (const char* key : {"x", "y", "r", "angle"}) EXPECT_TRUE(p.at(key).is_number()) << key;
+    EXPECT_TRUE(p.at("side") == "left" || p.at("side") == "right") << p;
+    EXPECT_EQ(p.at("curve"), 0);
+    EXPECT_EQ(p.at("foot").size(), 2u);
+    EXPECT_TRUE(p.at("motif").is_number_unsigned() || p.at("motif").is_null());
+    EXPECT_TRUE(p.at("flip").is_boolean());
+  }
+  const json& totals = j.at("totals");
+  EXPECT_EQ(totals.at("by"), "none");
+  EXPECT_TRUE(totals.at("left").is_number());
+  EXPECT_TRUE(totals.at("right").is_number());
+  EXPECT_TRUE(totals.at("before").at("left").is_number());
+  EXPECT_TRUE(totals.at("before").at("right").is_number());
+  EXPECT_TRUE(totals.at("balanced").is_boolean());
+  ASSERT_TRUE(j.at("warnings").is_array());
+  EXPECT_FALSE(j.at("warnings").empty());  // the missing style, at least
+}
+
+TEST_F(Cli, ScatteredProxiesHaveNoCurveOrFoot) {
+  fs::path scene = write("scatter.json", R"({"flourish": 1, "seed": 3,
+      "seeding": {"mode": "scatter", "scatter_count": 20},
+      "no_draw": [{"polygon": [[300, 300], [380, 300], [380, 380], [300, 380]]}],
+      "no_draw_active": false})");
+  Result r = flourish("layout --json " + quote(scene.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_TRUE(j.at("curves").empty());
+  ASSERT_EQ(j.at("no_draw").size(), 1u);
+  EXPECT_EQ(j.at("no_draw")[0].at("active"), false);
+  EXPECT_EQ(j.at("no_draw")[0].at("polygon").size(), 4u);
+  ASSERT_FALSE(j.at("proxies").empty());
+  for (const json& p : j.at("proxies")) {
+    EXPECT_EQ(p.at("side"), "none");
+    EXPECT_FALSE(p.contains("curve")) << p;
+    EXPECT_FALSE(p.contains("foot")) << p;
+  }
+  // Same scene, same seed: the same bytes.
+  EXPECT_EQ(flourish("layout --json " + quote(scene.string())).out, r.out);
+}
+
+}  // namespace

@@ -1,0 +1,723 @@
+// The scene layer: JSON round trips, every validation rule of SCENE.md and docs/scene.md,
+// the default scene, style lookup and the mapping to LayoutInput.
+#include "flourish/scene.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "flourish/error.hpp"
+
+namespace flourish {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A folder of its own for each test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("flourish_scene_test_" + std::to_string(::getpid()) + "_" +
+                                         info->test_suite_name() + "_" + info->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  fs::path write(const std::string& name, const std::string& text) const {
+    fs::path p = path_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+ private:
+  fs::path path_;
+};
+
+// Points the motif library at `dir` for the lifetime of the object.
+class MotifLibrary {
+ public:
+  explicit MotifLibrary(const fs::path& dir) { ::setenv("FLOURISH_MOTIFS", dir.c_str(), 1); }
+  ~MotifLibrary() { ::unsetenv("FLOURISH_MOTIFS"); }
+};
+
+// A valid scene body with one curve; `extra` is spliced in as further top-level keys.
+std::string scene_with(const std::string& extra) {
+  std::string s = R"({"flourish": 1, "curves": [{"points": [[100, 100], [700, 600]]}])";
+  if (!extra.empty()) s += ", " + extra;
+  return s + "}";
+}
+
+// The message of the InputError that parsing `text` throws, or "" when it parses.
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "scene.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Scene every_key_changed() {
+  Scene s;
+  s.seed = 18446744073709551615ull;
+  s.canvas = {
+      .width = 1200.5, .height = 640, .unit = CanvasUnit::mm, .dpi = 300, .background = "#102030"};
+  SceneCurve a;
+  a.points = {{10, 20.25}, {300, 400}, {-5, 600}};
+  a.tension = 0.3;
+  a.parameterization = Parameterization::centripetal;
+  a.closed = true;
+  a.display = CurveDisplay::points;
+  a.width = 4.5;
+  a.color = "#abcdef";
+  a.outline = {.show = true, .width = 1.25, .color = "#00ff00"};
+  SceneCurve b;
+  b.points = {{0, 0}, {0.1, 0.2}};
+  b.display = CurveDisplay::hidden;
+  s.curves = {a, b};
+  s.no_draw = {{{300, 300}, {380, 300}, {380, 380}}, {{1, 1}, {2, 1}, {2, 2}, {1, 2}}};
+  s.no_draw_active = false;
+  s.seeding = {.mode = SeedingMode::blue_noise,
+               .sample_distance = 7.5,
+               .interpolate = true,
+               .group_sizes = {2, 0},
+               .swap_sides = true,
+               .hug_curve = false,
+               .gap = 1.5,
+               .scatter_count = 999,
+               .candidates = 30};
+  s.min_radius = 2.5;
+  s.max_radius = 60;
+  s.balance = SceneBalance::area;
+  s.orient = false;
+  s.fit = Fit::square;
+  s.style = "styles/mine.json";
+  s.smart_ranges = false;
+  s.motifs = std::vector<MotifEntry>{{"motifs/floral/bud.svg", 0, 12.5, false},
+                                     {"leaf.svg", 12.5, 40, true}};
+  s.show = {.elements = false,
+            .curve = false,
+            .control_points = true,
+            .proxies = true,
+            .normals = true,
+            .grid = true,
+            .no_draw = true};
+  s.invert = true;
+  s.imports = {{.file = "logo.svg", .at = {12, -3.5}, .scale = 0.5, .rotate = -90}};
+  return s;
+}
+
+TEST(SceneJson, DefaultSceneRoundTrips) {
+  Scene s = default_scene();
+  Scene back = parse_scene(scene_to_json(s), "default.json");
+  EXPECT_EQ(back, s);
+  EXPECT_EQ(scene_to_json(back), scene_to_json(s));
+}
+
+TEST(SceneJson, EveryKeyRoundTrips) {
+  Scene s = every_key_changed();
+  Scene back = parse_scene(scene_to_json(s), "all.json");
+  EXPECT_EQ(back, s);
+  // Each field really is compared: change one and the scenes differ.
+  Scene other = back;
+  other.seeding.candidates = 31;
+  EXPECT_NE(other, s);
+  other = back;
+  other.show.grid = false;
+  EXPECT_NE(other, s);
+  other = back;
+  other.motifs.reset();
+  EXPECT_NE(other, s);
+}
+
+TEST(SceneJson, CanonicalJsonWritesEveryKey) {
+  std::string json = scene_to_json(every_key_changed());
+  for (const char* key : {"\"flourish\": 1",
+                          "\"seed\"",
+                          "\"canvas\"",
+                          "\"unit\": \"mm\"",
+                          "\"dpi\"",
+                          "\"background\"",
+                          "\"curves\"",
+                          "\"tension\"",
+                          "\"parameterization\"",
+                          "\"closed\"",
+                          "\"display\"",
+                          "\"outline\"",
+                          "\"no_draw\"",
+                          "\"no_draw_active\"",
+                          "\"seeding\"",
+                          "\"mode\"",
+                          "\"sample_distance\"",
+                          "\"interpolate\"",
+                          "\"group_sizes\"",
+                          "\"swap_sides\"",
+                          "\"hug_curve\"",
+                          "\"gap\"",
+                          "\"scatter_count\"",
+                          "\"candidates\"",
+                          "\"radius\"",
+                          "\"balance\"",
+                          "\"elements\"",
+                          "\"orient\"",
+                          "\"fit\"",
+                          "\"style\"",
+                          "\"motifs\"",
+                          "\"smart_ranges\"",
+                          "\"list\"",
+                          "\"enabled\"",
+                          "\"show\"",
+                          "\"control_points\"",
+                          "\"normals\"",
+                          "\"grid\"",
+                          "\"invert\"",
+                          "\"imports\"",
+                          "\"rotate\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  // Whole numbers are written as integers, for people.
+  EXPECT_NE(json.find("\"height\": 640,"), std::string::npos) << json;
+  // A scene without its own motif list writes none, so that it keeps using its style's.
+  EXPECT_EQ(scene_to_json(default_scene()).find("\"list\""), std::string::npos);
+}
+
+TEST(SceneJson, MinimalSceneTakesSceneMdDefaults) {
+  Scene s = parse_scene(scene_with(""), "scene.json");
+  Scene expected;
+  SceneCurve curve;
+  curve.points = {{100, 100}, {700, 600}};
+  expected.curves.push_back(curve);
+  EXPECT_EQ(s, expected);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.style, "floral");
+  EXPECT_FALSE(s.motifs.has_value());
+  EXPECT_EQ(s.seeding.group_sizes[0], 1);
+  EXPECT_EQ(s.seeding.group_sizes[1], 1);
+}
+
+TEST(SceneJson, SceneMdExampleParses) {
+  const std::string example = R"({
+    "flourish": 1, "seed": 1,
+    "canvas": { "width": 800, "height": 800, "unit": "px", "dpi": 96, "background": "#ffffff" },
+    "curves": [ { "points": [[120, 680], [260, 420], [420, 560], [640, 200]], "tension": 0.5,
+      "parameterization": "uniform", "closed": false, "display": "solid", "width": 3,
+      "color": "#000000", "outline": { "show": false, "width": 2, "color": "#ff8800" } } ],
+    "no_draw": [ { "polygon": [[300, 300], [380, 300], [380, 380], [300, 380]] } ],
+    "no_draw_active": true,
+    "seeding": { "mode": "curve", "sample_distance": 10, "interpolate": false,
+      "group_sizes": [1, 1], "swap_sides": false, "hug_curve": true, "gap": 0,
+      "scatter_count": 50, "candidates": 12 },
+    "radius": { "min": 5, "max": 40 }, "balance": "none",
+    "elements": { "orient": true, "fit": "contain" }, "style": "floral",
+    "motifs": { "smart_ranges": true, "list": [
+      { "file": "motifs/floral/bud.svg", "min": 5, "max": 12, "enabled": true },
+      { "file": "motifs/floral/leaf.svg", "min": 12, "max": 25 },
+      { "file": "motifs/floral/rose.svg", "min": 25, "max": 40 } ] },
+    "show": { "elements": true, "curve": true, "control_points": false, "proxies": false,
+      "normals": false, "grid": false, "no_draw": false },
+    "invert": false })";
+  Scene s = parse_scene(example, "example.json");
+  ASSERT_TRUE(s.motifs.has_value());
+  ASSERT_EQ(s.motifs->size(), 3u);
+  EXPECT_TRUE((*s.motifs)[1].enabled);
+  EXPECT_EQ((*s.motifs)[2].file, "motifs/floral/rose.svg");
+  EXPECT_EQ(s.no_draw.size(), 1u);
+  EXPECT_EQ(s.curves[0].points.size(), 4u);
+}
+
+TEST(SceneJson, AcceptsBoundaryValues) {
+  Scene s = parse_scene(scene_with(R"(
+    "seed": 18446744073709551615,
+    "canvas": {"width": 100000, "height": 0.5, "background": "#ABCDEF"},
+    "seeding": {"sample_distance": 100, "group_sizes": [0, 100], "gap": 0,
+                "scatter_count": 1000000, "candidates": 1000},
+    "radius": {"min": 0.001, "max": 0.001})"),
+                        "scene.json");
+  EXPECT_EQ(s.seed, 18446744073709551615ull);
+  EXPECT_EQ(s.canvas.background, "#abcdef");  // colours are stored in lower case
+  EXPECT_EQ(s.seeding.scatter_count, 1000000);
+  EXPECT_EQ(s.seeding.group_sizes[1], 100);
+
+  s = parse_scene(R"({"flourish": 1, "seeding": {"sample_distance": 1, "group_sizes": [2.0, 0]},
+                       "curves": [{"points": [[0, 0], [1, 0]], "tension": 1}]})",
+                  "scene.json");
+  EXPECT_EQ(s.seeding.group_sizes[0], 2);  // a whole number written as 2.0 is whole
+  EXPECT_EQ(error_of(R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 0]], "tension": 0}]})"),
+            "");
+  // The work budgets are inclusive, and only count for the modes they concern.
+  EXPECT_EQ(error_of(R"({"flourish": 1, "curves": [{"points": [[0, 0], [60000, 0]]}],
+                         "seeding": {"sample_distance": 1}})"),
+            "");
+  EXPECT_EQ(error_of(R"({"flourish": 1, "curves": [{"points": [[0, 0], [60000, 0]]}],
+                         "seeding": {"mode": "scatter", "sample_distance": 1, "interpolate": true}})"),
+            "");
+  EXPECT_EQ(error_of(R"({"flourish": 1, "seeding": {"mode": "blue_noise", "scatter_count": 1000000,
+                         "candidates": 20}})"),
+            "");
+  // Along-curve seeding needs a curve; the other modes do not.
+  EXPECT_EQ(error_of(R"({"flourish": 1, "seeding": {"mode": "fill"}})"), "");
+}
+
+// Every rule: a scene and a fragment of the one-line message it must give.
+struct Rule {
+  std::string scene;
+  std::string message;
+};
+
+TEST(SceneValidation, EveryRuleNamesItsPointer) {
+  const std::vector<Rule> rules = {
+      // the document
+      {"[1, 2]", "scene.json: expected a scene object {\"flourish\": 1, ...}, got an array of 2"},
+      {"{\"seed\": 1}", "scene.json: missing key 'flourish'"},
+      {"{\"flourish\": 2}", "scene.json: /flourish: expected 1"},
+      {"{\"flourish\": \"1\"}", "/flourish: expected 1 (the only scene format version), got \"1\""},
+      {"{\"flourish\": 1, \"flourish\": 1}", "/flourish: duplicate key 'flourish'"},
+      {"{\"flourish\": 1,\n \"seed\": }", "scene.json: line 2:10: syntax error"},
+      {scene_with("\"sead\": 2"), "/sead: unknown key 'sead' (did you mean 'seed'?)"},
+      {scene_with("\"zebra\": 2"), "/zebra: unknown key 'zebra'"},
+      {scene_with("\"seeding\": {\"sample_distnce\": 3}"),
+       "scene.json: /seeding/sample_distnce: unknown key 'sample_distnce' (did you mean "
+       "'sample_distance'?)"},
+      {scene_with("\"seed\": -1"), "/seed: expected a whole number \u2265 0, got -1"},
+      {scene_with("\"seed\": 0.5"), "/seed: expected a whole number \u2265 0, got 0.5"},
+      {scene_with("\"seed\": 1e30"), "/seed: expected a whole number \u2265 0, got 1e+30"},
+      // canvas
+      {scene_with("\"canvas\": 5"), "/canvas: expected an object, got 5"},
+      {scene_with("\"canvas\": {\"width\": 0}"),
+       "/canvas/width: expected a number > 0, at most 100000, got 0"},
+      {scene_with("\"canvas\": {\"height\": 100001}"), "/canvas/height: expected a number > 0"},
+      {scene_with("\"canvas\": {\"unit\": \"cm\"}"),
+       "/canvas/unit: expected one of \"px\", \"mm\", \"in\", \"pt\", got \"cm\""},
+      {scene_with("\"canvas\": {\"dpi\": -96}"), "/canvas/dpi: expected a number > 0"},
+      {scene_with("\"canvas\": {\"background\": \"white\"}"),
+       "/canvas/background: expected a colour \"#rrggbb\", got \"white\""},
+      {scene_with("\"canvas\": {\"background\": \"#12345g\"}"), "/canvas/background"},
+      // curves
+      {R"({"flourish": 1, "curves": {}})", "/curves: expected an array of at most 1000 curves"},
+      {R"({"flourish": 1, "curves": [{"points": [[1, 2]]}]})",
+       "/curves/0/points: expected an array of 2 to 10000 control points [x, y], got 1"},
+      {R"({"flourish": 1, "curves": [{"tension": 0.5}]})",
+       "/curves/0: missing key 'points' (a curve needs 2 or more control points)"},
+      {R"({"flourish": 1, "curves": [{"points": [[1, 2], [3, 4, 5]]}]})",
+       "/curves/0/points/1: expected a point [x, y], got an array of 3 values"},
+      {R"({"flourish": 1, "curves": [{"points": [[1, 2], ["3", 4]]}]})",
+       "/curves/0/points/1/0: expected a number from -1000000 to 1000000, got \"3\""},
+      {R"({"flourish": 1, "curves": [{"points": [[1, 2], [3, 2000000]]}]})",
+       "/curves/0/points/1/1: expected a number from -1000000 to 1000000, got 2000000"},
+      {R"({"flourish": 1, "curves": [{"points": [[5, 5], [5, 5], [5, 5]]}]})",
+       "/curves/0/points: all control points are the same point, so the curve has no length"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [9, 9], [0, 0]], "closed": true}]})",
+       "/curves/0/points: a closed curve needs at least 3 distinct control points, got 2"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "tension": 1.5}]})",
+       "/curves/0/tension: expected a number from 0 to 1, got 1.5"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "tension": -0.1}]})",
+       "/curves/0/tension: expected a number from 0 to 1, got -0.1"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "parameterization": "chordal"}]})",
+       "/curves/0/parameterization: expected one of \"uniform\", \"centripetal\""},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "display": "hiden"}]})",
+       "/curves/0/display: expected one of \"solid\", \"points\", \"hidden\", got \"hiden\" (did "
+       "you mean 'hidden'?)"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "closed": 1}]})",
+       "/curves/0/closed: expected true or false, got 1"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "width": -3}]})",
+       "/curves/0/width: expected a number from 0 to 1000, got -3"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "colour": "#000000"}]})",
+       "/curves/0/colour: unknown key 'colour' (did you mean 'color'?)"},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "outline": {"show": "yes"}}]})",
+       "/curves/0/outline/show: expected true or false, got \"yes\""},
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "outline": {"color": "#fff"}}]})",
+       "/curves/0/outline/color: expected a colour \"#rrggbb\", got \"#fff\""},
+      {R"({"flourish": 1, "curves": [{"points": [[-1000000, 0], [1000000, 0]]}]})",
+       "/curves/0: the curves' control polygons are longer than 1000000 canvas units in all"},
+      // no-draw regions
+      {scene_with(R"("no_draw": [{"polygon": [[0, 0], [1, 1]]}])"),
+       "/no_draw/0/polygon: expected an array of 3 to 10000 points [x, y], got 2"},
+      {scene_with(R"("no_draw": [{}])"), "/no_draw/0: missing key 'polygon'"},
+      {scene_with(R"("no_draw": [[[0, 0], [1, 1], [2, 0]]])"), "/no_draw/0: expected an object"},
+      {scene_with(R"("no_draw_active": "false")"), "/no_draw_active: expected true or false"},
+      // seeding
+      {scene_with(R"("seeding": {"mode": "random"})"),
+       "/seeding/mode: expected one of \"curve\", \"scatter\", \"blue_noise\", \"fill\""},
+      {R"({"flourish": 1})", "/curves: seeding mode \"curve\" needs at least one curve"},
+      {R"({"flourish": 1, "curves": []})",
+       "/curves: seeding mode \"curve\" needs at least one curve"},
+      {scene_with(R"("seeding": {"sample_distance": 0.5})"),
+       "/seeding/sample_distance: expected a number from 1 to 100, got 0.5"},
+      {scene_with(R"("seeding": {"sample_distance": 101})"),
+       "/seeding/sample_distance: expected a number from 1 to 100, got 101"},
+      {scene_with(R"("seeding": {"interpolate": null})"),
+       "/seeding/interpolate: expected true or false, got null"},
+      {scene_with(R"("seeding": {"group_sizes": [1, -2]})"),
+       "scene.json: /seeding/group_sizes/1: expected a whole number from 0 to 100, got -2"},
+      {scene_with(R"("seeding": {"group_sizes": [101, 1]})"),
+       "/seeding/group_sizes/0: expected a whole number from 0 to 100, got 101"},
+      {scene_with(R"("seeding": {"group_sizes": [1.5, 1]})"),
+       "/seeding/group_sizes/0: expected a whole number from 0 to 100, got 1.5"},
+      {scene_with(R"("seeding": {"group_sizes": [0, 0]})"),
+       "/seeding/group_sizes: expected at least one side's group size above 0, got [0, 0]"},
+      {scene_with(R"("seeding": {"group_sizes": [1]})"),
+       "/seeding/group_sizes: expected [left, right] group sizes, got an array of 1 value"},
+      {scene_with(R"("seeding": {"swap_sides": 0})"),
+       "/seeding/swap_sides: expected true or false"},
+      {scene_with(R"("seeding": {"hug_curve": "no"})"),
+       "/seeding/hug_curve: expected true or false"},
+      {scene_with(R"("seeding": {"gap": -1})"),
+       "/seeding/gap: expected a number from 0 to 1131.37 (the canvas diagonal), got -1"},
+      {scene_with(R"("seeding": {"gap": 5000})"), "/seeding/gap: expected a number from 0 to"},
+      {scene_with(R"("seeding": {"scatter_count": 0})"),
+       "/seeding/scatter_count: expected a whole number from 1 to 1000000, got 0"},
+      {scene_with(R"("seeding": {"scatter_count": 1000001})"),
+       "/seeding/scatter_count: expected a whole number from 1 to 1000000, got 1000001"},
+      {scene_with(R"("seeding": {"candidates": 0})"),
+       "/seeding/candidates: expected a whole number from 1 to 1000, got 0"},
+      {scene_with(R"("seeding": {"candidates": 1001})"),
+       "/seeding/candidates: expected a whole number from 1 to 1000, got 1001"},
+      // radius
+      {scene_with(R"("radius": {"min": 0})"),
+       "/radius/min: expected a number > 0, at most 1131.37 (the canvas diagonal), got 0"},
+      {scene_with(R"("radius": {"max": -4})"), "/radius/max: expected a number > 0"},
+      {scene_with(R"("radius": {"min": 30, "max": 20})"),
+       "/radius: expected min \u2264 max, got min 30 and max 20"},
+      {scene_with(R"("radius": {"min": 50})"),
+       "/radius: expected min \u2264 max, got min 50 and max 40"},
+      {scene_with(R"("radius": {"max": 2000})"),
+       "/radius/max: expected a number > 0, at most 1131.37 (the canvas diagonal), got 2000"},
+      {scene_with(R"("radius": {"mid": 2})"),
+       "/radius/mid: unknown key 'mid' (did you mean 'min'?)"},
+      // balance, elements, style
+      {scene_with(R"("balance": "weight")"),
+       "/balance: expected one of \"none\", \"radius\", \"area\", \"ink\", got \"weight\""},
+      {scene_with(R"("elements": {"orient": "yes"})"), "/elements/orient: expected true or false"},
+      {scene_with(R"("elements": {"fit": "cover"})"),
+       "/elements/fit: expected one of \"contain\", \"square\", got \"cover\""},
+      {scene_with(R"("style": "")"), "/style: expected a non-empty string"},
+      {scene_with(R"("style": 3)"), "/style: expected a string, got 3"},
+      {scene_with(R"("style": "../../etc/passwd")"),
+       "/style: expected a built-in style name (letters, digits, '-', '_') or a path ending .json"},
+      // motifs
+      {scene_with(R"("motifs": {"smart_ranges": 1})"),
+       "/motifs/smart_ranges: expected true or false"},
+      {scene_with(R"("motifs": {"list": []})"),
+       "/motifs/list: expected at least one motif, got an empty array"},
+      {scene_with(R"("motifs": {"list": [{"file": "a.svg", "max": 3}]})"),
+       "/motifs/list/0: missing key 'min'"},
+      {scene_with(R"("motifs": {"list": [{"min": 1, "max": 3}]})"),
+       "/motifs/list/0: missing key 'file'"},
+      {scene_with(R"("motifs": {"list": [{"file": "", "min": 1, "max": 3}]})"),
+       "/motifs/list/0/file: expected a non-empty string"},
+      {scene_with(R"("motifs": {"list": [{"file": "a.svg", "min": 9, "max": 3}]})"),
+       "/motifs/list/0: expected min \u2264 max, got min 9 and max 3"},
+      {scene_with(R"("motifs": {"list": [{"file": "a.svg", "min": -1, "max": 3}]})"),
+       "/motifs/list/0/min: expected a number from 0 to 1000000, got -1"},
+      {scene_with(R"("motifs": {"list": [{"file": "a.svg", "min": 1, "max": 3, "on": true}]})"),
+       "/motifs/list/0/on: unknown key 'on'"},
+      {scene_with(R"("motifs": {"list": [{"file": "a.svg", "min": 1, "max": 3, "enabled": "y"}]})"),
+       "/motifs/list/0/enabled: expected true or false"},
+      // show, invert, imports
+      {scene_with(R"("show": {"grid": 1})"), "/show/grid: expected true or false, got 1"},
+      {scene_with(R"("show": {"normal": true})"),
+       "/show/normal: unknown key 'normal' (did you mean 'normals'?)"},
+      {scene_with(R"("invert": "no")"), "/invert: expected true or false, got \"no\""},
+      {scene_with(R"("imports": [{"at": [0, 0]}])"), "/imports/0: missing key 'file'"},
+      {scene_with(R"("imports": [{"file": "a.svg", "scale": 0}])"),
+       "/imports/0/scale: expected a number > 0, at most 1000, got 0"},
+      {scene_with(R"("imports": [{"file": "a.svg", "at": [1]}])"),
+       "/imports/0/at: expected a point [x, y], got an array of 1 value"},
+      {scene_with(R"("imports": [{"file": "a.svg", "rotate": 400}])"),
+       "/imports/0/rotate: expected a number from -360 to 360, got 400"},
+      // work budgets
+      {R"({"flourish": 1, "curves": [{"points": [[0, 0], [60000, 0]]}],
+           "seeding": {"sample_distance": 1, "interpolate": true}})",
+       "/seeding/sample_distance: the curves would need about 120000 samples at sample distance "
+       "1; at most 100000 are allowed"},
+      {R"({"flourish": 1, "seeding": {"mode": "blue_noise", "scatter_count": 100000,
+           "candidates": 201}})",
+       "/seeding/candidates: blue-noise seeding would try 20100000 candidates (scatter_count x "
+       "candidates); at most 20000000 are allowed"},
+      // JSON pointer escaping of odd keys
+      {scene_with(R"("a/b~c": 1)"), "/a~1b~0c: unknown key 'a/b~c'"},
+  };
+  for (const Rule& rule : rules) {
+    std::string message = error_of(rule.scene);
+    EXPECT_NE(message.find(rule.message), std::string::npos)
+        << "scene: " << rule.scene << "\n  got: " << message << "\n  want: " << rule.message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST(SceneValidation, ErrorCarriesFileWhereAndReason) {
+  try {
+    parse_scene(scene_with(R"("seeding": {"group_sizes": [1, -2]})"), "my scene.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "my scene.json");
+    EXPECT_EQ(e.where(), "/seeding/group_sizes/1");
+    EXPECT_EQ(e.reason(), "expected a whole number from 0 to 100, got -2");
+  }
+}
+
+TEST(SceneValidation, SyntaxErrorsGiveLineAndColumn) {
+  try {
+    parse_scene("{\n  \"flourish\": 1,\n  \"seed\": 1,,\n}", "s.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "line 3:13");
+    EXPECT_NE(e.reason().find("syntax error"), std::string::npos) << e.reason();
+  }
+  EXPECT_NE(error_of("").find("line 1:1: syntax error"), std::string::npos);
+  EXPECT_NE(
+      error_of("{\"flourish\": 1, \"seed\": 1e400}").find("line 1:25: number 1e400 is too large"),
+      std::string::npos)
+      << error_of("{\"flourish\": 1, \"seed\": 1e400}");
+}
+
+TEST(SceneValidation, TooDeepNestingIsAnError) {
+  std::string deep =
+      "{\"flourish\": 1, \"x\": " + std::string(200, '[') + std::string(200, ']') + "}";
+  EXPECT_NE(error_of(deep).find("nested deeper than 64 levels"), std::string::npos);
+}
+
+TEST(SceneValidation, MangledScenesGiveInputErrorsOnly) {
+  // Byte-level damage to a full scene: every outcome is a scene or one InputError.
+  const std::string original = scene_to_json(every_key_changed());
+  const std::string alphabet = "{}[],:\"-.0123456789eE truefalsnul#\\/\xff";
+  std::mt19937 random(12345);
+  int errors = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::string text = original;
+    int edits = 1 + static_cast<int>(random() % 4);
+    for (int e = 0; e < edits; ++e) {
+      std::size_t at = random() % text.size();
+      char c = alphabet[random() % alphabet.size()];
+      switch (random() % 3) {
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(at, 1, c);
+          break;
+        default:
+          text.erase(at, 1 + random() % 8);
+      }
+    }
+    try {
+      Scene s = parse_scene(text, "mangled.json");
+      EXPECT_EQ(parse_scene(scene_to_json(s), "again.json"), s);
+    } catch (const InputError& e) {
+      ++errors;
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an InputError: " << e.what() << "\n" << text;
+    }
+  }
+  EXPECT_GT(errors, 1000);  // the damage really was damage
+}
+
+TEST(SceneFiles, MissingFolderAndOversizedFilesAreInputErrors) {
+  TempDir dir;
+  auto message_of_load = [](const fs::path& p) -> std::string {
+    try {
+      load_scene(p);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  fs::path missing = dir.path() / "missing.json";
+  EXPECT_EQ(message_of_load(missing), missing.string() + ": no such file");
+  EXPECT_EQ(message_of_load(dir.path()), dir.path().string() + ": is a folder, not a file");
+  fs::path big = dir.write("big.json", "");
+  fs::resize_file(big, kMaxSceneBytes + 1);  // sparse: cheap to make
+  EXPECT_EQ(message_of_load(big), big.string() + ": the file is larger than 64 MB");
+  fs::path good = dir.write("good.json", scene_with(""));
+  EXPECT_EQ(message_of_load(good), "");
+}
+
+TEST(DefaultScene, IsAValidFloralSCurve) {
+  Scene s = default_scene();
+  ASSERT_EQ(s.curves.size(), 1u);
+  const auto& pts = s.curves[0].points;
+  EXPECT_GE(pts.size(), 10u);
+  EXPECT_LE(pts.size(), 14u);
+  for (Vec2 p : pts) {
+    EXPECT_GE(p.x, s.max_radius);
+    EXPECT_LE(p.x, s.canvas.width - s.max_radius);
+    EXPECT_GE(p.y, s.max_radius);
+    EXPECT_LE(p.y, s.canvas.height - s.max_radius);
+  }
+  EXPECT_EQ(s.canvas, Canvas{});
+  EXPECT_EQ(s.seeding.sample_distance, 10.0);
+  EXPECT_EQ(s.min_radius, 4.0);
+  EXPECT_EQ(s.max_radius, 36.0);
+  EXPECT_EQ(s.seeding.mode, SeedingMode::curve);
+}
+
+TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
+  TempDir dir;
+  Scene s = every_key_changed();
+  s.imports.clear();
+  std::vector<std::string> warnings;
+  LayoutInput in = to_layout_input(s, "all.json", dir.path(), warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(in.width, 1200.5);
+  EXPECT_EQ(in.height, 640.0);
+  ASSERT_EQ(in.curves.size(), 2u);
+  EXPECT_EQ(in.curves[0].shape.points, s.curves[0].points);
+  EXPECT_EQ(in.curves[0].shape.tension, 0.3);
+  EXPECT_EQ(in.curves[0].shape.parameterization, Parameterization::centripetal);
+  EXPECT_TRUE(in.curves[0].shape.closed);
+  EXPECT_NEAR(in.curves[0].half_width, 4.5 / 2 + 1.25, 1e-12);  // stroke and outline
+  EXPECT_TRUE(in.curves[0].obstacle);                           // "points" still an obstacle
+  EXPECT_NEAR(in.curves[1].half_width, 1.5, 1e-12);             // outline off
+  EXPECT_FALSE(in.curves[1].obstacle);                          // hidden
+  EXPECT_EQ(in.no_draw, s.no_draw);
+  EXPECT_FALSE(in.no_draw_active);
+  EXPECT_FALSE(in.raster.has_value());
+  EXPECT_EQ(in.seeding.mode, SeedingMode::blue_noise);
+  EXPECT_EQ(in.seeding.group_sizes[0], 2);
+  EXPECT_EQ(in.seeding.candidates, 30);
+  EXPECT_TRUE(in.seeding.interpolate);
+  EXPECT_FALSE(in.seeding.hug_curve);
+  EXPECT_EQ(in.min_radius, 2.5);
+  EXPECT_EQ(in.max_radius, 60.0);
+  EXPECT_EQ(in.balance, Balance::area);
+  EXPECT_FALSE(in.orient);
+  EXPECT_FALSE(in.smart_ranges);
+  ASSERT_EQ(in.motifs.size(), 2u);
+  EXPECT_EQ(in.motifs[0].max, 12.5);
+  EXPECT_FALSE(in.motifs[0].enabled);
+  EXPECT_EQ(in.seed, s.seed);
+}
+
+TEST(LayoutInputMapping, InkBalanceAndImportsAreRefused) {
+  TempDir dir;
+  std::vector<std::string> warnings;
+  Scene s = parse_scene(scene_with(R"("balance": "ink")"), "ink.json");
+  try {
+    to_layout_input(s, "ink.json", dir.path(), warnings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "ink.json: /balance: balance \"ink\" needs motif files, which this build cannot read "
+              "yet; use none, radius or area");
+  }
+  s = parse_scene(scene_with(R"("imports": [{"file": "logo.svg"}])"), "imp.json");
+  try {
+    to_layout_input(s, "imp.json", dir.path(), warnings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/imports");
+    EXPECT_NE(e.reason().find("imported artwork is not supported yet"), std::string::npos);
+  }
+}
+
+TEST(Styles, MissingBuiltInStyleGivesOneMotifAndAWarning) {
+  TempDir dir;
+  MotifLibrary library(dir.path() / "empty");
+  Scene s = parse_scene(scene_with(R"("radius": {"min": 5, "max": 40})"), "s.json");
+  std::vector<std::string> warnings;
+  LayoutInput in = to_layout_input(s, "s.json", dir.path(), warnings);
+  ASSERT_EQ(in.motifs.size(), 1u);
+  EXPECT_EQ(in.motifs[0].min, 5.0);
+  EXPECT_EQ(in.motifs[0].max, 40.0);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "style \"floral\" not found (no " +
+                             (dir.path() / "empty" / "styles" / "floral.json").string() +
+                             "): laying out with one motif covering radius 5\u201340");
+}
+
+TEST(Styles, BuiltInAndSceneRelativeStyleFilesAreRead) {
+  TempDir dir;
+  MotifLibrary library(dir.path() / "library");
+  dir.write("library/styles/waves.json", R"({"flourish": 1, "name": "Waves", "invert": false,
+    "curve_color": "#003366", "motifs": [
+      {"file": "waves/crest.svg", "min": 5, "max": 20},
+      {"file": "waves/swell.svg", "min": 20, "max": 40, "enabled": false}]})");
+  dir.write("scenes/mine.json", R"({"motifs": [{"file": "dot.svg", "min": 1, "max": 2}]})");
+
+  Scene s = parse_scene(scene_with(R"("style": "waves")"), "s.json");
+  std::vector<std::string> warnings;
+  std::vector<MotifEntry> motifs = effective_motifs(s, "s.json", dir.path() / "scenes", warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(motifs.size(), 2u);
+  EXPECT_EQ(motifs[0].file, "waves/crest.svg");
+  EXPECT_FALSE(motifs[1].enabled);
+
+  s.style = "mine.json";  // beside the scene
+  motifs = effective_motifs(s, "s.json", dir.path() / "scenes", warnings);
+  ASSERT_EQ(motifs.size(), 1u);
+  EXPECT_EQ(motifs[0].file, "dot.svg");
+
+  // The scene's own list wins over its style.
+  s.motifs = std::vector<MotifEntry>{{"own.svg", 3, 4, true}};
+  motifs = effective_motifs(s, "s.json", dir.path() / "scenes", warnings);
+  ASSERT_EQ(motifs.size(), 1u);
+  EXPECT_EQ(motifs[0].file, "own.svg");
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(Styles, BadOrMissingStyleFilesAreInputErrors) {
+  TempDir dir;
+  MotifLibrary library(dir.path() / "library");
+  fs::path bad = dir.write("library/styles/bad.json",
+                           R"({"motifs": [{"file": "a.svg", "min": 1, "max": -3}]})");
+  dir.write("library/styles/typo.json", R"({"motif": []})");
+  std::vector<std::string> warnings;
+  auto message_of = [&](const std::string& style) -> std::string {
+    Scene s = parse_scene(scene_with("\"style\": \"" + style + "\""), "s.json");
+    try {
+      effective_motifs(s, "s.json", dir.path(), warnings);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message_of("bad"), bad.string() +
+                                   ": /motifs/0/max: expected a number from 0 to "
+                                   "1000000, got -3");
+  EXPECT_NE(message_of("typo").find("typo.json: /motif: unknown key 'motif' (did you mean "
+                                    "'motifs'?)"),
+            std::string::npos)
+      << message_of("typo");
+  EXPECT_NE(message_of("nowhere.json").find("s.json: /style: style file not found"),
+            std::string::npos);
+}
+
+TEST(LayOutScene, DefaultSceneLaysOutWithinItsRanges) {
+  TempDir dir;
+  MotifLibrary library(dir.path());
+  SceneLayout r = lay_out_scene_file(std::nullopt);
+  EXPECT_EQ(r.name, "default scene");
+  ASSERT_FALSE(r.layout.proxies.empty());
+  const double tolerance = 1e-9 * r.input.max_radius;
+  for (const Proxy& p : r.layout.proxies) {
+    EXPECT_GE(p.radius, r.input.min_radius - tolerance);
+    EXPECT_LE(p.radius, r.input.max_radius + tolerance);
+    EXPECT_NE(p.side, Side::none);
+    ASSERT_TRUE(p.motif.has_value());  // one motif covers the whole range
+    EXPECT_EQ(*p.motif, 0u);
+  }
+  // The style warning comes first, before the layout's own.
+  ASSERT_FALSE(r.layout.warnings.empty());
+  EXPECT_EQ(r.layout.warnings[0].rfind("style \"floral\" not found", 0), 0u);
+  std::string summary = layout_summary(r);
+  EXPECT_NE(summary.find("default scene: " + std::to_string(r.layout.proxies.size()) + " proxies"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("motifs: 0 (no file) " + std::to_string(r.layout.proxies.size())),
+            std::string::npos)
+      << summary;
+}
+
+}  // namespace
+}  // namespace flourish
