@@ -50,10 +50,14 @@ class Curve {
     std::array<Vec2, 4> c;  // power-basis coefficients: c0 + c1 u + c2 u^2 + c3 u^3
   };
   struct LengthTable {
-    std::vector<double> u;  // increasing parameters in [0, 1]
-    std::vector<double> s;  // cumulative arc length at each u, from the segment start
+    std::vector<double> u;     // increasing parameters in [0, 1]
+    std::vector<double> s;     // cumulative arc length at each u, from the segment start
+    std::vector<double> v;     // speed |dp/du| at each u
+    std::vector<char> smooth;  // per interval: the Hermite guess alone is accurate enough
   };
+  double hermite_guess(const LengthTable& t, std::size_t k, double target) const;
   double segment_length_between(std::size_t segment, double u0, double u1) const;
+  double gauss_length(std::size_t segment, double u0, double u1) const;
   std::pair<std::size_t, double> locate(double s) const;
 
   std::vector<Vec2> points_;

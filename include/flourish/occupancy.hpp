@@ -60,6 +60,15 @@ class OccupancyGrid {
   double clearance(Vec2 p, double limit) const;
   // Whether a circle fits without overlapping anything: clearance(center) >= radius.
   bool is_free(Vec2 center, double radius) const;
+  // How far a disc can grow from a point: the largest r in [0, limit] such that the disc of
+  // radius r + gap centred at base + direction * r (unit direction) overlaps nothing.
+  // These discs are nested (each holds the smaller ones), so everything below the answer
+  // fits too. Exact for analytic obstacles; with a raster, conservative as clearance is.
+  // Negative when not even r = 0 fits. Once the answer is known to be below `floor` the
+  // search stops and returns some value below it.
+  double growth_limit(Vec2 base, Vec2 direction, double gap, double limit,
+                      double floor = 0.0) const;
+
   // The same as clearance(p, limit), counting only the obstacles of the given kinds (an
   // ObstacleKind bit set); +infinity when none is within `limit`.
   double clearance_of(unsigned kinds, Vec2 p, double limit) const;

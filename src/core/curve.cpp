@@ -17,7 +17,8 @@ constexpr std::array<double, 5> kGaussWeights{0.5688888888888889, 0.478628670499
                                               0.4786286704993665, 0.2369268850561891,
                                               0.2369268850561891};
 
-constexpr int kTableIntervals = 16;  // initial table subdivisions per segment
+constexpr int kTableIntervals = 16;  // table subdivisions per segment, at least
+constexpr double kTableArc = 4.0;    // ... and about this much arc length each
 constexpr double kLengthTolerance = 1e-11;
 constexpr int kMaxDepth = 12;
 
@@ -76,13 +77,36 @@ Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
     LengthTable& t = tables_[s];
     t.u.push_back(0.0);
     t.s.push_back(0.0);
-    for (int k = 1; k <= kTableIntervals; ++k) {
-      const double u = static_cast<double>(k) / kTableIntervals;
+    t.v.push_back(glm::length(derivative(s, 0.0)));
+    // Intervals of a few units of arc (estimated from the control polygon), so that u(s)
+    // is nearly cubic within each.
+    const double estimate = glm::length(point(s, 1.0) - point(s, 0.0)) +
+                            0.5 * glm::length(derivative(s, 0.0)) +
+                            0.5 * glm::length(derivative(s, 1.0));
+    const int intervals =
+        std::clamp(static_cast<int>(std::ceil(estimate / kTableArc)), kTableIntervals, 1 << 16);
+    for (int k = 1; k <= intervals; ++k) {
+      const double u = static_cast<double>(k) / intervals;
       t.s.push_back(t.s.back() + segment_length_between(s, t.u.back(), u));
       t.u.push_back(u);
+      t.v.push_back(glm::length(derivative(s, u)));
     }
     segment_start_[s] = total_length_;
     total_length_ += t.s.back();
+    // Where u(s) is smooth, the Hermite guess is within a millionth of a unit of the true
+    // point at the quarter points; there the inversion skips Newton.
+    t.smooth.assign(t.u.size() - 1, 0);
+    for (std::size_t k = 0; k + 1 < t.u.size(); ++k) {
+      const double span = t.s[k + 1] - t.s[k];
+      bool ok = t.v[k] > 0.0 && t.v[k + 1] > 0.0 && span > 0.0;
+      for (double f : {0.25, 0.5, 0.75}) {
+        if (!ok) break;
+        const double target = f * span;
+        const double guess = hermite_guess(t, k, target);
+        ok = std::abs(gauss_length(s, t.u[k], guess) - target) <= 1e-7 * (1.0 + span);
+      }
+      t.smooth[k] = ok;
+    }
   }
 }
 
@@ -96,26 +120,37 @@ Vec2 Curve::derivative(std::size_t segment, double u) const {
   return c[1] + u * (2.0 * c[2] + u * 3.0 * c[3]);
 }
 
+double Curve::gauss_length(std::size_t segment, double u0, double u1) const {
+  const double h = 0.5 * (u1 - u0), m = 0.5 * (u0 + u1);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < kGaussNodes.size(); ++k) {
+    sum += kGaussWeights[k] * glm::length(derivative(segment, m + h * kGaussNodes[k]));
+  }
+  return sum * h;
+}
+
 double Curve::segment_length_between(std::size_t segment, double u0, double u1) const {
-  auto gauss = [&](double a, double b) {
-    const double h = 0.5 * (b - a), m = 0.5 * (a + b);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < kGaussNodes.size(); ++k) {
-      sum += kGaussWeights[k] * glm::length(derivative(segment, m + h * kGaussNodes[k]));
-    }
-    return sum * h;
-  };
   // Adaptive: split until halves agree with the whole (cusps make the speed non-smooth).
   auto adapt = [&](auto&& self, double a, double b, double whole, int depth) -> double {
     const double m = 0.5 * (a + b);
-    const double left = gauss(a, m), right = gauss(m, b);
+    const double left = gauss_length(segment, a, m), right = gauss_length(segment, m, b);
     if (depth >= kMaxDepth || std::abs(left + right - whole) <= kLengthTolerance * (1.0 + whole)) {
       return left + right;
     }
     return self(self, a, m, left, depth + 1) + self(self, m, b, right, depth + 1);
   };
   if (u1 <= u0) return 0.0;
-  return adapt(adapt, u0, u1, gauss(u0, u1), 0);
+  return adapt(adapt, u0, u1, gauss_length(segment, u0, u1), 0);
+}
+
+double Curve::hermite_guess(const LengthTable& t, std::size_t k, double target) const {
+  const double span = t.s[k + 1] - t.s[k], du = t.u[k + 1] - t.u[k];
+  const double x = span > 0.0 ? target / span : 0.0;
+  if (!(t.v[k] > 0.0 && t.v[k + 1] > 0.0)) return t.u[k] + du * x;
+  const double m0 = span / (t.v[k] * du), m1 = span / (t.v[k + 1] * du);
+  const double x2 = x * x, x3 = x2 * x;
+  const double y = (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) + (x3 - x2) * m1;
+  return t.u[k] + du * std::clamp(y, 0.0, 1.0);
 }
 
 std::pair<std::size_t, double> Curve::locate(double s) const {
@@ -132,10 +167,14 @@ std::pair<std::size_t, double> Curve::locate(double s) const {
   const double target = local - t.s[k];
   const double span = t.s[k + 1] - t.s[k];
   if (span <= 0.0) return {seg, lo};
-  // Newton on the arc length from the table node, safeguarded by bisection.
-  double u = lo + (hi - lo) * (target / span);
+  // First guess: u(s) as a cubic Hermite between the nodes (du/ds = 1 / speed there), which
+  // is enough where the table found it so; elsewhere Newton on the arc length from the node,
+  // safeguarded by bisection. Within one table interval a single five-point rule is
+  // accurate (the table itself is adaptive).
+  double u = hermite_guess(t, k, target);
+  if (t.smooth[k]) return {seg, u};
   for (int iter = 0; iter < 50; ++iter) {
-    const double f = segment_length_between(seg, t.u[k], u) - target;
+    const double f = gauss_length(seg, t.u[k], u) - target;
     if (std::abs(f) <= 1e-12 * (1.0 + total_length_)) break;
     if (f > 0)
       hi = u;

@@ -25,6 +25,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 namespace flourish {
 namespace {
@@ -102,6 +103,48 @@ void edt_1d(const float* f, float* d, int n, std::vector<int>& v, std::vector<fl
     const int r = v[static_cast<std::size_t>(k)];
     d[q] = static_cast<float>(q - r) * static_cast<float>(q - r) + f[r];
   }
+}
+
+// Growth bounds: the disc of radius r + k about a + n r (unit n) is clear of a point q for
+// every r up to the returned value (|a - q|^2 - k^2 >= 2 r (k - (a - q).n)), negative if not
+// even r = 0 is, infinite if no r ever reaches it.
+// Within rounding of touching is touching.
+double touch_slack(double k) { return 1e-10 * (1.0 + k); }
+
+double point_growth(Vec2 a, Vec2 n, Vec2 q, double k) {
+  const Vec2 d = a - q;
+  if (glm::length(d) < k - touch_slack(k)) return -1.0;
+  const double room = std::max(0.0, glm::dot(d, d) - k * k);
+  const double closing = k - glm::dot(d, n);
+  // Not approaching (q stays on or outside every disc, as the curve's own foot does).
+  if (closing <= touch_slack(k)) return kInf;
+  return room / (2.0 * closing);
+}
+
+// The same for segment p0-p1 inflated by k: first contact is at an end, or tangent to the
+// segment's line at an inner point.
+double segment_growth(Vec2 a, Vec2 n, Vec2 p0, Vec2 p1, double k) {
+  if (segment_distance(a, p0, p1) < k - touch_slack(k)) return -1.0;
+  double best = std::min(point_growth(a, n, p0, k), point_growth(a, n, p1, k));
+  const Vec2 e = p1 - p0;
+  const double len = glm::length(e);
+  if (len == 0.0) return best;
+  Vec2 m{-e.y / len, e.x / len};  // unit normal, turned toward a
+  double side = glm::dot(m, a - p0);
+  if (side < 0.0) {
+    m = -m;
+    side = -side;
+  }
+  const double closing = 1.0 - glm::dot(m, n);
+  const double room = side - k;
+  // Parallel (or moving away): the line is never reached; within rounding of touching at
+  // r = 0 (the disc growing along the segment's own normal) counts as parallel too.
+  if (closing <= 1e-12 || room < 0.0) return best;
+  const double r = room / closing;
+  if (r >= best) return best;
+  const Vec2 touch = a + n * r - m * (r + k);
+  const double t = glm::dot(touch - p0, e) / (len * len);
+  return (t >= 0.0 && t <= 1.0) ? r : best;
 }
 
 }  // namespace
@@ -264,6 +307,77 @@ struct OccupancyGrid::Impl {
       }
       if (inside) out.push_back(k);
     }
+  }
+
+  double growth(Vec2 a, Vec2 n, double gap, double limit, double floor) const {
+    // The canvas: four half-planes m.p >= d, with the disc's distance m.(a + n r) - d - (r + gap).
+    double best = limit;
+    auto half_plane = [&](Vec2 m, double d) {
+      const double room = glm::dot(m, a) - d - gap;
+      if (room < -touch_slack(gap + std::abs(d))) {
+        best = -1.0;
+        return;
+      }
+      const double closing = 1.0 - glm::dot(m, n);
+      if (closing > 0.0) best = std::min(best, std::max(0.0, room) / closing);
+    };
+    half_plane({1, 0}, 0.0);
+    half_plane({-1, 0}, -width);
+    half_plane({0, 1}, 0.0);
+    half_plane({0, -1}, -height);
+    if (best < 0.0) return -1.0;
+    const int bx = bucket_x(a.x), by = bucket_y(a.y);
+    thread_local std::vector<std::uint32_t> holding;
+    polygons_holding(a, bx, by, holding);
+    if (!holding.empty()) return -1.0;
+
+    // The latest circles first: along a curve they are the neighbours, and a tight bound
+    // early makes the region searched below small.
+    const std::size_t recent = std::min<std::size_t>(circles.size(), 8);
+    for (std::size_t i = circles.size() - recent; i < circles.size(); ++i) {
+      best = std::min(best, point_growth(a, n, circles[i].c, circles[i].r + gap));
+      if (best < floor) return std::min(best, floor - 1.0);
+    }
+    // Every disc up to `best` lies in the largest one: search the buckets it meets, and
+    // shrink the region as the bound falls.
+    auto disc = [&]() { return std::pair{a + n * best, best + gap}; };
+    auto [centre, radius] = disc();
+    const int x0 = bucket_x(centre.x - radius), x1 = bucket_x(centre.x + radius);
+    const int y0 = bucket_y(centre.y - radius), y1 = bucket_y(centre.y + radius);
+    for (int j = y0; j <= y1; ++j) {
+      for (int i = x0; i <= x1; ++i) {
+        std::tie(centre, radius) = disc();
+        const double dx = std::max({i * bucket - centre.x, centre.x - (i + 1) * bucket, 0.0});
+        const double dy = std::max({j * bucket - centre.y, centre.y - (j + 1) * bucket, 0.0});
+        if (dx * dx + dy * dy > radius * radius) continue;
+        for (std::uint32_t e : buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                                       static_cast<std::size_t>(i)]) {
+          if ((e & 1u) != 0) {
+            const Circle& c = circles[e >> 1];
+            best = std::min(best, point_growth(a, n, c.c, c.r + gap));
+          } else {
+            const Run& run = runs[e >> 1];
+            if (segment_growth(a, n, run.a, run.b, run.bound + gap) >= best) continue;
+            for (std::uint32_t v = run.first; v < run.last && best >= 0.0; ++v) {
+              best = std::min(best,
+                              segment_growth(a, n, points[v], points[v + 1], run.half_width + gap));
+            }
+          }
+          if (best < floor) return std::min(best, floor - 1.0);
+        }
+      }
+    }
+    if (raster) {
+      // No closed form for the raster: come down from above by half the violation, which
+      // can never pass a radius that fits (clearance is 1-Lipschitz and the discs nest).
+      for (int iter = 0; iter < 200 && best >= 0.0; ++iter) {
+        const double violation = best + gap - raster_clearance(a + n * best);
+        if (violation <= 0.0) break;
+        best -= std::max(0.5 * violation, 1.0 / 64.0);
+      }
+      if (best < 0.0) return -1.0;
+    }
+    return best;
   }
 
   double query(Vec2 p, double limit, unsigned kinds) const {
@@ -533,6 +647,10 @@ double OccupancyGrid::clearance(Vec2 p, double limit) const {
 }
 bool OccupancyGrid::is_free(Vec2 center, double radius) const {
   return impl_->query(center, radius, kAllObstacles) >= radius;
+}
+double OccupancyGrid::growth_limit(Vec2 base, Vec2 direction, double gap, double limit,
+                                   double floor) const {
+  return impl_->growth(base, direction, gap, limit, floor);
 }
 double OccupancyGrid::clearance_of(unsigned kinds, Vec2 p, double limit) const {
   return impl_->query(p, limit, kinds);

@@ -63,7 +63,7 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
   for (std::size_t i = 1; i < m; ++i) min_gap = std::min(min_gap, arcs[i] - arcs[i - 1]);
   if (closed && m > 0) min_gap = std::min(min_gap, length - arcs[m - 1]);
   // Chords are never longer than their arcs; the margin covers arc-length rounding.
-  const double spacing = options.max_polyline_spacing * (1.0 - 1e-7);
+  const double spacing = options.max_polyline_spacing * (1.0 - 1e-6);
   const double half = std::min(0.5 * spacing, 0.25 * min_gap);
 
   // Break positions of the polyline: a short segment centred on each foot, uniform fill
@@ -125,7 +125,7 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
     } else {
       chord = curve.tangent_at_length(0.0);
     }
-    s.tangent = unit_or(chord, curve.tangent_at_length(arcs[i]));
+    s.tangent = glm::length(chord) > 0.0 ? glm::normalize(chord) : curve.tangent_at_length(arcs[i]);
     s.normal = left_normal(s.tangent);
     if (foot_segment[i] >= 0) {
       const auto k = static_cast<std::size_t>(foot_segment[i]);

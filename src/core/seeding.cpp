@@ -1,11 +1,12 @@
 // Seeding along the curve (thesis 5.2.3).
 //
-// The thesis starts each proxy at the largest radius and shrinks it one pixel at a time
-// until it no longer intersects anything. Here the clearance is 1-Lipschitz: while a
-// hugging proxy shrinks by d its centre moves by d, so its violation (radius + gap minus
-// clearance) falls by at most 2d, and a jump of half the violation can never pass over a
-// radius that fits. The search therefore finds the first fitting radius from the top, as
-// the pixel search does, in a handful of queries instead of one per pixel.
+// The thesis starts each proxy at the largest radius and shrinks it one pixel at a time,
+// moving it toward the curve, until it no longer intersects anything. The discs it tries
+// all touch the curve at the same point and each holds the smaller ones, so the radii that
+// fit are an interval from zero and the pixel search stops at its end. flourish asks the
+// grid for that end directly (OccupancyGrid::growth_limit, exact for analytic obstacles),
+// confirms it with one clearance query, and falls back to jumps of half the violation
+// (safe, since clearance is 1-Lipschitz) if rounding or the raster disagree.
 #include <cmath>
 
 #include "flourish/layout.hpp"
@@ -65,25 +66,26 @@ std::vector<Proxy> seed_along_curves(const LayoutInput& input,
       proxy.foot = s.foot;
       bool placed = false;
       if (input.seeding.hug_curve) {
-        double r = max_r;
-        bool tried_min = false;
-        for (int iter = 0; iter < kMaxIterations; ++iter) {
-          const Vec2 c = s.foot + n * (r + hw + gap);
-          const double violation = r + gap - grid.clearance(c, r + gap);
-          if (violation <= tol) {
-            proxy.center = c;
-            proxy.radius = r;
-            proxy.tangent = true;
-            placed = true;
-            break;
+        // The hugging discs are nested, so the radius that fits is an interval from zero:
+        // the grid says exactly where it ends.
+        const Vec2 base = s.foot + n * (hw + gap);
+        double r = grid.growth_limit(base, n, gap, max_r, min_r - tol);
+        if (r >= min_r - tol) {
+          r = std::max(r, min_r);
+          // Confirm with a plain clearance query, and come down by safe jumps if rounding
+          // (or the raster) disagrees.
+          for (int iter = 0; iter < kMaxIterations && r >= min_r; ++iter) {
+            const Vec2 c = base + n * r;
+            const double violation = r + gap - grid.clearance(c, r + gap);
+            if (violation <= tol) {
+              proxy.center = c;
+              proxy.radius = r;
+              proxy.tangent = true;
+              placed = true;
+              break;
+            }
+            r -= std::max(0.5 * violation, kMinStep);
           }
-          double next = r - std::max(0.5 * violation, kMinStep);
-          if (next < min_r) {
-            if (tried_min || r <= min_r) break;
-            next = min_r;
-            tried_min = true;
-          }
-          r = next;
         }
       } else {
         const Vec2 c = s.foot + n * (max_r + hw + gap);
