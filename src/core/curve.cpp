@@ -93,15 +93,14 @@ Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
     }
     segment_start_[s] = total_length_;
     total_length_ += t.s.back();
-    // Where u(s) is smooth, the Hermite guess is within a millionth of a unit of the true
-    // point at the quarter points; there the inversion skips Newton.
+    // Where u(s) is smooth, the Hermite guess is within a ten-millionth of the interval at
+    // its middle (where a cubic's error peaks); there the inversion skips Newton.
     t.smooth.assign(t.u.size() - 1, 0);
     for (std::size_t k = 0; k + 1 < t.u.size(); ++k) {
       const double span = t.s[k + 1] - t.s[k];
       bool ok = t.v[k] > 0.0 && t.v[k + 1] > 0.0 && span > 0.0;
-      for (double f : {0.25, 0.5, 0.75}) {
-        if (!ok) break;
-        const double target = f * span;
+      if (ok) {
+        const double target = 0.5 * span;
         const double guess = hermite_guess(t, k, target);
         ok = std::abs(gauss_length(s, t.u[k], guess) - target) <= 1e-7 * (1.0 + span);
       }

@@ -68,16 +68,12 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
 
   // Break positions of the polyline: a short segment centred on each foot, uniform fill
   // (at most max_polyline_spacing apart) between them.
-  struct Piece {
-    double from, to;
-    bool foot;
-  };
+  // Feet in order along the curve: the samples' own order, except that a closed curve's
+  // first foot lies across the wrap, after all the others.
   std::vector<std::pair<double, std::size_t>> foot_order;  // (position, sample)
-  for (std::size_t i = 0; i < m; ++i) {
-    if (!closed && i == 0) continue;
-    foot_order.emplace_back(feet[i], i);
-  }
-  std::sort(foot_order.begin(), foot_order.end());
+  foot_order.reserve(m);
+  for (std::size_t i = 1; i < m; ++i) foot_order.emplace_back(feet[i], i);
+  if (closed && m > 0) foot_order.emplace_back(feet[0], 0);
   const double start =
       closed ? (foot_order.empty() ? 0.0 : foot_order.back().first + half - length) : 0.0;
   const double end = closed ? start + length : length;
