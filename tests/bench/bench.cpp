@@ -7,15 +7,16 @@
 //                  flourish's sampling alone and its grid and seeding alone, to show the split
 //   scatter/*      10,000 seeds on the same scene: flourish's scatter and blue noise, and the
 //                  reference's scatter
-//   fill/*         flourish's dense fill asked for 1k, 10k and 100k proxies, radius 1 to 3 on
-//                  the same canvas and curve (the counter `proxies` says how many it placed:
-//                  radius 1 to 8 saturates the canvas at about 64k)
+//   fill/*         flourish's dense fill asked for 1k, 10k and 100k proxies on the same canvas
+//                  and curve, radius 2 to 3 and (a lattice four times as fine) 1 to 3; the
+//                  counter `proxies` says how many it placed
 //   clearance/*    one OccupancyGrid::clearance(p, 40) query among 10 to 1M circles on a
 //                  20000 x 20000 canvas (20-unit buckets), building the grid excluded
 //
 // When the output goes to the console, a table of speedups (reference time / flourish time)
 // follows the results.
 #include <benchmark/benchmark.h>
+#include <tuple>
 #include <unistd.h>
 
 #include <algorithm>
@@ -172,10 +173,10 @@ void scatter_reference(benchmark::State& state) {
   set_counters(state, n);
 }
 
-void fill_flourish(benchmark::State& state) {
+void fill_flourish(benchmark::State& state, double min_radius, double max_radius) {
   flourish::LayoutInput in = scene(flourish::SeedingMode::fill);
-  in.min_radius = 1.0;
-  in.max_radius = 3.0;
+  in.min_radius = min_radius;
+  in.max_radius = max_radius;
   in.seeding.scatter_count = static_cast<int>(state.range(0));
   std::size_t n = 0;
   for (auto _ : state) {
@@ -295,12 +296,17 @@ void register_benchmarks() {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("scatter/reference/seeds:10000", scatter_reference)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("fill/flourish", fill_flourish)
-      ->ArgName("proxies")
-      ->Arg(1000)
-      ->Arg(10000)
-      ->Arg(100000)
-      ->Unit(benchmark::kMillisecond);
+  // Candidates are half the minimum radius apart: 2048 x 2048 of them at radius 2 (the
+  // headline case), 4096 x 4096 at radius 1.
+  for (auto [lo, hi, name] : {std::tuple{2.0, 3.0, "fill/flourish/radius:2-3"},
+                              std::tuple{1.0, 3.0, "fill/flourish/radius:1-3"}}) {
+    benchmark::RegisterBenchmark(name, fill_flourish, lo, hi)
+        ->ArgName("proxies")
+        ->Arg(1000)
+        ->Arg(10000)
+        ->Arg(100000)
+        ->Unit(benchmark::kMillisecond);
+  }
   benchmark::RegisterBenchmark("clearance", clearance_query)
       ->ArgName("circles")
       ->Arg(10)
