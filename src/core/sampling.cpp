@@ -104,11 +104,11 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
   if (closed) out.polyline.back() = out.polyline.front();
 
   // Samples.
-  out.samples.resize(m);
   std::vector<Vec2> points(m);
   for (std::size_t i = 0; i < m; ++i) points[i] = curve.point_at_length(arcs[i]);
+  out.samples.reserve(m);
   for (std::size_t i = 0; i < m; ++i) {
-    Sample& s = out.samples[i];
+    Sample& s = out.samples.emplace_back();
     s.point = points[i];
     s.arc = arcs[i];
     Vec2 chord;

@@ -56,6 +56,9 @@ std::vector<Proxy> seed_along_curves(const LayoutInput& input,
   const double gap = input.seeding.gap;
   const double tol = detail::touch_tolerance(std::max({input.width, input.height, max_r}));
   std::vector<Proxy> proxies;
+  std::size_t samples = 0;
+  for (const SampledCurve& s : sampled) samples += s.samples.size();
+  proxies.reserve(samples);
   for (std::size_t ci = 0; ci < input.curves.size(); ++ci) {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     for (const Sample& s : sampled[ci].samples) {
