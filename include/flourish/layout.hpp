@@ -83,8 +83,7 @@ struct Totals {
 
 struct Layout {
   std::vector<Proxy> proxies;
-  std::vector<std::vector<Vec2>> curve_polylines;  // obstacle polylines, per curve
-  std::vector<SampledCurve> sampled;               // samples (with sides), per curve
+  std::vector<SampledCurve> sampled;  // per curve: samples (with sides), obstacle polyline
   Totals totals;
   std::vector<std::string> warnings;
 };

@@ -23,7 +23,6 @@ double upright_angle(Vec2 up) {
 Layout layout(const LayoutInput& input) {
   Layout out;
   out.sampled = sample_curves(input);
-  for (const SampledCurve& s : out.sampled) out.curve_polylines.push_back(s.polyline);
   OccupancyGrid grid = make_grid(input, out.sampled);
 
   if (input.seeding.mode == SeedingMode::curve) {

@@ -352,15 +352,23 @@ struct OccupancyGrid::Impl {
         if (dx * dx + dy * dy > radius * radius) continue;
         for (std::uint32_t e : buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
                                        static_cast<std::size_t>(i)]) {
+          // Only what meets the largest disc still possible can lower the bound; a
+          // distance test tells that more cheaply than the bound itself.
           if ((e & 1u) != 0) {
             const Circle& c = circles[e >> 1];
+            if (glm::length(c.c - centre) - c.r >= radius) continue;
             best = std::min(best, point_growth(a, n, c.c, c.r + gap));
+            std::tie(centre, radius) = disc();
           } else {
             const Run& run = runs[e >> 1];
-            if (segment_growth(a, n, run.a, run.b, run.bound + gap) >= best) continue;
-            for (std::uint32_t v = run.first; v < run.last && best >= 0.0; ++v) {
+            if (segment_distance(centre, run.a, run.b) - run.bound >= radius) continue;
+            for (std::uint32_t v = run.first; v < run.last && best >= floor; ++v) {
+              if (segment_distance(centre, points[v], points[v + 1]) - run.half_width >= radius) {
+                continue;
+              }
               best = std::min(best,
                               segment_growth(a, n, points[v], points[v + 1], run.half_width + gap));
+              std::tie(centre, radius) = disc();
             }
           }
           if (best < floor) return std::min(best, floor - 1.0);

@@ -61,8 +61,7 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
   std::vector<Json> curves;
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     Json c;
-    c["polyline"] =
-        i < layout.curve_polylines.size() ? points(layout.curve_polylines[i]) : Json::array();
+    c["polyline"] = i < layout.sampled.size() ? points(layout.sampled[i].polyline) : Json::array();
     c["half_width"] = input.curves[i].half_width;
     c["obstacle"] = input.curves[i].obstacle;
     curves.push_back(std::move(c));

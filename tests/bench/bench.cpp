@@ -16,7 +16,6 @@
 // When the output goes to the console, a table of speedups (reference time / flourish time)
 // follows the results.
 #include <benchmark/benchmark.h>
-#include <tuple>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,6 +26,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "flourish/layout.hpp"

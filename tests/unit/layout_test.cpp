@@ -93,7 +93,7 @@ TEST(Seeding, HiddenCurvesAreNotObstacles) {
   both.curves.push_back({.shape = {.points = {{200, 10}, {200, 190}}}, .half_width = 1.5});
   const Layout lb = layout(both);
   for (const Proxy& p : lb.proxies) {
-    EXPECT_GE(testing::polyline_distance(p.center, lb.curve_polylines[1]), p.radius + 1.5 - 1e-9);
+    EXPECT_GE(testing::polyline_distance(p.center, lb.sampled[1].polyline), p.radius + 1.5 - 1e-9);
   }
 }
 

@@ -110,7 +110,7 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
       // No crossing of a curve stroke that is an obstacle.
       for (std::size_t c = 0; c < in.curves.size(); ++c) {
         if (!in.curves[c].obstacle) continue;
-        ASSERT_GE(polyline_distance(p.center, l.curve_polylines[c]) - in.curves[c].half_width,
+        ASSERT_GE(polyline_distance(p.center, l.sampled[c].polyline) - in.curves[c].half_width,
                   p.radius + gap - tol)
             << "proxy " << i << " crosses curve " << c;
       }
