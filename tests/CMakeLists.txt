@@ -6,7 +6,8 @@ include(GoogleTest)
 file(GLOB FLOURISH_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
 if(FLOURISH_REFERENCE_SOURCES)
   add_library(flourish_reference STATIC ${FLOURISH_REFERENCE_SOURCES})
-  target_include_directories(flourish_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  target_include_directories(flourish_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference
+                                                       ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(flourish_reference PUBLIC flourish_core)
 endif()
 

@@ -214,21 +214,8 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
     for (const auto& ring : rings) chains.push_back({ring, 0.0});
   }
   constexpr std::size_t kChunk = 16;
-  double band = 0.0;  // candidate-segment distance evaluations an eager pass would take
-  for (const Chain& chain : chains) {
-    for (std::size_t s = 0; s + 1 < chain.points.size(); s += kChunk) {
-      const std::size_t e = std::min(chain.points.size() - 1, s + kChunk);
-      Vec2 lo = chain.points[s], hi = lo;
-      for (std::size_t v = s; v <= e; ++v) {
-        lo = glm::min(lo, chain.points[v]);
-        hi = glm::max(hi, chain.points[v]);
-      }
-      const double pad = 2.0 * (cap + chain.half_width);
-      band += (hi.x - lo.x + pad) * (hi.y - lo.y + pad) / (hx * hy) * static_cast<double>(e - s);
-    }
-  }
-  if (band <= 8.0 * static_cast<double>(nx * ny)) {
-    std::fill(measured.begin(), measured.end(), 1);
+  // Calls visit(chain, first, last, lo, hi) for runs of kChunk segments with their boxes.
+  auto for_each_chunk = [&](auto&& visit) {
     for (const Chain& chain : chains) {
       for (std::size_t s = 0; s + 1 < chain.points.size(); s += kChunk) {
         const std::size_t e = std::min(chain.points.size() - 1, s + kChunk);
@@ -237,27 +224,38 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
           lo = glm::min(lo, chain.points[v]);
           hi = glm::max(hi, chain.points[v]);
         }
-        const double pad = cap + chain.half_width;
-        const auto i0 = static_cast<std::size_t>(
-            std::clamp(std::floor((lo.x - pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
-        const auto i1 = static_cast<std::size_t>(
-            std::clamp(std::ceil((hi.x + pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
-        const auto j0 = static_cast<std::size_t>(
-            std::clamp(std::floor((lo.y - pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
-        const auto j1 = static_cast<std::size_t>(
-            std::clamp(std::ceil((hi.y + pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
-        for (std::size_t b = j0; b <= j1; ++b) {
-          for (std::size_t a = i0; a <= i1; ++a) {
-            const Vec2 q = point(a, b);
-            double d = std::numeric_limits<double>::infinity();
-            for (std::size_t v = s; v < e; ++v)
-              d = std::min(d, segment_distance(q, chain.points[v], chain.points[v + 1]));
-            float& value = tree.at(a, b);
-            value = std::min(value, static_cast<float>(d - chain.half_width));
-          }
-        }
+        visit(chain, s, e, lo, hi);
       }
     }
+  };
+  double band = 0.0;  // candidate-segment distance evaluations an eager pass would take
+  for_each_chunk([&](const Chain& chain, std::size_t s, std::size_t e, Vec2 lo, Vec2 hi) {
+    const double pad = 2.0 * (cap + chain.half_width);
+    band += (hi.x - lo.x + pad) * (hi.y - lo.y + pad) / (hx * hy) * static_cast<double>(e - s);
+  });
+  if (band <= 8.0 * static_cast<double>(nx * ny)) {
+    std::fill(measured.begin(), measured.end(), 1);
+    for_each_chunk([&](const Chain& chain, std::size_t s, std::size_t e, Vec2 lo, Vec2 hi) {
+      const double pad = cap + chain.half_width;
+      const auto i0 = static_cast<std::size_t>(
+          std::clamp(std::floor((lo.x - pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
+      const auto i1 = static_cast<std::size_t>(
+          std::clamp(std::ceil((hi.x + pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
+      const auto j0 = static_cast<std::size_t>(
+          std::clamp(std::floor((lo.y - pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
+      const auto j1 = static_cast<std::size_t>(
+          std::clamp(std::ceil((hi.y + pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
+      for (std::size_t b = j0; b <= j1; ++b) {
+        for (std::size_t a = i0; a <= i1; ++a) {
+          const Vec2 q = point(a, b);
+          double d = std::numeric_limits<double>::infinity();
+          for (std::size_t v = s; v < e; ++v)
+            d = std::min(d, segment_distance(q, chain.points[v], chain.points[v + 1]));
+          float& value = tree.at(a, b);
+          value = std::min(value, static_cast<float>(d - chain.half_width));
+        }
+      }
+    });
     // Polygon insides (even-odd), row by row.
     std::vector<double> xs;
     for (const auto& ring : rings) {

@@ -31,28 +31,14 @@
 
 #include "flourish/layout.hpp"
 #include "flourish/occupancy.hpp"
+#include "splitmix.hpp"
 #include "thesis_reference.hpp"
 
 namespace {
 
 using flourish::Vec2;
 
-class BenchRandom {
- public:
-  explicit BenchRandom(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53);
-  }
-
- private:
-  std::uint64_t state_;
-};
+using BenchRandom = flourish::testing::SplitMix;
 
 constexpr double kCanvas = 2048.0;
 

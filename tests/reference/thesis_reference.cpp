@@ -8,6 +8,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "splitmix.hpp"
+
 namespace flourish::reference {
 namespace {
 
@@ -19,25 +21,8 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return std::hypot(p.x - (a.x + t * ab.x), p.y - (a.y + t * ab.y));
 }
 
-// splitmix64: the reference's own generator; it need not match flourish's.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  // Uniform integer in [0, n).
-  int below(int n) {
-    const double u = static_cast<double>(next() >> 11) * 0x1.0p-53;
-    return std::min(n - 1, static_cast<int>(u * n));
-  }
-
- private:
-  std::uint64_t state_;
-};
+// The reference's own generator; it need not match flourish's.
+using Random = testing::SplitMix;
 
 constexpr int kScatterRetries = 50;  // thesis: fifty chances per seed
 

@@ -14,30 +14,13 @@
 #include <vector>
 
 #include "flourish/layout.hpp"
+#include "splitmix.hpp"
 #include "thesis_reference.hpp"
 
 namespace flourish {
 namespace {
 
-class TestRandom {
- public:
-  explicit TestRandom(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53);
-  }
-  int integer(int lo, int hi) {  // [lo, hi]
-    return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-
- private:
-  std::uint64_t state_;
-};
+using TestRandom = testing::SplitMix;
 
 // A random star-shaped polygon around a random centre.
 std::vector<Vec2> random_polygon(TestRandom& rng) {
