@@ -244,12 +244,12 @@ std::string layout_summary(const SceneLayout& r) {
          ", right " + fixed(t.before_right) + ")" + (t.balanced ? "" : ", not fully balanced") +
          "\n";
   }
-  s += "motifs:";
+  s += "proxies per motif:";
   for (std::size_t i = 0; i < r.motifs.size(); ++i) {
     const MotifEntry& m = r.motifs[i];
-    std::string label = m.file.empty() ? "(no file)" : fs::path(m.file).filename().string();
-    s += (i == 0 ? " " : ", ") + std::to_string(i) + " " + label + " " +
-         std::to_string(per_motif[i]);
+    std::string label = m.file.empty() ? "#" + std::to_string(i) + " (no file)"
+                                       : fs::path(m.file).filename().string();
+    s += (i == 0 ? " " : ", ") + label + " " + std::to_string(per_motif[i]);
   }
   if (r.motifs.empty()) s += " none";
   if (unmapped > 0) s += "; " + std::to_string(unmapped) + " without a motif";

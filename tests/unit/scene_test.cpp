@@ -714,7 +714,7 @@ TEST(LayOutScene, DefaultSceneLaysOutWithinItsRanges) {
   EXPECT_NE(summary.find("default scene: " + std::to_string(r.layout.proxies.size()) + " proxies"),
             std::string::npos)
       << summary;
-  EXPECT_NE(summary.find("motifs: 0 (no file) " + std::to_string(r.layout.proxies.size())),
+  EXPECT_NE(summary.find("proxies per motif: #0 (no file) " + std::to_string(r.layout.proxies.size())),
             std::string::npos)
       << summary;
 }
