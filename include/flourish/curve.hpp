@@ -20,13 +20,18 @@ struct CurveShape {
   bool closed = false;
 };
 
+// The control points a Curve is built from: consecutive points closer than a billionth of
+// the points' extent (at least 1e-9 units) merged, and on a closed curve a last point equal
+// to the first dropped. A curve needs two of them (three if closed).
+std::vector<Vec2> usable_points(const std::vector<Vec2>& points, bool closed);
+
 // The weights of p[i-1], p[i], p[i+1], p[i+2] at u in [0, 1] for the thesis's
 // tension matrix: [1 u u^2 u^3] * M(tau).
 std::array<double, 4> catmull_rom_basis(double tension, double u);
 
 // A Catmull-Rom spline with its arc length tabulated, so that points can be found by
-// arc length to well under 0.1 % of the length. Consecutive duplicate control points are
-// merged. Precondition: at least two distinct points (three for a closed curve).
+// arc length to well under 0.1 % of the length. Precondition: usable_points() gives at least
+// two points (three for a closed curve).
 class Curve {
  public:
   explicit Curve(const CurveShape& shape);

@@ -56,7 +56,9 @@ class OccupancyGrid {
   // outside the canvas. Exact for analytic obstacles (to rounding).
   double clearance(Vec2 p) const;
   // The same, but only looks as far as `limit`: the answer is exact when it is below
-  // `limit`, and otherwise some value >= limit. This is what makes queries local.
+  // `limit`, and otherwise some value >= limit. Deep inside a polygon (farther than `limit`
+  // from its edges) it is negative but may be nearer zero than the truth. This is what makes
+  // queries local.
   double clearance(Vec2 p, double limit) const;
   // Whether a circle fits without overlapping anything: clearance(center) >= radius.
   bool is_free(Vec2 center, double radius) const;

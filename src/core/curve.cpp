@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace flourish {
@@ -46,11 +47,24 @@ std::array<double, 4> catmull_rom_basis(double t, double u) {
           t * u + (3.0 - 2.0 * t) * u2 + (t - 2.0) * u3, -t * u2 + t * u3};
 }
 
-Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
-  for (const Vec2& p : shape.points) {
-    if (points_.empty() || p != points_.back()) points_.push_back(p);
+std::vector<Vec2> usable_points(const std::vector<Vec2>& points, bool closed) {
+  std::vector<Vec2> out;
+  if (points.empty()) return out;
+  Vec2 lo = points.front(), hi = lo;
+  for (const Vec2& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
-  if (closed_ && points_.size() > 1 && points_.front() == points_.back()) points_.pop_back();
+  const double eps = 1e-9 * std::max(1.0, glm::length(hi - lo));
+  for (const Vec2& p : points) {
+    if (out.empty() || glm::length(p - out.back()) > eps) out.push_back(p);
+  }
+  if (closed && out.size() > 1 && glm::length(out.front() - out.back()) <= eps) out.pop_back();
+  return out;
+}
+
+Curve::Curve(const CurveShape& shape)
+    : points_(usable_points(shape.points, shape.closed)), closed_(shape.closed) {
   assert(points_.size() >= (closed_ ? 3u : 2u));
 
   const std::size_t n = points_.size();

@@ -215,15 +215,45 @@ struct OccupancyGrid::Impl {
     }
   }
 
-  void add_runs(std::span<const Vec2> pts, double half_width, std::int32_t polygon) {
+  // Calls visit(i, j) for the buckets that segment a-b inflated by `pad` may meet: those of
+  // boxes around points at most half a bucket apart, so a long edge costs only where it
+  // passes. A bucket may be visited more than once.
+  template <class Visit>
+  void for_each_bucket_along(Vec2 a, Vec2 b, double pad, Visit&& visit) const {
+    const double len = glm::length(b - a);
+    const auto steps = static_cast<std::size_t>(std::ceil(len / (0.5 * bucket)));
+    const double reach = pad + 0.25 * bucket;
+    for (std::size_t k = 0; k <= steps; ++k) {
+      const Vec2 q =
+          steps == 0 ? a : a + (b - a) * (static_cast<double>(k) / static_cast<double>(steps));
+      const Vec2 lo = q - reach, hi = q + reach;
+      if (hi.x < 0.0 || hi.y < 0.0 || lo.x > width || lo.y > height) continue;
+      for (int j = bucket_y(lo.y); j <= bucket_y(hi.y); ++j) {
+        for (int i = bucket_x(lo.x); i <= bucket_x(hi.x); ++i) visit(i, j);
+      }
+    }
+  }
+
+  void insert_along(Vec2 a, Vec2 b, double pad, std::uint32_t entry) {
+    for_each_bucket_along(a, b, pad, [&](int i, int j) {
+      auto& list = buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                           static_cast<std::size_t>(i)];
+      if (list.empty() || list.back() != entry) list.push_back(entry);
+    });
+  }
+
+  // Runs of up to `run_length` segments; a run is listed in a bucket when any of its
+  // segments (inflated by the half-width) may meet it.
+  void add_runs(std::span<const Vec2> pts, double half_width, std::int32_t polygon,
+                std::size_t run_length) {
     if (pts.size() < 2) return;
     const auto base = static_cast<std::uint32_t>(points.size());
     points.insert(points.end(), pts.begin(), pts.end());
     const std::size_t segs = pts.size() - 1;
-    for (std::size_t s = 0; s < segs; s += kRunLength) {
+    for (std::size_t s = 0; s < segs; s += run_length) {
       Run run;
       run.first = base + static_cast<std::uint32_t>(s);
-      run.last = base + static_cast<std::uint32_t>(std::min(segs, s + kRunLength));
+      run.last = base + static_cast<std::uint32_t>(std::min(segs, s + run_length));
       run.a = points[run.first];
       run.b = points[run.last];
       run.half_width = half_width;
@@ -238,7 +268,14 @@ struct OccupancyGrid::Impl {
       run.bound = dev + half_width;
       const auto id = static_cast<std::uint32_t>(runs.size());
       runs.push_back(run);
-      insert(lo - half_width, hi + half_width, id << 1);
+      const Vec2 extent = hi - lo + 2.0 * half_width;
+      if (extent.x <= 2.0 * bucket && extent.y <= 2.0 * bucket) {
+        insert(lo - half_width, hi + half_width, id << 1);  // small: its box is as good
+      } else {
+        for (std::uint32_t i = run.first; i < run.last; ++i) {
+          insert_along(points[i], points[i + 1], half_width, id << 1);
+        }
+      }
     }
   }
 
@@ -408,12 +445,14 @@ struct OccupancyGrid::Impl {
       }
       return -1;
     };
-    // How far the search must reach for the answer to be exact.
+    // How far the search must reach: to the nearest obstacle or the limit; inside a polygon,
+    // to its boundary, but never past the limit (the answer is negative either way, and a
+    // depth that is only a lower bound keeps every use safe).
     auto needed = [&]() {
       if (holding.empty()) return std::min(limit, best);
-      return *std::max_element(holding_dist.begin(), holding_dist.end());
+      return std::min(limit, *std::max_element(holding_dist.begin(), holding_dist.end()));
     };
-
+    double reach = 0.0;
     for (int ring = 0;; ++ring) {
       const int x0 = bx - ring, x1 = bx + ring, y0 = by - ring, y1 = by + ring;
       for (int j = std::max(0, y0); j <= std::min(ny - 1, y1); ++j) {
@@ -424,7 +463,7 @@ struct OccupancyGrid::Impl {
           const double dx = std::max({i * bucket - p.x, p.x - (i + 1) * bucket, 0.0});
           const double dy = std::max({j * bucket - p.y, p.y - (j + 1) * bucket, 0.0});
           const double need = needed();
-          if (dx * dx + dy * dy >= need * need && need >= 0.0) continue;
+          if (need >= 0.0 && dx * dx + dy * dy > need * need) continue;
           for (std::uint32_t e :
                buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
                        static_cast<std::size_t>(i)]) {
@@ -451,7 +490,9 @@ struct OccupancyGrid::Impl {
       if (y1 < ny - 1) reach = std::min(reach, (y1 + 1) * bucket - p.y);
       if (reach == kInf || reach >= needed()) break;
     }
-    for (double d : holding_dist) best = std::min(best, -d);
+    // Unseen edges are at least `limit` away (buckets beyond it were skipped, the square
+    // searched reaches at least that far), so the depth is at least min(seen, limit).
+    for (double d : holding_dist) best = std::min(best, -std::min(d, std::max(limit, 0.0)));
     return best;
   }
 };
@@ -468,7 +509,7 @@ void OccupancyGrid::add_polyline(std::span<const Vec2> points, double half_width
     add_circle(points[0], half_width);
     return;
   }
-  impl_->add_runs(points, half_width, -1);
+  impl_->add_runs(points, half_width, -1, kRunLength);
 }
 
 void OccupancyGrid::add_circle(Vec2 center, double radius) {
@@ -505,7 +546,7 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
   const std::vector<Vec2>& poly = m.polygons.back();
   std::vector<Vec2> ring(points.begin(), points.end());
   ring.push_back(points.front());
-  m.add_runs(ring, 0.0, static_cast<std::int32_t>(k));
+  m.add_runs(ring, 0.0, static_cast<std::int32_t>(k), 1);  // edges may be long: one a run
 
   const std::size_t nbuckets = m.buckets.size();
   const auto nx = static_cast<std::size_t>(m.nx);
@@ -522,40 +563,36 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
   const double eps = 1e-9 * m.bucket;
   for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
     const Vec2 a = ring[e], b = ring[e + 1];
-    const Vec2 lo = glm::min(a, b) - eps, hi = glm::max(a, b) + eps;
-    if (hi.x < 0.0 || hi.y < 0.0 || lo.x > m.width || lo.y > m.height) continue;
-    for (int j = m.bucket_y(lo.y); j <= m.bucket_y(hi.y); ++j) {
-      for (int i = m.bucket_x(lo.x); i <= m.bucket_x(hi.x); ++i) {
-        const std::size_t bi = static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i);
-        if (segment_distance(m.reference[bi], a, b) > eps) continue;
-        const Vec2 corner{i * m.bucket, j * m.bucket};
-        for (int attempt = 1;; ++attempt) {
-          // Walk a irrational-ish spiral inside the bucket until clear of every edge there.
-          const double t = attempt * 2.399963229728653;
-          const double rad = 0.05 + 0.4 * std::fmod(attempt * 0.618033988749895, 1.0);
-          const Vec2 q = corner + m.bucket * Vec2{0.5 + rad * std::cos(t), 0.5 + rad * std::sin(t)};
-          bool clear = true;
-          for (std::uint32_t entry : m.buckets[bi]) {
-            if ((entry & 1u) != 0 || m.runs[entry >> 1].polygon < 0) continue;
-            const auto& run = m.runs[entry >> 1];
-            for (std::uint32_t v = run.first; v < run.last && clear; ++v) {
-              clear = segment_distance(q, m.points[v], m.points[v + 1]) > eps;
-            }
-            if (!clear) break;
+    m.for_each_bucket_along(a, b, eps, [&](int i, int j) {
+      const std::size_t bi = static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i);
+      if (segment_distance(m.reference[bi], a, b) > eps) return;
+      const Vec2 corner{i * m.bucket, j * m.bucket};
+      for (int attempt = 1;; ++attempt) {
+        // Walk a irrational-ish spiral inside the bucket until clear of every edge there.
+        const double t = attempt * 2.399963229728653;
+        const double rad = 0.05 + 0.4 * std::fmod(attempt * 0.618033988749895, 1.0);
+        const Vec2 q = corner + m.bucket * Vec2{0.5 + rad * std::cos(t), 0.5 + rad * std::sin(t)};
+        bool clear = true;
+        for (std::uint32_t entry : m.buckets[bi]) {
+          if ((entry & 1u) != 0 || m.runs[entry >> 1].polygon < 0) continue;
+          const auto& run = m.runs[entry >> 1];
+          for (std::uint32_t v = run.first; v < run.last && clear; ++v) {
+            clear = segment_distance(q, m.points[v], m.points[v + 1]) > eps;
           }
-          if (clear || attempt > 64) {
-            m.reference[bi] = q;
-            break;
-          }
+          if (!clear) break;
         }
-        m.nudged[bi] = 1;
-        auto& list = m.centre_inside[bi];
-        list.clear();
-        for (std::uint32_t p = 0; p < k; ++p) {
-          if (ray_parity(m.reference[bi], m.polygons[p])) list.push_back(p);
+        if (clear || attempt > 64) {
+          m.reference[bi] = q;
+          break;
         }
       }
-    }
+      m.nudged[bi] = 1;
+      auto& list = m.centre_inside[bi];
+      list.clear();
+      for (std::uint32_t p = 0; p < k; ++p) {
+        if (ray_parity(m.reference[bi], m.polygons[p])) list.push_back(p);
+      }
+    });
   }
   // Parity of this polygon at each reference point: a sweep along each row's reference line
   // for the points still where they started, a ray of their own for the nudged ones.
@@ -572,11 +609,18 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
       rows[static_cast<std::size_t>(j)].push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
     }
   }
-  for (int j = 0; j < m.ny; ++j) {
+  // Outside the polygon's box every reference point is outside it.
+  Vec2 plo = poly.front(), phi = plo;
+  for (const Vec2& v : poly) {
+    plo = glm::min(plo, v);
+    phi = glm::max(phi, v);
+  }
+  const int i_lo = m.bucket_x(plo.x), i_hi = m.bucket_x(phi.x);
+  for (int j = m.bucket_y(plo.y); j <= m.bucket_y(phi.y); ++j) {
     auto& xs = rows[static_cast<std::size_t>(j)];
     std::sort(xs.begin(), xs.end());
     std::size_t next = 0;  // first crossing right of the reference point, moving right
-    for (int i = 0; i < m.nx; ++i) {
+    for (int i = i_lo; i <= i_hi; ++i) {
       const std::size_t bi = static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i);
       bool inside;
       if (m.nudged[bi]) {

@@ -35,8 +35,11 @@ std::vector<SampledCurve> sample_curves(const LayoutInput& input) {
 }
 
 OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled) {
-  const double bucket = std::max({input.max_radius / 2.0, input.min_radius * 4.0,
-                                  std::hypot(input.width, input.height) / 1024.0});
+  // Buckets near half the farthest a query looks (the largest radius plus the gap), never so
+  // small that tiny proxies crowd the index nor so many that an empty canvas costs memory.
+  const double bucket =
+      std::max({(input.max_radius + input.seeding.gap) / 2.0, input.min_radius * 4.0,
+                std::hypot(input.width, input.height) / 1024.0});
   OccupancyGrid grid(input.width, input.height, bucket);
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     if (input.curves[i].obstacle)

@@ -57,12 +57,6 @@ E read_choice(const JsonReader& reader, const Json& value, const std::string& po
 
 bool ends_with_json(std::string_view s) { return s.size() > 5 && s.ends_with(".json"); }
 
-std::size_t distinct_count(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(),
-            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  return std::unique(points.begin(), points.end()) - points.begin();
-}
-
 // A motif list, in a scene (motifs.list) or a style file (motifs).
 std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, const std::string& p) {
   constexpr std::size_t kMaxMotifs = 1000;
@@ -224,9 +218,11 @@ class SceneParser {
       if (auto col = JsonReader::member(*o, "color"))
         c.outline.color = r_.colour(*col, op + "/color");
     }
-    std::size_t distinct = distinct_count(c.points);
+    // The points a curve is actually built from (near-coincident neighbours merged).
+    const std::size_t distinct = usable_points(c.points, c.closed).size();
     if (distinct < 2) {
-      r_.fail(p + "/points", "all control points are the same point, so the curve has no length");
+      r_.fail(p + "/points",
+              "all control points are the same point (or nearly), so the curve has no length");
     }
     if (c.closed && distinct < 3) {
       r_.fail(p + "/points", "a closed curve needs at least 3 distinct control points, got " +

@@ -291,6 +291,20 @@ TEST(Mapping, ManyMotifsHaveNoCap) {
   EXPECT_EQ(ps[0].motif, 38u);
 }
 
+TEST(Scatter, SeedsThatLandOnTheCurveAreDrawnAgain) {
+  // A stroke 700 wide covers 7/8 of the canvas: without the thesis's fifty re-draws most
+  // seeds would be lost; with them nearly every seed finds the free strip.
+  LayoutInput in;
+  in.curves.push_back({.shape = {.points = {{-100, 400}, {900, 400}}}, .half_width = 350});
+  in.seeding.mode = SeedingMode::scatter;
+  in.seeding.scatter_count = 200;
+  in.min_radius = 0.5;
+  in.max_radius = 2;
+  const Layout l = layout(in);
+  EXPECT_GT(l.proxies.size(), 150u);
+  for (const Proxy& p : l.proxies) EXPECT_TRUE(p.center.y < 50.0 || p.center.y > 750.0);
+}
+
 TEST(Layout, SameInputAndSeedGiveABitIdenticalLayout) {
   for (SeedingMode mode :
        {SeedingMode::curve, SeedingMode::scatter, SeedingMode::blue_noise, SeedingMode::fill}) {

@@ -41,6 +41,14 @@ TEST(Occupancy, CirclesStrokesAndPolygonsHaveExactSignedDistances) {
   EXPECT_NEAR(g.clearance({750, 690}), 10.0, 1e-12);
 }
 
+TEST(Occupancy, ALimitOfZeroStillSeesWhatHoldsThePoint) {
+  OccupancyGrid g(800, 800, 20);
+  const std::vector<Vec2> line{{0, 400}, {800, 400}};
+  g.add_polyline(line, 5);
+  EXPECT_LT(g.clearance_of(kStrokes, {300, 402}, 0.0), 0.0);
+  EXPECT_GE(g.clearance_of(kStrokes, {300, 420}, 0.0), 0.0);
+}
+
 TEST(Occupancy, EvenOddPolygonsLeaveTheCentreOfAPentagramFree) {
   OccupancyGrid g(400, 400, 8);
   std::vector<Vec2> star;
@@ -111,10 +119,13 @@ TEST(Occupancy, MatchesBruteForceOnRandomScenesForAnyBucketSize) {
         EXPECT_NEAR(g.clearance(p), want, tol) << "scene " << scene << " bucket " << bucket;
         const double limit = 30.0 * U(rng);
         const double limited = g.clearance(p, limit);
-        if (want < limit) {
-          EXPECT_NEAR(limited, want, tol);
-        } else {
+        if (want >= limit) {
           EXPECT_GE(limited, limit - tol);
+        } else if (want > -limit) {
+          EXPECT_NEAR(limited, want, tol);
+        } else {  // deeper inside than the search reaches: negative, never below the truth
+          EXPECT_LE(limited, -limit + tol);
+          EXPECT_GE(limited, want - tol);
         }
       }
     }

@@ -714,8 +714,9 @@ TEST(LayOutScene, DefaultSceneLaysOutWithinItsRanges) {
   EXPECT_NE(summary.find("default scene: " + std::to_string(r.layout.proxies.size()) + " proxies"),
             std::string::npos)
       << summary;
-  EXPECT_NE(summary.find("proxies per motif: #0 (no file) " + std::to_string(r.layout.proxies.size())),
-            std::string::npos)
+  EXPECT_NE(
+      summary.find("proxies per motif: #0 (no file) " + std::to_string(r.layout.proxies.size())),
+      std::string::npos)
       << summary;
 }
 
