@@ -187,7 +187,7 @@ TEST_F(Cli, SummaryWithoutJson) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find(" proxies ("), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" left, "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("motifs:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("proxies per motif:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("wrote " + output.string()), std::string::npos) << r.out;
   EXPECT_TRUE(json::accept(read(output)));
   EXPECT_EQ(stray_files({"good.json", "out.json"}), 0u);
