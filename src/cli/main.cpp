@@ -2,6 +2,7 @@
 // result; this file alone prints and chooses exit statuses: 0 done, 1 a failure of the machine
 // (I/O, memory), 2 bad input (a message naming the file and place, on one line of stderr).
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -40,9 +41,42 @@ void print_error(const std::string& message) {
   throw std::system_error(errno, std::generic_category(), what);
 }
 
-// Writes `text` to `path` so that `path` is either untouched or complete: the text goes to a
-// new file beside it, which is then renamed over it.
-void write_file_atomically(const fs::path& path, const std::string& text) {
+void write_all(int fd, const std::string& text, const std::function<void()>& fail) {
+  for (std::size_t done = 0; done < text.size();) {
+    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail();
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// Writes `text` to `path` so that a regular file there is either untouched or complete: the
+// text goes to a new file beside it (with its permissions), which is then renamed over it.
+// A symbolic link is followed, so the link stays and its target is replaced. Anything else
+// that exists and is not a regular file (a pipe, /dev/stdout) is simply written to.
+void write_file_atomically(const fs::path& requested, const std::string& text) {
+  std::error_code ec;
+  fs::path path = requested;
+  if (fs::is_symlink(fs::symlink_status(path, ec))) {
+    const fs::path target = fs::weakly_canonical(path, ec);
+    if (!ec) path = target;
+  }
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    if (fs::is_directory(status))
+      throw std::runtime_error("cannot write " + requested.string() + ": it is a folder");
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw_errno("cannot write " + requested.string());
+    write_all(fd, text, [&] {
+      int saved = errno;
+      ::close(fd);
+      errno = saved;
+      throw_errno("cannot write " + requested.string());
+    });
+    if (::close(fd) != 0) throw_errno("cannot write " + requested.string());
+    return;
+  }
+  const mode_t mode = fs::exists(status) ? static_cast<mode_t>(status.permissions()) : 0666;
   fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   fs::path temp;
   int fd = -1;
@@ -50,31 +84,29 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
     temp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
                   std::to_string(attempt));
     fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && (errno != EEXIST || attempt > 100)) throw_errno("cannot write " + path.string());
+    if (fd < 0 && (errno != EEXIST || attempt > 100)) {
+      throw_errno("cannot write " + requested.string());
+    }
   }
-  auto fail = [&](const std::string& what) {
+  auto fail = [&]() {
     int saved = errno;
     ::close(fd);
     ::unlink(temp.c_str());
     errno = saved;
-    throw_errno(what);
+    throw_errno("cannot write " + requested.string());
   };
-  for (std::size_t done = 0; done < text.size();) {
-    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail("cannot write " + path.string());
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) fail("cannot write " + path.string());
+  write_all(fd, text, fail);
+  if (fs::exists(status) && ::fchmod(fd, mode) != 0) fail();
+  if (::fsync(fd) != 0) fail();
   if (::close(fd) != 0) {
     ::unlink(temp.c_str());
-    throw_errno("cannot write " + path.string());
+    throw_errno("cannot write " + requested.string());
   }
   if (::rename(temp.c_str(), path.c_str()) != 0) {
     int saved = errno;
     ::unlink(temp.c_str());
     errno = saved;
-    throw_errno("cannot write " + path.string());
+    throw_errno("cannot write " + requested.string());
   }
 }
 

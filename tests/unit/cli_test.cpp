@@ -152,6 +152,21 @@ TEST_F(Cli, FailedRunDoesNotClobberTheOutput) {
   EXPECT_EQ(stray_files({"bad.json", "layout.json", "ink.json"}), 0u);
 }
 
+TEST_F(Cli, OutputThroughASymlinkKeepsTheLinkAndTheTargetsPermissions) {
+  fs::path scene = write("good.json", kGoodScene);
+  fs::path target = write("target.json", "old");
+  fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write);
+  fs::create_symlink("target.json", dir_ / "link.json");
+  Result r =
+      flourish("layout " + quote(scene.string()) + " -o " + quote((dir_ / "link.json").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_NE(read(target).find("\"proxies\""), std::string::npos);
+  EXPECT_EQ(fs::status(target).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(stray_files({"good.json", "target.json", "link.json"}), 0u);
+}
+
 TEST_F(Cli, MissingSceneExitsTwo) {
   fs::path missing = dir_ / "nowhere.json";
   Result r = flourish("layout " + quote(missing.string()));

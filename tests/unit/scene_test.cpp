@@ -315,7 +315,8 @@ TEST(SceneValidation, EveryRuleNamesItsPointer) {
       {R"({"flourish": 1, "curves": [{"points": [[1, 2], [3, 2000000]]}]})",
        "/curves/0/points/1/1: expected a number from -1000000 to 1000000, got 2000000"},
       {R"({"flourish": 1, "curves": [{"points": [[5, 5], [5, 5], [5, 5]]}]})",
-       "/curves/0/points: all control points are the same point (or nearly), so the curve has no length"},
+       "/curves/0/points: all control points are the same point (or nearly), so the curve has no "
+       "length"},
       {R"({"flourish": 1, "curves": [{"points": [[0, 0], [9, 9], [0, 0]], "closed": true}]})",
        "/curves/0/points: a closed curve needs at least 3 distinct control points, got 2"},
       {R"({"flourish": 1, "curves": [{"points": [[0, 0], [1, 1]], "tension": 1.5}]})",
