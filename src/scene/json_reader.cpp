@@ -262,6 +262,7 @@ int JsonReader::whole(const Json& value, const std::string& pointer, int lo, int
 
 std::uint64_t JsonReader::unsigned_whole(const Json& value, const std::string& pointer) const {
   if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_number_integer() && value.get<std::int64_t>() == 0) return 0;  // written -0
   Range r{.lo = 0, .whole = true};
   if (value.is_number_float()) {
     // 2^64 is exact in a double; every whole double below it fits.

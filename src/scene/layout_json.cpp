@@ -1,7 +1,9 @@
 // The layout output of SCENE.md ("Layout output"): written for machines, laid out for people
 // too. Each top-level key is on its own line and each curve, region, proxy and warning on one
 // line of its own, so that the output greps and diffs well. Numbers are nlohmann's shortest
-// round-trip form of each double.
+// round-trip form of each double. Proxies, which may number a million, are written directly
+// (std::to_chars, also the shortest round-trip form) rather than built as JSON values first.
+#include <charconv>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,40 @@ const char* balance_name(Balance b) {
   }
 }
 
+void append_number(std::string& s, double v) {
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  s.append(buf, end);
+}
+
+// One proxy as one compact JSON object, keys in SCENE.md's order.
+void append_proxy(std::string& s, const Proxy& p) {
+  s += "{\"x\":";
+  append_number(s, p.center.x);
+  s += ",\"y\":";
+  append_number(s, p.center.y);
+  s += ",\"r\":";
+  append_number(s, p.radius);
+  s += ",\"side\":\"";
+  s += side_name(p.side);
+  s += '"';
+  if (p.curve >= 0) s += ",\"curve\":" + std::to_string(p.curve);
+  if (p.foot) {
+    s += ",\"foot\":[";
+    append_number(s, p.foot->x);
+    s += ',';
+    append_number(s, p.foot->y);
+    s += ']';
+  }
+  s += ",\"motif\":";
+  s += p.motif ? std::to_string(*p.motif) : "null";
+  s += ",\"angle\":";
+  append_number(s, p.angle);
+  s += ",\"flip\":";
+  s += p.flip ? "true" : "false";
+  s += '}';
+}
+
 std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 // An array with one compact element per line, indented under a top-level key.
@@ -72,20 +108,14 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
     no_draw.push_back({{"polygon", points(polygon)}, {"active", input.no_draw_active}});
   }
 
-  std::vector<Json> proxies;
-  for (const Proxy& p : layout.proxies) {
-    Json j;
-    j["x"] = p.center.x;
-    j["y"] = p.center.y;
-    j["r"] = p.radius;
-    j["side"] = side_name(p.side);
-    if (p.curve >= 0) j["curve"] = p.curve;
-    if (p.foot) j["foot"] = point(*p.foot);
-    j["motif"] = p.motif ? Json(*p.motif) : Json(nullptr);
-    j["angle"] = p.angle;
-    j["flip"] = p.flip;
-    proxies.push_back(std::move(j));
+  std::string proxies = layout.proxies.empty() ? "[]" : "[\n";
+  proxies.reserve(layout.proxies.size() * 160 + 8);
+  for (std::size_t i = 0; i < layout.proxies.size(); ++i) {
+    proxies += "    ";
+    append_proxy(proxies, layout.proxies[i]);
+    proxies += i + 1 < layout.proxies.size() ? ",\n" : "\n";
   }
+  if (!layout.proxies.empty()) proxies += "  ]";
 
   const Totals& t = layout.totals;
   Json totals;
@@ -106,7 +136,7 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
   s += "  \"canvas\": " + dump(canvas) + ",\n";
   s += "  \"curves\": " + lines(curves) + ",\n";
   s += "  \"no_draw\": " + lines(no_draw) + ",\n";
-  s += "  \"proxies\": " + lines(proxies) + ",\n";
+  s += "  \"proxies\": " + proxies + ",\n";
   s += "  \"totals\": " + dump(totals) + ",\n";
   s += "  \"warnings\": " + lines(warnings) + "\n";
   s += "}\n";

@@ -138,6 +138,9 @@ std::string detail::read_text_file(const fs::path& path, const std::string& name
     if (text.size() > kMaxSceneBytes) throw InputError(name, "", too_large);
   }
   if (in.bad()) throw InputError(name, "", "cannot be read: read error");
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw InputError(name, "byte " + std::to_string(nul), "a NUL byte: this is not a text file");
+  }
   return text;
 }
 
