@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <limits>
+#include <numbers>
 #include <span>
 
 #include "flourish/layout.hpp"
@@ -365,25 +366,20 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
       }
     } else if (may_fit_near(i, j)) {
       // Marginal: a pattern search around the lattice point for room of the minimum.
-      static constexpr Vec2 kDirections[8] = {{1, 0},
-                                              {-1, 0},
-                                              {0, 1},
-                                              {0, -1},
-                                              {0.7071067811865476, 0.7071067811865476},
-                                              {-0.7071067811865476, 0.7071067811865476},
-                                              {0.7071067811865476, -0.7071067811865476},
-                                              {-0.7071067811865476, -0.7071067811865476}};
-      for (double step = 0.5 * std::max(hx, hy); step > 0.05 * std::max(hx, hy) && room < need;
+      // Sixteen directions: the room is the lower envelope of cones, and its ridges run
+      // at any angle, so a coarse compass stalls on them.
+      for (double step = 0.5 * std::max(hx, hy); step > 0.01 * std::max(hx, hy) && room < need;
            step *= 0.5) {
-        for (bool moved = true; moved && room < need;) {
-          moved = false;
-          for (const Vec2& d : kDirections) {
-            const Vec2 c2 = c + d * step;
+        for (int moves = 0, moved = 1; moved && room < need && moves < 64; ++moves) {
+          moved = 0;
+          for (int d = 0; d < 16; ++d) {
+            const double a = d * (std::numbers::pi / 8.0);
+            const Vec2 c2 = c + Vec2{std::cos(a), std::sin(a)} * step;
             const double room2 = grid.clearance(c2, cap);
             if (room2 > room) {
               c = c2;
               room = room2;
-              moved = true;
+              moved = 1;
               break;
             }
           }
