@@ -131,6 +131,18 @@ double segment_growth(Vec2 a, Vec2 n, Vec2 p0, Vec2 p1, double k) {
   if (len == 0.0) return best;
   Vec2 m{-e.y / len, e.x / len};  // unit normal, turned toward a
   double side = glm::dot(m, a - p0);
+  if (std::abs(side) <= touch_slack(k) && k <= touch_slack(k)) {
+    // a lies on the segment's line and the segment is not inflated: the disc about a + n r
+    // of radius r covers the line from a toward the side n leans to, at once, unless n is
+    // square to the line.
+    const double lean = glm::dot(e, n) / len;
+    if (std::abs(lean) <= 1e-6) return best;  // grazing: overlap at most r * 1e-12
+    const double t = glm::dot(a - p0, e) / (len * len);
+    const double slack = 1e-12;
+    const bool enters =
+        lean > 0.0 ? (t >= -slack && t < 1.0 - slack) : (t > slack && t <= 1.0 + slack);
+    return enters ? 0.0 : best;
+  }
   if (side < 0.0) {
     m = -m;
     side = -side;
@@ -203,7 +215,9 @@ struct OccupancyGrid::Impl {
 
   // Registers `entry` in every bucket meeting the box, unless the box misses the canvas.
   void insert(Vec2 lo, Vec2 hi, std::uint32_t entry) {
-    if (hi.x < 0.0 || hi.y < 0.0 || lo.x > width || lo.y > height) return;
+    // Against the buckets' extent, not the canvas: the last row and column reach past it,
+    // and their reference points may lie in that strip.
+    if (hi.x < 0.0 || hi.y < 0.0 || lo.x > nx * bucket || lo.y > ny * bucket) return;
     const int x0 = bucket_x(lo.x), x1 = bucket_x(hi.x);
     const int y0 = bucket_y(lo.y), y1 = bucket_y(hi.y);
     for (int j = y0; j <= y1; ++j) {
@@ -227,7 +241,7 @@ struct OccupancyGrid::Impl {
       const Vec2 q =
           steps == 0 ? a : a + (b - a) * (static_cast<double>(k) / static_cast<double>(steps));
       const Vec2 lo = q - reach, hi = q + reach;
-      if (hi.x < 0.0 || hi.y < 0.0 || lo.x > width || lo.y > height) continue;
+      if (hi.x < 0.0 || hi.y < 0.0 || lo.x > nx * bucket || lo.y > ny * bucket) continue;
       for (int j = bucket_y(lo.y); j <= bucket_y(hi.y); ++j) {
         for (int i = bucket_x(lo.x); i <= bucket_x(hi.x); ++i) visit(i, j);
       }
@@ -386,7 +400,8 @@ struct OccupancyGrid::Impl {
         std::tie(centre, radius) = disc();
         const double dx = std::max({i * bucket - centre.x, centre.x - (i + 1) * bucket, 0.0});
         const double dy = std::max({j * bucket - centre.y, centre.y - (j + 1) * bucket, 0.0});
-        if (dx * dx + dy * dy > radius * radius) continue;
+        const double reach = radius + touch_slack(radius);  // a disc of radius 0 still has a bucket
+        if (dx * dx + dy * dy > reach * reach) continue;
         for (std::uint32_t e : buckets[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
                                        static_cast<std::size_t>(i)]) {
           // Only what meets the largest disc still possible can lower the bound; a
@@ -413,14 +428,20 @@ struct OccupancyGrid::Impl {
       }
     }
     if (raster) {
-      // No closed form for the raster: come down from above by half the violation, which
-      // can never pass a radius that fits (clearance is 1-Lipschitz and the discs nest).
-      for (int iter = 0; iter < 200 && best >= 0.0; ++iter) {
+      // No closed form for the raster: come down from above by half the violation (the
+      // raster's bound is nearly 1-Lipschitz and the discs nest, so this rarely passes a
+      // radius that fits, and never reports one that does not).
+      if (raster_clearance(a) < gap - touch_slack(gap)) return -1.0;
+      bool fits = false;
+      for (int iter = 0; iter < 200 && best >= floor; ++iter) {
         const double violation = best + gap - raster_clearance(a + n * best);
-        if (violation <= 0.0) break;
-        best -= std::max(0.5 * violation, 1.0 / 64.0);
+        if (violation <= 0.0) {
+          fits = true;
+          break;
+        }
+        best -= std::max(0.5 * violation, 1e-3 * (1.0 + best));
       }
-      if (best < 0.0) return -1.0;
+      if (!fits) return std::min(best, floor - 1.0);
     }
     return best;
   }
@@ -452,7 +473,6 @@ struct OccupancyGrid::Impl {
       if (holding.empty()) return std::min(limit, best);
       return std::min(limit, *std::max_element(holding_dist.begin(), holding_dist.end()));
     };
-    double reach = 0.0;
     for (int ring = 0;; ++ring) {
       const int x0 = bx - ring, x1 = bx + ring, y0 = by - ring, y1 = by + ring;
       for (int j = std::max(0, y0); j <= std::min(ny - 1, y1); ++j) {

@@ -80,6 +80,17 @@ TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {
   }
 }
 
+TEST(Seeding, AZeroWidthStrokeIsHuggedLikeAThinOne) {
+  LayoutInput thin = line_scene();
+  thin.curves[0].shape.points = {{20, 150}, {120, 60}, {220, 140}, {380, 50}};
+  LayoutInput zero = thin;
+  thin.curves[0].half_width = 1e-6;
+  zero.curves[0].half_width = 0.0;
+  const Layout a = layout(thin), b = layout(zero);
+  ASSERT_GT(a.proxies.size(), 10u);
+  EXPECT_NEAR(static_cast<double>(b.proxies.size()), static_cast<double>(a.proxies.size()), 1.0);
+}
+
 TEST(Seeding, HiddenCurvesAreNotObstacles) {
   LayoutInput in = line_scene();
   in.curves[0].obstacle = false;

@@ -49,6 +49,17 @@ TEST(Occupancy, ALimitOfZeroStillSeesWhatHoldsThePoint) {
   EXPECT_GE(g.clearance_of(kStrokes, {300, 420}, 0.0), 0.0);
 }
 
+TEST(Occupancy, PolygonsReachingPastTheCanvasInTheLastBucketsStillHoldTheirInside) {
+  // 10 is not a multiple of the 4-unit buckets: the last column reaches to 12, and an edge
+  // at x = 10.1 lies in that strip.
+  OccupancyGrid g(10, 10, 4);
+  const std::vector<Vec2> rect{{5, 1}, {10.1, 1}, {10.1, 3}, {5, 3}};
+  g.add_polygon(rect);
+  EXPECT_NEAR(g.clearance({9, 2}), -1.0, 1e-12);
+  EXPECT_FALSE(g.is_free({9, 2}, 0.5));
+  EXPECT_LT(g.growth_limit({9, 2}, {0, -1}, 0.1, 5), 0.0);
+}
+
 TEST(Occupancy, EvenOddPolygonsLeaveTheCentreOfAPentagramFree) {
   OccupancyGrid g(400, 400, 8);
   std::vector<Vec2> star;
@@ -130,6 +141,41 @@ TEST(Occupancy, MatchesBruteForceOnRandomScenesForAnyBucketSize) {
       }
     }
   }
+}
+
+TEST(Occupancy, GrowthMatchesBisectionOnClearance) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int compared = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    const Scene s = random_scene(rng);
+    OccupancyGrid g(s.w, s.h, 5 + 30 * U(rng));
+    for (const auto& [c, r] : s.circles) g.add_circle(c, r);
+    for (const auto& [pts, hw] : s.strokes) g.add_polyline(pts, hw);
+    for (const auto& poly : s.polygons) g.add_polygon(poly);
+    for (int q = 0; q < 100; ++q) {
+      const Vec2 base{U(rng) * s.w, U(rng) * s.h};
+      const double angle = 2 * M_PI * U(rng);
+      const Vec2 n{std::cos(angle), std::sin(angle)};
+      const double gap = U(rng) < 0.5 ? 0.0 : 3 * U(rng);
+      const double limit = 60;
+      auto fits = [&](double r) { return brute(s, base + n * r) >= r + gap - 1e-9; };
+      const double got = g.growth_limit(base, n, gap, limit);
+      if (!fits(0.0)) {
+        EXPECT_LT(got, 1e-9);
+        continue;
+      }
+      double lo = 0.0, hi = limit;  // nested discs: what fits is an interval from zero
+      if (fits(hi)) {
+        lo = hi;
+      } else {
+        for (int k = 0; k < 60; ++k) (fits(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+      }
+      EXPECT_NEAR(got, lo, 1e-6) << "scene " << scene << " query " << q;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1000);
 }
 
 TEST(Occupancy, QueryTouchesOnlyNearbyBucketsSoFarObstaclesDoNotMatter) {
