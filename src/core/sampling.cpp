@@ -77,7 +77,10 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
   const double start =
       closed ? (foot_order.empty() ? 0.0 : foot_order.back().first + half - length) : 0.0;
   const double end = closed ? start + length : length;
-  std::vector<double> breaks{start};
+  std::vector<double> breaks;
+  // Fill pieces: at most length / spacing plus one per gap; each foot adds two breaks.
+  breaks.reserve(static_cast<std::size_t>(length / spacing) + 3 * m + 4);
+  breaks.push_back(start);
   std::vector<std::ptrdiff_t> foot_segment(m, -1);
   auto fill_to = [&](double to) {
     const double from = breaks.back();
@@ -104,20 +107,19 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
   if (closed) out.polyline.back() = out.polyline.front();
 
   // Samples.
-  std::vector<Vec2> points(m);
-  for (std::size_t i = 0; i < m; ++i) points[i] = curve.point_at_length(arcs[i]);
-  out.samples.reserve(m);
+  out.samples.resize(m);
+  for (std::size_t i = 0; i < m; ++i) out.samples[i].point = curve.point_at_length(arcs[i]);
+  auto point = [&](std::size_t i) { return out.samples[i].point; };
   for (std::size_t i = 0; i < m; ++i) {
-    Sample& s = out.samples.emplace_back();
-    s.point = points[i];
+    Sample& s = out.samples[i];
     s.arc = arcs[i];
     Vec2 chord;
     if (i > 0) {
-      chord = points[i] - points[i - 1];
+      chord = point(i) - point(i - 1);
     } else if (closed && m > 1) {
-      chord = points[0] - points[m - 1];
+      chord = point(0) - point(m - 1);
     } else if (m > 1) {
-      chord = points[1] - points[0];
+      chord = point(1) - point(0);
     } else {
       chord = curve.tangent_at_length(0.0);
     }
