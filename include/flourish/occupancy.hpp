@@ -75,8 +75,6 @@ class OccupancyGrid {
   // ObstacleKind bit set); +infinity when none is within `limit`.
   double clearance_of(unsigned kinds, Vec2 p, double limit) const;
 
-  double width() const;
-  double height() const;
   std::size_t obstacle_count() const;
 
  private:

@@ -727,8 +727,6 @@ double OccupancyGrid::growth_limit(Vec2 base, Vec2 direction, double gap, double
 double OccupancyGrid::clearance_of(unsigned kinds, Vec2 p, double limit) const {
   return impl_->query(p, limit, kinds);
 }
-double OccupancyGrid::width() const { return impl_->width; }
-double OccupancyGrid::height() const { return impl_->height; }
 std::size_t OccupancyGrid::obstacle_count() const {
   return impl_->runs.size() + impl_->circles.size();
 }

@@ -84,16 +84,29 @@ void set_counters(benchmark::State& state, std::size_t proxies) {
   state.counters["proxies"] = static_cast<double>(proxies);
 }
 
-void along_curve_flourish(benchmark::State& state, double sample_distance) {
-  flourish::LayoutInput in = scene(flourish::SeedingMode::curve);
-  in.seeding.sample_distance = sample_distance;
+// Times a whole layout of `in` by flourish, or by the reference.
+void time_flourish(benchmark::State& state, const flourish::LayoutInput& in) {
   std::size_t n = 0;
   for (auto _ : state) {
-    const flourish::Layout out = flourish::layout(in);
-    n = out.proxies.size();
+    n = flourish::layout(in).proxies.size();
     benchmark::DoNotOptimize(n);
   }
   set_counters(state, n);
+}
+
+void time_reference(benchmark::State& state, const flourish::LayoutInput& in) {
+  std::size_t n = 0;
+  for (auto _ : state) {
+    n = flourish::reference::layout(in).size();
+    benchmark::DoNotOptimize(n);
+  }
+  set_counters(state, n);
+}
+
+void along_curve_flourish(benchmark::State& state, double sample_distance) {
+  flourish::LayoutInput in = scene(flourish::SeedingMode::curve);
+  in.seeding.sample_distance = sample_distance;
+  time_flourish(state, in);
 }
 
 // The two halves of flourish's along-curve layout: sampling the curve (samples, feet and the
@@ -126,37 +139,19 @@ void along_curve_seeding(benchmark::State& state, double sample_distance) {
 void along_curve_reference(benchmark::State& state, double sample_distance) {
   flourish::LayoutInput in = scene(flourish::SeedingMode::curve);
   in.seeding.sample_distance = sample_distance;
-  std::size_t n = 0;
-  for (auto _ : state) {
-    const std::vector<flourish::Proxy> out = flourish::reference::layout(in);
-    n = out.size();
-    benchmark::DoNotOptimize(n);
-  }
-  set_counters(state, n);
+  time_reference(state, in);
 }
 
 void scatter_flourish(benchmark::State& state, flourish::SeedingMode mode) {
   flourish::LayoutInput in = scene(mode);
   in.seeding.scatter_count = 10000;
-  std::size_t n = 0;
-  for (auto _ : state) {
-    const flourish::Layout out = flourish::layout(in);
-    n = out.proxies.size();
-    benchmark::DoNotOptimize(n);
-  }
-  set_counters(state, n);
+  time_flourish(state, in);
 }
 
 void scatter_reference(benchmark::State& state) {
   flourish::LayoutInput in = scene(flourish::SeedingMode::scatter);
   in.seeding.scatter_count = 10000;
-  std::size_t n = 0;
-  for (auto _ : state) {
-    const std::vector<flourish::Proxy> out = flourish::reference::layout(in);
-    n = out.size();
-    benchmark::DoNotOptimize(n);
-  }
-  set_counters(state, n);
+  time_reference(state, in);
 }
 
 void fill_flourish(benchmark::State& state, double min_radius, double max_radius) {
@@ -164,13 +159,7 @@ void fill_flourish(benchmark::State& state, double min_radius, double max_radius
   in.min_radius = min_radius;
   in.max_radius = max_radius;
   in.seeding.scatter_count = static_cast<int>(state.range(0));
-  std::size_t n = 0;
-  for (auto _ : state) {
-    const flourish::Layout out = flourish::layout(in);
-    n = out.proxies.size();
-    benchmark::DoNotOptimize(n);
-  }
-  set_counters(state, n);
+  time_flourish(state, in);
   state.counters["requested"] = static_cast<double>(state.range(0));
 }
 
