@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "flourish/geometry.hpp"
@@ -47,6 +48,13 @@ class Curve {
   double length() const { return total_length_; }
   // The point at arc length s from the start, s clamped to [0, length()].
   Vec2 point_at_length(double s) const;
+  // Where the last point_at_length(s, cursor) was found. Asking in increasing s then costs
+  // no search; asking out of order costs one. Same answer as point_at_length(s).
+  struct Cursor {
+    std::size_t segment = 0;
+    std::size_t interval = 0;
+  };
+  Vec2 point_at_length(double s, Cursor& cursor) const;
   // Unit tangent at arc length s (direction of travel).
   Vec2 tangent_at_length(double s) const;
 
@@ -64,6 +72,8 @@ class Curve {
   double segment_length_between(std::size_t segment, double u0, double u1) const;
   double gauss_length(std::size_t segment, double u0, double u1) const;
   std::pair<std::size_t, double> locate(double s) const;
+  std::pair<std::size_t, double> locate(double s, Cursor& cursor) const;
+  double invert(std::size_t segment, std::size_t k, double local) const;
 
   std::vector<Vec2> points_;
   bool closed_ = false;
@@ -73,12 +83,13 @@ class Curve {
   double total_length_ = 0.0;
 };
 
-// One seed point on a curve. `tangent` and `normal` come from the chord between this
-// sample and the preceding one (the following one for the first sample of an open curve);
-// `normal` is the left normal. `foot` is the point of the obstacle polyline a proxy grows
-// from: the curve point midway in arc length between this sample and the preceding one
-// (the thesis computes the normal "from the midpoint"), and `foot_normal` is the exact left
-// normal of the polyline there, so that a proxy along it touches the curve without crossing.
+// One seed point on a curve, as SampledCurve::sample() spells it out. `tangent` and
+// `normal` come from the chord between this sample and the preceding one (the following one
+// for the first sample of an open curve); `normal` is the left normal. `foot` is the point
+// of the obstacle polyline a proxy grows from: the curve point midway in arc length between
+// this sample and the preceding one (the thesis computes the normal "from the midpoint"),
+// and `foot_normal` is the exact left normal of the polyline there, so that a proxy along it
+// touches the curve without crossing.
 struct Sample {
   Vec2 point{};
   Vec2 tangent{};
@@ -95,19 +106,38 @@ struct SamplingOptions {
   double max_polyline_spacing = 1.0;  // obstacle polyline vertex spacing bound, > 0
 };
 
+// A curve's samples and its obstacle polyline. A layout may hold a hundred thousand
+// samples, so each keeps only its point, the polyline segment its foot is on and its side
+// (21 bytes); sample(i) derives the rest.
 struct SampledCurve {
-  std::vector<Sample> samples;
+  // foot_segments value of the first sample of an open curve: its foot is the polyline's
+  // first vertex (the round end of the stroke), its normal that of the first segment.
+  static constexpr std::uint32_t kStartFoot = UINT32_MAX;
+
+  std::vector<Vec2> points;                  // sample i at arc length arc(i)
+  std::vector<std::uint32_t> foot_segments;  // sample i's foot: middle of polyline segment k
+  std::vector<Side> sides;                   // Side::none until assign_sides()
   // The obstacle polyline: vertices on the curve at most max_polyline_spacing apart, each
   // sample's foot at the middle of one of its segments. A closed curve repeats its first
   // vertex at the end.
   std::vector<Vec2> polyline;
   double length = 0.0;
+  double step = 0.0;  // arc length between consecutive samples
+  bool closed = false;
+
+  std::size_t size() const { return points.size(); }
+  double arc(std::size_t i) const;
+  Vec2 foot(std::size_t i) const;
+  Vec2 foot_normal(std::size_t i) const;
+  Sample sample(std::size_t i) const;
 };
 
 SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options);
+// The same into `out`, reusing its memory.
+void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCurve& out);
 
 // Assigns sides by group sizes: [2, 1] gives left, left, right, left, left, right, ...;
 // [1, 0] left only. `swap` exchanges the sides. Precondition: not both sizes zero.
-void assign_sides(std::vector<Sample>& samples, std::array<int, 2> group_sizes, bool swap);
+void assign_sides(SampledCurve& samples, std::array<int, 2> group_sizes, bool swap);
 
 }  // namespace flourish

@@ -92,16 +92,39 @@ struct Layout {
 // Preconditions (asserts): valid ranges as the scene validator enforces them.
 Layout layout(const LayoutInput& input);
 
+// Lays out one input after another, keeping its working memory (samples, polylines, the
+// grid, proxies) from run to run, so that an editor laying out on every change stops
+// allocating once warm. Each run gives what layout(input) gives, bit for bit.
+class Layouter {
+ public:
+  Layouter();
+  // The layout of `input`, valid until the next run (or until this Layouter goes).
+  const Layout& run(const LayoutInput& input);
+
+ private:
+  Layout layout_;
+  OccupancyGrid grid_;
+};
+
 // The stages, for tests and front ends that need them apart.
 
 // Builds the grid of everything but proxies: curves that are obstacles, active no-draw
 // polygons, the raster mask and the canvas edge.
 OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled);
+// The same into `grid`, reusing its memory.
+void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
+               OccupancyGrid& grid);
+// Samples every curve and assigns sides by the group sizes.
 std::vector<SampledCurve> sample_curves(const LayoutInput& input);
+// The same into `out`, reusing its memory.
+void sample_curves(const LayoutInput& input, std::vector<SampledCurve>& out);
 
 // Seeds along every curve in order, all sharing `grid` (proxies are added to it).
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,
                                      const std::vector<SampledCurve>& sampled, OccupancyGrid& grid);
+// The same into `out` (emptied first), reusing its memory.
+void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
+                       OccupancyGrid& grid, std::vector<Proxy>& out);
 // Seeds without the curve (scatter, blue_noise or fill), sharing `grid` as above.
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                            OccupancyGrid& grid, std::vector<std::string>& warnings);

@@ -45,6 +45,10 @@ class OccupancyGrid {
   OccupancyGrid(OccupancyGrid&&) noexcept;
   OccupancyGrid& operator=(OccupancyGrid&&) noexcept;
 
+  // Empties the grid and gives it a new canvas and bucket size, keeping its memory for what
+  // is added next: the same grid as OccupancyGrid(width, height, bucket_size).
+  void reset(double width, double height, double bucket_size);
+
   // A stroke: every point within `half_width` of the polyline is taken.
   void add_polyline(std::span<const Vec2> points, double half_width);
   void add_circle(Vec2 center, double radius);

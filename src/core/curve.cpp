@@ -169,23 +169,60 @@ double Curve::hermite_guess(const LengthTable& t, std::size_t k, double target) 
 std::pair<std::size_t, double> Curve::locate(double s) const {
   s = std::clamp(s, 0.0, total_length_);
   auto it = std::upper_bound(segment_start_.begin(), segment_start_.end(), s);
-  std::size_t seg = static_cast<std::size_t>(
+  const std::size_t seg = static_cast<std::size_t>(
       std::max<std::ptrdiff_t>(0, std::distance(segment_start_.begin(), it) - 1));
   const LengthTable& t = tables_[seg];
-  double local = std::clamp(s - segment_start_[seg], 0.0, t.s.back());
+  const double local = std::clamp(s - segment_start_[seg], 0.0, t.s.back());
   auto jt = std::upper_bound(t.s.begin(), t.s.end(), local);
-  std::size_t k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+  const std::size_t k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
       std::distance(t.s.begin(), jt) - 1, 0, static_cast<std::ptrdiff_t>(t.s.size()) - 2));
+  return {seg, invert(seg, k, local)};
+}
+
+std::pair<std::size_t, double> Curve::locate(double s, Cursor& cursor) const {
+  s = std::clamp(s, 0.0, total_length_);
+  std::size_t seg = cursor.segment;
+  // Forward from the cursor to the last segment starting at or before s, as the search in
+  // locate(s) finds it; behind the cursor, that search.
+  if (seg >= segments_.size() || segment_start_[seg] > s) {
+    auto it = std::upper_bound(segment_start_.begin(), segment_start_.end(), s);
+    seg = static_cast<std::size_t>(
+        std::max<std::ptrdiff_t>(0, std::distance(segment_start_.begin(), it) - 1));
+    cursor.interval = 0;
+  } else {
+    const std::size_t before = seg;
+    while (seg + 1 < segments_.size() && segment_start_[seg + 1] <= s) ++seg;
+    if (seg != before) cursor.interval = 0;
+  }
+  const LengthTable& t = tables_[seg];
+  const double local = std::clamp(s - segment_start_[seg], 0.0, t.s.back());
+  // The interval: a few steps forward from the cursor, else the search locate(s) does
+  // (the last interval starting at or before `local`).
+  std::size_t k = cursor.interval;
+  if (k + 1 >= t.s.size() || t.s[k] > local) k = 0;
+  for (int steps = 0; steps < 8 && k + 2 < t.s.size() && t.s[k + 1] <= local; ++steps) ++k;
+  if (k + 2 < t.s.size() && t.s[k + 1] <= local) {
+    auto jt = std::upper_bound(t.s.begin() + static_cast<std::ptrdiff_t>(k), t.s.end(), local);
+    k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+        std::distance(t.s.begin(), jt) - 1, 0, static_cast<std::ptrdiff_t>(t.s.size()) - 2));
+  }
+  cursor.segment = seg;
+  cursor.interval = k;
+  return {seg, invert(seg, k, local)};
+}
+
+double Curve::invert(std::size_t seg, std::size_t k, double local) const {
+  const LengthTable& t = tables_[seg];
   double lo = t.u[k], hi = t.u[k + 1];
   const double target = local - t.s[k];
   const double span = t.s[k + 1] - t.s[k];
-  if (span <= 0.0) return {seg, lo};
+  if (span <= 0.0) return lo;
   // First guess: u(s) as a cubic Hermite between the nodes (du/ds = 1 / speed there), which
   // is enough where the table found it so; elsewhere Newton on the arc length from the node,
   // safeguarded by bisection. Within one table interval a single five-point rule is
   // accurate (the table itself is adaptive).
   double u = hermite_guess(t, k, target);
-  if (t.smooth[k]) return {seg, u};
+  if (t.smooth[k]) return u;
   for (int iter = 0; iter < 50; ++iter) {
     const double f = gauss_length(seg, t.u[k], u) - target;
     if (std::abs(f) <= 1e-12 * (1.0 + total_length_)) break;
@@ -199,11 +236,16 @@ std::pair<std::size_t, double> Curve::locate(double s) const {
     if (hi - lo < 1e-15) break;
     u = next;
   }
-  return {seg, u};
+  return u;
 }
 
 Vec2 Curve::point_at_length(double s) const {
   const auto [seg, u] = locate(s);
+  return point(seg, u);
+}
+
+Vec2 Curve::point_at_length(double s, Cursor& cursor) const {
+  const auto [seg, u] = locate(s, cursor);
   return point(seg, u);
 }
 

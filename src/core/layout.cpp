@@ -18,15 +18,14 @@ double upright_angle(Vec2 up) {
   return a;
 }
 
-}  // namespace
-
-Layout layout(const LayoutInput& input) {
-  Layout out;
-  out.sampled = sample_curves(input);
-  OccupancyGrid grid = make_grid(input, out.sampled);
+// The pipeline into `out` and `grid`, reusing what memory they hold.
+void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
+  out.warnings.clear();
+  sample_curves(input, out.sampled);
+  make_grid(input, out.sampled, grid);
 
   if (input.seeding.mode == SeedingMode::curve) {
-    out.proxies = seed_along_curves(input, out.sampled, grid);
+    seed_along_curves(input, out.sampled, grid, out.proxies);
   } else {
     out.proxies = scatter(input, out.sampled, grid, out.warnings);
   }
@@ -45,7 +44,22 @@ Layout layout(const LayoutInput& input) {
       p.flip = rng.coin();
     }
   }
+}
+
+}  // namespace
+
+Layout layout(const LayoutInput& input) {
+  Layout out;
+  OccupancyGrid grid(1.0, 1.0, 1.0);  // lay_out gives it the canvas
+  lay_out(input, out, grid);
   return out;
+}
+
+Layouter::Layouter() : grid_(1.0, 1.0, 1.0) {}
+
+const Layout& Layouter::run(const LayoutInput& input) {
+  lay_out(input, layout_, grid_);
+  return layout_;
 }
 
 }  // namespace flourish

@@ -180,8 +180,8 @@ struct OccupancyGrid::Impl {
     std::vector<float> dist;  // canvas units; +inf where nothing is taken
   };
 
-  double width, height, bucket;
-  int nx, ny;
+  double width = 0.0, height = 0.0, bucket = 1.0;
+  int nx = 1, ny = 1;
   std::vector<Vec2> points;
   std::vector<Run> runs;
   std::vector<Circle> circles;
@@ -195,15 +195,30 @@ struct OccupancyGrid::Impl {
   std::size_t polygon_count = 0;
   std::optional<Raster> raster;
 
-  Impl(double w, double h, double bucket_size) : width(w), height(h) {
+  Impl(double w, double h, double bucket_size) { reset(w, h, bucket_size); }
+
+  void reset(double w, double h, double bucket_size) {
     assert(w > 0.0 && h > 0.0 && bucket_size > 0.0);
+    width = w;
+    height = h;
     bucket = bucket_size;
     while ((std::ceil(w / bucket) * std::ceil(h / bucket)) > static_cast<double>(kMaxBuckets)) {
       bucket *= 2.0;
     }
     nx = std::max(1, static_cast<int>(std::ceil(w / bucket)));
     ny = std::max(1, static_cast<int>(std::ceil(h / bucket)));
+    // Emptied lists keep their capacity.
     buckets.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
+    for (auto& list : buckets) list.clear();
+    points.clear();
+    runs.clear();
+    circles.clear();
+    polygons.clear();
+    reference.clear();
+    nudged.clear();
+    centre_inside.clear();
+    polygon_count = 0;
+    raster.reset();
   }
 
   int bucket_x(double x) const {
@@ -520,6 +535,9 @@ struct OccupancyGrid::Impl {
 OccupancyGrid::OccupancyGrid(double width, double height, double bucket_size)
     : impl_(std::make_unique<Impl>(width, height, bucket_size)) {}
 OccupancyGrid::~OccupancyGrid() = default;
+void OccupancyGrid::reset(double width, double height, double bucket_size) {
+  impl_->reset(width, height, bucket_size);
+}
 OccupancyGrid::OccupancyGrid(OccupancyGrid&&) noexcept = default;
 OccupancyGrid& OccupancyGrid::operator=(OccupancyGrid&&) noexcept = default;
 

@@ -20,132 +20,140 @@ Vec2 unit_or(Vec2 v, Vec2 fallback) {
 }  // namespace
 
 SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
-  assert(options.spacing > 0.0 && options.max_polyline_spacing > 0.0);
   SampledCurve out;
+  sample_curve(curve, options, out);
+  return out;
+}
+
+void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCurve& out) {
+  assert(options.spacing > 0.0 && options.max_polyline_spacing > 0.0);
+  out.points.clear();
+  out.polyline.clear();
   const double length = curve.length();
   out.length = length;
-  const bool closed = curve.closed();
+  out.closed = curve.closed();
+  const bool closed = out.closed;
 
   // Sample positions: every `spacing` from the start; interpolation adds the midpoints
-  // (n samples become 2n-1 on an open curve).
-  std::vector<double> arcs;
+  // (n samples become 2n-1 on an open curve). A closed curve stops short of its start.
   const double eps = 1e-9 * (1.0 + length);
   const auto whole = static_cast<std::size_t>(std::floor((length + eps) / options.spacing));
-  std::size_t n =
+  const std::size_t n =
       closed ? std::max<std::size_t>(
                    1, static_cast<std::size_t>(std::ceil((length - eps) / options.spacing)))
              : whole + 1;
-  const double step = options.interpolate ? options.spacing / 2.0 : options.spacing;
-  const std::size_t count = options.interpolate ? (closed ? 2 * n : 2 * n - 1) : n;
-  arcs.reserve(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    double a = static_cast<double>(i) * step;
-    if (closed && a >= length - eps) break;
-    arcs.push_back(std::min(a, length));
+  out.step = options.interpolate ? options.spacing / 2.0 : options.spacing;
+  std::size_t m = options.interpolate ? (closed ? 2 * n : 2 * n - 1) : n;
+  if (closed) {
+    while (m > 1 && out.arc(m - 1) >= length - eps) --m;
   }
 
   // Foot positions in arc length: midway to the preceding sample; the start for the
   // first sample of an open curve; across the wrap gap for a closed curve.
-  const std::size_t m = arcs.size();
-  std::vector<double> feet(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    if (i > 0) {
-      feet[i] = 0.5 * (arcs[i - 1] + arcs[i]);
-    } else if (closed) {
-      feet[i] = m > 1 ? 0.5 * (arcs[m - 1] + length) : 0.5 * length;
-    } else {
-      feet[i] = 0.0;
-    }
-  }
+  auto foot_at = [&](std::size_t i) {
+    if (i > 0) return 0.5 * (out.arc(i - 1) + out.arc(i));
+    return closed ? (m > 1 ? 0.5 * (out.arc(m - 1) + length) : 0.5 * length) : 0.0;
+  };
   // Half-length of each foot's own polyline segment: small enough that neighbouring
   // feet's segments never overlap.
   double min_gap = length;
-  for (std::size_t i = 1; i < m; ++i) min_gap = std::min(min_gap, arcs[i] - arcs[i - 1]);
-  if (closed && m > 0) min_gap = std::min(min_gap, length - arcs[m - 1]);
+  for (std::size_t i = 1; i < m; ++i) min_gap = std::min(min_gap, out.arc(i) - out.arc(i - 1));
+  if (closed) min_gap = std::min(min_gap, length - out.arc(m - 1));
   // Chords are never longer than their arcs; the margin covers arc-length rounding.
   const double spacing = options.max_polyline_spacing * (1.0 - 1e-6);
   const double half = std::min(0.5 * spacing, 0.25 * min_gap);
 
-  // Break positions of the polyline: a short segment centred on each foot, uniform fill
-  // (at most max_polyline_spacing apart) between them.
-  // Feet in order along the curve: the samples' own order, except that a closed curve's
-  // first foot lies across the wrap, after all the others.
-  std::vector<std::pair<double, std::size_t>> foot_order;  // (position, sample)
-  foot_order.reserve(m);
-  for (std::size_t i = 1; i < m; ++i) foot_order.emplace_back(feet[i], i);
-  if (closed && m > 0) foot_order.emplace_back(feet[0], 0);
-  const double start =
-      closed ? (foot_order.empty() ? 0.0 : foot_order.back().first + half - length) : 0.0;
+  // The polyline: a short segment centred on each foot, uniform fill (at most
+  // max_polyline_spacing apart) between them. Feet in order along the curve are the
+  // samples' own order, except that a closed curve's first foot lies across the wrap,
+  // after all the others; its polyline starts just past that foot, at a negative position.
+  const double start = closed ? foot_at(0) + half - length : 0.0;
   const double end = closed ? start + length : length;
-  std::vector<double> breaks;
-  // Fill pieces: at most length / spacing plus one per gap; each foot adds two breaks.
-  breaks.reserve(static_cast<std::size_t>(length / spacing) + 3 * m + 4);
-  breaks.push_back(start);
-  std::vector<std::ptrdiff_t> foot_segment(m, -1);
+  out.polyline.reserve(static_cast<std::size_t>(length / spacing) + 3 * m + 4);
+  out.foot_segments.assign(m, SampledCurve::kStartFoot);
+  Curve::Cursor cursor;
+  double last = start;
+  auto add_break = [&](double b) {
+    last = b;
+    const double s = closed ? std::fmod(b + 2.0 * length, length) : b;
+    out.polyline.push_back(curve.point_at_length(s, cursor));
+  };
   auto fill_to = [&](double to) {
-    const double from = breaks.back();
+    const double from = last;
     const double span = to - from;
     if (span <= 0.0) return;
     const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(span / spacing)));
     for (std::size_t k = 1; k <= pieces; ++k) {
-      breaks.push_back(k == pieces ? to : from + span * static_cast<double>(k) / pieces);
+      add_break(k == pieces ? to : from + span * static_cast<double>(k) / pieces);
     }
   };
-  for (const auto& [pos, sample] : foot_order) {
+  auto add_foot = [&](std::size_t i) {
+    const double pos = foot_at(i);
     fill_to(pos - half);
-    foot_segment[sample] = static_cast<std::ptrdiff_t>(breaks.size()) - 1;
-    breaks.push_back(pos + half);
-  }
+    out.foot_segments[i] = static_cast<std::uint32_t>(out.polyline.size() - 1);
+    add_break(pos + half);
+  };
+  add_break(start);
+  for (std::size_t i = 1; i < m; ++i) add_foot(i);
+  if (closed) add_foot(0);
   fill_to(end);
-
-  out.polyline.reserve(breaks.size());
-  for (double b : breaks) {
-    double s = b;
-    if (closed) s = std::fmod(s + 2.0 * length, length);
-    out.polyline.push_back(curve.point_at_length(s));
-  }
   if (closed) out.polyline.back() = out.polyline.front();
 
-  // Samples.
-  out.samples.resize(m);
-  for (std::size_t i = 0; i < m; ++i) out.samples[i].point = curve.point_at_length(arcs[i]);
-  auto point = [&](std::size_t i) { return out.samples[i].point; };
-  for (std::size_t i = 0; i < m; ++i) {
-    Sample& s = out.samples[i];
-    s.arc = arcs[i];
-    Vec2 chord;
-    if (i > 0) {
-      chord = point(i) - point(i - 1);
-    } else if (closed && m > 1) {
-      chord = point(0) - point(m - 1);
-    } else if (m > 1) {
-      chord = point(1) - point(0);
-    } else {
-      chord = curve.tangent_at_length(0.0);
-    }
-    s.tangent = glm::length(chord) > 0.0 ? glm::normalize(chord) : curve.tangent_at_length(arcs[i]);
-    s.normal = left_normal(s.tangent);
-    if (foot_segment[i] >= 0) {
-      const auto k = static_cast<std::size_t>(foot_segment[i]);
-      const Vec2 a = out.polyline[k], b = out.polyline[k + 1];
-      s.foot = 0.5 * (a + b);
-      s.foot_normal = left_normal(unit_or(b - a, s.tangent));
-    } else {  // the start of an open curve: the round end of its first segment
-      s.foot = out.polyline.front();
-      s.foot_normal = left_normal(unit_or(out.polyline[1] - out.polyline[0], s.tangent));
-    }
-  }
-  return out;
+  out.points.reserve(m);
+  cursor = {};
+  for (std::size_t i = 0; i < m; ++i)
+    out.points.push_back(curve.point_at_length(out.arc(i), cursor));
+  out.sides.assign(m, Side::none);
 }
 
-void assign_sides(std::vector<Sample>& samples, std::array<int, 2> group_sizes, bool swap) {
+double SampledCurve::arc(std::size_t i) const {
+  return std::min(static_cast<double>(i) * step, length);
+}
+
+Vec2 SampledCurve::foot(std::size_t i) const {
+  const std::uint32_t k = foot_segments[i];
+  if (k == kStartFoot) return polyline.front();
+  return 0.5 * (polyline[k] + polyline[k + 1]);
+}
+
+Vec2 SampledCurve::foot_normal(std::size_t i) const {
+  const std::uint32_t k = foot_segments[i] == kStartFoot ? 0 : foot_segments[i];
+  const Vec2 along = polyline.size() > k + 1 ? polyline[k + 1] - polyline[k] : Vec2{};
+  // A polyline of one point (a curve of zero length has none): any direction will do.
+  return left_normal(unit_or(along, Vec2{1.0, 0.0}));
+}
+
+Sample SampledCurve::sample(std::size_t i) const {
+  const std::size_t m = size();
+  Sample s;
+  s.point = points[i];
+  s.arc = arc(i);
+  s.side = sides[i];
+  s.foot = foot(i);
+  s.foot_normal = foot_normal(i);
+  Vec2 chord{};
+  if (i > 0) {
+    chord = points[i] - points[i - 1];
+  } else if (closed && m > 1) {
+    chord = points[0] - points[m - 1];
+  } else if (m > 1) {
+    chord = points[1] - points[0];
+  }
+  // No chord (a single sample, or two at one place): along the polyline at the foot.
+  const Vec2 along{-s.foot_normal.y, s.foot_normal.x};
+  s.tangent = unit_or(chord, along);
+  s.normal = left_normal(s.tangent);
+  return s;
+}
+
+void assign_sides(SampledCurve& samples, std::array<int, 2> group_sizes, bool swap) {
   assert(group_sizes[0] >= 0 && group_sizes[1] >= 0 && group_sizes[0] + group_sizes[1] > 0);
   const int period = group_sizes[0] + group_sizes[1];
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const int k = static_cast<int>(i % static_cast<std::size_t>(period));
     bool left = k < group_sizes[0];
     if (swap) left = !left;
-    samples[i].side = left ? Side::left : Side::right;
+    samples.sides[i] = left ? Side::left : Side::right;
   }
 }
 

@@ -18,29 +18,43 @@ namespace {
 constexpr double kMinStep = 1.0 / 16.0;  // smallest jump: the result is within this of exact
 constexpr int kMaxIterations = 4096;
 
+// Buckets near half the farthest a query looks (the largest radius plus the gap), never so
+// small that tiny proxies crowd the index nor so many that an empty canvas costs memory.
+double bucket_size(const LayoutInput& input) {
+  return std::max({(input.max_radius + input.seeding.gap) / 2.0, input.min_radius * 4.0,
+                   std::hypot(input.width, input.height) / 1024.0});
+}
+
 }  // namespace
 
 std::vector<SampledCurve> sample_curves(const LayoutInput& input) {
   std::vector<SampledCurve> out;
-  out.reserve(input.curves.size());
-  for (const LayoutCurve& c : input.curves) {
-    Curve curve(c.shape);
-    SampledCurve s = sample_curve(curve, {.spacing = input.seeding.sample_distance,
-                                          .interpolate = input.seeding.interpolate,
-                                          .max_polyline_spacing = 1.0});
-    assign_sides(s.samples, input.seeding.group_sizes, input.seeding.swap_sides);
-    out.push_back(std::move(s));
-  }
+  sample_curves(input, out);
   return out;
 }
 
+void sample_curves(const LayoutInput& input, std::vector<SampledCurve>& out) {
+  out.resize(input.curves.size());
+  for (std::size_t i = 0; i < input.curves.size(); ++i) {
+    const Curve curve(input.curves[i].shape);
+    sample_curve(curve,
+                 {.spacing = input.seeding.sample_distance,
+                  .interpolate = input.seeding.interpolate,
+                  .max_polyline_spacing = 1.0},
+                 out[i]);
+    assign_sides(out[i], input.seeding.group_sizes, input.seeding.swap_sides);
+  }
+}
+
 OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled) {
-  // Buckets near half the farthest a query looks (the largest radius plus the gap), never so
-  // small that tiny proxies crowd the index nor so many that an empty canvas costs memory.
-  const double bucket =
-      std::max({(input.max_radius + input.seeding.gap) / 2.0, input.min_radius * 4.0,
-                std::hypot(input.width, input.height) / 1024.0});
-  OccupancyGrid grid(input.width, input.height, bucket);
+  OccupancyGrid grid(input.width, input.height, bucket_size(input));
+  make_grid(input, sampled, grid);
+  return grid;
+}
+
+void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
+               OccupancyGrid& grid) {
+  grid.reset(input.width, input.height, bucket_size(input));
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     if (input.curves[i].obstacle)
       grid.add_polyline(sampled[i].polyline, input.curves[i].half_width);
@@ -49,32 +63,40 @@ OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
   }
   if (input.raster) grid.set_raster(*input.raster);
-  return grid;
 }
 
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,
                                      const std::vector<SampledCurve>& sampled,
                                      OccupancyGrid& grid) {
+  std::vector<Proxy> proxies;
+  seed_along_curves(input, sampled, grid, proxies);
+  return proxies;
+}
+
+void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
+                       OccupancyGrid& grid, std::vector<Proxy>& proxies) {
   const double min_r = input.min_radius, max_r = input.max_radius;
   const double gap = input.seeding.gap;
   const double tol = detail::touch_tolerance(std::max({input.width, input.height, max_r}));
-  std::vector<Proxy> proxies;
+  proxies.clear();
   std::size_t samples = 0;
-  for (const SampledCurve& s : sampled) samples += s.samples.size();
+  for (const SampledCurve& s : sampled) samples += s.size();
   proxies.reserve(samples);
   for (std::size_t ci = 0; ci < input.curves.size(); ++ci) {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
-    for (const Sample& s : sampled[ci].samples) {
-      const Vec2 n = s.side == Side::left ? s.foot_normal : -s.foot_normal;
+    const SampledCurve& sc = sampled[ci];
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+      const Vec2 foot = sc.foot(i);
+      const Vec2 n = sc.sides[i] == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
       Proxy proxy;
-      proxy.side = s.side;
+      proxy.side = sc.sides[i];
       proxy.curve = static_cast<int>(ci);
-      proxy.foot = s.foot;
+      proxy.foot = foot;
       bool placed = false;
       if (input.seeding.hug_curve) {
         // The hugging discs are nested, so the radius that fits is an interval from zero:
         // the grid says exactly where it ends.
-        const Vec2 base = s.foot + n * (hw + gap);
+        const Vec2 base = foot + n * (hw + gap);
         double r = grid.growth_limit(base, n, gap, max_r, min_r - tol);
         if (r >= min_r - tol) {
           r = std::max(r, min_r);
@@ -94,7 +116,7 @@ std::vector<Proxy> seed_along_curves(const LayoutInput& input,
           }
         }
       } else {
-        const Vec2 c = s.foot + n * (max_r + hw + gap);
+        const Vec2 c = foot + n * (max_r + hw + gap);
         const double r = std::min(max_r, grid.clearance(c, max_r + gap) - gap);
         if (r >= min_r - tol) {
           proxy.center = c;
@@ -108,7 +130,6 @@ std::vector<Proxy> seed_along_curves(const LayoutInput& input,
       proxies.push_back(proxy);
     }
   }
-  return proxies;
 }
 
 }  // namespace flourish

@@ -109,6 +109,21 @@ void along_curve_flourish(benchmark::State& state, double sample_distance) {
   time_flourish(state, in);
 }
 
+// The same layout run again and again by one flourish::Layouter, as an editor laying out on
+// every change does: its memory is kept between runs, so the fresh pages a one-shot layout
+// touches (expensive on some virtual machines) are not paid again.
+void along_curve_layouter(benchmark::State& state, double sample_distance) {
+  flourish::LayoutInput in = scene(flourish::SeedingMode::curve);
+  in.seeding.sample_distance = sample_distance;
+  flourish::Layouter layouter;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    n = layouter.run(in).proxies.size();
+    benchmark::DoNotOptimize(n);
+  }
+  set_counters(state, n);
+}
+
 // The two halves of flourish's along-curve layout: sampling the curve (samples, feet and the
 // obstacle polyline), and building the grid and seeding.
 void along_curve_sampling(benchmark::State& state, double sample_distance) {
@@ -117,7 +132,7 @@ void along_curve_sampling(benchmark::State& state, double sample_distance) {
   std::size_t n = 0;
   for (auto _ : state) {
     const std::vector<flourish::SampledCurve> sampled = flourish::sample_curves(in);
-    n = sampled[0].samples.size();
+    n = sampled[0].size();
     benchmark::DoNotOptimize(n);
   }
   state.counters["samples"] = static_cast<double>(n);
@@ -213,7 +228,11 @@ class SpeedupReporter : public benchmark::ConsoleReporter {
   void Finalize() override {
     const std::pair<const char*, const char*> pairs[] = {
         {"along_curve/flourish/sample_distance:1", "along_curve/reference/sample_distance:1"},
+        {"along_curve/flourish_layouter/sample_distance:1",
+         "along_curve/reference/sample_distance:1"},
         {"along_curve/flourish/sample_distance:10", "along_curve/reference/sample_distance:10"},
+        {"along_curve/flourish_layouter/sample_distance:10",
+         "along_curve/reference/sample_distance:10"},
         {"scatter/flourish_scatter/seeds:10000", "scatter/reference/seeds:10000"},
         {"scatter/flourish_blue_noise/seeds:10000", "scatter/reference/seeds:10000"},
     };
@@ -256,6 +275,9 @@ void register_benchmarks() {
                                              along_curve_reference, sd)
                     ->Unit(benchmark::kMillisecond);
     if (sd < 2.0) ref->Iterations(1);  // a few hundred milliseconds or more per run
+    benchmark::RegisterBenchmark(("along_curve/flourish_layouter" + suffix).c_str(),
+                                 along_curve_layouter, sd)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("along_curve/flourish_sampling_only" + suffix).c_str(),
                                  along_curve_sampling, sd)
         ->Unit(benchmark::kMillisecond);

@@ -168,7 +168,8 @@ std::vector<Proxy> seed_along_curve(const LayoutInput& input,
   for (std::size_t ci = 0; ci < input.curves.size() && ci < sampled.size(); ++ci) {
     // A hidden curve is no obstacle: its proxies grow from the curve line itself.
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
-    for (const Sample& s : sampled[ci].samples) {
+    for (std::size_t i = 0; i < sampled[ci].size(); ++i) {
+      const Sample s = sampled[ci].sample(i);
       const Vec2 n = s.side == Side::left ? s.foot_normal : -s.foot_normal;
       double r = input.max_radius;
       Vec2 c = s.foot + n * (r + hw + gap);

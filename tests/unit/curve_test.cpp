@@ -114,6 +114,24 @@ TEST(Curve, ArcLengthIsAccurate) {
   }
 }
 
+// The cursor only saves the search: its points are the plain lookup's, bit for bit, in
+// increasing order (as sampling asks), backwards, and jumping about.
+TEST(Curve, CursorGivesTheSamePointsAsThePlainLookup) {
+  for (bool closed : {false, true}) {
+    Curve c({.points = {{20, 300}, {150, 40}, {150, 41}, {290, 280}, {420, 60}, {560, 320}},
+             .closed = closed});
+    const double len = c.length();
+    Curve::Cursor forward, backward, jumping;
+    for (int i = -3; i <= 4003; ++i) {
+      const double s = len * i / 4000.0;
+      EXPECT_EQ(c.point_at_length(s, forward), c.point_at_length(s)) << s;
+      EXPECT_EQ(c.point_at_length(len - s, backward), c.point_at_length(len - s)) << s;
+      const double t = std::fmod(s * 7.31, len);
+      EXPECT_EQ(c.point_at_length(t, jumping), c.point_at_length(t)) << t;
+    }
+  }
+}
+
 TEST(Curve, ConsecutiveDuplicatePointsAreMerged) {
   Curve c({.points = {{0, 0}, {0, 0}, {50, 0}, {50, 0}, {100, 30}}});
   EXPECT_EQ(c.segment_count(), 2u);
@@ -123,19 +141,21 @@ TEST(Curve, ConsecutiveDuplicatePointsAreMerged) {
 TEST(Sampling, StraightLineSamplesAreEvenAndNormalsPointLeft) {
   Curve c({.points = {{0, 50}, {100, 50}}});
   const SampledCurve s = sample_curve(c, {.spacing = 10.0});
-  ASSERT_EQ(s.samples.size(), 11u);
-  for (std::size_t i = 0; i < s.samples.size(); ++i) {
-    EXPECT_NEAR(s.samples[i].point.x, 10.0 * i, 1e-9);
-    EXPECT_NEAR(s.samples[i].point.y, 50.0, 1e-12);
-    EXPECT_NEAR(s.samples[i].tangent.x, 1.0, 1e-12);
+  ASSERT_EQ(s.size(), 11u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Sample smp = s.sample(i);
+    EXPECT_NEAR(smp.point.x, 10.0 * i, 1e-9);
+    EXPECT_NEAR(smp.point.y, 50.0, 1e-12);
+    EXPECT_NEAR(smp.arc, 10.0 * i, 1e-12);
+    EXPECT_NEAR(smp.tangent.x, 1.0, 1e-12);
     // Walking +x on screen (y down), the left hand points up: (0, -1).
-    EXPECT_NEAR(s.samples[i].normal.x, 0.0, 1e-12);
-    EXPECT_NEAR(s.samples[i].normal.y, -1.0, 1e-12);
-    EXPECT_NEAR(s.samples[i].foot_normal.y, -1.0, 1e-12);
+    EXPECT_NEAR(smp.normal.x, 0.0, 1e-12);
+    EXPECT_NEAR(smp.normal.y, -1.0, 1e-12);
+    EXPECT_NEAR(smp.foot_normal.y, -1.0, 1e-12);
   }
   // Feet are midway to the preceding sample; the first is the curve's start.
-  EXPECT_NEAR(s.samples[0].foot.x, 0.0, 1e-12);
-  EXPECT_NEAR(s.samples[3].foot.x, 25.0, 1e-9);
+  EXPECT_NEAR(s.foot(0).x, 0.0, 1e-12);
+  EXPECT_NEAR(s.foot(3).x, 25.0, 1e-9);
 }
 
 TEST(Sampling, InterpolateGivesTwoNMinusOneSamples) {
@@ -143,10 +163,10 @@ TEST(Sampling, InterpolateGivesTwoNMinusOneSamples) {
   for (double d : {1.0, 7.0, 10.0, 33.0}) {
     const auto plain = sample_curve(c, {.spacing = d});
     const auto halved = sample_curve(c, {.spacing = d, .interpolate = true});
-    EXPECT_EQ(halved.samples.size(), 2 * plain.samples.size() - 1) << d;
-    for (std::size_t i = 0; i < plain.samples.size(); ++i) {
-      EXPECT_NEAR(halved.samples[2 * i].point.x, plain.samples[i].point.x, 1e-9);
-      EXPECT_NEAR(halved.samples[2 * i].point.y, plain.samples[i].point.y, 1e-9);
+    EXPECT_EQ(halved.size(), 2 * plain.size() - 1) << d;
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      EXPECT_NEAR(halved.points[2 * i].x, plain.points[i].x, 1e-9);
+      EXPECT_NEAR(halved.points[2 * i].y, plain.points[i].y, 1e-9);
     }
   }
 }
@@ -161,11 +181,11 @@ TEST(Sampling, ClosedCircleLikeCurveIsSampledEvenlyAllRound) {
   // A Catmull-Rom through 12 points of a circle is within a fraction of a percent of it.
   EXPECT_NEAR(c.length(), 2.0 * std::numbers::pi * 200.0, 0.005 * 2.0 * std::numbers::pi * 200.0);
   const SampledCurve s = sample_curve(c, {.spacing = 10.0});
-  EXPECT_EQ(s.samples.size(), static_cast<std::size_t>(std::ceil(c.length() / 10.0)));
-  for (std::size_t i = 1; i < s.samples.size(); ++i) {
-    const double arc = dense_length(c, s.samples[i - 1].arc, s.samples[i].arc, 200);
+  EXPECT_EQ(s.size(), static_cast<std::size_t>(std::ceil(c.length() / 10.0)));
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double arc = dense_length(c, s.arc(i - 1), s.arc(i), 200);
     EXPECT_NEAR(arc, 10.0, 0.001 * 10.0);
-    const Vec2 p = s.samples[i].point;
+    const Vec2 p = s.points[i];
     EXPECT_NEAR(std::hypot(p.x - 400, p.y - 400), 200.0, 1.0);
   }
   // The polyline closes on itself.
@@ -182,7 +202,8 @@ TEST(Sampling, PolylineIsFineAndHoldsEachFootAtTheMiddleOfASegment) {
         const Vec2 a = s.polyline[i], b = s.polyline[i + 1];
         EXPECT_LE(std::hypot(b.x - a.x, b.y - a.y), 1.0 + 1e-9);
       }
-      for (const Sample& smp : s.samples) {
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const Sample smp = s.sample(i);
         // The foot is on the polyline and its normal is perpendicular to the segment there.
         EXPECT_LT(testing::polyline_distance(smp.foot, s.polyline), 1e-9);
         EXPECT_NEAR(std::hypot(smp.foot_normal.x, smp.foot_normal.y), 1.0, 1e-12);
@@ -193,17 +214,17 @@ TEST(Sampling, PolylineIsFineAndHoldsEachFootAtTheMiddleOfASegment) {
 
 TEST(Sampling, SidesFollowGroupSizes) {
   Curve c({.points = {{0, 0}, {200, 0}}});
-  auto s = sample_curve(c, {.spacing = 10.0}).samples;
+  SampledCurve s = sample_curve(c, {.spacing = 10.0});
   assign_sides(s, {2, 1}, false);
   const Side L = Side::left, R = Side::right;
   const std::vector<Side> want{L, L, R, L, L, R, L, L, R};
-  for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(s[i].side, want[i]) << i;
+  for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(s.sample(i).side, want[i]) << i;
   assign_sides(s, {1, 0}, false);
-  for (const Sample& x : s) EXPECT_EQ(x.side, L);
+  for (Side x : s.sides) EXPECT_EQ(x, L);
   assign_sides(s, {1, 0}, true);
-  for (const Sample& x : s) EXPECT_EQ(x.side, R);
+  for (Side x : s.sides) EXPECT_EQ(x, R);
   assign_sides(s, {0, 3}, false);
-  for (const Sample& x : s) EXPECT_EQ(x.side, R);
+  for (Side x : s.sides) EXPECT_EQ(x, R);
 }
 
 }  // namespace

@@ -129,7 +129,7 @@ TEST(Seeding, ProxiesThatCannotReachTheMinimumAreSkipped) {
   in.seeding.group_sizes = {1, 0};
   const Layout l = layout(in);
   // Samples every unit, radius at least 5: far fewer proxies than samples.
-  EXPECT_LT(l.proxies.size(), l.sampled[0].samples.size() / 4);
+  EXPECT_LT(l.proxies.size(), l.sampled[0].size() / 4);
   for (const Proxy& p : l.proxies) EXPECT_GE(p.radius, 5.0);
 }
 
@@ -154,7 +154,8 @@ TEST(Seeding, JumpsFindTheSameRadiusAsOneUnitStepsToWithinOneUnit) {
     const double hw = in.curves[0].half_width, gap = in.seeding.gap;
     std::size_t next = 0;
     int compared = 0;
-    for (const Sample& s : sampled[0].samples) {
+    for (std::size_t i = 0; i < sampled[0].size(); ++i) {
+      const Sample s = sampled[0].sample(i);
       const Vec2 n = s.side == Side::left ? s.foot_normal : -s.foot_normal;
       double r = in.max_radius;
       bool found = false;

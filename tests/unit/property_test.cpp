@@ -163,5 +163,58 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
   EXPECT_GT(tangent_checked, 5000);
 }
 
+void expect_same_layout(const Layout& a, const Layout& b) {
+  ASSERT_EQ(a.proxies.size(), b.proxies.size());
+  for (std::size_t i = 0; i < a.proxies.size(); ++i) {
+    const Proxy &p = a.proxies[i], &q = b.proxies[i];
+    ASSERT_EQ(p.center, q.center) << i;
+    ASSERT_EQ(p.radius, q.radius) << i;
+    ASSERT_EQ(p.side, q.side) << i;
+    ASSERT_EQ(p.curve, q.curve) << i;
+    ASSERT_EQ(p.foot, q.foot) << i;
+    ASSERT_EQ(p.tangent, q.tangent) << i;
+    ASSERT_EQ(p.motif, q.motif) << i;
+    ASSERT_EQ(p.angle, q.angle) << i;
+    ASSERT_EQ(p.flip, q.flip) << i;
+  }
+  ASSERT_EQ(a.sampled.size(), b.sampled.size());
+  for (std::size_t c = 0; c < a.sampled.size(); ++c) {
+    EXPECT_EQ(a.sampled[c].polyline, b.sampled[c].polyline);
+    EXPECT_EQ(a.sampled[c].points, b.sampled[c].points);
+    EXPECT_EQ(a.sampled[c].foot_segments, b.sampled[c].foot_segments);
+    EXPECT_EQ(a.sampled[c].sides, b.sampled[c].sides);
+  }
+  EXPECT_EQ(a.totals.left, b.totals.left);
+  EXPECT_EQ(a.totals.right, b.totals.right);
+  EXPECT_EQ(a.totals.balanced, b.totals.balanced);
+  EXPECT_EQ(a.warnings, b.warnings);
+}
+
+// One Layouter through a run of different scenes (canvas sizes, modes, polygons, a raster
+// now and then) answers each as a fresh layout() does: nothing of one run leaks into the next.
+TEST(Property, ALayouterReusedGivesWhatAFreshLayoutGives) {
+  std::mt19937_64 rng(4242);
+  Layouter layouter;
+  for (int scene = 0; scene < 300; ++scene) {
+    LayoutInput in = random_input(rng);
+    if (scene % 3 == 1) {
+      CoverageMask mask;
+      mask.width = 40;
+      mask.height = 30;
+      mask.cell = 2.0;
+      mask.origin = {in.width * 0.3, in.height * 0.3};
+      mask.coverage.assign(40 * 30, 0);
+      for (int j = 5; j < 25; ++j) {
+        for (int i = 10; i < 30; ++i) mask.coverage[static_cast<std::size_t>(j * 40 + i)] = 255;
+      }
+      in.raster = mask;
+    }
+    SCOPED_TRACE("scene " + std::to_string(scene));
+    const Layout fresh = layout(in);
+    const Layout& reused = layouter.run(in);
+    expect_same_layout(reused, fresh);
+  }
+}
+
 }  // namespace
 }  // namespace flourish

@@ -157,7 +157,8 @@ TEST(ReferenceAgreement, ReplayEachSampleAgreesToThePixel) {
     OccupancyGrid grid = make_grid(in, sampled);
     const double hw = in.curves[0].half_width;
     std::size_t next = 0;
-    for (const Sample& s : sampled[0].samples) {
+    for (std::size_t i = 0; i < sampled[0].size(); ++i) {
+      const Sample s = sampled[0].sample(i);
       ++samples;
       const Proxy* mine = proxy_at(ours, next, s.foot);
       const Vec2 n = s.side == Side::left ? s.foot_normal : -s.foot_normal;
