@@ -11,12 +11,14 @@ endif()
 
 option(FLOURISH_BUILD_TESTS "Build the tests" ON)
 option(FLOURISH_BUILD_BENCH "Build the benchmarks" ON)
+option(FLOURISH_BUILD_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz)" OFF)
 
 include(GNUInstallDirs)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -50,26 +52,57 @@ target_compile_definitions(flourish_scene PRIVATE
   FLOURISH_MOTIFS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/flourish/motifs")
 set_target_properties(flourish_scene PROPERTIES EXPORT_NAME scene OUTPUT_NAME flourish_scene)
 
+# --- svg: SVG geometry (pugixml, private) ----------------------------------------------
+add_library(flourish_svg
+  src/svg/path_data.cpp
+  src/svg/geometry.cpp
+  src/svg/reader.cpp
+  src/svg/guide.cpp
+  src/svg/svg_xml.cpp)
+add_library(flourish::svg ALIAS flourish_svg)
+target_link_libraries(flourish_svg PUBLIC flourish_core PRIVATE pugixml::pugixml)
+set_target_properties(flourish_svg PROPERTIES EXPORT_NAME svg OUTPUT_NAME flourish_svg)
+
+# --- render: librsvg and Cairo (private) -------------------------------------------------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+add_library(flourish_render
+  src/render/artwork.cpp)
+add_library(flourish::render ALIAS flourish_render)
+target_link_libraries(flourish_render PUBLIC flourish_svg PRIVATE PkgConfig::RSVG PkgConfig::CAIRO)
+set_target_properties(flourish_render PROPERTIES EXPORT_NAME render OUTPUT_NAME flourish_render)
+
+# --- project: opening scenes and guides, drawing their artwork ---------------------------
+add_library(flourish_project src/project/project.cpp)
+add_library(flourish::project ALIAS flourish_project)
+target_link_libraries(flourish_project PUBLIC flourish_scene flourish_render)
+set_target_properties(flourish_project PROPERTIES EXPORT_NAME project OUTPUT_NAME flourish_project)
+
 # --- the command -----------------------------------------------------------------------
 add_executable(flourish src/cli/main.cpp)
-target_link_libraries(flourish PRIVATE flourish_scene CLI11::CLI11)
+target_link_libraries(flourish PRIVATE flourish_project CLI11::CLI11)
 target_compile_definitions(flourish PRIVATE FLOURISH_VERSION="${PROJECT_VERSION}")
 
 if(FLOURISH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(FLOURISH_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # --- install and the CMake package -----------------------------------------------------
 # `cmake --install` puts the command, the libraries with their public headers, a CMake
-# package (find_package(flourish) gives flourish::core and flourish::scene) and the
-# built-in motifs under the prefix.
+# package (find_package(flourish) gives flourish::core, ::scene, ::svg, ::render and
+# ::project) and the built-in motifs under the prefix.
 include(CMakePackageConfigHelpers)
 
 # The public headers use C++20 (defaulted comparisons), so consumers need it too.
 target_compile_features(flourish_core PUBLIC cxx_std_20)
 
-install(TARGETS flourish_core flourish_scene EXPORT flourishTargets
+install(TARGETS flourish_core flourish_scene flourish_svg flourish_render flourish_project
+  EXPORT flourishTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -79,8 +112,9 @@ install(DIRECTORY include/flourish DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
 install(DIRECTORY motifs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/flourish/motifs)
 
 set(FLOURISH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/flourish)
-# A static flourish_scene carries its PRIVATE nlohmann_json as $<LINK_ONLY:...> in its
-# link interface, so the package must find that dependency too; a shared one does not.
+# Static libraries carry their PRIVATE dependencies (nlohmann_json, pugixml, Cairo,
+# librsvg) as $<LINK_ONLY:...> in their link interface, so the package must find those
+# too; shared ones do not.
 get_target_property(FLOURISH_SCENE_TYPE flourish_scene TYPE)
 if(FLOURISH_SCENE_TYPE STREQUAL "STATIC_LIBRARY")
   set(FLOURISH_STATIC ON)

@@ -14,12 +14,24 @@ namespace flourish {
 
 enum class Parameterization { uniform, centripetal };
 
+// A cubic Bezier segment: from p[0] with controls p[1], p[2] to p[3].
+using Bezier = std::array<Vec2, 4>;
+
 struct CurveShape {
-  std::vector<Vec2> points;  // control points, canvas units
-  double tension = 0.5;      // Catmull-Rom tau in [0, 1]
+  std::vector<Vec2> points{};  // control points, canvas units
+  double tension = 0.5;        // Catmull-Rom tau in [0, 1]
   Parameterization parameterization = Parameterization::uniform;
   bool closed = false;
+  // When not empty, the curve is these Bezier segments, each starting where the one before
+  // ends, instead of a Catmull-Rom through `points` (a path drawn in a guide, kept as
+  // drawn); `closed` says that the last ends where the first starts.
+  std::vector<Bezier> beziers{};
+  bool operator==(const CurveShape&) const = default;
 };
+
+// The segments of `beziers` that have length (not all four points equal). A Bezier curve
+// needs one.
+std::vector<Bezier> usable_beziers(const std::vector<Bezier>& beziers);
 
 // The control points a Curve is built from: consecutive points closer than a billionth of
 // the points' extent (at least 1e-9 units) merged, and on a closed curve a last point equal
@@ -30,9 +42,10 @@ std::vector<Vec2> usable_points(const std::vector<Vec2>& points, bool closed);
 // tension matrix: [1 u u^2 u^3] * M(tau).
 std::array<double, 4> catmull_rom_basis(double tension, double u);
 
-// A Catmull-Rom spline with its arc length tabulated, so that points can be found by
-// arc length to well under 0.1 % of the length. Precondition: usable_points() gives at least
-// two points (three for a closed curve).
+// A Catmull-Rom spline (or a chain of Beziers) with its arc length tabulated, so that points
+// can be found by arc length to well under 0.1 % of the length. Precondition:
+// usable_points() gives at least two points (three for a closed curve), or usable_beziers()
+// at least one segment.
 class Curve {
  public:
   explicit Curve(const CurveShape& shape);
@@ -68,6 +81,8 @@ class Curve {
     std::vector<double> v;     // speed |dp/du| at each u
     std::vector<char> smooth;  // per interval: the Hermite guess alone is accurate enough
   };
+  void build_catmull_rom(const CurveShape& shape);
+  void build_tables();
   double hermite_guess(const LengthTable& t, std::size_t k, double target) const;
   double segment_length_between(std::size_t segment, double u0, double u1) const;
   double gauss_length(std::size_t segment, double u0, double u1) const;

@@ -45,6 +45,9 @@ struct SceneCurve {
   double width = 3.0;
   std::string color = "#000000";
   Outline outline;
+  // A guide's curve as drawn (Bezier segments); when set, `points` holds their end points
+  // and the curve follows the segments. Scene files cannot hold it: guides only.
+  std::vector<Bezier> beziers{};
   bool operator==(const SceneCurve&) const = default;
   // Obstacle half-width: half the stroke plus the outline on each side when shown.
   double half_width() const { return width / 2.0 + (outline.show ? outline.width : 0.0); }
@@ -119,12 +122,26 @@ inline constexpr std::size_t kMaxImports = 1000;
 inline constexpr double kMaxSamples = 100000.0;
 inline constexpr double kMaxCandidateTrials = 20000000.0;
 
+struct SceneReadOptions {
+  // The settings for a guide drawing, which brings the canvas, curves and no-draw regions:
+  // a curve-seeded scene needs no curves here, and the work budgets wait for check_scene()
+  // on the scene the guide completes.
+  bool settings_only = false;
+};
+
 // Parses and validates scene JSON. `name` is the file name used in messages.
 // Throws InputError (file `name`, a JSON pointer or "line L:C", a reason) on the first problem.
-Scene parse_scene(std::string_view text, const std::string& name);
+Scene parse_scene(std::string_view text, const std::string& name,
+                  const SceneReadOptions& options = {});
 // Reads and parses a file; a missing or unreadable file is an InputError too. Messages name
 // the file as `path` is spelled.
-Scene load_scene(const std::filesystem::path& path);
+Scene load_scene(const std::filesystem::path& path, const SceneReadOptions& options = {});
+
+// The checks parse_scene makes across keys, for a scene put together in code (a guide's
+// geometry with a settings file): coordinates and sizes within the limits below, radii
+// within the canvas diagonal, curves for curve seeding (`no_curve_hint` says how to add one),
+// and the work budgets. Throws InputError naming `name`.
+void check_scene(const Scene& scene, const std::string& name, const std::string& no_curve_hint);
 // Canonical JSON of a scene: every key written (motifs.list only when the scene has its own
 // list), two-space indented, SCENE.md's key order, ending in a newline.
 std::string scene_to_json(const Scene& scene);
@@ -173,8 +190,12 @@ struct SceneLayout {
 // it out. Throws InputError for every bad input; never prints.
 SceneLayout lay_out_scene_file(const std::optional<std::filesystem::path>& path);
 // Lays out a scene already in memory; relative paths resolve against `scene_dir`.
+// `artwork` is the coverage of the scene's imports (and a guide's artwork), which the scene
+// library cannot draw: flourish::lay_out_input (project.hpp) draws it with librsvg. A scene
+// with imports and no artwork given is an InputError.
 SceneLayout lay_out_scene(Scene scene, const std::string& name,
-                          const std::filesystem::path& scene_dir);
+                          const std::filesystem::path& scene_dir,
+                          std::optional<CoverageMask> artwork = std::nullopt);
 
 // A few lines for people: proxies per side and curve, totals, proxies per motif.
 std::string layout_summary(const SceneLayout& result);

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -18,7 +19,7 @@
 #include <vector>
 
 #include "flourish/error.hpp"
-#include "flourish/scene.hpp"
+#include "flourish/project.hpp"
 
 namespace {
 
@@ -121,21 +122,60 @@ struct Command {
   std::function<int()> run;
 };
 
-// flourish layout [SCENE] [--json] [-o FILE]
+// The options every command that opens an input shares: a scene or a guide drawing, the
+// guide's settings, and what may override them.
+struct InputOptions {
+  std::string input;
+  std::string settings;
+  bool strict = false;
+  std::optional<std::uint64_t> seed;
+  double artwork_cell = 1.0;
+
+  flourish::OpenOptions open() const {
+    flourish::OpenOptions o;
+    if (!settings.empty()) o.settings = settings;
+    o.strict = strict;
+    o.seed = seed;
+    o.artwork_cell = artwork_cell;
+    return o;
+  }
+  std::optional<fs::path> path() const {
+    if (input.empty()) return std::nullopt;
+    return fs::path(input);
+  }
+};
+
+void add_input_options(CLI::App* sub, InputOptions& o) {
+  sub->add_option("--scene", o.settings,
+                  "Settings for a guide drawing: a scene file whose canvas, curves and no-draw "
+                  "polygons the guide replaces")
+      ->type_name("FILE");
+  sub->add_option("--seed", o.seed, "Random seed, replacing the scene's")->type_name("N");
+  sub->add_option("--artwork-cell", o.artwork_cell,
+                  "Canvas units per cell of the artwork mask (imported artwork, a guide's "
+                  "drawing); default 1")
+      ->type_name("UNITS")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--strict", o.strict,
+                "Treat warnings about the SVG input (unsupported elements skipped) as errors");
+}
+
+// flourish layout [INPUT] [--scene FILE] [--seed N] [--json] [-o FILE] ...
 struct LayoutOptions {
-  std::string scene;
+  InputOptions in;
   bool json = false;
   std::string output;
 };
 
 int run_layout(const LayoutOptions& o) {
-  std::optional<fs::path> scene;
-  if (!o.scene.empty()) scene = o.scene;
+  const std::optional<fs::path> input = o.in.path();
   std::error_code ec;
-  if (scene && !o.output.empty() && fs::equivalent(*scene, o.output, ec)) {
-    throw flourish::InputError(o.output, "", "is the scene file itself; name another output");
+  for (const std::string& source : {o.in.input, o.in.settings}) {
+    if (!source.empty() && !o.output.empty() && fs::equivalent(source, o.output, ec)) {
+      throw flourish::InputError(o.output, "", "is an input of this run; name another output");
+    }
   }
-  flourish::SceneLayout result = flourish::lay_out_scene_file(scene);
+  flourish::SceneLayout result = flourish::lay_out_input(input, o.in.open());
   for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
   std::string json;
   if (o.json || !o.output.empty()) json = flourish::layout_to_json(result.layout, result.input);
@@ -152,14 +192,32 @@ Command add_layout(CLI::App& app) {
   auto o = std::make_shared<LayoutOptions>();
   CLI::App* sub = app.add_subcommand(
       "layout",
-      "Lay out a scene: seed proxies, balance them and map motifs. Prints a summary, or the "
-      "layout as JSON (SCENE.md, \"Layout output\") with --json.");
-  sub->add_option("SCENE", o->scene,
-                  "Scene file (JSON, SCENE.md); the built-in default scene when omitted");
+      "Lay out a scene or a guide drawing: seed proxies, balance them and map motifs. Prints a "
+      "summary, or the layout as JSON (SCENE.md, \"Layout output\") with --json.");
+  sub->add_option("INPUT", o->in.input,
+                  "Scene file (JSON, SCENE.md) or guide drawing (SVG); the built-in default "
+                  "scene when omitted");
+  add_input_options(sub, o->in);
   sub->add_flag("--json", o->json, "Print the layout JSON instead of a summary");
   sub->add_option("-o,--output", o->output, "Also write the layout JSON to FILE (atomically)")
       ->type_name("FILE");
   return {sub, [o] { return run_layout(*o); }};
+}
+
+// flourish check FILE [--scene FILE] [--strict]
+Command add_check(CLI::App& app) {
+  auto o = std::make_shared<InputOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "check",
+      "Say what a scene, guide drawing or motif file holds (canvas, curves, no-draw regions, "
+      "artwork), or why it is wrong.");
+  sub->add_option("FILE", o->input, "Scene (JSON) or SVG file")->required();
+  sub->add_option("--scene", o->settings, "Settings scene for a guide drawing")->type_name("FILE");
+  sub->add_flag("--strict", o->strict, "Treat warnings about the SVG input as errors");
+  return {sub, [o] {
+            print(flourish::describe_input(o->input, o->open()));
+            return kExitOk;
+          }};
 }
 
 int run(const Command& command) {
@@ -180,7 +238,7 @@ int main(int argc, char** argv) {
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
   app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands{add_layout(app)};
+  std::vector<Command> commands{add_layout(app), add_check(app)};
 
   try {
     app.parse(argc, argv);

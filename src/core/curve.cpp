@@ -63,8 +63,32 @@ std::vector<Vec2> usable_points(const std::vector<Vec2>& points, bool closed) {
   return out;
 }
 
-Curve::Curve(const CurveShape& shape)
-    : points_(usable_points(shape.points, shape.closed)), closed_(shape.closed) {
+std::vector<Bezier> usable_beziers(const std::vector<Bezier>& beziers) {
+  std::vector<Bezier> out;
+  for (const Bezier& b : beziers) {
+    if (b[0] != b[1] || b[0] != b[2] || b[0] != b[3]) out.push_back(b);
+  }
+  return out;
+}
+
+Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
+  if (!shape.beziers.empty()) {
+    // Power basis of each Bezier: p0 + 3(p1 - p0) u + 3(p0 - 2p1 + p2) u^2 + ...
+    for (const Bezier& b : usable_beziers(shape.beziers)) {
+      if (points_.empty()) points_.push_back(b[0]);
+      points_.push_back(b[3]);
+      segments_.push_back({{b[0], 3.0 * (b[1] - b[0]), 3.0 * (b[0] - 2.0 * b[1] + b[2]),
+                            -b[0] + 3.0 * b[1] - 3.0 * b[2] + b[3]}});
+    }
+    assert(!segments_.empty());
+  } else {
+    points_ = usable_points(shape.points, shape.closed);
+    build_catmull_rom(shape);
+  }
+  build_tables();
+}
+
+void Curve::build_catmull_rom(const CurveShape& shape) {
   assert(points_.size() >= (closed_ ? 3u : 2u));
 
   const std::size_t n = points_.size();
@@ -84,7 +108,10 @@ Curve::Curve(const CurveShape& shape)
     segments_.push_back(
         {{p1, m1, -3.0 * p1 - 2.0 * m1 + 3.0 * p2 - m2, 2.0 * p1 + m1 - 2.0 * p2 + m2}});
   }
+}
 
+void Curve::build_tables() {
+  const std::size_t count = segments_.size();
   tables_.resize(count);
   segment_start_.resize(count);
   for (std::size_t s = 0; s < count; ++s) {

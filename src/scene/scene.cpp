@@ -2,10 +2,12 @@
 // mapping to the core's LayoutInput. The only file reads are the scene and its style file.
 #include "flourish/scene.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <system_error>
 
 #include "flourish/error.hpp"
@@ -41,10 +43,14 @@ void check_supported(const Scene& scene, const std::string& name) {
                      "balance \"ink\" needs motif files, which this build cannot read yet; "
                      "use none, radius or area");
   }
-  if (!scene.imports.empty()) {
+}
+
+void check_imports_drawn(const Scene& scene, const std::string& name,
+                         const std::optional<CoverageMask>& artwork) {
+  if (!scene.imports.empty() && !artwork) {
     throw InputError(name, "/imports",
-                     "imported artwork is not supported yet; remove the imports or draw them as "
-                     "no_draw polygons");
+                     "imported artwork must be drawn first: lay the scene out with "
+                     "flourish::lay_out_input (project.hpp), which draws it with librsvg");
   }
 }
 
@@ -56,7 +62,8 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
     in.curves.push_back({.shape = {.points = c.points,
                                    .tension = c.tension,
                                    .parameterization = c.parameterization,
-                                   .closed = c.closed},
+                                   .closed = c.closed,
+                                   .beziers = c.beziers},
                          .half_width = c.half_width(),
                          .obstacle = c.display != CurveDisplay::hidden});
   }
@@ -190,16 +197,20 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& 
 LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
                             const fs::path& scene_dir, std::vector<std::string>& warnings) {
   check_supported(scene, scene_name);
+  check_imports_drawn(scene, scene_name, std::nullopt);
   return make_input(scene, effective_motifs(scene, scene_name, scene_dir, warnings));
 }
 
-SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& scene_dir) {
+SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& scene_dir,
+                          std::optional<CoverageMask> artwork) {
   SceneLayout result;
   result.name = name;
   std::vector<std::string> warnings;
   check_supported(scene, name);
+  check_imports_drawn(scene, name, artwork);
   result.motifs = effective_motifs(scene, name, scene_dir, warnings);
   result.input = make_input(scene, result.motifs);
+  result.input.raster = std::move(artwork);
   result.layout = layout(result.input);
   result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
   result.scene = std::move(scene);
@@ -209,6 +220,96 @@ SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& 
 SceneLayout lay_out_scene_file(const std::optional<fs::path>& path) {
   if (!path) return lay_out_scene(default_scene(), "default scene", fs::path());
   return lay_out_scene(load_scene(*path), path->string(), path->parent_path());
+}
+
+double detail::control_polygon_length(const SceneCurve& c) {
+  double length = 0.0;
+  if (!c.beziers.empty()) {
+    for (const Bezier& b : c.beziers) {
+      length += glm::length(b[1] - b[0]) + glm::length(b[2] - b[1]) + glm::length(b[3] - b[2]);
+    }
+    return length;
+  }
+  for (std::size_t k = 1; k < c.points.size(); ++k)
+    length += glm::length(c.points[k] - c.points[k - 1]);
+  if (c.closed && c.points.size() > 1) length += glm::length(c.points.front() - c.points.back());
+  return length;
+}
+
+void detail::check_budgets(
+    const Scene& s, double curve_length,
+    const std::function<void(const std::string&, const std::string&)>& fail) {
+  const SeedingOptions& o = s.seeding;
+  const double samples = curve_length / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
+  if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
+    fail("/seeding/sample_distance",
+         "the curves would need about " + format_number(std::round(samples)) +
+             " samples at sample distance " + format_number(o.sample_distance) + "; at most " +
+             format_number(kMaxSamples) +
+             " are allowed (raise the sample distance or shorten the curves)");
+  }
+  const double trials = double(o.scatter_count) * double(o.candidates);
+  if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
+    fail("/seeding/candidates", "blue-noise seeding would try " + format_number(trials) +
+                                    " candidates (scatter_count x candidates); at most " +
+                                    format_number(kMaxCandidateTrials) + " are allowed");
+  }
+}
+
+void check_scene(const Scene& s, const std::string& name, const std::string& no_curve_hint) {
+  auto fail = [&](const std::string& where, const std::string& reason) {
+    throw InputError(name, where, reason);
+  };
+  auto coordinate = [&](Vec2 p, const std::string& where) {
+    if (!(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate)) {
+      fail(where, "a coordinate beyond " + detail::format_number(kMaxCoordinate) +
+                      " canvas units from the origin");
+    }
+  };
+  for (double side : {s.canvas.width, s.canvas.height}) {
+    if (!(side > 0.0 && side <= kMaxCanvasSize)) {
+      fail("/canvas", "the canvas is " + detail::format_number(s.canvas.width) + " x " +
+                          detail::format_number(s.canvas.height) +
+                          "; each side must be above 0 and at most " +
+                          detail::format_number(kMaxCanvasSize));
+    }
+  }
+  if (s.curves.size() > kMaxCurves)
+    fail("/curves", "more than " + std::to_string(kMaxCurves) + " curves");
+  double length = 0.0;
+  for (std::size_t i = 0; i < s.curves.size(); ++i) {
+    const SceneCurve& c = s.curves[i];
+    const std::string where = "/curves/" + std::to_string(i);
+    for (Vec2 p : c.points) coordinate(p, where);
+    for (const Bezier& b : c.beziers) {
+      for (Vec2 p : b) coordinate(p, where);
+    }
+    length += detail::control_polygon_length(c);
+    if (length > kMaxCurveLength) {
+      fail(where, "the curves' control polygons are longer than " +
+                      detail::format_number(kMaxCurveLength) + " canvas units in all");
+    }
+  }
+  if (s.no_draw.size() > kMaxPolygons) {
+    fail("/no_draw", "more than " + std::to_string(kMaxPolygons) + " no-draw polygons");
+  }
+  for (std::size_t i = 0; i < s.no_draw.size(); ++i) {
+    const std::string where = "/no_draw/" + std::to_string(i);
+    if (s.no_draw[i].size() > kMaxPolygonPoints) {
+      fail(where,
+           "a no-draw polygon of more than " + std::to_string(kMaxPolygonPoints) + " points");
+    }
+    for (Vec2 p : s.no_draw[i]) coordinate(p, where);
+  }
+  const double diagonal = std::hypot(s.canvas.width, s.canvas.height);
+  if (s.max_radius > diagonal) {
+    fail("/radius/max", "the largest radius " + detail::format_number(s.max_radius) +
+                            " is beyond the canvas diagonal " + detail::format_number(diagonal));
+  }
+  if (s.seeding.mode == SeedingMode::curve && s.curves.empty()) {
+    fail("/curves", "seeding mode \"curve\" needs at least one curve: " + no_curve_hint);
+  }
+  detail::check_budgets(s, length, fail);
 }
 
 std::string layout_summary(const SceneLayout& r) {

@@ -86,7 +86,8 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
 // Reads one scene, naming the reader's file in messages.
 class SceneParser {
  public:
-  explicit SceneParser(const JsonReader& reader) : r_(reader) {}
+  SceneParser(const JsonReader& reader, const SceneReadOptions& options)
+      : r_(reader), options_(options) {}
 
   Scene parse(const Json& root) {
     if (!root.is_object()) {
@@ -120,12 +121,14 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "invert")) s_.invert = r_.boolean(*v, "/invert");
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
 
-    if (s_.seeding.mode == SeedingMode::curve && s_.curves.empty()) {
-      r_.fail("/curves",
-              "seeding mode \"curve\" needs at least one curve (or set /seeding/mode to "
-              "\"scatter\", \"blue_noise\" or \"fill\")");
+    if (!options_.settings_only) {
+      if (s_.seeding.mode == SeedingMode::curve && s_.curves.empty()) {
+        r_.fail("/curves",
+                "seeding mode \"curve\" needs at least one curve (or set /seeding/mode to "
+                "\"scatter\", \"blue_noise\" or \"fill\")");
+      }
+      limit_work();
     }
-    limit_work();
     return std::move(s_);
   }
 
@@ -137,22 +140,9 @@ class SceneParser {
 
   // The budgets of docs/scene.md: work that grows with these products, not one value.
   void limit_work() const {
-    const SeedingOptions& o = s_.seeding;
-    double samples = total_length_ / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
-    if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
-      r_.fail("/seeding/sample_distance",
-              "the curves would need about " + detail::format_number(std::round(samples)) +
-                  " samples at sample distance " + detail::format_number(o.sample_distance) +
-                  "; at most " + detail::format_number(kMaxSamples) +
-                  " are allowed (raise the sample distance or shorten the curves)");
-    }
-    double trials = double(o.scatter_count) * double(o.candidates);
-    if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
-      r_.fail("/seeding/candidates",
-              "blue-noise seeding would try " + detail::format_number(trials) +
-                  " candidates (scatter_count x candidates); at most " +
-                  detail::format_number(kMaxCandidateTrials) + " are allowed");
-    }
+    detail::check_budgets(
+        s_, total_length_,
+        [&](const std::string& pointer, const std::string& reason) { r_.fail(pointer, reason); });
   }
 
   void canvas(const Json& v) {
@@ -178,10 +168,7 @@ class SceneParser {
     r_.array(v, "/curves", kMaxCurves, "curves");
     for (std::size_t i = 0; i < v.size(); ++i) {
       s_.curves.push_back(curve(v[i], pointer_to("/curves", i)));
-      const auto& pts = s_.curves.back().points;
-      for (std::size_t k = 1; k < pts.size(); ++k)
-        total_length_ += glm::length(pts[k] - pts[k - 1]);
-      if (s_.curves.back().closed) total_length_ += glm::length(pts.front() - pts.back());
+      total_length_ += detail::control_polygon_length(s_.curves.back());
       if (total_length_ > kMaxCurveLength) {
         r_.fail(pointer_to("/curves", i), "the curves' control polygons are longer than " +
                                               detail::format_number(kMaxCurveLength) +
@@ -349,6 +336,7 @@ class SceneParser {
 
  private:
   const JsonReader& r_;
+  SceneReadOptions options_;
   Scene s_;
   double total_length_ = 0.0;  // of the curves' control polygons
 };
@@ -369,15 +357,15 @@ Json points(const std::vector<Vec2>& pts) {
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, const std::string& name) {
+Scene parse_scene(std::string_view text, const std::string& name, const SceneReadOptions& options) {
   JsonReader reader(name);
   Json root = detail::parse_json(text, name);
-  return SceneParser(reader).parse(root);
+  return SceneParser(reader, options).parse(root);
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const SceneReadOptions& options) {
   std::string name = path.string();
-  return parse_scene(detail::read_text_file(path, name), name);
+  return parse_scene(detail::read_text_file(path, name), name, options);
 }
 
 std::vector<MotifEntry> detail::parse_style_motifs(std::string_view text, const std::string& name) {

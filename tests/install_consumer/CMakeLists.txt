@@ -7,4 +7,4 @@ project(flourish_install_consumer LANGUAGES CXX)
 find_package(flourish REQUIRED)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE flourish::scene)
+target_link_libraries(consumer PRIVATE flourish::project)

@@ -266,4 +266,60 @@ TEST_F(Cli, ScatteredProxiesHaveNoCurveOrFoot) {
   EXPECT_EQ(flourish("layout --json " + quote(scene.string())).out, r.out);
 }
 
+// A guide drawing is laid out like a scene; its settings come from --scene; a bad guide
+// exits 2 with one line and writes nothing.
+TEST_F(Cli, GuideDrawingsAndTheirSettings) {
+  const std::string guide =
+      (fs::path(FLOURISH_TEST_DATA) / "guides" / "inkscape-name.svg").string();
+  fs::path settings = write("settings.json", R"({"flourish": 1, "radius": {"min": 2, "max": 10}})");
+  fs::path output = dir_ / "layout.json";
+  Result r = flourish("layout " + quote(guide) + " --scene " + quote(settings.string()) +
+                      " --seed 9 -o " + quote(output.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("on a 200 x 120 canvas with 1 curve"), std::string::npos) << r.out;
+  const std::string json = read(output);
+  EXPECT_NE(json.find("\"canvas\": {\"width\":200.0,\"height\":120.0}"), std::string::npos) << json;
+
+  fs::path bad = write("bad.svg",
+                       "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>\n"
+                       "<path id='curve' d='M1 1 L'/></svg>");
+  fs::path kept = write("kept.json", "precious");
+  r = flourish("layout " + quote(bad.string()) + " -o " + quote(kept.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "error: " + bad.string() +
+                ": line 2:2 <path id=\"curve\">: attribute d, character 6: expected a number\n");
+  EXPECT_EQ(read(kept), "precious");
+  // --strict turns a skipped element into an error.
+  fs::path odd = write("odd.svg",
+                       "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+                       "<path id='curve' d='M10 10 L90 90'/><foreignObject/></svg>");
+  EXPECT_EQ(flourish("layout " + quote(odd.string())).status, 0);
+  r = flourish("layout --strict " + quote(odd.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1u) << r.err;
+}
+
+TEST_F(Cli, CheckSaysWhatAFileHolds) {
+  const fs::path guides = fs::path(FLOURISH_TEST_DATA) / "guides";
+  Result r = flourish("check " + quote((guides / "inkscape-name.svg").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("200 x 120 user units"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 curve ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 no-draw polygons, 1 artwork element (1 text)"), std::string::npos)
+      << r.out;
+  r = flourish("check " + quote((guides / "no-curve.svg").string()));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("no curves marked"), std::string::npos) << r.out;
+  fs::path scene = write("s.json", kGoodScene);
+  r = flourish("check " + quote(scene.string()));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("a scene, canvas"), std::string::npos) << r.out;
+  fs::path bad = write("bad.json", kBadScene);
+  r = flourish("check " + quote(bad.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1u);
+  EXPECT_EQ(flourish("check").status, 2);  // FILE is required
+}
+
 }  // namespace

@@ -132,6 +132,38 @@ TEST(Curve, CursorGivesTheSamePointsAsThePlainLookup) {
   }
 }
 
+// A guide's path is kept as drawn: Bezier segments, measured by arc length like any curve.
+TEST(Curve, BezierChainsAreMeasuredByArcLength) {
+  // A straight segment whose controls sit on its ends runs slowly at both ends and fast in
+  // the middle: arc length, not the parameter, places the points.
+  Curve line({.beziers = {{Vec2{0, 0}, Vec2{0, 0}, Vec2{30, 0}, Vec2{30, 0}},
+                          {Vec2{30, 0}, Vec2{30, 0}, Vec2{30, 0}, Vec2{30, 0}},  // no length
+                          {Vec2{30, 0}, Vec2{30, 10}, Vec2{30, 20}, Vec2{30, 30}}}});
+  EXPECT_EQ(line.segment_count(), 2u);
+  EXPECT_NEAR(line.length(), 60.0, 1e-9);
+  for (double s : {0.0, 7.5, 15.0, 29.0, 30.0, 45.0, 60.0}) {
+    const Vec2 p = line.point_at_length(s);
+    const Vec2 want = s <= 30.0 ? Vec2{s, 0} : Vec2{30, s - 30};
+    EXPECT_NEAR(p.x, want.x, 1e-6) << s;
+    EXPECT_NEAR(p.y, want.y, 1e-6) << s;
+  }
+  // Four Beziers approximating a circle of radius 100 (kappa 0.5523): length 2 pi r within
+  // the approximation's 0.03 %, sampled evenly all round and closed.
+  const double k = 0.5522847498307936 * 100;
+  const Vec2 c{200, 200};
+  Curve circle(
+      {.closed = true,
+       .beziers = {{c + Vec2{100, 0}, c + Vec2{100, k}, c + Vec2{k, 100}, c + Vec2{0, 100}},
+                   {c + Vec2{0, 100}, c + Vec2{-k, 100}, c + Vec2{-100, k}, c + Vec2{-100, 0}},
+                   {c + Vec2{-100, 0}, c + Vec2{-100, -k}, c + Vec2{-k, -100}, c + Vec2{0, -100}},
+                   {c + Vec2{0, -100}, c + Vec2{k, -100}, c + Vec2{100, -k}, c + Vec2{100, 0}}}});
+  EXPECT_NEAR(circle.length(), 2 * std::numbers::pi * 100, 3e-4 * 2 * std::numbers::pi * 100);
+  const SampledCurve s = sample_curve(circle, {.spacing = 10.0});
+  EXPECT_EQ(s.size(), static_cast<std::size_t>(std::ceil(circle.length() / 10.0)));
+  EXPECT_EQ(s.polyline.front(), s.polyline.back());
+  for (Vec2 p : s.points) EXPECT_NEAR(std::hypot(p.x - 200, p.y - 200), 100.0, 0.03);
+}
+
 TEST(Curve, ConsecutiveDuplicatePointsAreMerged) {
   Curve c({.points = {{0, 0}, {0, 0}, {50, 0}, {50, 0}, {100, 30}}});
   EXPECT_EQ(c.segment_count(), 2u);

@@ -1,9 +1,10 @@
-// Every example scene a person is pointed to must lay out, and keep its promise.
+// Every example a person is pointed to (scenes, and guide drawings with their settings) must
+// lay out, and keep its promise.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "flourish/scene.hpp"
+#include "flourish/project.hpp"
 
 namespace flourish {
 namespace {
@@ -12,16 +13,56 @@ const std::filesystem::path kExamples = std::filesystem::path(FLOURISH_SOURCE_DI
 
 SceneLayout example(const std::string& name) { return lay_out_scene_file(kExamples / name); }
 
-TEST(Examples, EveryExampleSceneLaysOut) {
-  int count = 0;
+// A guide NAME.svg with its settings NAME.settings.json, as examples/README.md runs it.
+SceneLayout guide(const std::string& name) {
+  OpenOptions o;
+  o.settings = kExamples / (name + ".settings.json");
+  return lay_out_input(kExamples / (name + ".svg"), o);
+}
+
+bool is_settings(const std::filesystem::path& p) {
+  return p.filename().string().ends_with(".settings.json");
+}
+
+TEST(Examples, EveryExampleLaysOut) {
+  int scenes = 0, guides = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
-    if (entry.path().extension() != ".json") continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    const SceneLayout result = lay_out_scene_file(entry.path());
-    EXPECT_GT(result.layout.proxies.size(), 20u);
-    ++count;
+    const std::filesystem::path& p = entry.path();
+    SCOPED_TRACE(p.filename().string());
+    if (p.extension() == ".json" && !is_settings(p)) {
+      EXPECT_GT(lay_out_scene_file(p).layout.proxies.size(), 20u);
+      ++scenes;
+    } else if (p.extension() == ".svg") {
+      EXPECT_GT(guide(p.stem().string()).layout.proxies.size(), 20u);
+      ++guides;
+    }
   }
-  EXPECT_GE(count, 3);
+  EXPECT_GE(scenes, 3);
+  EXPECT_GE(guides, 2);
+}
+
+// Figure 7.1 D: the name is artwork, so no proxy covers its letters; groups of five left
+// to one right.
+TEST(Examples, ZoeGrowsAroundTheName) {
+  const SceneLayout r = guide("zoe");
+  ASSERT_TRUE(r.input.raster.has_value());
+  const CoverageMask& m = *r.input.raster;
+  for (const Proxy& p : r.layout.proxies) {
+    const int i = static_cast<int>(p.center.x / m.cell), j = static_cast<int>(p.center.y / m.cell);
+    EXPECT_EQ(m.coverage[static_cast<std::size_t>(j * m.width + i)], 0);
+  }
+  std::size_t left = 0;
+  for (const Proxy& p : r.layout.proxies) left += p.side == Side::left ? 1 : 0;
+  EXPECT_GT(left, 2 * (r.layout.proxies.size() - left));
+}
+
+// Figure 7.1 I: a hidden curve (drawn without a stroke) is no obstacle, and only one side
+// is seeded.
+TEST(Examples, PamFollowsAHiddenCurveOnOneSide) {
+  const SceneLayout r = guide("pam");
+  ASSERT_EQ(r.input.curves.size(), 1u);
+  EXPECT_FALSE(r.input.curves[0].obstacle);
+  for (const Proxy& p : r.layout.proxies) EXPECT_EQ(p.side, Side::right);
 }
 
 TEST(Examples, SpiralIsLeftOnly) {

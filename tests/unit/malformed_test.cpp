@@ -1,6 +1,6 @@
-// The malformed-scene corpus: tests/data/malformed/*.json, each listed in expected.txt with a
-// fragment of the one message it must give. Every file must be listed and every listed file
-// must exist, so that a case cannot silently drop out.
+// The malformed-input corpus: tests/data/malformed/*.json (scenes) and *.svg (guides), each
+// listed in expected.txt with a fragment of the one message it must give when laid out. Every file
+// must be listed and every listed file must exist, so that a case cannot silently drop out.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "flourish/error.hpp"
-#include "flourish/scene.hpp"
+#include "flourish/project.hpp"
 
 namespace flourish {
 namespace {
@@ -49,11 +49,12 @@ TEST(MalformedCorpus, EveryFileIsListedOnce) {
   }
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(kCorpus)) {
-    if (entry.path().extension() != ".json") continue;
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".json" && ext != ".svg") continue;
     ++files;
     EXPECT_TRUE(listed.count(entry.path().filename().string())) << "not listed: " << entry.path();
   }
-  EXPECT_GE(files, 20u);
+  EXPECT_GE(files, 30u);
 }
 
 // Names the case by its file in gtest's messages.
@@ -65,8 +66,8 @@ TEST_P(Malformed, GivesItsOneMessage) {
   const Case& c = GetParam();
   fs::path path = kCorpus / c.file;
   try {
-    load_scene(path);
-    FAIL() << c.file << " loaded without an error";
+    lay_out_input(path, {});
+    FAIL() << c.file << " laid out without an error";
   } catch (const InputError& e) {
     std::string what = e.what();
     EXPECT_EQ(e.file(), path.string());

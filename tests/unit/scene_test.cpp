@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "flourish/error.hpp"
+#include "temp_dir.hpp"
 
 namespace flourish {
 namespace {
@@ -21,27 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A folder of its own for each test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("flourish_scene_test_" + std::to_string(::getpid()) + "_" +
-                                         info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
- private:
-  fs::path path_;
-};
+using testing::TempDir;
 
 // Points the motif library at `dir` for the lifetime of the object.
 class MotifLibrary {
@@ -600,7 +581,9 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
   EXPECT_EQ(in.seed, s.seed);
 }
 
-TEST(LayoutInputMapping, InkBalanceAndImportsAreRefused) {
+// The scene library cannot draw artwork (that is librsvg's, in flourish::project): a scene
+// with imports is refused there, never laid out as if they were not there.
+TEST(LayoutInputMapping, InkBalanceAndUndrawnImportsAreRefused) {
   TempDir dir;
   std::vector<std::string> warnings;
   Scene s = parse_scene(scene_with(R"("balance": "ink")"), "ink.json");
@@ -618,7 +601,7 @@ TEST(LayoutInputMapping, InkBalanceAndImportsAreRefused) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "/imports");
-    EXPECT_NE(e.reason().find("imported artwork is not supported yet"), std::string::npos);
+    EXPECT_NE(e.reason().find("imported artwork must be drawn first"), std::string::npos);
   }
 }
 

@@ -1,0 +1,65 @@
+// Guide drawings: an SVG drawn in Inkscape or Illustrator read as the plan of an ornament
+// (SCENE.md, "Guide drawings"). Paths in a layer labelled `curve` or `curves` (or in a
+// sublayer of one), or whose id starts with `curve`, are structural curves, one per
+// subpath, kept as drawn (one drawn without a stroke is a hidden curve); filled shapes in a layer
+// labelled `no-draw` are no-draw polygons, one per subpath (a hole inside a shape is taken too);
+// every other visible element is artwork, which librsvg draws into the occupancy grid's raster.
+// Coordinates are those of svg::Document: the viewBox's user units from its top-left corner.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "flourish/curve.hpp"
+#include "flourish/svg.hpp"
+
+namespace flourish::svg {
+
+struct GuideCurve {
+  std::string id;  // the element's id (or empty), for messages
+  int line = 0;    // the element's line in the file
+  std::vector<Bezier> beziers;
+  bool closed = false;
+  std::string stroke;  // its paint as drawn, for the curve layer
+  double stroke_width = 1.0;
+};
+
+struct GuidePolygon {
+  std::string id;
+  int line = 0;
+  std::vector<Vec2> points;  // flattened within kGuideTolerance
+};
+
+// Flattening tolerance for no-draw outlines, in document units, and the most points one
+// shape's outline may take.
+inline constexpr double kGuideTolerance = 0.05;
+inline constexpr std::size_t kMaxGuidePolygonPoints = 100000;
+
+struct Guide {
+  Document document;  // everything read, and the warnings
+  std::vector<GuideCurve> curves;
+  std::vector<GuidePolygon> no_draw;
+  std::size_t artwork_items = 0;  // visible elements that are neither curve nor no-draw
+  // The guide without its curves and no-draw layers: what librsvg draws as artwork. Empty
+  // when there is no artwork.
+  std::string artwork_svg;
+};
+
+// Reads a guide. Throws InputError for malformed files; a guide without any curve is not an
+// error here (scatter and fill need none): callers that need one say how to mark it
+// (kHowToMarkCurves).
+Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options = {});
+Guide load_guide(const std::filesystem::path& path, const ReadOptions& options = {});
+
+inline constexpr const char* kHowToMarkCurves =
+    "put the structural curve's paths in a layer labelled \"curves\" (in Inkscape: Layer > "
+    "Add Layer, then move the paths there with Shift+PgUp/PgDn), or give each an id starting "
+    "with \"curve\" (Object > Object Properties)";
+
+// Whether a text looks like an SVG document (its root element is svg), to tell guides from
+// scene files.
+bool looks_like_svg(std::string_view text);
+
+}  // namespace flourish::svg

@@ -1,0 +1,56 @@
+// What the flourish command and the editor open: nothing (the built-in default scene), a
+// scene file, or a guide drawing with an optional settings scene; its artwork (a guide's
+// own, a scene's imports) drawn by librsvg into the occupancy grid's raster. This is where
+// the scene, SVG and render layers meet; it reads files but never prints or exits.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flourish/artwork.hpp"
+#include "flourish/scene.hpp"
+
+namespace flourish {
+
+struct OpenOptions {
+  // Settings for a guide (SCENE.md keys; the guide brings canvas, curves and no-draw).
+  std::optional<std::filesystem::path> settings;
+  bool strict = false;                // an SVG warning (an unsupported element skipped) is an error
+  double artwork_cell = 1.0;          // canvas units per cell of the artwork mask, > 0
+  std::optional<std::uint64_t> seed;  // replaces the scene's seed
+};
+
+enum class InputKind { default_scene, scene, guide };
+
+struct Project {
+  InputKind kind = InputKind::default_scene;
+  std::string name;               // the input as messages name it
+  std::filesystem::path dir;      // where its relative paths resolve
+  Scene scene;                    // complete: a guide's canvas, curves and no-draw are in it
+  std::vector<Artwork> artworks;  // a guide's own artwork, then the scene's imports
+  std::size_t artwork_items = 0;  // a guide's artwork elements
+  std::size_t text_items = 0;     // ... of which text
+  std::vector<std::string> warnings;
+};
+
+// Guides are told from scenes by their extension (.svg, .json), else by their first
+// character ('<' or '{'). Throws InputError for every bad input, naming the file and place.
+Project open_input(const std::optional<std::filesystem::path>& input, const OpenOptions& options);
+
+// Draws the artwork, checks the scene and lays it out. Throws InputError as above.
+SceneLayout lay_out_project(const Project& project, const OpenOptions& options);
+
+// open_input, then lay_out_project: what `flourish layout` does.
+SceneLayout lay_out_input(const std::optional<std::filesystem::path>& input,
+                          const OpenOptions& options);
+
+// A few lines for people on what a file holds: for a scene its canvas, curves, no-draw
+// regions, seeding and imports; for an SVG its size, layers, and the curves, no-draw
+// regions and artwork it would give as a guide (or, with none marked, how to mark them).
+// Throws InputError when the file is wrong.
+std::string describe_input(const std::filesystem::path& input, const OpenOptions& options);
+
+}  // namespace flourish

@@ -1,0 +1,133 @@
+// SVG geometry: what flourish reads from an SVG file, as plain geometry.
+//
+// Every Document that read_svg() gives holds to these:
+// - Coordinates are absolute, in the user units of the root element's viewBox, measured
+//   from the viewBox's top-left corner (so the canvas is [0, width] x [0, height]); every
+//   transform (element, group, nested svg, use, symbol) is applied.
+// - Paths hold line and cubic Bezier segments only: quadratics are raised to cubics (exact)
+//   and elliptical arcs are split into cubics of at most a quarter turn each (within 3e-4 of
+//   the radius).
+// - flatten() turns a path into polylines whose chords stay within the tolerance given.
+// - Each item keeps its element's id, tag, the label of the innermost Inkscape layer holding
+//   it, and its paint (fill, stroke, stroke width in document units, fill rule, opacity).
+// No pugixml type appears here. Bad input is an InputError naming the file and the place
+// (line:column, element id, character index in path data).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "flourish/geometry.hpp"
+
+namespace flourish::svg {
+
+// One segment from the current point: a cubic with controls c1, c2 ending at `to`; a line
+// has its controls at a third and two thirds of the way.
+struct Segment {
+  Vec2 c1{}, c2{}, to{};
+  bool line = false;
+};
+
+struct Subpath {
+  Vec2 start{};
+  std::vector<Segment> segments;
+  bool closed = false;  // ends with Z: a line back to `start` is implied (not in segments)
+};
+
+using Path = std::vector<Subpath>;
+
+// An affine map p -> (a x + c y + e, b x + d y + f), as SVG's matrix(a b c d e f).
+struct Affine {
+  double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+
+  Vec2 apply(Vec2 p) const { return {a * p.x + c * p.y + e, b * p.x + d * p.y + f}; }
+  // This map after `inner`: (*this * inner)(p) = this(inner(p)).
+  Affine operator*(const Affine& inner) const;
+  // How much the map scales lengths on average (sqrt of |det|), for stroke widths.
+  double scale() const;
+};
+
+// Parses SVG path data (a `d` attribute) in the coordinates it is written in. Throws
+// PathDataError with the character index of the first problem.
+Path parse_path_data(std::string_view d);
+
+struct PathDataError {
+  std::size_t index = 0;  // character index into the path data
+  std::string reason;
+};
+
+// Parses a transform list ("translate(10 20) rotate(45, 5, 5) ..."); the maps compose from
+// left to right as SVG says (the rightmost applies first). Throws TransformError.
+Affine parse_transform(std::string_view text);
+
+struct TransformError {
+  std::size_t index = 0;
+  std::string reason;
+};
+
+Path transformed(const Path& path, const Affine& m);
+
+// Polylines, one per subpath (a closed one repeats its first point at the end), whose
+// chords are within `tolerance` of the curve (each cubic split evenly, into at most 65,536
+// pieces). Precondition: tolerance > 0.
+std::vector<std::vector<Vec2>> flatten(const Path& path, double tolerance);
+// How many points flatten() gives, at most, without making them: to refuse a path before
+// flattening it costs too much.
+std::size_t flattened_size(const Path& path, double tolerance);
+
+enum class FillRule { nonzero, evenodd };
+
+struct Item {
+  std::string id;     // the element's id, or empty
+  std::string tag;    // path, rect, circle, ellipse, line, polyline, polygon, text, image, ...
+  std::string layer;  // inkscape:label of the innermost layer holding it, or empty
+  std::vector<std::string> layers;  // the labels of every layer holding it, outermost first
+  std::vector<std::string>
+      group_ids;     // the ids of every other group holding it (Illustrator's layers)
+  int line = 0;      // line of the element in the file (1-based)
+  Path path;         // empty for text and images, which librsvg draws
+  std::string fill;  // the resolved paint as written ("#ff0000", "none", "url(#g)"...)
+  std::string stroke;
+  double stroke_width = 1.0;  // document units
+  FillRule fill_rule = FillRule::nonzero;
+  double opacity = 1.0;  // opacity times fill-opacity, through the groups holding it
+
+  bool filled() const { return fill != "none"; }
+  bool stroked() const { return stroke != "none" && stroke_width > 0.0; }
+};
+
+struct Document {
+  Vec2 origin{};     // the viewBox's top-left corner in the file's own user units
+  double width = 0;  // the viewBox's size in user units
+  double height = 0;
+  double width_px = 0;  // the physical size in CSS px (96 per inch)
+  double height_px = 0;
+  std::vector<Item> items;            // visible elements in document order
+  std::vector<std::string> warnings;  // e.g. unsupported elements skipped
+};
+
+struct ReadOptions {
+  bool strict = false;  // warnings are errors
+};
+
+// Limits beyond which a file is refused (so no file can hang or exhaust the reader).
+inline constexpr std::size_t kMaxSvgBytes = 64u << 20;
+inline constexpr int kMaxSvgDepth = 256;
+inline constexpr std::size_t kMaxPathSegments = 5000000;
+
+// Reads an SVG document's geometry. `name` is the file as messages name it.
+Document read_svg(std::string_view text, const std::string& name, const ReadOptions& options = {});
+// Reads a file (at most kMaxSvgBytes); a missing or unreadable file is an InputError.
+Document load_svg(const std::filesystem::path& path, const ReadOptions& options = {});
+// The text of an SVG file, read under the same limits.
+std::string read_svg_text(const std::filesystem::path& path);
+
+// The document as pugixml writes it back: well-formed, without its DOCTYPE (so that no
+// entity is ever declared, let alone expanded, when librsvg reads it). Throws InputError
+// for malformed XML.
+std::string normalized_svg(std::string_view text, const std::string& name);
+
+}  // namespace flourish::svg

@@ -1,0 +1,288 @@
+// Opening inputs: scene files, guide drawings and their artwork.
+#include "flourish/project.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <numbers>
+#include <system_error>
+
+#include "flourish/error.hpp"
+#include "flourish/guide.hpp"
+
+namespace flourish {
+namespace fs = std::filesystem;
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// The first non-blank byte of a file, to tell an SVG from JSON by content.
+char first_char(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char c = 0;
+  while (in.get(c)) {
+    if (c != ' ' && c != '\t' && c != '\r' && c != '\n' && c != '\xef' && c != '\xbb' &&
+        c != '\xbf') {
+      return c;
+    }
+  }
+  return 0;
+}
+
+bool is_guide_file(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".svg") return true;
+  if (ext == ".json") return false;
+  return first_char(path) == '<';
+}
+
+// "#rrggbb" for the forms a drawing gives ("#rgb", "#rrggbb", any case), else `fallback`.
+std::string scene_colour(const std::string& paint, const std::string& fallback) {
+  auto hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
+  std::string p = paint;
+  std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (p.size() == 7 && p[0] == '#' && std::all_of(p.begin() + 1, p.end(), hex)) return p;
+  if (p.size() == 4 && p[0] == '#' && std::all_of(p.begin() + 1, p.end(), hex)) {
+    return std::string{'#', p[1], p[1], p[2], p[2], p[3], p[3]};
+  }
+  if (p == "black") return "#000000";
+  if (p == "white") return "#ffffff";
+  return fallback;
+}
+
+// One canvas unit's physical size from the guide's width and height: mm, in or pt when it is
+// exactly one of them, else px at the dpi that gives it.
+void set_physical_size(Canvas& canvas, const svg::Document& doc) {
+  const double px_per_unit = doc.width_px / doc.width;
+  auto is = [&](double v) { return std::abs(px_per_unit - v) <= 1e-9 * v; };
+  canvas.unit = CanvasUnit::px;
+  canvas.dpi = 96.0;
+  if (is(96.0 / 25.4)) {
+    canvas.unit = CanvasUnit::mm;
+  } else if (is(96.0)) {
+    canvas.unit = CanvasUnit::in;
+  } else if (is(96.0 / 72.0)) {
+    canvas.unit = CanvasUnit::pt;
+  } else if (!is(1.0)) {
+    canvas.dpi = std::clamp(96.0 / px_per_unit, 1e-3, 1e5);
+  }
+}
+
+// Whether `path` lies in `dir` or below it (both made absolute and normal first).
+bool is_inside(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir.empty() ? "." : dir, ec), ec);
+  auto pi = p.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *di) return false;
+  }
+  return true;
+}
+
+void add_imports(Project& project, const OpenOptions& options) {
+  const Scene& scene = project.scene;
+  for (std::size_t i = 0; i < scene.imports.size(); ++i) {
+    const Import& im = scene.imports[i];
+    const std::string where = "/imports/" + std::to_string(i) + "/file";
+    const fs::path file =
+        fs::path(im.file).is_absolute() ? fs::path(im.file) : project.dir / im.file;
+    if (!is_inside(file, project.dir)) {
+      throw InputError(
+          project.name, where,
+          "\"" + im.file + "\" is outside the scene's folder, which is all flourish reads");
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      throw InputError(project.name, where, "no such file: " + file.string());
+    }
+    const std::string text = svg::read_svg_text(file);
+    const svg::Document doc = svg::read_svg(text, file.string(), {.strict = options.strict});
+    if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
+      throw InputError(file.string(), "",
+                       "the artwork has no size: give its root a viewBox, or a width and height");
+    }
+    for (const std::string& w : doc.warnings) project.warnings.push_back(w);
+    Artwork art;
+    art.name = file.string();
+    art.svg = svg::normalized_svg(text, art.name);
+    art.base_dir = file.parent_path();
+    art.width = doc.width_px;
+    art.height = doc.height_px;
+    const double r = im.rotate * std::numbers::pi / 180.0;
+    const svg::Affine place{1, 0, 0, 1, im.at.x, im.at.y};
+    const svg::Affine turn{std::cos(r), std::sin(r), -std::sin(r), std::cos(r), 0, 0};
+    const svg::Affine size{im.scale, 0, 0, im.scale, 0, 0};
+    art.to_canvas = place * turn * size;
+    project.artworks.push_back(std::move(art));
+  }
+}
+
+Project open_guide(const fs::path& path, const OpenOptions& options) {
+  Project p;
+  p.kind = InputKind::guide;
+  p.name = path.string();
+  p.dir = path.parent_path();
+  const svg::Guide guide = svg::load_guide(path, {.strict = options.strict});
+  const svg::Document& doc = guide.document;
+  if (!(doc.width > 0.0 && doc.height > 0.0)) {
+    throw InputError(p.name, "line 1",
+                     "the guide has no size: give its root a viewBox (or a width and height)");
+  }
+  p.warnings = doc.warnings;
+
+  if (options.settings) {
+    p.scene = load_scene(*options.settings, {.settings_only = true});
+    if (!p.scene.curves.empty() || !p.scene.no_draw.empty()) {
+      p.warnings.push_back(options.settings->string() +
+                           ": its curves and no_draw polygons are replaced by the guide's");
+    }
+    // The settings' imports resolve against the settings file's folder.
+    Project imports;
+    imports.name = options.settings->string();
+    imports.dir = options.settings->parent_path();
+    imports.scene.imports = p.scene.imports;
+    add_imports(imports, options);
+    p.artworks = std::move(imports.artworks);
+    p.warnings.insert(p.warnings.end(), imports.warnings.begin(), imports.warnings.end());
+  }
+  Scene& s = p.scene;
+  s.canvas.width = doc.width;
+  s.canvas.height = doc.height;
+  set_physical_size(s.canvas, doc);
+  s.curves.clear();
+  for (const svg::GuideCurve& gc : guide.curves) {
+    SceneCurve c;
+    c.beziers = gc.beziers;
+    c.points.push_back(gc.beziers.front()[0]);
+    for (const Bezier& b : gc.beziers) c.points.push_back(b[3]);
+    c.closed = gc.closed;
+    // Drawn without a stroke: a hidden curve, seeded along but neither drawn nor an obstacle.
+    if (gc.stroke_width > 0.0) {
+      c.width = gc.stroke_width;
+      c.color = scene_colour(gc.stroke, c.color);
+    } else {
+      c.display = CurveDisplay::hidden;
+    }
+    s.curves.push_back(std::move(c));
+  }
+  s.no_draw.clear();
+  for (const svg::GuidePolygon& poly : guide.no_draw) s.no_draw.push_back(poly.points);
+  p.artwork_items = guide.artwork_items;
+  for (const svg::Item& item : doc.items) p.text_items += item.tag == "text" ? 1 : 0;
+  if (!guide.artwork_svg.empty()) {
+    Artwork art;
+    art.name = p.name;
+    art.svg = guide.artwork_svg;
+    art.base_dir = p.dir.empty() ? fs::path(".") : p.dir;
+    art.width = doc.width;
+    art.height = doc.height;
+    p.artworks.insert(p.artworks.begin(), std::move(art));
+  }
+  if (options.seed) s.seed = *options.seed;
+  return p;
+}
+
+}  // namespace
+
+Project open_input(const std::optional<fs::path>& input, const OpenOptions& options) {
+  if (!(options.artwork_cell > 0.0 && std::isfinite(options.artwork_cell))) {
+    throw InputError("", "", "the artwork cell size must be above zero");
+  }
+  if (options.settings && (!input || !is_guide_file(*input))) {
+    throw InputError(options.settings->string(), "",
+                     "a settings scene goes with a guide drawing (an SVG), not a scene file");
+  }
+  if (input && is_guide_file(*input)) return open_guide(*input, options);
+  Project p;
+  if (input) {
+    p.kind = InputKind::scene;
+    p.name = input->string();
+    p.dir = input->parent_path();
+    p.scene = load_scene(*input);
+  } else {
+    p.name = "default scene";
+    p.scene = default_scene();
+  }
+  if (options.seed) p.scene.seed = *options.seed;
+  add_imports(p, options);
+  return p;
+}
+
+SceneLayout lay_out_project(const Project& project, const OpenOptions& options) {
+  if (project.kind == InputKind::guide && project.scene.curves.empty() &&
+      project.scene.seeding.mode == SeedingMode::curve) {
+    throw InputError(project.name, "",
+                     "no structural curve in the drawing: " + std::string(svg::kHowToMarkCurves));
+  }
+  check_scene(project.scene, project.name,
+              project.kind == InputKind::guide
+                  ? std::string(svg::kHowToMarkCurves)
+                  : "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or "
+                    "\"fill\"");
+  std::vector<std::string> warnings = project.warnings;
+  std::optional<CoverageMask> mask;
+  if (!project.artworks.empty()) {
+    mask = rasterize_artwork(project.artworks, project.scene.canvas.width,
+                             project.scene.canvas.height, options.artwork_cell, warnings);
+  }
+  SceneLayout result = lay_out_scene(project.scene, project.name, project.dir, std::move(mask));
+  result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
+  return result;
+}
+
+SceneLayout lay_out_input(const std::optional<fs::path>& input, const OpenOptions& options) {
+  return lay_out_project(open_input(input, options), options);
+}
+
+std::string describe_input(const fs::path& input, const OpenOptions& options) {
+  const Project p = open_input(input, options);
+  const Scene& s = p.scene;
+  std::string out;
+  auto line = [&](const std::string& text) { out += text + "\n"; };
+  double length = 0.0;
+  for (const SceneCurve& c : s.curves) {
+    length += Curve({.points = c.points,
+                     .tension = c.tension,
+                     .parameterization = c.parameterization,
+                     .closed = c.closed,
+                     .beziers = c.beziers})
+                  .length();
+  }
+  const std::string size = number(s.canvas.width) + " x " + number(s.canvas.height);
+  if (p.kind == InputKind::guide) {
+    line(p.name + ": an SVG drawing, " + size + " user units");
+    line("  as a guide: " + plural(s.curves.size(), "curve", "curves") +
+         (s.curves.empty() ? "" : " (" + number(length) + " units long)") + ", " +
+         plural(s.no_draw.size(), "no-draw polygon", "no-draw polygons") + ", " +
+         plural(p.artwork_items, "artwork element", "artwork elements") +
+         (p.text_items ? " (" + plural(p.text_items, "text", "texts") + ")" : ""));
+    if (s.curves.empty()) line("  no curves marked: " + std::string(svg::kHowToMarkCurves));
+  } else {
+    line(p.name + ": a scene, canvas " + size);
+    line("  " + plural(s.curves.size(), "curve", "curves") +
+         (s.curves.empty() ? "" : " (" + number(length) + " units long)") + ", " +
+         plural(s.no_draw.size(), "no-draw polygon", "no-draw polygons") + ", " +
+         plural(s.imports.size(), "import", "imports"));
+    static const char* const kModes[] = {"curve", "scatter", "blue_noise", "fill"};
+    line("  seeding " + std::string(kModes[static_cast<int>(s.seeding.mode)]) + ", radius " +
+         number(s.min_radius) + " to " + number(s.max_radius) + ", style " + s.style);
+  }
+  for (const std::string& w : p.warnings) line("  warning: " + w);
+  return out;
+}
+
+}  // namespace flourish

@@ -1,0 +1,104 @@
+// Artwork coverage with librsvg and Cairo: each document drawn into one A8 surface.
+#include "flourish/artwork.hpp"
+
+#include <cairo.h>
+#include <librsvg/rsvg.h>
+
+#include <cmath>
+#include <memory>
+
+#include "flourish/error.hpp"
+
+namespace flourish {
+namespace {
+
+struct GObjectFree {
+  void operator()(void* p) const { g_object_unref(p); }
+};
+struct SurfaceFree {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextFree {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+
+std::string format_cell(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+void draw(const Artwork& art, cairo_t* cr) {
+  std::unique_ptr<RsvgHandle, GObjectFree> handle(
+      rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE));
+  if (!art.base_dir.empty()) {
+    // librsvg then loads only files in this folder or below it.
+    std::unique_ptr<GFile, GObjectFree> base(
+        g_file_new_for_path((art.base_dir / "artwork.svg").c_str()));
+    rsvg_handle_set_base_gfile(handle.get(), base.get());
+  }
+  std::unique_ptr<GInputStream, GObjectFree> stream(g_memory_input_stream_new_from_data(
+      art.svg.data(), static_cast<gssize>(art.svg.size()), nullptr));
+  GError* error = nullptr;
+  if (!rsvg_handle_read_stream_sync(handle.get(), stream.get(), nullptr, &error)) {
+    const std::string reason = error ? error->message : "unknown error";
+    g_clear_error(&error);
+    throw InputError(art.name, "", "librsvg cannot read it: " + reason);
+  }
+  cairo_save(cr);
+  const svg::Affine& m = art.to_canvas;
+  cairo_matrix_t cm;
+  cairo_matrix_init(&cm, m.a, m.b, m.c, m.d, m.e, m.f);
+  cairo_transform(cr, &cm);
+  const RsvgRectangle viewport{0.0, 0.0, art.width, art.height};
+  if (!rsvg_handle_render_document(handle.get(), cr, &viewport, &error)) {
+    const std::string reason = error ? error->message : "unknown error";
+    g_clear_error(&error);
+    cairo_restore(cr);
+    throw InputError(art.name, "", "librsvg cannot draw it: " + reason);
+  }
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double width, double height,
+                               double cell, std::vector<std::string>& warnings) {
+  CoverageMask mask;
+  if (artworks.empty()) return mask;
+  const double asked = cell;
+  if (std::ceil(width / cell) * std::ceil(height / cell) > kMaxArtworkCells) {
+    cell = std::sqrt(width * height / kMaxArtworkCells) * 1.001;
+    while (std::ceil(width / cell) * std::ceil(height / cell) > kMaxArtworkCells) cell *= 1.01;
+    warnings.push_back("artwork mask coarsened from " + format_cell(asked) + " to " +
+                       format_cell(cell) + " canvas units a cell (at most " +
+                       format_cell(kMaxArtworkCells) + " cells)");
+  }
+  mask.cell = cell;
+  mask.width = static_cast<int>(std::ceil(width / cell));
+  mask.height = static_cast<int>(std::ceil(height / cell));
+  std::unique_ptr<cairo_surface_t, SurfaceFree> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_A8, mask.width, mask.height));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("cannot make a " + std::to_string(mask.width) + " x " +
+                             std::to_string(mask.height) + " artwork mask");
+  }
+  {
+    std::unique_ptr<cairo_t, ContextFree> cr(cairo_create(surface.get()));
+    cairo_scale(cr.get(), 1.0 / cell, 1.0 / cell);
+    for (const Artwork& art : artworks) draw(art, cr.get());
+  }
+  cairo_surface_flush(surface.get());
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  mask.coverage.resize(static_cast<std::size_t>(mask.width) *
+                       static_cast<std::size_t>(mask.height));
+  for (int j = 0; j < mask.height; ++j) {
+    const unsigned char* row = data + static_cast<std::ptrdiff_t>(j) * stride;
+    std::copy(row, row + mask.width,
+              mask.coverage.begin() + static_cast<std::ptrdiff_t>(j) * mask.width);
+  }
+  return mask;
+}
+
+}  // namespace flourish

@@ -1,0 +1,741 @@
+// The SVG geometry reader: pugixml's tree walked with SVG's rules for the viewport, use,
+// symbols, transforms, units and the style cascade, producing svg::Document.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "flourish/error.hpp"
+#include "flourish/svg.hpp"
+#include "svg_detail.hpp"
+#include "svg_xml.hpp"
+
+namespace flourish::svg {
+namespace {
+
+constexpr double kCssDpi = 96.0;
+constexpr double kKappa = 0.5522847498307936;  // cubic control distance of a quarter circle
+constexpr std::size_t kMaxVisits = 5000000;    // elements drawn, counting each use
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r\n\f");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r\n\f");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// What a length is relative to when it is a percentage.
+enum class Axis { x, y, other };
+
+// The style properties flourish reads, as they cascade.
+struct Style {
+  std::string fill = "black";
+  std::string stroke = "none";
+  std::string stroke_width = "1";
+  FillRule fill_rule = FillRule::nonzero;
+  double fill_opacity = 1.0;
+  bool visible = true;
+  // Not inherited:
+  double opacity = 1.0;  // product through the ancestors, applied to items
+};
+
+struct CssRule {
+  // A compound selector: an optional tag and id, and classes, all of which must match.
+  std::string tag, id;
+  std::vector<std::string> classes;
+  int specificity = 0;
+  std::size_t order = 0;
+  std::vector<std::pair<std::string, std::string>> declarations;
+};
+
+std::vector<std::pair<std::string, std::string>> parse_declarations(std::string_view text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t end = text.find(';', i);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view decl = text.substr(i, end - i);
+    const auto colon = decl.find(':');
+    if (colon != std::string_view::npos) {
+      std::string name = lower(trim(decl.substr(0, colon)));
+      std::string value = trim(decl.substr(colon + 1));
+      const auto bang = value.find("!important");
+      if (bang != std::string::npos) value = trim(value.substr(0, bang));
+      if (!name.empty()) out.emplace_back(std::move(name), std::move(value));
+    }
+    i = end + 1;
+  }
+  return out;
+}
+
+// The rules of <style> sheets that flourish can match: compound selectors of a tag, an id
+// and classes. Selectors with combinators, attributes or pseudo-classes are left out (they
+// say nothing about geometry, only paint). @-rules are skipped whole.
+void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
+  std::string text;
+  // Comments out.
+  for (std::size_t i = 0; i < css.size();) {
+    if (css.compare(i, 2, "/*") == 0) {
+      const auto end = css.find("*/", i + 2);
+      i = end == std::string_view::npos ? css.size() : end + 2;
+    } else {
+      text += css[i++];
+    }
+  }
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto open = text.find('{', i);
+    if (open == std::string::npos) break;
+    const std::string prelude = trim(std::string_view(text).substr(i, open - i));
+    // The matching close brace (an @-rule's block may nest).
+    int depth = 0;
+    std::size_t close = open;
+    for (; close < text.size(); ++close) {
+      if (text[close] == '{') ++depth;
+      if (text[close] == '}' && --depth == 0) break;
+    }
+    const std::string body = text.substr(open + 1, std::min(close, text.size()) - open - 1);
+    i = close + 1;
+    if (prelude.empty() || prelude[0] == '@') continue;
+    const auto decls = parse_declarations(body);
+    std::stringstream selectors(prelude);
+    std::string sel;
+    while (std::getline(selectors, sel, ',')) {
+      sel = trim(sel);
+      if (sel.empty() || sel.find_first_of(" >+~[:") != std::string::npos) continue;
+      CssRule rule;
+      std::size_t k = 0;
+      bool ok = true;
+      auto ident = [&]() {
+        const std::size_t s = k;
+        while (k < sel.size() && sel[k] != '.' && sel[k] != '#') ++k;
+        return sel.substr(s, k - s);
+      };
+      if (sel[0] != '.' && sel[0] != '#') rule.tag = ident();
+      while (k < sel.size()) {
+        const char kind = sel[k++];
+        const std::string name = ident();
+        if (name.empty()) ok = false;
+        if (kind == '.') rule.classes.push_back(name);
+        if (kind == '#') rule.id = name;
+      }
+      if (!ok) continue;
+      if (rule.tag == "*") rule.tag.clear();
+      rule.specificity = (rule.id.empty() ? 0 : 10000) +
+                         100 * static_cast<int>(rule.classes.size()) + (rule.tag.empty() ? 0 : 1);
+      rule.order = rules.size();
+      rule.declarations = decls;
+      rules.push_back(std::move(rule));
+    }
+  }
+}
+
+class Reader {
+ public:
+  Reader(std::string_view text, const std::string& name, const ReadOptions& options)
+      : text_(text), name_(name), options_(options) {}
+
+  Document read() {
+    if (text_.size() > kMaxSvgBytes) {
+      throw InputError(name_, "", "the file is larger than 64 MB");
+    }
+    xml::Parsed parsed = xml::parse(text_, name_);
+    doc_ = std::move(parsed.doc);
+    const pugi::xml_node root = doc_.document_element();
+    if (xml::local_name(root) != "svg") {
+      throw InputError(
+          name_, xml::where(text_, root),
+          "the root element is <" + std::string(root.name()) + ">, not <svg>: not an SVG file");
+    }
+    inkscape_ = xml::prefix_for(root, xml::kInkscapeNs, "inkscape");
+    xlink_ = xml::prefix_for(root, xml::kXlinkNs, "xlink");
+    index(root, 0);
+
+    Document out;
+    // The viewport: width and height (CSS px), the viewBox (user units).
+    const std::optional<double> w = root_length(root, "width");
+    const std::optional<double> h = root_length(root, "height");
+    const pugi::xml_attribute vb = root.attribute("viewBox");
+    if (vb) {
+      const auto box = view_box(root);
+      out.origin = {box[0], box[1]};
+      out.width = box[2];
+      out.height = box[3];
+      // A missing width or height follows the viewBox's aspect ratio.
+      out.width_px = w ? *w : (h ? *h * box[2] / box[3] : box[2]);
+      out.height_px = h ? *h : (w ? *w * box[3] / box[2] : box[3]);
+    } else {
+      out.width = w.value_or(0.0);
+      out.height = h.value_or(0.0);
+      out.width_px = out.width;
+      out.height_px = out.height;
+    }
+    viewport_ = {out.width, out.height};
+    doc_out_ = &out;
+
+    Style style;
+    const Affine to_canvas{1, 0, 0, 1, -out.origin.x, -out.origin.y};
+    walk_children(root, to_canvas, style, {}, 1);
+    return out;
+  }
+
+ private:
+  // Ids to elements, and the style sheets, before the walk.
+  void index(const pugi::xml_node& node, int depth) {
+    if (depth > kMaxSvgDepth) {
+      throw InputError(name_, xml::where(text_, node), "elements nested more than 256 deep");
+    }
+    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+      if (child.type() != pugi::node_element) continue;
+      if (const pugi::xml_attribute id = child.attribute("id")) ids_.emplace(id.value(), child);
+      if (xml::local_name(child) == "style") {
+        parse_stylesheet(child.child_value(), rules_);
+        for (pugi::xml_node t = child.first_child(); t; t = t.next_sibling()) {
+          if (t.type() == pugi::node_cdata) parse_stylesheet(t.value(), rules_);
+        }
+      }
+      index(child, depth + 1);
+    }
+  }
+
+  [[noreturn]] void fail(const pugi::xml_node& node, const std::string& reason) const {
+    throw InputError(name_, xml::where(text_, node) + element_label(node), reason);
+  }
+
+  std::string element_label(const pugi::xml_node& node) const {
+    std::string s = " <" + std::string(node.name());
+    if (const auto id = node.attribute("id")) s += " id=\"" + std::string(id.value()) + "\"";
+    return s + ">";
+  }
+
+  void warn(const pugi::xml_node& node, const std::string& message) {
+    const std::string text =
+        name_ + ": " + xml::where(text_, node) + element_label(node) + ": " + message;
+    if (options_.strict) {
+      throw InputError(name_, xml::where(text_, node) + element_label(node),
+                       message + " (--strict makes this an error)");
+    }
+    doc_out_->warnings.push_back(text);
+  }
+
+  // A length in user units: a number and an optional unit.
+  double length(const pugi::xml_node& node, const char* attr, std::string_view text, Axis axis) {
+    std::size_t pos = 0;
+    const std::string t = trim(text);
+    const auto n = scan_number(t, pos);
+    if (!n) fail(node, std::string("attribute ") + attr + ": expected a length, got \"" + t + "\"");
+    const std::string unit = lower(trim(std::string_view(t).substr(pos)));
+    double scale = 1.0;
+    if (unit.empty() || unit == "px") {
+      scale = 1.0;
+    } else if (unit == "mm") {
+      scale = kCssDpi / 25.4;
+    } else if (unit == "cm") {
+      scale = kCssDpi / 2.54;
+    } else if (unit == "in") {
+      scale = kCssDpi;
+    } else if (unit == "pt") {
+      scale = kCssDpi / 72.0;
+    } else if (unit == "pc") {
+      scale = kCssDpi / 6.0;
+    } else if (unit == "em") {
+      scale = 16.0;
+    } else if (unit == "ex") {
+      scale = 8.0;
+    } else if (unit == "%") {
+      const double ref = axis == Axis::x   ? viewport_.x
+                         : axis == Axis::y ? viewport_.y
+                                           : std::hypot(viewport_.x, viewport_.y) / std::sqrt(2.0);
+      scale = ref / 100.0;
+    } else {
+      fail(node, std::string("attribute ") + attr + ": unknown unit \"" + unit +
+                     "\" (px, mm, cm, in, pt, pc, em, ex or %)");
+    }
+    return *n * scale;
+  }
+
+  double attr_length(const pugi::xml_node& node, const char* attr, Axis axis, double fallback) {
+    const pugi::xml_attribute a = node.attribute(attr);
+    if (!a) return fallback;
+    return length(node, attr, a.value(), axis);
+  }
+
+  // The root's width or height in CSS px; none when absent or a percentage.
+  std::optional<double> root_length(const pugi::xml_node& root, const char* attr) {
+    const pugi::xml_attribute a = root.attribute(attr);
+    if (!a) return std::nullopt;
+    const std::string t = trim(a.value());
+    if (t.empty() || t.back() == '%' || t == "auto") return std::nullopt;
+    const double v = length(root, attr, t, Axis::other);
+    if (!(v > 0.0)) fail(root, std::string("attribute ") + attr + ": must be above zero");
+    return v;
+  }
+
+  std::array<double, 4> view_box(const pugi::xml_node& node) {
+    const std::string t = node.attribute("viewBox").value();
+    std::array<double, 4> v{};
+    std::size_t pos = 0;
+    for (int k = 0; k < 4; ++k) {
+      while (pos < t.size() && (std::isspace(static_cast<unsigned char>(t[pos])) || t[pos] == ','))
+        ++pos;
+      const auto n = scan_number(t, pos);
+      if (!n) fail(node, "attribute viewBox: expected four numbers, got \"" + t + "\"");
+      v[static_cast<std::size_t>(k)] = *n;
+    }
+    while (pos < t.size() && std::isspace(static_cast<unsigned char>(t[pos]))) ++pos;
+    if (pos != t.size()) fail(node, "attribute viewBox: expected four numbers, got \"" + t + "\"");
+    if (!(v[2] > 0.0 && v[3] > 0.0)) {
+      fail(node, "attribute viewBox: width and height must be above zero, got \"" + t + "\"");
+    }
+    return v;
+  }
+
+  // The map from a viewBox into a viewport at (x, y) of size w x h (SVG 1.1 7.8).
+  Affine view_box_map(const pugi::xml_node& node, std::array<double, 4> box, double x, double y,
+                      double w, double h) {
+    std::string par = trim(node.attribute("preserveAspectRatio").as_string("xMidYMid meet"));
+    if (par.rfind("defer", 0) == 0) par = trim(par.substr(5));
+    std::string align = par, mode = "meet";
+    if (const auto sp = par.find_first_of(" \t"); sp != std::string::npos) {
+      align = par.substr(0, sp);
+      mode = trim(par.substr(sp));
+    }
+    double sx = w / box[2], sy = h / box[3];
+    if (align == "none") {
+      return Affine{sx, 0, 0, sy, x - box[0] * sx, y - box[1] * sy};
+    }
+    static const std::set<std::string> aligns{"xMinYMin", "xMidYMin", "xMaxYMin",
+                                              "xMinYMid", "xMidYMid", "xMaxYMid",
+                                              "xMinYMax", "xMidYMax", "xMaxYMax"};
+    if (!aligns.contains(align) || (mode != "meet" && mode != "slice")) {
+      fail(node, "attribute preserveAspectRatio: cannot read \"" + par + "\"");
+    }
+    const double s = mode == "slice" ? std::max(sx, sy) : std::min(sx, sy);
+    double tx = x - box[0] * s, ty = y - box[1] * s;
+    const double free_x = w - box[2] * s, free_y = h - box[3] * s;
+    if (align.compare(0, 4, "xMid") == 0) tx += free_x / 2;
+    if (align.compare(0, 4, "xMax") == 0) tx += free_x;
+    if (align.compare(4, 4, "YMid") == 0) ty += free_y / 2;
+    if (align.compare(4, 4, "YMax") == 0) ty += free_y;
+    return Affine{s, 0, 0, s, tx, ty};
+  }
+
+  Affine own_transform(const pugi::xml_node& node) {
+    const pugi::xml_attribute t = node.attribute("transform");
+    if (!t) return {};
+    try {
+      return parse_transform(t.value());
+    } catch (const TransformError& e) {
+      fail(node, "attribute transform, character " + std::to_string(e.index) + ": " + e.reason);
+    }
+  }
+
+  // The element's properties, in cascade order: presentation attributes, then matching
+  // style-sheet rules by specificity and order, then its style attribute.
+  std::vector<std::pair<std::string, std::string>> declarations(const pugi::xml_node& node) {
+    std::vector<std::pair<std::string, std::string>> out;
+    static const char* const kProps[] = {"fill",         "stroke",  "stroke-width", "fill-rule",
+                                         "fill-opacity", "opacity", "display",      "visibility"};
+    for (const char* p : kProps) {
+      if (const auto a = node.attribute(p)) out.emplace_back(p, trim(a.value()));
+    }
+    if (!rules_.empty()) {
+      const std::string tag(xml::local_name(node));
+      const std::string id = node.attribute("id").value();
+      std::vector<std::string> classes;
+      std::stringstream cs(node.attribute("class").value());
+      for (std::string c; cs >> c;) classes.push_back(c);
+      std::vector<const CssRule*> hits;
+      for (const CssRule& r : rules_) {
+        if (!r.tag.empty() && r.tag != tag) continue;
+        if (!r.id.empty() && r.id != id) continue;
+        bool all = true;
+        for (const std::string& c : r.classes) {
+          all = all && std::find(classes.begin(), classes.end(), c) != classes.end();
+        }
+        if (all) hits.push_back(&r);
+      }
+      std::stable_sort(hits.begin(), hits.end(), [](const CssRule* a, const CssRule* b) {
+        return a->specificity != b->specificity ? a->specificity < b->specificity
+                                                : a->order < b->order;
+      });
+      for (const CssRule* r : hits)
+        out.insert(out.end(), r->declarations.begin(), r->declarations.end());
+    }
+    if (const auto s = node.attribute("style")) {
+      const auto d = parse_declarations(s.value());
+      out.insert(out.end(), d.begin(), d.end());
+    }
+    return out;
+  }
+
+  static double unit_interval(const std::string& v, double fallback) {
+    std::size_t pos = 0;
+    const auto n = scan_number(v, pos);
+    if (!n) return fallback;
+    double x = *n;
+    if (pos < v.size() && v[pos] == '%') x /= 100.0;
+    return std::clamp(x, 0.0, 1.0);
+  }
+
+  // The style of `node` given its parent's; false when display is none.
+  bool cascade(const pugi::xml_node& node, Style& style) {
+    style.opacity = 1.0;  // not inherited: the parent's is already in `inherited_opacity`
+    bool displayed = true;
+    for (const auto& [name, value] : declarations(node)) {
+      if (value == "inherit") continue;
+      if (name == "fill") {
+        style.fill = value;
+      } else if (name == "stroke") {
+        style.stroke = value;
+      } else if (name == "stroke-width") {
+        style.stroke_width = value;
+      } else if (name == "fill-rule") {
+        style.fill_rule = value == "evenodd" ? FillRule::evenodd : FillRule::nonzero;
+      } else if (name == "fill-opacity") {
+        style.fill_opacity = unit_interval(value, 1.0);
+      } else if (name == "opacity") {
+        style.opacity = unit_interval(value, 1.0);
+      } else if (name == "display") {
+        displayed = value != "none";
+      } else if (name == "visibility") {
+        style.visible = value != "hidden" && value != "collapse";
+      }
+    }
+    return displayed;
+  }
+
+  void walk_children(const pugi::xml_node& parent, const Affine& m, const Style& style,
+                     const std::vector<std::string>& layers, int depth) {
+    for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
+      if (child.type() == pugi::node_element) walk(child, m, style, layers, depth);
+    }
+  }
+
+  void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
+            const std::vector<std::string>& parent_layers, int depth) {
+    if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
+    if (++visits_ > kMaxVisits) {
+      fail(node, "the file draws more than 5,000,000 elements (through <use>)");
+    }
+    // Elements of other vocabularies (sodipodi:namedview, inkscape:..., metadata content).
+    if (!xml::in_svg_namespace(node)) return;
+    const std::string tag(xml::local_name(node));
+    static const std::set<std::string> kNotDrawn{"defs",
+                                                 "symbol",
+                                                 "clipPath",
+                                                 "mask",
+                                                 "marker",
+                                                 "pattern",
+                                                 "linearGradient",
+                                                 "radialGradient",
+                                                 "style",
+                                                 "title",
+                                                 "desc",
+                                                 "metadata",
+                                                 "filter",
+                                                 "script",
+                                                 "font",
+                                                 "font-face",
+                                                 "cursor",
+                                                 "view",
+                                                 "animate",
+                                                 "set",
+                                                 "animateTransform",
+                                                 "animateMotion",
+                                                 "animateColor",
+                                                 "color-profile"};
+    if (kNotDrawn.contains(tag)) return;
+
+    Style style = parent_style;
+    const double inherited_opacity = parent_style.opacity;
+    if (!cascade(node, style)) return;
+    style.opacity *= inherited_opacity;
+    Affine m = parent_m * own_transform(node);
+
+    std::vector<std::string> layers = parent_layers;
+    const std::size_t group_mark = group_ids_.size();
+    if (tag == "g" &&
+        std::string_view(node.attribute((inkscape_ + ":groupmode").c_str()).value()) == "layer") {
+      const auto label = node.attribute((inkscape_ + ":label").c_str());
+      layers.push_back(label ? label.value() : node.attribute("id").value());
+    } else if (tag == "g" && node.attribute("id")) {
+      group_ids_.push_back(node.attribute("id").value());
+    }
+
+    if (tag == "g" || tag == "a" || tag == "switch") {
+      walk_children(node, m, style, layers, depth + 1);
+      group_ids_.resize(group_mark);
+      return;
+    }
+    if (tag == "svg") {  // a nested viewport
+      const Vec2 saved = viewport_;
+      const double x = attr_length(node, "x", Axis::x, 0.0),
+                   y = attr_length(node, "y", Axis::y, 0.0);
+      const double w = attr_length(node, "width", Axis::x, viewport_.x);
+      const double h = attr_length(node, "height", Axis::y, viewport_.y);
+      if (w <= 0.0 || h <= 0.0) return;
+      if (node.attribute("viewBox")) {
+        const auto box = view_box(node);
+        m = m * view_box_map(node, box, x, y, w, h);
+        viewport_ = {box[2], box[3]};
+      } else {
+        m = m * Affine{1, 0, 0, 1, x, y};
+        viewport_ = {w, h};
+      }
+      walk_children(node, m, style, layers, depth + 1);
+      viewport_ = saved;
+      return;
+    }
+    if (tag == "use") {
+      use(node, m, style, layers, depth);
+      return;
+    }
+    Item item;
+    item.tag = tag;
+    item.id = node.attribute("id").value();
+    item.layer = layers.empty() ? std::string() : layers.back();
+    item.layers = layers;
+    item.group_ids = group_ids_;
+    item.line = xml::line_of(text_, node);
+    item.fill = style.fill;
+    item.stroke = style.stroke;
+    item.stroke_width = length(node, "stroke-width", style.stroke_width, Axis::other) * m.scale();
+    item.fill_rule = style.fill_rule;
+    item.opacity = style.opacity * style.fill_opacity;
+    if (tag == "text" || tag == "image") {
+      if (style.visible) doc_out_->items.push_back(std::move(item));
+      return;
+    }
+    std::optional<Path> shape = geometry(node, tag);
+    if (!shape) {
+      warn(node, "<" + tag + "> is not supported here and is skipped");
+      return;
+    }
+    if (shape->empty()) return;  // a shape of zero size draws nothing
+    for (const Subpath& s : *shape) segments_ += s.segments.size() + 1;
+    if (segments_ > kMaxPathSegments) fail(node, "more than 5,000,000 path segments in the file");
+    item.path = transformed(*shape, m);
+    if (style.visible) doc_out_->items.push_back(std::move(item));
+  }
+
+  void use(const pugi::xml_node& node, const Affine& m, const Style& style,
+           const std::vector<std::string>& layers, int depth) {
+    pugi::xml_attribute href = node.attribute((xlink_ + ":href").c_str());
+    if (!href) href = node.attribute("href");
+    const std::string ref = trim(href.value());
+    if (ref.empty()) return;
+    if (ref[0] != '#') {
+      warn(node, "refers to \"" + ref + "\" outside this file, which is not read; skipped");
+      return;
+    }
+    const auto it = ids_.find(ref.substr(1));
+    if (it == ids_.end()) {
+      warn(node, "refers to \"" + ref + "\", which is not in this file; skipped");
+      return;
+    }
+    const pugi::xml_node target = it->second;
+    if (active_uses_.contains(node.internal_object())) {
+      fail(node, "<use> refers back to itself (a cycle through \"" + ref + "\")");
+    }
+    for (pugi::xml_node up = node; up; up = up.parent()) {
+      if (up == target) fail(node, "<use> refers to an element holding it (\"" + ref + "\")");
+    }
+    active_uses_.insert(node.internal_object());
+    const double x = attr_length(node, "x", Axis::x, 0.0), y = attr_length(node, "y", Axis::y, 0.0);
+    Affine placed = m * Affine{1, 0, 0, 1, x, y};
+    const std::string target_tag(xml::local_name(target));
+    if (target_tag == "symbol" || target_tag == "svg") {
+      const Vec2 saved = viewport_;
+      const double w =
+          attr_length(node, "width", Axis::x, attr_length(target, "width", Axis::x, viewport_.x));
+      const double h =
+          attr_length(node, "height", Axis::y, attr_length(target, "height", Axis::y, viewport_.y));
+      Style inner = style;
+      const double inherited = style.opacity;
+      if (cascade(target, inner) && w > 0.0 && h > 0.0) {
+        inner.opacity *= inherited;
+        Affine sm = placed * own_transform(target);
+        if (target.attribute("viewBox")) {
+          const auto box = view_box(target);
+          sm = sm * view_box_map(target, box, 0.0, 0.0, w, h);
+          viewport_ = {box[2], box[3]};
+        }
+        walk_children(target, sm, inner, layers, depth + 2);
+      }
+      viewport_ = saved;
+    } else {
+      walk(target, placed, style, layers, depth + 1);
+      // A clone keeps the use element's id when it has one.
+      const std::string use_id = node.attribute("id").value();
+      if (!use_id.empty() && !doc_out_->items.empty() &&
+          doc_out_->items.back().id == std::string(target.attribute("id").value())) {
+        doc_out_->items.back().id = use_id;
+      }
+    }
+    active_uses_.erase(node.internal_object());
+  }
+
+  std::vector<Vec2> number_pairs(const pugi::xml_node& node) {
+    const std::string t = node.attribute("points").value();
+    std::vector<Vec2> pts;
+    std::size_t pos = 0;
+    std::vector<double> nums;
+    for (;;) {
+      while (pos < t.size() && (std::isspace(static_cast<unsigned char>(t[pos])) || t[pos] == ','))
+        ++pos;
+      if (pos >= t.size()) break;
+      const auto n = scan_number(t, pos);
+      if (!n)
+        fail(node, "attribute points, character " + std::to_string(pos) + ": expected a number");
+      nums.push_back(*n);
+    }
+    if (nums.size() % 2 != 0)
+      fail(node, "attribute points: an odd count of numbers (" + std::to_string(nums.size()) + ")");
+    for (std::size_t k = 0; k + 1 < nums.size(); k += 2) pts.push_back({nums[k], nums[k + 1]});
+    return pts;
+  }
+
+  // Four quarter arcs from (cx + rx, cy), turning toward +y as SVG draws circles.
+  static Path ellipse(Vec2 c, double rx, double ry) {
+    auto at = [&](int k) {
+      const double t = k * std::numbers::pi / 2.0;
+      return std::pair{c + Vec2{rx * std::cos(t), ry * std::sin(t)},
+                       Vec2{-rx * std::sin(t), ry * std::cos(t)}};  // point, tangent
+    };
+    Subpath s;
+    s.start = at(0).first;
+    for (int k = 0; k < 4; ++k) {
+      const auto [p0, d0] = at(k);
+      const auto [p1, d1] = at(k + 1);
+      s.segments.push_back({p0 + kKappa * d0, p1 - kKappa * d1, k == 3 ? s.start : p1, false});
+    }
+    s.closed = true;
+    return {s};
+  }
+
+  // The element's own geometry in its user units; none for an element flourish does not
+  // draw; an empty path when it has no area or length (zero size).
+  std::optional<Path> geometry(const pugi::xml_node& node, const std::string& tag) {
+    if (tag == "path") {
+      const std::string d = node.attribute("d").value();
+      try {
+        return parse_path_data(d);
+      } catch (const PathDataError& e) {
+        fail(node, "attribute d, character " + std::to_string(e.index) + ": " + e.reason);
+      }
+    }
+    if (tag == "rect") {
+      const double x = attr_length(node, "x", Axis::x, 0), y = attr_length(node, "y", Axis::y, 0);
+      const double w = attr_length(node, "width", Axis::x, 0),
+                   h = attr_length(node, "height", Axis::y, 0);
+      if (w <= 0.0 || h <= 0.0) return Path{};
+      const bool has_rx = node.attribute("rx"), has_ry = node.attribute("ry");
+      double rx = has_rx ? attr_length(node, "rx", Axis::x, 0) : 0.0;
+      double ry = has_ry ? attr_length(node, "ry", Axis::y, 0) : 0.0;
+      if (has_rx && !has_ry) ry = rx;
+      if (has_ry && !has_rx) rx = ry;
+      rx = std::clamp(rx, 0.0, w / 2);
+      ry = std::clamp(ry, 0.0, h / 2);
+      Subpath s;
+      if (rx <= 0.0 || ry <= 0.0) {
+        s.start = {x, y};
+        Vec2 at = s.start;
+        for (Vec2 p : {Vec2{x + w, y}, Vec2{x + w, y + h}, Vec2{x, y + h}}) {
+          s.segments.push_back(line_segment(at, p));
+          at = p;
+        }
+      } else {
+        const double kx = kKappa * rx, ky = kKappa * ry;
+        s.start = {x + rx, y};
+        auto line = [&](Vec2 to) {
+          s.segments.push_back(
+              line_segment(s.segments.empty() ? s.start : s.segments.back().to, to));
+        };
+        auto curve = [&](Vec2 c1, Vec2 c2, Vec2 to) { s.segments.push_back({c1, c2, to, false}); };
+        line({x + w - rx, y});
+        curve({x + w - rx + kx, y}, {x + w, y + ry - ky}, {x + w, y + ry});
+        line({x + w, y + h - ry});
+        curve({x + w, y + h - ry + ky}, {x + w - rx + kx, y + h}, {x + w - rx, y + h});
+        line({x + rx, y + h});
+        curve({x + rx - kx, y + h}, {x, y + h - ry + ky}, {x, y + h - ry});
+        line({x, y + ry});
+        curve({x, y + ry - ky}, {x + rx - kx, y}, {x + rx, y});
+      }
+      s.closed = true;
+      return Path{s};
+    }
+    if (tag == "circle" || tag == "ellipse") {
+      const Vec2 c{attr_length(node, "cx", Axis::x, 0), attr_length(node, "cy", Axis::y, 0)};
+      double rx, ry;
+      if (tag == "circle") {
+        rx = ry = attr_length(node, "r", Axis::other, 0);
+      } else {
+        const bool has_rx = node.attribute("rx"), has_ry = node.attribute("ry");
+        rx = attr_length(node, "rx", Axis::x, 0);
+        ry = attr_length(node, "ry", Axis::y, 0);
+        if (has_rx && !has_ry) ry = rx;  // SVG 2: auto
+        if (has_ry && !has_rx) rx = ry;
+      }
+      if (rx <= 0.0 || ry <= 0.0) return Path{};
+      return ellipse(c, rx, ry);
+    }
+    if (tag == "line") {
+      const Vec2 a{attr_length(node, "x1", Axis::x, 0), attr_length(node, "y1", Axis::y, 0)};
+      const Vec2 b{attr_length(node, "x2", Axis::x, 0), attr_length(node, "y2", Axis::y, 0)};
+      return Path{Subpath{a, {line_segment(a, b)}, false}};
+    }
+    if (tag == "polyline" || tag == "polygon") {
+      const std::vector<Vec2> pts = number_pairs(node);
+      if (pts.empty()) return Path{};
+      Subpath s{pts[0], {}, tag == "polygon"};
+      for (std::size_t k = 1; k < pts.size(); ++k)
+        s.segments.push_back(line_segment(pts[k - 1], pts[k]));
+      return Path{s};
+    }
+    return std::nullopt;
+  }
+
+  std::string_view text_;
+  std::string name_;
+  ReadOptions options_;
+  pugi::xml_document doc_;
+  std::string inkscape_, xlink_;
+  std::unordered_map<std::string, pugi::xml_node> ids_;
+  std::vector<CssRule> rules_;
+  std::vector<std::string> group_ids_;  // of the plain groups holding the element walked
+  std::set<const void*> active_uses_;
+  Vec2 viewport_{};
+  std::size_t segments_ = 0;
+  std::size_t visits_ = 0;
+  Document* doc_out_ = nullptr;
+};
+
+}  // namespace
+
+Document read_svg(std::string_view text, const std::string& name, const ReadOptions& options) {
+  return Reader(text, name, options).read();
+}
+
+std::string read_svg_text(const std::filesystem::path& path) {
+  return xml::read_file(path, path.string());
+}
+
+Document load_svg(const std::filesystem::path& path, const ReadOptions& options) {
+  const std::string name = path.string();
+  return read_svg(xml::read_file(path, name), name, options);
+}
+
+}  // namespace flourish::svg

@@ -1,0 +1,120 @@
+#include "svg_xml.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+
+#include "flourish/error.hpp"
+#include "flourish/svg.hpp"
+
+namespace flourish::svg::xml {
+
+Parsed parse(std::string_view text, const std::string& name) {
+  if (text.find('\0') != std::string_view::npos) {
+    throw InputError(name, line_column(text, text.find('\0')),
+                     "the file holds a NUL byte: not an SVG file");
+  }
+  Parsed out;
+  // parse_default less nothing: no DOCTYPE node, so no entity is ever declared or expanded.
+  const pugi::xml_parse_result result =
+      out.doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!result) {
+    throw InputError(name, line_column(text, static_cast<std::size_t>(result.offset)),
+                     std::string("malformed XML: ") + result.description());
+  }
+  if (!out.doc.document_element()) {
+    throw InputError(name, "", "no root element: not an SVG file");
+  }
+  return out;
+}
+
+std::string line_column(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return "line " + std::to_string(line) + ":" + std::to_string(offset - line_start + 1);
+}
+
+std::string where(std::string_view text, const pugi::xml_node& node) {
+  const std::ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return "";
+  return line_column(text, static_cast<std::size_t>(offset));
+}
+
+int line_of(std::string_view text, const pugi::xml_node& node) {
+  const std::ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return 0;
+  int line = 1;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(offset) && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+  }
+  return line;
+}
+
+std::string_view local_name(const pugi::xml_node& node) {
+  const std::string_view n = node.name();
+  const auto colon = n.find(':');
+  return colon == std::string_view::npos ? n : n.substr(colon + 1);
+}
+
+bool in_svg_namespace(const pugi::xml_node& node) {
+  const std::string_view n = node.name();
+  const auto colon = n.find(':');
+  if (colon == std::string_view::npos) return true;
+  const std::string attr = "xmlns:" + std::string(n.substr(0, colon));
+  for (pugi::xml_node up = node; up; up = up.parent()) {
+    if (const pugi::xml_attribute a = up.attribute(attr.c_str())) {
+      return std::string_view(a.value()) == kSvgNs;
+    }
+  }
+  return false;
+}
+
+std::string prefix_for(const pugi::xml_node& root, const char* uri, const char* fallback) {
+  for (const pugi::xml_attribute a : root.attributes()) {
+    const std::string_view n = a.name();
+    if (n.starts_with("xmlns:") && std::string_view(a.value()) == uri) {
+      return std::string(n.substr(6));
+    }
+  }
+  return fallback;
+}
+
+std::string serialize(const pugi::xml_document& doc) {
+  std::ostringstream out;
+  doc.save(out, "", pugi::format_raw | pugi::format_no_declaration);
+  return out.str();
+}
+
+std::string read_file(const std::filesystem::path& path, const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(name, "", "is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(name, "", "cannot open the file");
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSvgBytes) throw InputError(name, "", "the file is larger than 64 MB");
+  }
+  if (in.bad()) throw InputError(name, "", "cannot read the file");
+  return text;
+}
+
+}  // namespace flourish::svg::xml
+
+namespace flourish::svg {
+
+std::string normalized_svg(std::string_view text, const std::string& name) {
+  return xml::serialize(xml::parse(text, name).doc);
+}
+
+}  // namespace flourish::svg

@@ -1,0 +1,43 @@
+// pugixml helpers for the SVG sources: parsing with positions for messages, names and
+// namespaces. Private to src/svg/.
+#pragma once
+
+#include <filesystem>
+#include <pugixml.hpp>
+#include <string>
+#include <string_view>
+
+namespace flourish::svg::xml {
+
+inline constexpr const char* kSvgNs = "http://www.w3.org/2000/svg";
+inline constexpr const char* kInkscapeNs = "http://www.inkscape.org/namespaces/inkscape";
+inline constexpr const char* kXlinkNs = "http://www.w3.org/1999/xlink";
+
+struct Parsed {
+  pugi::xml_document doc;
+};
+
+// Parses XML text (not expanding any entity but XML's five and character references; a
+// DOCTYPE is skipped). Throws InputError naming `name` and line:column on malformed XML.
+Parsed parse(std::string_view text, const std::string& name);
+
+// "line L:C" of a node parsed from `text` (or "" when unknown).
+std::string where(std::string_view text, const pugi::xml_node& node);
+int line_of(std::string_view text, const pugi::xml_node& node);
+std::string line_column(std::string_view text, std::size_t offset);
+
+// The element name without its prefix.
+std::string_view local_name(const pugi::xml_node& node);
+// Whether an element is SVG's: no prefix (SVG files often omit xmlns), or a prefix bound to
+// the SVG namespace.
+bool in_svg_namespace(const pugi::xml_node& node);
+// The prefix the root binds to namespace `uri`, or `fallback` when it binds none.
+std::string prefix_for(const pugi::xml_node& root, const char* uri, const char* fallback);
+
+// The document as text: no XML declaration, no DOCTYPE, no indentation added.
+std::string serialize(const pugi::xml_document& doc);
+
+// Reads a whole file of at most 64 MB; InputError when missing, unreadable or larger.
+std::string read_file(const std::filesystem::path& path, const std::string& name);
+
+}  // namespace flourish::svg::xml

@@ -1,0 +1,269 @@
+// Guide drawings end to end: curves, no-draw regions and artwork from SVG files as Inkscape
+// and Illustrator write them, laid out around the artwork's ink; imported artwork in scenes.
+#include "flourish/guide.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "flourish/error.hpp"
+#include "flourish/project.hpp"
+#include "geometry_oracle.hpp"
+#include "temp_dir.hpp"
+
+namespace flourish {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+const fs::path kGuides = fs::path(FLOURISH_TEST_DATA) / "guides";
+
+// The distance from p to cell (i, j) of the mask (0 inside it).
+double cell_distance(const CoverageMask& m, int i, int j, Vec2 p) {
+  const Vec2 lo = m.origin + Vec2{i, j} * m.cell, hi = lo + Vec2{m.cell, m.cell};
+  const Vec2 q = glm::clamp(p, lo, hi);
+  return glm::length(p - q);
+}
+
+std::size_t covered_cells(const CoverageMask& m) {
+  std::size_t n = 0;
+  for (std::uint8_t c : m.coverage) n += c > 0 ? 1 : 0;
+  return n;
+}
+
+// No proxy disc reaches into a cell the artwork covers: checked cell by cell against a mask
+// drawn afresh from the project's artwork.
+void expect_clear_of_ink(const SceneLayout& result, const CoverageMask& ink) {
+  ASSERT_GT(covered_cells(ink), 0u);
+  for (const Proxy& p : result.layout.proxies) {
+    const int i0 = std::max(0, static_cast<int>((p.center.x - p.radius) / ink.cell) - 1);
+    const int i1 =
+        std::min(ink.width - 1, static_cast<int>((p.center.x + p.radius) / ink.cell) + 1);
+    const int j0 = std::max(0, static_cast<int>((p.center.y - p.radius) / ink.cell) - 1);
+    const int j1 =
+        std::min(ink.height - 1, static_cast<int>((p.center.y + p.radius) / ink.cell) + 1);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        if (ink.coverage[static_cast<std::size_t>(j * ink.width + i)] == 0) continue;
+        ASSERT_GE(cell_distance(ink, i, j, p.center), p.radius - 1e-6)
+            << "proxy at (" << p.center.x << ", " << p.center.y << ") r " << p.radius
+            << " reaches inked cell (" << i << ", " << j << ")";
+      }
+    }
+  }
+}
+
+// The issue's end-to-end case: a curve, two no-draw polygons and a name in text (figure
+// 7.1 D's "Zoë"), drawn in Inkscape.
+TEST(Guide, InkscapeDrawingWithANameLaysOutAroundTheText) {
+  const fs::path file = kGuides / "inkscape-name.svg";
+  const Project project = open_input(file, {});
+  EXPECT_EQ(project.kind, InputKind::guide);
+  ASSERT_EQ(project.scene.curves.size(), 1u);
+  EXPECT_EQ(project.scene.no_draw.size(), 2u);
+  EXPECT_EQ(project.text_items, 1u);
+  EXPECT_EQ(project.scene.canvas.width, 200.0);
+  EXPECT_EQ(project.scene.canvas.height, 120.0);
+  EXPECT_EQ(project.scene.canvas.unit, CanvasUnit::mm);  // 200mm over a 200-unit viewBox
+  EXPECT_EQ(project.scene.curves[0].color, "#1a1a1a");
+  EXPECT_NEAR(project.scene.curves[0].width, 0.8, 1e-12);
+  // The curve is the drawn path: it starts at (12, 96) and ends at (188, 24).
+  const Bezier& first = project.scene.curves[0].beziers.front();
+  EXPECT_EQ(first[0], Vec2(12, 96));
+  EXPECT_EQ(project.scene.curves[0].beziers.back()[3], Vec2(188, 24));
+
+  // The defaults (radius 5 to 40) let the large proxies grow out to the name.
+  const SceneLayout result = lay_out_input(file, {});
+  ASSERT_GT(result.layout.proxies.size(), 20u);
+  ASSERT_TRUE(result.input.raster.has_value());
+
+  // The text alone, drawn afresh: only the artwork layer is in the project's artwork.
+  std::vector<std::string> warnings;
+  const CoverageMask ink = rasterize_artwork(project.artworks, 200, 120, 1.0, warnings);
+  expect_clear_of_ink(result, ink);
+  // The ink is where the text is (x from 76, baseline 106, 22 units tall), and nowhere else.
+  for (int j = 0; j < ink.height; ++j) {
+    for (int i = 0; i < ink.width; ++i) {
+      if (ink.coverage[static_cast<std::size_t>(j * ink.width + i)] == 0) continue;
+      EXPECT_GE(i, 75);
+      EXPECT_LE(i, 130);
+      EXPECT_GE(j, 84);
+      EXPECT_LE(j, 107);
+    }
+  }
+  // Proxies come close to the ink: the name shapes the layout rather than sitting in a hole.
+  double nearest = 1e9;
+  for (const Proxy& p : result.layout.proxies) {
+    for (int j = 0; j < ink.height; ++j) {
+      for (int i = 0; i < ink.width; ++i) {
+        if (ink.coverage[static_cast<std::size_t>(j * ink.width + i)] == 0) continue;
+        nearest = std::min(nearest, cell_distance(ink, i, j, p.center) - p.radius);
+      }
+    }
+  }
+  EXPECT_LT(nearest, 3.0);
+  // And the no-draw polygons hold.
+  for (const Proxy& p : result.layout.proxies) {
+    for (const auto& poly : result.input.no_draw) {
+      EXPECT_FALSE(testing::inside_even_odd(p.center, poly));
+    }
+  }
+}
+
+TEST(Guide, IllustratorLayersAreGroupsNamedByIdAndStyledByClass) {
+  const Project p = open_input(kGuides / "illustrator.svg", {});
+  ASSERT_EQ(p.scene.curves.size(), 1u);
+  EXPECT_EQ(p.scene.curves[0].color, "#000000");  // .st0's stroke
+  EXPECT_NEAR(p.scene.curves[0].width, 2.0, 1e-12);
+  ASSERT_EQ(p.scene.no_draw.size(), 1u);
+  EXPECT_EQ(p.scene.no_draw[0].size(), 4u);
+  EXPECT_EQ(p.artwork_items, 1u);  // the logo's circle
+  const SceneLayout r = lay_out_project(p, {});
+  for (const Proxy& q : r.layout.proxies) {
+    // The circle (120, 90) r 40 is artwork: the raster keeps proxies off it, to a cell.
+    EXPECT_GE(glm::length(q.center - Vec2{120, 90}), q.radius + 40 - 1.5);
+  }
+}
+
+TEST(Guide, CurvesByIdThroughClonesAndAnOffsetViewBox) {
+  const Project p = open_input(kGuides / "curve-ids.svg", {});
+  ASSERT_EQ(p.scene.curves.size(), 2u);
+  // viewBox "-100 -50 ...": the canvas starts at (-100, -50). The template starts at (0, 0),
+  // moved by translate(-60 60): (-60, 60) in the drawing, (40, 110) on the canvas.
+  EXPECT_EQ(p.scene.curves[0].beziers.front()[0], Vec2(40, 110));
+  // The second clone is also mirrored and moved down 100: its quadratic bulges down.
+  EXPECT_EQ(p.scene.curves[1].beziers.front()[0], Vec2(40, 210));
+  EXPECT_GT(p.scene.curves[1].beziers.front()[1].y, 210);
+  EXPECT_LT(p.scene.curves[0].beziers.front()[1].y, 110);
+  EXPECT_EQ(p.artwork_items, 1u);  // the grey square; the template in defs is not drawn
+}
+
+TEST(Guide, ClosedPathsAndArcsKeepTheirShape) {
+  const Project p = open_input(kGuides / "closed-and-arcs.svg", {});
+  ASSERT_EQ(p.scene.curves.size(), 2u);
+  EXPECT_TRUE(p.scene.curves[0].closed);
+  EXPECT_FALSE(p.scene.curves[1].closed);
+  // 3in over 300 units: 0.96 px a unit, so px at 100 dpi.
+  EXPECT_EQ(p.scene.canvas.unit, CanvasUnit::px);
+  EXPECT_NEAR(p.scene.canvas.dpi, 100.0, 1e-9);
+  const SceneLayout r = lay_out_project(p, {});
+  const auto& circle = r.layout.sampled[0].polyline;
+  EXPECT_EQ(circle.front(), circle.back());
+  for (Vec2 v : circle) EXPECT_NEAR(glm::length(v - Vec2{150, 150}), 100.0, 0.05);
+  for (Vec2 v : r.layout.sampled[1].polyline) {
+    EXPECT_NEAR(glm::length(v - Vec2{150, 150}), 30.0, 0.02);
+    EXPECT_LE(v.y, 150 + 1e-9);  // sweep 1 from (120, 150) to (180, 150): the upper half
+  }
+}
+
+TEST(Guide, WithoutACurveSaysHowToMarkOne) {
+  const fs::path file = kGuides / "no-curve.svg";
+  try {
+    lay_out_input(file, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_NE(e.reason().find("layer labelled \"curves\""), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("id starting with \"curve\""), std::string::npos) << e.what();
+  }
+  // Scatter needs no curve: the same drawing as artwork to fill around.
+  TempDir dir;
+  OpenOptions o;
+  o.settings =
+      dir.write("s.json", R"({"flourish": 1, "seeding": {"mode": "fill", "scatter_count": 50},
+                                     "radius": {"min": 2, "max": 4}})");
+  EXPECT_EQ(lay_out_input(file, o).layout.proxies.size(), 50u);
+  EXPECT_NE(describe_input(file, {}).find("no curves marked"), std::string::npos);
+}
+
+TEST(Guide, SettingsGiveTheRestAndTheSeedOverrides) {
+  TempDir dir;
+  const fs::path settings = dir.write("s.json", R"({"flourish": 1, "seed": 5,
+    "curves": [{"points": [[0, 0], [10, 10]]}],
+    "radius": {"min": 3, "max": 9}, "seeding": {"group_sizes": [1, 0]}})");
+  OpenOptions o;
+  o.settings = settings;
+  const SceneLayout a = lay_out_input(kGuides / "closed-and-arcs.svg", o);
+  EXPECT_EQ(a.scene.seed, 5u);
+  EXPECT_EQ(a.scene.curves.size(), 2u);  // the guide's, not the settings'
+  bool replaced = false;
+  for (const std::string& w : a.layout.warnings)
+    replaced = replaced || w.find("replaced") != std::string::npos;
+  EXPECT_TRUE(replaced);
+  for (const Proxy& p : a.layout.proxies) {
+    EXPECT_EQ(p.side, Side::left);
+    EXPECT_LE(p.radius, 9.0);
+  }
+  o.seed = 77;
+  EXPECT_EQ(lay_out_input(kGuides / "closed-and-arcs.svg", o).scene.seed, 77u);
+  // A settings scene goes with a guide only.
+  EXPECT_THROW(open_input(settings, o), InputError);
+}
+
+// Entities are never expanded: an external entity in a guide is left as its literal name,
+// and no file it names is read.
+TEST(Guide, ExternalEntitiesAreNotExpanded) {
+  TempDir dir;
+  dir.write("secret.txt", "TOP-SECRET");
+  const fs::path guide = dir.write("g.svg", R"(<?xml version="1.0"?>
+<!DOCTYPE svg [ <!ENTITY xxe SYSTEM "secret.txt"> ]>
+<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
+  <path id="curve" d="M10 50 L90 50" stroke="#000"/>
+  <text x="10" y="90">&xxe;</text>
+</svg>)");
+  const Project p = open_input(guide, {});
+  ASSERT_EQ(p.artworks.size(), 1u);
+  EXPECT_EQ(p.artworks[0].svg.find("TOP-SECRET"), std::string::npos);
+  EXPECT_EQ(p.artworks[0].svg.find("DOCTYPE"), std::string::npos);
+  EXPECT_EQ(p.artworks[0].svg.find("ENTITY"), std::string::npos);
+  EXPECT_NO_THROW(lay_out_project(p, {}));
+}
+
+TEST(Imports, ArtworkIsPlacedScaledAndTurnedAndKeptClearOf) {
+  TempDir dir;
+  // A 20 x 10 bar at the file's top-left corner.
+  dir.write(
+      "art/bar.svg",
+      R"(<svg xmlns="http://www.w3.org/2000/svg" width="40" height="20" viewBox="0 0 40 20"><rect width="20" height="10"/></svg>)");
+  const fs::path scene =
+      dir.write("scene.json", R"({"flourish": 1, "canvas": {"width": 200, "height": 200},
+    "seeding": {"mode": "fill", "scatter_count": 400}, "radius": {"min": 2, "max": 6},
+    "imports": [{"file": "art/bar.svg", "at": [100, 50], "scale": 2, "rotate": 90}]})");
+  const SceneLayout r = lay_out_input(scene, {});
+  ASSERT_TRUE(r.input.raster.has_value());
+  // Scaled by 2 (40 x 20) then turned 90 degrees clockwise about `at`: x from 80 to 100,
+  // y from 50 to 90.
+  const CoverageMask& m = *r.input.raster;
+  for (int j = 0; j < m.height; ++j) {
+    for (int i = 0; i < m.width; ++i) {
+      const bool ink = m.coverage[static_cast<std::size_t>(j * m.width + i)] > 0;
+      const bool inside = i >= 80 && i < 100 && j >= 50 && j < 90;
+      EXPECT_EQ(ink, inside) << i << ", " << j;
+    }
+  }
+  expect_clear_of_ink(r, m);
+}
+
+TEST(Imports, OnlyFilesInTheScenesFolderAreRead) {
+  TempDir dir;
+  dir.write("outside.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"/>)");
+  const fs::path scene =
+      dir.write("sub/scene.json", R"({"flourish": 1, "imports": [{"file": "/etc/passwd"}],
+    "curves": [{"points": [[0, 0], [10, 10]]}]})");
+  EXPECT_THROW(lay_out_input(scene, {}), InputError);
+  const fs::path up =
+      dir.write("sub/up.json", R"({"flourish": 1, "imports": [{"file": "../outside.svg"}],
+    "curves": [{"points": [[0, 0], [10, 10]]}]})");
+  try {
+    lay_out_input(up, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/imports/0/file");
+    EXPECT_NE(e.reason().find("outside the scene's folder"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace flourish

@@ -1,0 +1,362 @@
+// The SVG geometry reader against hand-computed geometry: path commands, arcs, transforms,
+// units, viewports, use and symbols, the style cascade, layers, and its errors.
+#include "flourish/svg.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+#include "flourish/error.hpp"
+
+namespace flourish::svg {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+void expect_point(Vec2 got, Vec2 want, double eps = kEps) {
+  EXPECT_NEAR(got.x, want.x, eps) << "x of (" << got.x << ", " << got.y << ")";
+  EXPECT_NEAR(got.y, want.y, eps) << "y of (" << got.x << ", " << got.y << ")";
+}
+
+// The point of segment `s` (starting at `from`) at parameter t.
+Vec2 at(Vec2 from, const Segment& s, double t) {
+  const double u = 1.0 - t;
+  return u * u * u * from + 3.0 * u * u * t * s.c1 + 3.0 * u * t * t * s.c2 + t * t * t * s.to;
+}
+
+std::vector<Vec2> ends(const Subpath& s) {
+  std::vector<Vec2> out{s.start};
+  for (const Segment& seg : s.segments) out.push_back(seg.to);
+  return out;
+}
+
+PathDataError path_error(std::string_view d) {
+  try {
+    parse_path_data(d);
+  } catch (const PathDataError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for \"" << d << "\"";
+  return {};
+}
+
+TEST(PathData, LinesAbsoluteAndRelative) {
+  const Path p = parse_path_data("M10 20 L30 40 H50 V60 l-10 0 h-5 v5 Z");
+  ASSERT_EQ(p.size(), 1u);
+  const std::vector<Vec2> want{{10, 20}, {30, 40}, {50, 40}, {50, 60},
+                               {40, 60}, {35, 60}, {35, 65}};
+  ASSERT_EQ(ends(p[0]).size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) expect_point(ends(p[0])[i], want[i]);
+  EXPECT_TRUE(p[0].closed);
+  for (const Segment& s : p[0].segments) EXPECT_TRUE(s.line);
+}
+
+TEST(PathData, ImplicitRepeatsAfterMovetoAreLinetos) {
+  const Path a = parse_path_data("M0 0 10 0 10 10");
+  ASSERT_EQ(a[0].segments.size(), 2u);
+  expect_point(a[0].segments[1].to, {10, 10});
+  const Path b = parse_path_data("m1 1 2 2 3 0");  // relative: each pair from the last point
+  expect_point(b[0].start, {1, 1});
+  expect_point(b[0].segments[0].to, {3, 3});
+  expect_point(b[0].segments[1].to, {6, 3});
+  const Path c = parse_path_data("M0 0 L1 1 2 0 3 1");
+  EXPECT_EQ(c[0].segments.size(), 3u);
+}
+
+TEST(PathData, CompactNumbers) {
+  const Path p = parse_path_data("M.5.5L-.5-.5l1e-3,2E1 1.5e+1-2");
+  expect_point(p[0].start, {0.5, 0.5});
+  expect_point(p[0].segments[0].to, {-0.5, -0.5});
+  expect_point(p[0].segments[1].to, {-0.499, 19.5});
+  expect_point(p[0].segments[2].to, {14.501, 17.5});
+}
+
+TEST(PathData, CubicsAndTheSmoothReflection) {
+  const Path p = parse_path_data("M0 0 C0 10 10 10 10 0 S20 -10 20 0 s5 5 10 0");
+  ASSERT_EQ(p[0].segments.size(), 3u);
+  expect_point(p[0].segments[1].c1, {10, -10});  // (10, 10) reflected about (10, 0)
+  expect_point(p[0].segments[1].c2, {20, -10});
+  expect_point(p[0].segments[2].c1, {20, 10});
+  expect_point(p[0].segments[2].c2, {25, 5});
+  expect_point(p[0].segments[2].to, {30, 0});
+  // S after a non-cubic: the first control is the current point.
+  const Path q = parse_path_data("M0 0 L5 5 S10 10 15 5");
+  expect_point(q[0].segments[1].c1, {5, 5});
+}
+
+TEST(PathData, QuadraticsAreRaisedExactly) {
+  const Path p = parse_path_data("M0 0 Q10 10 20 0 T40 0 t20 0");
+  ASSERT_EQ(p[0].segments.size(), 3u);
+  // A quadratic's midpoint is (p0 + 2q + p2) / 4.
+  expect_point(at({0, 0}, p[0].segments[0], 0.5), {10, 5});
+  expect_point(at({20, 0}, p[0].segments[1], 0.5), {30, -5});  // control (30, -10)
+  expect_point(at({40, 0}, p[0].segments[2], 0.5), {50, 5});   // control (50, 10)
+  // T after a non-quadratic: a straight line.
+  const Path q = parse_path_data("M0 0 T10 0");
+  for (double t : {0.25, 0.5, 0.75}) {
+    const Vec2 v = at({0, 0}, q[0].segments[0], t);
+    EXPECT_NEAR(v.y, 0.0, kEps);
+    EXPECT_GT(v.x, 0.0);
+    EXPECT_LT(v.x, 10.0);
+  }
+}
+
+TEST(PathData, QuarterArcIsOnTheCircle) {
+  const Path p = parse_path_data("M10 0 A10 10 0 0 1 0 10");
+  for (const auto& line : flatten(p, 1e-3)) {
+    for (Vec2 v : line) EXPECT_NEAR(glm::length(v), 10.0, 3e-3);
+  }
+  expect_point(p[0].segments.back().to, {0, 10});
+  // Through (cos 45, sin 45) * 10 at the middle.
+  expect_point(at({10, 0}, p[0].segments[0], 0.5), Vec2{1, 1} * (10 / std::sqrt(2.0)), 3e-3);
+}
+
+TEST(PathData, ArcFlagsWrittenTogetherAndRadiiTooSmall) {
+  // Radius 1 cannot reach from (0, 0) to (2, 2): scaled up to sqrt 2 about (1, 1); sweep 1
+  // turns through (2, 0).
+  const Path p = parse_path_data("M0 0a1 1 0 012 2");
+  bool through = false;
+  for (const auto& line : flatten(p, 1e-4)) {
+    for (Vec2 v : line) {
+      EXPECT_NEAR(glm::length(v - Vec2{1, 1}), std::sqrt(2.0), 1e-3);
+      through = through || glm::length(v - Vec2{2, 0}) < 1e-2;
+    }
+  }
+  EXPECT_TRUE(through);
+  expect_point(p[0].segments.back().to, {2, 2});
+  // Large arc, sweep 0: the long way round from (0, 0) to (10, 0) on radius 10 ...
+  const Path big = parse_path_data("M0 0 A10 10 0 1 0 10 0");
+  double lowest = 0.0;
+  for (const auto& line : flatten(big, 1e-3)) {
+    for (Vec2 v : line) lowest = std::max(lowest, v.y);
+  }
+  // centre (5, 5 sqrt 3) below the chord: the far side reaches y = 5 sqrt 3 + 10.
+  EXPECT_NEAR(lowest, 5 * std::sqrt(3.0) + 10, 1e-2);
+}
+
+TEST(PathData, DegenerateArcs) {
+  const Path line = parse_path_data("M0 0 A0 5 0 0 1 10 0");
+  ASSERT_EQ(line[0].segments.size(), 1u);
+  EXPECT_TRUE(line[0].segments[0].line);
+  const Path none = parse_path_data("M5 5 A3 3 0 0 1 5 5");
+  EXPECT_TRUE(none[0].segments.empty());
+  const Path negative = parse_path_data("M10 0 A-10 -10 0 0 1 0 10");  // |r| is used
+  expect_point(at({10, 0}, negative[0].segments[0], 0.5), Vec2{1, 1} * (10 / std::sqrt(2.0)), 3e-3);
+}
+
+TEST(PathData, DrawingAfterClosePathStartsAtTheClosedStart) {
+  const Path p = parse_path_data("M10 10 l10 0 z l0 10 M50 50 h1 z m5 5 h1");
+  ASSERT_EQ(p.size(), 4u);
+  expect_point(p[1].start, {10, 10});
+  expect_point(p[1].segments[0].to, {10, 20});
+  expect_point(p[3].start, {55, 55});  // m after z: relative to the closed subpath's start
+}
+
+TEST(PathData, ErrorsGiveTheCharacterIndex) {
+  EXPECT_EQ(path_error("L10 10").index, 0u);
+  EXPECT_EQ(path_error("M10").index, 3u);
+  EXPECT_EQ(path_error("M 10 10 X 5").index, 8u);
+  EXPECT_EQ(path_error("M0 0 A1 1 0 2 1 5 5").index, 12u);
+  EXPECT_EQ(path_error("M0 0 L 5,,5").index, 9u);
+  EXPECT_NE(path_error("M0 0 L1e999 0").reason.find("number"), std::string::npos);
+  EXPECT_TRUE(parse_path_data("").empty());
+  EXPECT_TRUE(parse_path_data("  \n ").empty());
+}
+
+TEST(Transform, ListsComposeRightmostFirst) {
+  expect_point(parse_transform("translate(10,20) scale(2)").apply({1, 1}), {12, 22});
+  expect_point(parse_transform("scale(2) translate(10,20)").apply({1, 1}), {22, 42});
+  expect_point(parse_transform("rotate(90 10 10)").apply({20, 10}), {10, 20});
+  expect_point(parse_transform("rotate(90)").apply({1, 0}), {0, 1});
+  expect_point(parse_transform("skewX(45)").apply({0, 10}), {10, 10});
+  expect_point(parse_transform("skewY(45)").apply({10, 0}), {10, 10});
+  expect_point(parse_transform("matrix(1 2 3 4 5 6)").apply({1, 1}), {9, 12});
+  expect_point(parse_transform("translate(5)").apply({0, 0}), {5, 0});
+  expect_point(parse_transform(" scale( 2 , 3 ) ,translate(1 1)").apply({0, 0}), {2, 3});
+  expect_point(parse_transform("").apply({3, 4}), {3, 4});
+  for (const char* bad : {"rotate(1 2)", "scale()", "foo(1)", "translate(1", "matrix(1 2 3)"}) {
+    EXPECT_THROW(parse_transform(bad), TransformError) << bad;
+  }
+}
+
+Document read(const std::string& body, const std::string& root_attrs = "viewBox=\"0 0 100 100\"") {
+  return read_svg(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+      "xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+      "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" " +
+          root_attrs + ">" + body + "</svg>",
+      "test.svg");
+}
+
+std::string error_of(const std::string& body,
+                     const std::string& root_attrs = "viewBox=\"0 0 100 100\"") {
+  try {
+    read(body, root_attrs);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << body;
+  return {};
+}
+
+TEST(SvgReader, UnitsAndThePhysicalSize) {
+  const Document d = read("<rect x='1in' y='2.54cm' width='72pt' height='6pc'/>",
+                          "width='100mm' height='50mm' viewBox='0 0 100 50'");
+  EXPECT_NEAR(d.width, 100, kEps);
+  EXPECT_NEAR(d.height, 50, kEps);
+  EXPECT_NEAR(d.width_px, 100 / 25.4 * 96, 1e-9);
+  EXPECT_NEAR(d.height_px, 50 / 25.4 * 96, 1e-9);
+  ASSERT_EQ(d.items.size(), 1u);
+  const auto pts = ends(d.items[0].path[0]);
+  expect_point(pts[0], {96, 96});
+  expect_point(pts[2], {96 + 96, 96 + 96});
+  const Document px = read("", "width='300' height='200'");
+  EXPECT_EQ(px.width, 300);
+  EXPECT_EQ(px.height_px, 200);
+  EXPECT_NE(error_of("<rect width='10qq' height='1'/>").find("unknown unit \"qq\""),
+            std::string::npos);
+}
+
+TEST(SvgReader, ViewBoxOriginIsTheCanvasOrigin) {
+  const Document d = read("<circle cx='0' cy='0' r='10'/>", "viewBox='-50 -50 100 100'");
+  expect_point(d.origin, {-50, -50});
+  ASSERT_EQ(d.items.size(), 1u);
+  expect_point(d.items[0].path[0].start, {60, 50});  // (0 + 10, 0) moved by (50, 50)
+}
+
+TEST(SvgReader, NestedTransformsApplyInsideOut) {
+  const Document d = read(
+      "<g transform='translate(10,0)'><g transform='scale(2)'>"
+      "<rect x='1' y='1' width='1' height='1' transform='rotate(90 1 1)'/></g></g>");
+  ASSERT_EQ(d.items.size(), 1u);
+  // rect corner (2, 1) rotated about (1, 1) -> (1, 2), scaled -> (2, 4), moved -> (12, 4).
+  expect_point(ends(d.items[0].path[0])[1], {12, 4});
+  EXPECT_NEAR(d.items[0].stroke_width, 2.0, kEps);  // the stroke scales with the map
+}
+
+TEST(SvgReader, ShapesGiveTheirOutlines) {
+  const Document d = read(
+      "<rect x='10' y='10' width='40' height='20' rx='5'/>"
+      "<ellipse cx='50' cy='50' rx='20' ry='10'/>"
+      "<line x1='0' y1='0' x2='10' y2='5'/>"
+      "<polyline points='0,0 10,0 10,10'/>"
+      "<polygon points='0 0, 5 0 5 5'/>"
+      "<rect width='0' height='10'/>");
+  ASSERT_EQ(d.items.size(), 5u);  // the zero-width rect draws nothing
+  const auto rect = flatten(d.items[0].path, 1e-3)[0];
+  for (Vec2 v : rect) {
+    EXPECT_GE(v.x, 10 - 1e-9);
+    EXPECT_LE(v.x, 50 + 1e-9);
+  }
+  EXPECT_TRUE(d.items[0].path[0].closed);
+  const auto ellipse = flatten(d.items[1].path, 1e-3);
+  for (Vec2 v : ellipse[0]) {
+    const Vec2 q = (v - Vec2{50, 50}) / Vec2{20, 10};
+    EXPECT_NEAR(glm::length(q), 1.0, 1e-3);
+  }
+  expect_point(d.items[1].path[0].start, {70, 50});
+  EXPECT_FALSE(d.items[3].path[0].closed);
+  EXPECT_TRUE(d.items[4].path[0].closed);
+  EXPECT_EQ(d.items[4].tag, "polygon");
+  EXPECT_NE(error_of("<polygon points='0 0 5'/>").find("odd count"), std::string::npos);
+}
+
+TEST(SvgReader, UseSymbolAndNestedViewports) {
+  const Document d = read(
+      "<defs><rect id='r' width='10' height='10'/>"
+      "<symbol id='s' viewBox='0 0 10 10'><rect width='10' height='10'/></symbol></defs>"
+      "<use id='clone' xlink:href='#r' x='5' y='5' transform='translate(10 0)'/>"
+      "<use href='#s' x='50' y='50' width='20' height='20'/>"
+      "<svg x='0' y='80' width='40' height='20' viewBox='0 0 10 10'>"
+      "<rect width='10' height='10'/></svg>");
+  ASSERT_EQ(d.items.size(), 3u);
+  EXPECT_EQ(d.items[0].id, "clone");
+  expect_point(d.items[0].path[0].start, {15, 5});
+  expect_point(ends(d.items[1].path[0])[2], {70, 70});  // the symbol scaled to 20 x 20
+  // xMidYMid meet: 10 x 10 into 40 x 20 scales by 2 and centres: x from 10 to 30.
+  expect_point(d.items[2].path[0].start, {10, 80});
+  expect_point(ends(d.items[2].path[0])[2], {30, 100});
+}
+
+TEST(SvgReader, UseCyclesAndDeepNestingAreErrors) {
+  EXPECT_NE(error_of("<g id='a'><use href='#b'/></g><g id='b'><use href='#a'/></g>").find("cycle"),
+            std::string::npos);
+  EXPECT_NE(error_of("<g id='a'><use href='#a'/></g>").find("holding it"), std::string::npos);
+  std::string deep;
+  for (int i = 0; i < 300; ++i) deep += "<g>";
+  for (int i = 0; i < 300; ++i) deep += "</g>";
+  EXPECT_NE(error_of(deep).find("nested more than 256"), std::string::npos);
+  // A use chain that multiplies: 10 uses of 10 uses of ... of a path.
+  std::string bomb = "<defs><path id='l0' d='M0 0 L1 1'/>";
+  for (int level = 1; level <= 7; ++level) {
+    bomb += "<g id='l" + std::to_string(level) + "'>";
+    for (int k = 0; k < 10; ++k) bomb += "<use href='#l" + std::to_string(level - 1) + "'/>";
+    bomb += "</g>";
+  }
+  bomb += "</defs><use href='#l7'/>";
+  EXPECT_NE(error_of(bomb).find("more than 5,000,000"), std::string::npos);
+}
+
+TEST(SvgReader, DisplayVisibilityAndTheStyleCascade) {
+  const Document d = read(
+      "<style>.red { fill: #f00 } #special { stroke: blue; stroke-width: 3 } rect.red { fill-rule: "
+      "evenodd }</style>"
+      "<g style='display:none'><rect width='1' height='1'/></g>"
+      "<g visibility='hidden'><rect id='hidden' width='1' height='1'/>"
+      "<rect id='shown' visibility='visible' width='1' height='1'/></g>"
+      "<rect id='special' class='red' fill='green' width='1' height='1'/>"
+      "<rect class='red' style='fill:none' width='1' height='1'/>"
+      "<g fill='yellow' opacity='0.5'><circle r='1' opacity='0.5' fill-opacity='50%'/></g>");
+  ASSERT_EQ(d.items.size(), 4u);
+  EXPECT_EQ(d.items[0].id, "shown");
+  EXPECT_EQ(d.items[1].fill, "#f00");  // the sheet beats the attribute
+  EXPECT_EQ(d.items[1].stroke, "blue");
+  EXPECT_NEAR(d.items[1].stroke_width, 3, kEps);
+  EXPECT_EQ(d.items[1].fill_rule, FillRule::evenodd);
+  EXPECT_EQ(d.items[2].fill, "none");  // the style attribute beats the sheet
+  EXPECT_FALSE(d.items[2].filled());
+  EXPECT_EQ(d.items[3].fill, "yellow");
+  EXPECT_NEAR(d.items[3].opacity, 0.125, kEps);
+}
+
+TEST(SvgReader, InkscapeLayersAndIds) {
+  const Document d = read(
+      "<g inkscape:groupmode='layer' inkscape:label='curves' id='layer1'>"
+      "<path id='curve1' d='M0 0 L10 10'/><g><path d='M1 1 L2 2'/></g></g>"
+      "<g inkscape:groupmode='layer' id='layer2'><path d='M0 0 L1 0'/></g>"
+      "<path d='M5 5 h1'/>");
+  ASSERT_EQ(d.items.size(), 4u);
+  EXPECT_EQ(d.items[0].layer, "curves");
+  EXPECT_EQ(d.items[0].id, "curve1");
+  EXPECT_EQ(d.items[1].layer, "curves");
+  EXPECT_EQ(d.items[2].layer, "layer2");  // no label: the id
+  EXPECT_EQ(d.items[3].layer, "");
+}
+
+TEST(SvgReader, MalformedInputNamesThePlace) {
+  EXPECT_NE(error_of("<rect width='1'").find("line 1:"), std::string::npos);
+  const std::string bad_d = error_of("\n<path id='p7' d='M0 0 L 1'/>");
+  EXPECT_NE(bad_d.find("line 2:"), std::string::npos) << bad_d;
+  EXPECT_NE(bad_d.find("id=\"p7\""), std::string::npos) << bad_d;
+  EXPECT_NE(bad_d.find("character 8"), std::string::npos) << bad_d;
+  EXPECT_THROW(read_svg("<html/>", "x.svg"), InputError);
+  EXPECT_THROW(read_svg("", "x.svg"), InputError);
+  EXPECT_THROW(read_svg(std::string("<svg>\0</svg>", 12), "x.svg"), InputError);
+  EXPECT_NE(error_of("", "viewBox='0 0 0 10'").find("above zero"), std::string::npos);
+  EXPECT_NE(error_of("<g transform='rotate(1 2)'/>").find("transform"), std::string::npos);
+}
+
+TEST(SvgReader, UnsupportedElementsWarnOrFailWhenStrict) {
+  const std::string body = "<foreignObject width='10' height='10'/><path d='M0 0 h1'/>";
+  const Document d = read(body);
+  EXPECT_EQ(d.items.size(), 1u);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("foreignObject"), std::string::npos);
+  EXPECT_THROW(read_svg("<svg viewBox='0 0 1 1'>" + body + "</svg>", "x.svg", {.strict = true}),
+               InputError);
+}
+
+}  // namespace
+}  // namespace flourish::svg
