@@ -1,10 +1,11 @@
 // Guide drawings: an SVG drawn in Inkscape or Illustrator read as the plan of an ornament
-// (SCENE.md, "Guide drawings"). Paths in a layer labelled `curve` or `curves` (or in a
-// sublayer of one), or whose id starts with `curve`, are structural curves, one per
-// subpath, kept as drawn (one drawn without a stroke is a hidden curve); filled shapes in a layer
-// labelled `no-draw` are no-draw polygons, one per subpath (a hole inside a shape is taken too);
-// every other visible element is artwork, which librsvg draws into the occupancy grid's raster.
-// Coordinates are those of svg::Document: the viewBox's user units from its top-left corner.
+// (SCENE.md, "Guide drawings"; docs/guides.md has the rules in full). Paths in a layer (or
+// a group) whose name begins with "curve", or whose own id does, are structural curves, one
+// per subpath, kept as drawn (one drawn without a stroke is a hidden curve); filled shapes in
+// a layer or group named "no-draw" are no-draw polygons, one per subpath (a hole inside a
+// shape is taken too); every other visible element is artwork, which librsvg draws into the
+// occupancy grid's raster. Coordinates are those of svg::Document: the viewBox's user units
+// from its top-left corner.
 #pragma once
 
 #include <filesystem>
@@ -32,16 +33,18 @@ struct GuidePolygon {
   std::vector<Vec2> points;  // flattened within kGuideTolerance
 };
 
-// Flattening tolerance for no-draw outlines, in document units, and the most points one
-// shape's outline may take.
+// Flattening tolerance for no-draw outlines, in document units; the scene's limits on
+// no-draw polygons (docs/scene.md).
 inline constexpr double kGuideTolerance = 0.05;
-inline constexpr std::size_t kMaxGuidePolygonPoints = 100000;
+inline constexpr std::size_t kMaxGuidePolygons = 1000;
+inline constexpr std::size_t kMaxGuidePolygonPoints = 10000;
 
 struct Guide {
   Document document;  // everything read, and the warnings
   std::vector<GuideCurve> curves;
   std::vector<GuidePolygon> no_draw;
   std::size_t artwork_items = 0;  // visible elements that are neither curve nor no-draw
+  std::size_t artwork_texts = 0;  // ... of which text
   // The guide without its curves and no-draw layers: what librsvg draws as artwork. Empty
   // when there is no artwork.
   std::string artwork_svg;

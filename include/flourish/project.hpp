@@ -17,18 +17,21 @@ namespace flourish {
 
 struct OpenOptions {
   // Settings for a guide (SCENE.md keys; the guide brings canvas, curves and no-draw).
-  std::optional<std::filesystem::path> settings;
-  bool strict = false;                // an SVG warning (an unsupported element skipped) is an error
-  double artwork_cell = 1.0;          // canvas units per cell of the artwork mask, > 0
-  std::optional<std::uint64_t> seed;  // replaces the scene's seed
+  std::optional<std::filesystem::path> settings{};
+  bool strict = false;        // an SVG warning (an unsupported element skipped) is an error
+  double artwork_cell = 1.0;  // canvas units per cell of the artwork mask, > 0
+  std::optional<std::uint64_t> seed{};  // replaces the scene's seed
 };
 
 enum class InputKind { default_scene, scene, guide };
 
 struct Project {
   InputKind kind = InputKind::default_scene;
-  std::string name;               // the input as messages name it
-  std::filesystem::path dir;      // where its relative paths resolve
+  std::string name;           // the input as messages name it
+  std::filesystem::path dir;  // where its relative paths resolve
+  // A guide's settings file, where its style and imports resolve; empty without one.
+  std::string settings_name;
+  std::filesystem::path settings_dir;
   Scene scene;                    // complete: a guide's canvas, curves and no-draw are in it
   std::vector<Artwork> artworks;  // a guide's own artwork, then the scene's imports
   std::size_t artwork_items = 0;  // a guide's artwork elements

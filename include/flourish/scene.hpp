@@ -114,6 +114,7 @@ inline constexpr std::size_t kMaxSceneBytes = 64u << 20;
 inline constexpr double kMaxCanvasSize = 100000.0;
 inline constexpr double kMaxCoordinate = 1000000.0;
 inline constexpr double kMaxCurveLength = 1000000.0;
+inline constexpr double kMaxStrokeWidth = 1000.0;
 inline constexpr std::size_t kMaxCurvePoints = 10000;
 inline constexpr std::size_t kMaxCurves = 1000;
 inline constexpr std::size_t kMaxPolygons = 1000;
@@ -145,6 +146,10 @@ void check_scene(const Scene& scene, const std::string& name, const std::string&
 // Canonical JSON of a scene: every key written (motifs.list only when the scene has its own
 // list), two-space indented, SCENE.md's key order, ending in a newline.
 std::string scene_to_json(const Scene& scene);
+
+// Whether `path` lies in `dir` or below it, both made absolute and normal first (symbolic
+// links followed): the rule for every file a scene names (styles, imports).
+bool is_within(const std::filesystem::path& path, const std::filesystem::path& dir);
 
 // The built-in default scene: an S-shaped flourish of 13 points across the 800 x 800
 // canvas, radius 4 to 36, sample distance 10.

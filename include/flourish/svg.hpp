@@ -80,16 +80,24 @@ std::size_t flattened_size(const Path& path, double tolerance);
 
 enum class FillRule { nonzero, evenodd };
 
+// A group that names what it holds: an Inkscape layer (named by its label, or its id when
+// it has none), or a g, nested svg or use with an id (Illustrator writes layers as groups
+// named by id).
+struct Group {
+  std::size_t parent;  // the group holding it, or kNoGroup
+  std::string name;
+  bool layer = false;
+};
+
+inline constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
+
 struct Item {
-  std::string id;     // the element's id, or empty
-  std::string tag;    // path, rect, circle, ellipse, line, polyline, polygon, text, image, ...
-  std::string layer;  // inkscape:label of the innermost layer holding it, or empty
-  std::vector<std::string> layers;  // the labels of every layer holding it, outermost first
-  std::vector<std::string>
-      group_ids;     // the ids of every other group holding it (Illustrator's layers)
-  int line = 0;      // line of the element in the file (1-based)
-  Path path;         // empty for text and images, which librsvg draws
-  std::string fill;  // the resolved paint as written ("#ff0000", "none", "url(#g)"...)
+  std::string id;   // the element's id (a clone of one shape: the use element's), or empty
+  std::string tag;  // path, rect, circle, ellipse, line, polyline, polygon, text, image, ...
+  std::size_t group = kNoGroup;  // the innermost group holding it (Document::groups)
+  int line = 0;                  // line of the element in the file (1-based)
+  Path path;                     // empty for text and images, which librsvg draws
+  std::string fill;              // the resolved paint as written ("#ff0000", "none", "url(#g)"...)
   std::string stroke;
   double stroke_width = 1.0;  // document units
   FillRule fill_rule = FillRule::nonzero;
@@ -106,7 +114,19 @@ struct Document {
   double width_px = 0;  // the physical size in CSS px (96 per inch)
   double height_px = 0;
   std::vector<Item> items;            // visible elements in document order
+  std::vector<Group> groups;          // the named groups holding them
   std::vector<std::string> warnings;  // e.g. unsupported elements skipped
+
+  // The label of the innermost layer holding `item`, or empty.
+  std::string layer_of(const Item& item) const;
+  // Whether `item` is inside a group (a layer, or a named group) for which is(name) holds.
+  template <class Pred>
+  bool inside(const Item& item, Pred&& is) const {
+    for (std::size_t g = item.group; g != kNoGroup; g = groups[g].parent) {
+      if (is(groups[g])) return true;
+    }
+    return false;
+  }
 };
 
 struct ReadOptions {

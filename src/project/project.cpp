@@ -80,19 +80,6 @@ void set_physical_size(Canvas& canvas, const svg::Document& doc) {
   }
 }
 
-// Whether `path` lies in `dir` or below it (both made absolute and normal first).
-bool is_inside(const fs::path& path, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path d = fs::weakly_canonical(fs::absolute(dir.empty() ? "." : dir, ec), ec);
-  auto pi = p.begin();
-  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
-    if (di->empty()) continue;  // a trailing separator
-    if (pi == p.end() || *pi != *di) return false;
-  }
-  return true;
-}
-
 void add_imports(Project& project, const OpenOptions& options) {
   const Scene& scene = project.scene;
   for (std::size_t i = 0; i < scene.imports.size(); ++i) {
@@ -100,7 +87,7 @@ void add_imports(Project& project, const OpenOptions& options) {
     const std::string where = "/imports/" + std::to_string(i) + "/file";
     const fs::path file =
         fs::path(im.file).is_absolute() ? fs::path(im.file) : project.dir / im.file;
-    if (!is_inside(file, project.dir)) {
+    if (!is_within(file, project.dir)) {
       throw InputError(
           project.name, where,
           "\"" + im.file + "\" is outside the scene's folder, which is all flourish reads");
@@ -145,6 +132,8 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   p.warnings = doc.warnings;
 
   if (options.settings) {
+    p.settings_name = options.settings->string();
+    p.settings_dir = options.settings->parent_path();
     p.scene = load_scene(*options.settings, {.settings_only = true});
     if (!p.scene.curves.empty() || !p.scene.no_draw.empty()) {
       p.warnings.push_back(options.settings->string() +
@@ -163,6 +152,30 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   s.canvas.width = doc.width;
   s.canvas.height = doc.height;
   set_physical_size(s.canvas, doc);
+  // The scene's limits, said where the drawing breaks them.
+  auto element = [&](const std::string& id, int line) {
+    return "line " + std::to_string(line) + (id.empty() ? "" : " <... id=\"" + id + "\">");
+  };
+  auto check_point = [&](Vec2 v, const std::string& id, int line) {
+    if (!(std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate)) {
+      throw InputError(p.name, element(id, line),
+                       "a coordinate beyond " + std::to_string(static_cast<long>(kMaxCoordinate)) +
+                           " units from the origin (after its transforms)");
+    }
+  };
+  for (const svg::GuideCurve& gc : guide.curves) {
+    for (const Bezier& b : gc.beziers) {
+      for (Vec2 v : b) check_point(v, gc.id, gc.line);
+    }
+    if (!(gc.stroke_width <= kMaxStrokeWidth)) {
+      throw InputError(p.name, element(gc.id, gc.line),
+                       "a curve stroke " + number(gc.stroke_width) + " wide; at most " +
+                           std::to_string(static_cast<long>(kMaxStrokeWidth)));
+    }
+  }
+  for (const svg::GuidePolygon& poly : guide.no_draw) {
+    for (Vec2 v : poly.points) check_point(v, poly.id, poly.line);
+  }
   s.curves.clear();
   for (const svg::GuideCurve& gc : guide.curves) {
     SceneCurve c;
@@ -182,7 +195,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   s.no_draw.clear();
   for (const svg::GuidePolygon& poly : guide.no_draw) s.no_draw.push_back(poly.points);
   p.artwork_items = guide.artwork_items;
-  for (const svg::Item& item : doc.items) p.text_items += item.tag == "text" ? 1 : 0;
+  p.text_items = guide.artwork_texts;
   if (!guide.artwork_svg.empty()) {
     Artwork art;
     art.name = p.name;
@@ -239,7 +252,11 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
     mask = rasterize_artwork(project.artworks, project.scene.canvas.width,
                              project.scene.canvas.height, options.artwork_cell, warnings);
   }
-  SceneLayout result = lay_out_scene(project.scene, project.name, project.dir, std::move(mask));
+  // Styles and motifs resolve where the settings are (for a guide, its settings file).
+  SceneLayout result = lay_out_scene(
+      project.scene, project.settings_name.empty() ? project.name : project.settings_name,
+      project.settings_name.empty() ? project.dir : project.settings_dir, std::move(mask));
+  result.name = project.name;
   result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
   return result;
 }

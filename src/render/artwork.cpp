@@ -4,6 +4,7 @@
 #include <cairo.h>
 #include <librsvg/rsvg.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -66,13 +67,21 @@ CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double widt
                                double cell, std::vector<std::string>& warnings) {
   CoverageMask mask;
   if (artworks.empty()) return mask;
+  // Cairo's image surfaces are at most 32767 pixels a side.
+  constexpr double kMaxSide = 32767.0;
   const double asked = cell;
+  cell = std::max({cell, width / kMaxSide, height / kMaxSide});
   if (std::ceil(width / cell) * std::ceil(height / cell) > kMaxArtworkCells) {
-    cell = std::sqrt(width * height / kMaxArtworkCells) * 1.001;
-    while (std::ceil(width / cell) * std::ceil(height / cell) > kMaxArtworkCells) cell *= 1.01;
+    cell = std::max(cell, std::sqrt(width * height / kMaxArtworkCells));
+  }
+  while (std::ceil(width / cell) > kMaxSide || std::ceil(height / cell) > kMaxSide ||
+         std::ceil(width / cell) * std::ceil(height / cell) > kMaxArtworkCells) {
+    cell *= 1.001;
+  }
+  if (cell != asked) {
     warnings.push_back("artwork mask coarsened from " + format_cell(asked) + " to " +
                        format_cell(cell) + " canvas units a cell (at most " +
-                       format_cell(kMaxArtworkCells) + " cells)");
+                       format_cell(kMaxArtworkCells) + " cells, 32767 a side)");
   }
   mask.cell = cell;
   mask.width = static_cast<int>(std::ceil(width / cell));

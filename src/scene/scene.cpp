@@ -114,6 +114,18 @@ Scene default_scene() {
   return s;
 }
 
+bool is_within(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir.empty() ? "." : dir, ec), ec);
+  auto pi = p.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *di) return false;
+  }
+  return true;
+}
+
 fs::path motif_library_dir() {
   if (const char* env = std::getenv("FLOURISH_MOTIFS"); env != nullptr && *env != '\0') {
     return fs::path(env);
@@ -183,6 +195,12 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& 
         file = c;
         break;
       }
+    }
+    if (!file.empty() && !is_within(file, scene_dir) && !is_within(file, library)) {
+      throw InputError(scene_name, "/style",
+                       "the style file " + file.string() +
+                           " is outside the scene's folder and the motif library, which is all "
+                           "flourish reads");
     }
     if (file.empty()) {
       std::string looked;

@@ -193,7 +193,7 @@ class SceneParser {
     if (auto b = JsonReader::member(v, "closed")) c.closed = r_.boolean(*b, p + "/closed");
     if (auto d = JsonReader::member(v, "display"))
       c.display = read_choice(r_, *d, p + "/display", kDisplays);
-    Range stroke{.lo = 0, .hi = 1000};
+    Range stroke{.lo = 0, .hi = kMaxStrokeWidth};
     if (auto w = JsonReader::member(v, "width")) c.width = r_.number(*w, p + "/width", stroke);
     if (auto col = JsonReader::member(v, "color")) c.color = r_.colour(*col, p + "/color");
     if (auto o = JsonReader::member(v, "outline")) {

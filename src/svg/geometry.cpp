@@ -55,7 +55,14 @@ Affine parse_transform(std::string_view text) {
     ++i;
     std::vector<double> args;
     for (;;) {
-      while (i < text.size() && (is_space(text[i]) || (text[i] == ',' && !args.empty()))) ++i;
+      // Numbers are separated by spaces and at most one comma.
+      while (i < text.size() && is_space(text[i])) ++i;
+      if (i < text.size() && text[i] == ',' && !args.empty()) {
+        ++i;
+        while (i < text.size() && is_space(text[i])) ++i;
+        if (i < text.size() && (text[i] == ',' || text[i] == ')'))
+          fail("expected a number after ','");
+      }
       if (i < text.size() && text[i] == ')') {
         ++i;
         break;
@@ -69,11 +76,9 @@ Affine parse_transform(std::string_view text) {
       for (std::size_t c : counts) {
         if (args.size() == c) return;
       }
-      fail(name + "(...) takes " +
-           (counts.size() == 1
-                ? std::to_string(*counts.begin())
-                : std::to_string(*counts.begin()) + " to " + std::to_string(*(counts.end() - 1))) +
-           " numbers, not " + std::to_string(args.size()));
+      std::string allowed;
+      for (std::size_t c : counts) allowed += (allowed.empty() ? "" : " or ") + std::to_string(c);
+      fail(name + "(...) takes " + allowed + " numbers, not " + std::to_string(args.size()));
     };
     Affine t;
     if (name == "matrix") {

@@ -1,4 +1,13 @@
 // Guide drawings: the structural curves, no-draw regions and artwork of an SVG.
+//
+// What is a curve, a no-draw region or artwork is decided twice, the same way: once on the
+// items the reader gives (by the groups holding them), once on the XML when the artwork
+// document is made (by removing those groups and elements). Both follow these rules:
+// - a group names what it holds: a layer by its label (its id when unlabelled), another
+//   group (g, a, switch, svg, use) by its id;
+// - a name beginning with "curve" (any case) marks curves; "no-draw" (also no_draw, nodraw,
+//   "no draw", any case) marks no-draw regions;
+// - an element whose own id begins with "curve" is a curve.
 #include "flourish/guide.hpp"
 
 #include <algorithm>
@@ -17,28 +26,16 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-bool is_curve_layer(std::string_view label) {
-  const std::string l = lower(label);
-  return l == "curve" || l == "curves";
-}
+bool marks_curves(std::string_view name) { return lower(name).starts_with("curve"); }
 
-bool is_no_draw_layer(std::string_view label) {
-  const std::string l = lower(label);
+bool marks_no_draw(std::string_view name) {
+  const std::string l = lower(name);
   return l == "no-draw" || l == "no_draw" || l == "nodraw" || l == "no draw";
 }
 
-bool is_curve_id(std::string_view id) { return id.starts_with("curve"); }
-
-// Layers nest: an item belongs to a curves or no-draw layer when any layer holding it is one
-// (the same subtree strip_geometry removes). Illustrator writes layers as groups with the
-// layer's name as id: those count too.
-bool in_layer(const Item& item, bool (*is)(std::string_view)) {
-  auto named = [&](const std::string& l) { return is(l); };
-  return std::any_of(item.layers.begin(), item.layers.end(), named) ||
-         std::any_of(item.group_ids.begin(), item.group_ids.end(), named);
+bool is_group_tag(std::string_view tag) {
+  return tag == "g" || tag == "a" || tag == "switch" || tag == "svg" || tag == "use";
 }
-
-bool is_curve_group(std::string_view id) { return is_curve_layer(id) || is_curve_id(id); }
 
 std::string describe(const Item& item) {
   std::string s = "<" + item.tag;
@@ -46,19 +43,23 @@ std::string describe(const Item& item) {
   return s + "> on line " + std::to_string(item.line);
 }
 
-// Removes what the guide uses as geometry, leaving its artwork: layers labelled as curves or
-// no-draw, and elements whose id marks them as curves.
+// Removes what the guide uses as geometry, leaving its artwork (the rules at the top).
 void strip_geometry(pugi::xml_node node, const std::string& inkscape) {
   for (pugi::xml_node child = node.first_child(); child;) {
     pugi::xml_node next = child.next_sibling();
     if (child.type() == pugi::node_element) {
-      const bool layer =
-          std::string_view(child.attribute((inkscape + ":groupmode").c_str()).value()) == "layer";
-      const std::string_view label = child.attribute((inkscape + ":label").c_str()).value();
       const std::string_view id = child.attribute("id").value();
-      const bool group = xml::local_name(child) == "g";
-      if ((layer && (is_curve_layer(label) || is_no_draw_layer(label))) || is_curve_id(id) ||
-          (group && is_no_draw_layer(id))) {
+      const std::string_view tag = xml::local_name(child);
+      bool geometry;
+      if (tag == "g" &&
+          std::string_view(child.attribute((inkscape + ":groupmode").c_str()).value()) == "layer") {
+        const pugi::xml_attribute label = child.attribute((inkscape + ":label").c_str());
+        const std::string_view name = label ? std::string_view(label.value()) : id;
+        geometry = marks_curves(name) || marks_no_draw(name);
+      } else {
+        geometry = marks_curves(id) || (is_group_tag(tag) && marks_no_draw(id));
+      }
+      if (geometry) {
         node.remove_child(child);
       } else {
         strip_geometry(child, inkscape);
@@ -80,14 +81,32 @@ bool looks_like_svg(std::string_view text) {
 Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options) {
   Guide g;
   g.document = read_svg(text, name, options);
-  for (const Item& item : g.document.items) {
-    if (in_layer(item, is_curve_group) || is_curve_id(item.id)) {
+  const Document& doc = g.document;
+  auto skip = [&](const Item& item, const std::string& why) {
+    const std::string msg = describe(item) + " " + why;
+    if (options.strict) {
+      throw InputError(name, "line " + std::to_string(item.line),
+                       msg + " (--strict makes this an error)");
+    }
+    g.document.warnings.push_back(name + ": " + msg);
+  };
+  // What each group marks, itself or through the groups holding it (a group comes after
+  // the group holding it).
+  std::vector<std::uint8_t> marks(doc.groups.size(), 0);
+  constexpr std::uint8_t kCurves = 1, kNoDraw = 2;
+  for (std::size_t i = 0; i < doc.groups.size(); ++i) {
+    const Group& gr = doc.groups[i];
+    marks[i] = (gr.parent == kNoGroup ? 0 : marks[gr.parent]) |
+               (marks_curves(gr.name) ? kCurves : 0) | (marks_no_draw(gr.name) ? kNoDraw : 0);
+  }
+  std::size_t outline_points = 0;
+  for (const Item& item : doc.items) {
+    const std::uint8_t m = item.group == kNoGroup ? 0 : marks[item.group];
+    const bool curve = marks_curves(item.id) || (m & kCurves) != 0;
+    const bool no_draw = !curve && (m & kNoDraw) != 0;
+    if (curve) {
       if (item.path.empty()) {
-        // Text or an image in the curve layer has no geometry to follow.
-        const std::string msg =
-            name + ": " + describe(item) + " is in the curves layer but is not a path: skipped";
-        if (options.strict) throw InputError(name, "line " + std::to_string(item.line), msg);
-        g.document.warnings.push_back(msg);
+        skip(item, "is among the curves but is not a path: skipped");
         continue;
       }
       for (const Subpath& sub : item.path) {
@@ -107,36 +126,42 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
         }
         c.closed = sub.closed;
         if (usable_beziers(c.beziers).empty()) {
-          const std::string msg =
-              name + ": " + describe(item) + " holds a curve of no length (a lone point): skipped";
-          if (options.strict) throw InputError(name, "line " + std::to_string(item.line), msg);
-          g.document.warnings.push_back(msg);
+          skip(item, "holds a curve of no length (a lone point): skipped");
           continue;
         }
         g.curves.push_back(std::move(c));
       }
-    } else if (in_layer(item, is_no_draw_layer)) {
+    } else if (no_draw) {
       if (!item.filled() || item.path.empty()) {
-        const std::string msg = name + ": " + describe(item) +
-                                " is in the no-draw layer but has no fill: skipped (give it a "
-                                "fill to make it a no-draw region)";
-        if (options.strict) throw InputError(name, "line " + std::to_string(item.line), msg);
-        g.document.warnings.push_back(msg);
+        skip(item,
+             "is in the no-draw layer but has no fill: skipped (give it a fill to make it "
+             "a no-draw region)");
         continue;
       }
-      if (flattened_size(item.path, kGuideTolerance) > kMaxGuidePolygonPoints) {
+      // Bounded before flattening: a shape drawn huge, or many of them, cannot take memory
+      // beyond the scene's polygon limits.
+      outline_points += flattened_size(item.path, kGuideTolerance);
+      if (outline_points > kMaxGuidePolygons * kMaxGuidePolygonPoints ||
+          g.no_draw.size() + item.path.size() > kMaxGuidePolygons) {
         throw InputError(name, "line " + std::to_string(item.line),
-                         describe(item) + " in the no-draw layer would take more than " +
-                             std::to_string(kMaxGuidePolygonPoints) +
-                             " points to outline (is it drawn at a huge size?)");
+                         describe(item) + ": the no-draw regions would be more than " +
+                             std::to_string(kMaxGuidePolygons) + " polygons of at most " +
+                             std::to_string(kMaxGuidePolygonPoints) + " points");
       }
       for (auto& ring : flatten(item.path, kGuideTolerance)) {
         if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
         if (ring.size() < 3) continue;
+        if (ring.size() > kMaxGuidePolygonPoints) {
+          throw InputError(name, "line " + std::to_string(item.line),
+                           describe(item) + " in the no-draw layer takes " +
+                               std::to_string(ring.size()) + " points to outline; at most " +
+                               std::to_string(kMaxGuidePolygonPoints));
+        }
         g.no_draw.push_back({item.id, item.line, std::move(ring)});
       }
     } else {
       ++g.artwork_items;
+      g.artwork_texts += item.tag == "text" ? 1 : 0;
     }
   }
   if (g.artwork_items > 0) {

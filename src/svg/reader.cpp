@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "flourish/error.hpp"
 #include "flourish/svg.hpp"
@@ -23,6 +25,8 @@ namespace {
 constexpr double kCssDpi = 96.0;
 constexpr double kKappa = 0.5522847498307936;  // cubic control distance of a quarter circle
 constexpr std::size_t kMaxVisits = 5000000;    // elements drawn, counting each use
+constexpr std::size_t kMaxDocumentBytes = std::size_t{512} << 20;
+constexpr std::size_t kMaxWork = 400000000;  // attribute bytes and style rules looked at
 
 std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r\n\f");
@@ -145,7 +149,7 @@ void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
 class Reader {
  public:
   Reader(std::string_view text, const std::string& name, const ReadOptions& options)
-      : text_(text), name_(name), options_(options) {}
+      : text_(text), name_(name), options_(options), lines_(text) {}
 
   Document read() {
     if (text_.size() > kMaxSvgBytes) {
@@ -156,7 +160,7 @@ class Reader {
     const pugi::xml_node root = doc_.document_element();
     if (xml::local_name(root) != "svg") {
       throw InputError(
-          name_, xml::where(text_, root),
+          name_, lines_.where(root),
           "the root element is <" + std::string(root.name()) + ">, not <svg>: not an SVG file");
     }
     inkscape_ = xml::prefix_for(root, xml::kInkscapeNs, "inkscape");
@@ -185,17 +189,32 @@ class Reader {
     viewport_ = {out.width, out.height};
     doc_out_ = &out;
 
+    // The root's own presentation attributes and style are the first in the cascade.
     Style style;
+    if (!cascade(root, style)) return out;
     const Affine to_canvas{1, 0, 0, 1, -out.origin.x, -out.origin.y};
-    walk_children(root, to_canvas, style, {}, 1);
+    walk_children(root, to_canvas, style, kNoGroup, 1);
     return out;
   }
 
  private:
+  // Whether an element is SVG's: unprefixed, or its prefix bound to SVG's namespace (looked
+  // up once per prefix).
+  bool in_svg_namespace(const pugi::xml_node& node) {
+    const std::string_view n = node.name();
+    const auto colon = n.find(':');
+    if (colon == std::string_view::npos) return true;
+    const std::string prefix(n.substr(0, colon));
+    if (const auto it = svg_prefixes_.find(prefix); it != svg_prefixes_.end()) return it->second;
+    const bool svg = xml::in_svg_namespace(node);
+    svg_prefixes_.emplace(prefix, svg);
+    return svg;
+  }
+
   // Ids to elements, and the style sheets, before the walk.
   void index(const pugi::xml_node& node, int depth) {
     if (depth > kMaxSvgDepth) {
-      throw InputError(name_, xml::where(text_, node), "elements nested more than 256 deep");
+      fail(node, "elements nested more than 256 deep");
     }
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
@@ -211,7 +230,7 @@ class Reader {
   }
 
   [[noreturn]] void fail(const pugi::xml_node& node, const std::string& reason) const {
-    throw InputError(name_, xml::where(text_, node) + element_label(node), reason);
+    throw InputError(name_, lines_.where(node) + element_label(node), reason);
   }
 
   std::string element_label(const pugi::xml_node& node) const {
@@ -222,9 +241,9 @@ class Reader {
 
   void warn(const pugi::xml_node& node, const std::string& message) {
     const std::string text =
-        name_ + ": " + xml::where(text_, node) + element_label(node) + ": " + message;
+        name_ + ": " + lines_.where(node) + element_label(node) + ": " + message;
     if (options_.strict) {
-      throw InputError(name_, xml::where(text_, node) + element_label(node),
+      throw InputError(name_, lines_.where(node) + element_label(node),
                        message + " (--strict makes this an error)");
     }
     doc_out_->warnings.push_back(text);
@@ -418,20 +437,75 @@ class Reader {
   }
 
   void walk_children(const pugi::xml_node& parent, const Affine& m, const Style& style,
-                     const std::vector<std::string>& layers, int depth) {
+                     std::size_t group, int depth) {
     for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
-      if (child.type() == pugi::node_element) walk(child, m, style, layers, depth);
+      if (child.type() == pugi::node_element) walk(child, m, style, group, depth);
     }
   }
 
+  // The group node for `node` (a layer, or a g, svg or use with an id) inside `parent`: one
+  // per pair, however often a use draws it.
+  std::size_t enter_group(const pugi::xml_node& node, std::size_t parent, bool layer,
+                          std::string name) {
+    const auto key = std::pair{parent, static_cast<const void*>(node.internal_object())};
+    if (const auto it = group_nodes_.find(key); it != group_nodes_.end()) return it->second;
+    account(name.size() + sizeof(Group), node);
+    doc_out_->groups.push_back({parent, std::move(name), layer});
+    group_nodes_.emplace(key, doc_out_->groups.size() - 1);
+    return doc_out_->groups.size() - 1;
+  }
+
+  // Memory the document takes, and work done reading it: both bounded, so that no small
+  // file (a use fan-out) can take gigabytes or hours.
+  void account(std::size_t bytes, const pugi::xml_node& node) {
+    bytes_ += bytes;
+    if (bytes_ > kMaxDocumentBytes) {
+      fail(node, "the file expands to more than 512 MB of geometry (through <use>?)");
+    }
+  }
+  void work(const pugi::xml_node& node) {
+    std::size_t units = 1 + rules_.size();
+    for (const pugi::xml_attribute a : node.attributes()) units += std::strlen(a.value());
+    work_ += units;
+    if (work_ > kMaxWork) fail(node, "the file takes too long to read (a <use> fan-out?)");
+  }
+
+  // The first child of a switch whose conditions hold (librsvg's choice, with English as
+  // the user's language), or none.
+  static pugi::xml_node switch_choice(const pugi::xml_node& node) {
+    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+      if (child.type() != pugi::node_element) continue;
+      if (!trim(child.attribute("requiredExtensions").value()).empty()) continue;
+      if (const pugi::xml_attribute lang = child.attribute("systemLanguage")) {
+        bool ok = false;
+        std::stringstream langs(lang.value());
+        for (std::string l; std::getline(langs, l, ',');) {
+          l = lower(trim(l));
+          ok = ok || l == "en" || l.rfind("en-", 0) == 0;
+        }
+        if (!ok) continue;
+      }
+      return child;
+    }
+    return {};
+  }
+
   void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
-            const std::vector<std::string>& parent_layers, int depth) {
+            std::size_t parent_group, int depth) {
     if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
     if (++visits_ > kMaxVisits) {
       fail(node, "the file draws more than 5,000,000 elements (through <use>)");
     }
+    work(node);
     // Elements of other vocabularies (sodipodi:namedview, inkscape:..., metadata content).
-    if (!xml::in_svg_namespace(node)) return;
+    if (!in_svg_namespace(node)) return;
+    // The elements being drawn, to catch a use of one of them.
+    walking_.insert(node.internal_object());
+    struct Leave {
+      std::unordered_set<const void*>& set;
+      const void* key;
+      ~Leave() { set.erase(key); }
+    } leave{walking_, node.internal_object()};
     const std::string tag(xml::local_name(node));
     static const std::set<std::string> kNotDrawn{"defs",
                                                  "symbol",
@@ -465,74 +539,90 @@ class Reader {
     style.opacity *= inherited_opacity;
     Affine m = parent_m * own_transform(node);
 
-    std::vector<std::string> layers = parent_layers;
-    const std::size_t group_mark = group_ids_.size();
+    std::size_t group = parent_group;
+    const std::string id = node.attribute("id").value();
     if (tag == "g" &&
         std::string_view(node.attribute((inkscape_ + ":groupmode").c_str()).value()) == "layer") {
       const auto label = node.attribute((inkscape_ + ":label").c_str());
-      layers.push_back(label ? label.value() : node.attribute("id").value());
-    } else if (tag == "g" && node.attribute("id")) {
-      group_ids_.push_back(node.attribute("id").value());
+      group = enter_group(node, parent_group, true, label ? label.value() : id);
+    } else if ((tag == "g" || tag == "svg" || tag == "a" || tag == "switch") && !id.empty()) {
+      group = enter_group(node, parent_group, false, id);
     }
 
-    if (tag == "g" || tag == "a" || tag == "switch") {
-      walk_children(node, m, style, layers, depth + 1);
-      group_ids_.resize(group_mark);
+    if (tag == "g" || tag == "a") {
+      walk_children(node, m, style, group, depth + 1);
+      return;
+    }
+    if (tag == "switch") {
+      if (const pugi::xml_node choice = switch_choice(node))
+        walk(choice, m, style, group, depth + 1);
       return;
     }
     if (tag == "svg") {  // a nested viewport
-      const Vec2 saved = viewport_;
       const double x = attr_length(node, "x", Axis::x, 0.0),
                    y = attr_length(node, "y", Axis::y, 0.0);
       const double w = attr_length(node, "width", Axis::x, viewport_.x);
       const double h = attr_length(node, "height", Axis::y, viewport_.y);
-      if (w <= 0.0 || h <= 0.0) return;
-      if (node.attribute("viewBox")) {
-        const auto box = view_box(node);
-        m = m * view_box_map(node, box, x, y, w, h);
-        viewport_ = {box[2], box[3]};
-      } else {
-        m = m * Affine{1, 0, 0, 1, x, y};
-        viewport_ = {w, h};
-      }
-      walk_children(node, m, style, layers, depth + 1);
-      viewport_ = saved;
+      viewport(node, m * Affine{1, 0, 0, 1, x, y}, style, group, w, h, depth);
       return;
     }
     if (tag == "use") {
-      use(node, m, style, layers, depth);
+      use(node, m, style, group, depth);
       return;
     }
     Item item;
     item.tag = tag;
-    item.id = node.attribute("id").value();
-    item.layer = layers.empty() ? std::string() : layers.back();
-    item.layers = layers;
-    item.group_ids = group_ids_;
-    item.line = xml::line_of(text_, node);
+    item.id = id;
+    item.group = group;
+    item.line = lines_.line(node);
     item.fill = style.fill;
     item.stroke = style.stroke;
     item.stroke_width = length(node, "stroke-width", style.stroke_width, Axis::other) * m.scale();
     item.fill_rule = style.fill_rule;
     item.opacity = style.opacity * style.fill_opacity;
+    const std::size_t item_bytes =
+        sizeof(Item) + item.id.size() + item.tag.size() + item.fill.size() + item.stroke.size();
     if (tag == "text" || tag == "image") {
-      if (style.visible) doc_out_->items.push_back(std::move(item));
+      if (style.visible) {
+        account(item_bytes, node);
+        doc_out_->items.push_back(std::move(item));
+      }
       return;
     }
-    std::optional<Path> shape = geometry(node, tag);
+    const Path* shape = geometry(node, tag);
     if (!shape) {
       warn(node, "<" + tag + "> is not supported here and is skipped");
       return;
     }
-    if (shape->empty()) return;  // a shape of zero size draws nothing
-    for (const Subpath& s : *shape) segments_ += s.segments.size() + 1;
+    if (shape->empty() || !style.visible) return;  // a shape of zero size draws nothing
+    std::size_t segs = 0;
+    for (const Subpath& sp : *shape) segs += sp.segments.size() + 1;
+    segments_ += segs;
     if (segments_ > kMaxPathSegments) fail(node, "more than 5,000,000 path segments in the file");
+    account(item_bytes + segs * sizeof(Segment), node);
     item.path = transformed(*shape, m);
-    if (style.visible) doc_out_->items.push_back(std::move(item));
+    doc_out_->items.push_back(std::move(item));
   }
 
-  void use(const pugi::xml_node& node, const Affine& m, const Style& style,
-           const std::vector<std::string>& layers, int depth) {
+  // A new viewport of w x h at the origin of `m` (a nested svg, or a symbol or svg drawn by
+  // a use), its viewBox fitted into it.
+  void viewport(const pugi::xml_node& node, Affine m, const Style& style, std::size_t group,
+                double w, double h, int depth) {
+    if (w <= 0.0 || h <= 0.0) return;
+    const Vec2 saved = viewport_;
+    if (node.attribute("viewBox")) {
+      const auto box = view_box(node);
+      m = m * view_box_map(node, box, 0.0, 0.0, w, h);
+      viewport_ = {box[2], box[3]};
+    } else {
+      viewport_ = {w, h};
+    }
+    walk_children(node, m, style, group, depth + 1);
+    viewport_ = saved;
+  }
+
+  void use(const pugi::xml_node& node, const Affine& m, const Style& style, std::size_t group,
+           int depth) {
     pugi::xml_attribute href = node.attribute((xlink_ + ":href").c_str());
     if (!href) href = node.attribute("href");
     const std::string ref = trim(href.value());
@@ -550,38 +640,45 @@ class Reader {
     if (active_uses_.contains(node.internal_object())) {
       fail(node, "<use> refers back to itself (a cycle through \"" + ref + "\")");
     }
-    for (pugi::xml_node up = node; up; up = up.parent()) {
-      if (up == target) fail(node, "<use> refers to an element holding it (\"" + ref + "\")");
+    if (walking_.contains(target.internal_object())) {
+      fail(node, "<use> refers to an element holding it (\"" + ref + "\"): a cycle");
     }
     active_uses_.insert(node.internal_object());
     const double x = attr_length(node, "x", Axis::x, 0.0), y = attr_length(node, "y", Axis::y, 0.0);
-    Affine placed = m * Affine{1, 0, 0, 1, x, y};
+    const Affine placed = m * Affine{1, 0, 0, 1, x, y};
+    // What a use draws belongs to it as a group's content to the group: its id counts.
+    const std::string use_id = node.attribute("id").value();
+    const std::size_t inner_group =
+        use_id.empty() ? group : enter_group(node, group, false, use_id);
     const std::string target_tag(xml::local_name(target));
     if (target_tag == "symbol" || target_tag == "svg") {
-      const Vec2 saved = viewport_;
+      // The use's width and height replace the target's; an svg keeps its own x and y.
       const double w =
           attr_length(node, "width", Axis::x, attr_length(target, "width", Axis::x, viewport_.x));
       const double h =
           attr_length(node, "height", Axis::y, attr_length(target, "height", Axis::y, viewport_.y));
+      Affine at = placed;
+      if (target_tag == "svg") {
+        at = at * Affine{1,
+                         0,
+                         0,
+                         1,
+                         attr_length(target, "x", Axis::x, 0.0),
+                         attr_length(target, "y", Axis::y, 0.0)};
+      }
       Style inner = style;
       const double inherited = style.opacity;
-      if (cascade(target, inner) && w > 0.0 && h > 0.0) {
+      if (cascade(target, inner)) {
         inner.opacity *= inherited;
-        Affine sm = placed * own_transform(target);
-        if (target.attribute("viewBox")) {
-          const auto box = view_box(target);
-          sm = sm * view_box_map(target, box, 0.0, 0.0, w, h);
-          viewport_ = {box[2], box[3]};
-        }
-        walk_children(target, sm, inner, layers, depth + 2);
+        viewport(target, at * own_transform(target), inner, inner_group, w, h, depth + 1);
       }
-      viewport_ = saved;
     } else {
-      walk(target, placed, style, layers, depth + 1);
-      // A clone keeps the use element's id when it has one.
-      const std::string use_id = node.attribute("id").value();
-      if (!use_id.empty() && !doc_out_->items.empty() &&
-          doc_out_->items.back().id == std::string(target.attribute("id").value())) {
+      const std::size_t before = doc_out_->items.size();
+      walk(target, placed, style, inner_group, depth + 1);
+      // A clone of one shape takes the use element's id when it has one.
+      const std::string target_id = target.attribute("id").value();
+      if (!use_id.empty() && doc_out_->items.size() == before + 1 &&
+          doc_out_->items.back().id == target_id) {
         doc_out_->items.back().id = use_id;
       }
     }
@@ -626,9 +723,26 @@ class Reader {
     return {s};
   }
 
-  // The element's own geometry in its user units; none for an element flourish does not
-  // draw; an empty path when it has no area or length (zero size).
-  std::optional<Path> geometry(const pugi::xml_node& node, const std::string& tag) {
+  // The element's own geometry in its user units (parsed once however often a use draws
+  // it); null for an element flourish does not draw; an empty path when it has no area or
+  // length (zero size). Percentages make a shape depend on its viewport: those are not kept.
+  const Path* geometry(const pugi::xml_node& node, const std::string& tag) {
+    const void* key = node.internal_object();
+    if (const auto it = shapes_.find(key); it != shapes_.end()) return &it->second;
+    std::optional<Path> shape = parse_geometry(node, tag);
+    if (!shape) return nullptr;
+    bool relative = false;
+    for (const pugi::xml_attribute a : node.attributes()) {
+      relative = relative || std::string_view(a.value()).find('%') != std::string_view::npos;
+    }
+    if (relative) {
+      scratch_ = std::move(*shape);
+      return &scratch_;
+    }
+    return &shapes_.emplace(key, std::move(*shape)).first->second;
+  }
+
+  std::optional<Path> parse_geometry(const pugi::xml_node& node, const std::string& tag) {
     if (tag == "path") {
       const std::string d = node.attribute("d").value();
       try {
@@ -715,11 +829,18 @@ class Reader {
   std::string inkscape_, xlink_;
   std::unordered_map<std::string, pugi::xml_node> ids_;
   std::vector<CssRule> rules_;
-  std::vector<std::string> group_ids_;  // of the plain groups holding the element walked
+  std::map<std::pair<std::size_t, const void*>, std::size_t> group_nodes_;
+  std::unordered_map<const void*, Path> shapes_;
+  Path scratch_;
+  xml::Lines lines_;
   std::set<const void*> active_uses_;
+  std::unordered_set<const void*> walking_;
+  std::unordered_map<std::string, bool> svg_prefixes_;
   Vec2 viewport_{};
   std::size_t segments_ = 0;
   std::size_t visits_ = 0;
+  std::size_t bytes_ = 0;
+  std::size_t work_ = 0;
   Document* doc_out_ = nullptr;
 };
 
@@ -727,6 +848,13 @@ class Reader {
 
 Document read_svg(std::string_view text, const std::string& name, const ReadOptions& options) {
   return Reader(text, name, options).read();
+}
+
+std::string Document::layer_of(const Item& item) const {
+  for (std::size_t g = item.group; g != kNoGroup; g = groups[g].parent) {
+    if (groups[g].layer) return groups[g].name;
+  }
+  return {};
 }
 
 std::string read_svg_text(const std::filesystem::path& path) {

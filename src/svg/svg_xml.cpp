@@ -1,5 +1,6 @@
 #include "svg_xml.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -40,6 +41,30 @@ std::string line_column(std::string_view text, std::size_t offset) {
     }
   }
   return "line " + std::to_string(line) + ":" + std::to_string(offset - line_start + 1);
+}
+
+Lines::Lines(std::string_view text) {
+  starts_.push_back(0);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') starts_.push_back(i + 1);
+  }
+}
+
+int Lines::line(const pugi::xml_node& node) const {
+  const std::ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return 0;
+  const auto it =
+      std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(offset));
+  return static_cast<int>(it - starts_.begin());
+}
+
+std::string Lines::where(const pugi::xml_node& node) const {
+  const std::ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return "";
+  const int l = line(node);
+  const std::size_t column =
+      static_cast<std::size_t>(offset) - starts_[static_cast<std::size_t>(l - 1)] + 1;
+  return "line " + std::to_string(l) + ":" + std::to_string(column);
 }
 
 std::string where(std::string_view text, const pugi::xml_node& node) {

@@ -6,6 +6,7 @@
 #include <pugixml.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace flourish::svg::xml {
 
@@ -20,6 +21,18 @@ struct Parsed {
 // Parses XML text (not expanding any entity but XML's five and character references; a
 // DOCTYPE is skipped). Throws InputError naming `name` and line:column on malformed XML.
 Parsed parse(std::string_view text, const std::string& name);
+
+// Line numbers of offsets in a text, found by binary search over its line starts.
+class Lines {
+ public:
+  explicit Lines(std::string_view text);
+  // "line L:C" of a node parsed from the text (or "" when unknown).
+  std::string where(const pugi::xml_node& node) const;
+  int line(const pugi::xml_node& node) const;  // 0 when unknown
+
+ private:
+  std::vector<std::size_t> starts_;
+};
 
 // "line L:C" of a node parsed from `text` (or "" when unknown).
 std::string where(std::string_view text, const pugi::xml_node& node);

@@ -158,6 +158,126 @@ TEST(Guide, ClosedPathsAndArcsKeepTheirShape) {
   }
 }
 
+void expect_near(Vec2 got, Vec2 want, double eps = 1e-9) {
+  EXPECT_NEAR(got.x, want.x, eps) << "(" << got.x << ", " << got.y << ")";
+  EXPECT_NEAR(got.y, want.y, eps) << "(" << got.x << ", " << got.y << ")";
+}
+
+Vec2 start_of(const SceneCurve& c) { return c.beziers.front()[0]; }
+Vec2 end_of(const SceneCurve& c) { return c.beziers.back()[3]; }
+
+TEST(Guide, TransformsNestFromTheOutsideIn) {
+  const Project p = open_input(kGuides / "transforms.svg", {});
+  ASSERT_EQ(p.scene.curves.size(), 3u);
+  // rotate(90) inside translate(100, 50): (10, 0) -> (0, 10) -> (100, 60).
+  expect_near(start_of(p.scene.curves[0]), {100, 60});
+  expect_near(end_of(p.scene.curves[0]), {100, 110});
+  // skewX(45), then scale(2, 3), then the layer: (0, 10) -> (10, 10) -> (20, 30) -> (120, 80).
+  expect_near(start_of(p.scene.curves[1]), {120, 80});
+  expect_near(end_of(p.scene.curves[1]), {160, 80});
+  // translate(100 100) first, then the matrix, then the layer: (0, 0) -> (100, 100) ->
+  // (70, 70) -> (170, 120).
+  expect_near(start_of(p.scene.curves[2]), {170, 120});
+  expect_near(end_of(p.scene.curves[2]), {190, 140});
+}
+
+TEST(Guide, SymbolsAndNestedViewports) {
+  const Project p = open_input(kGuides / "symbols.svg", {});
+  ASSERT_EQ(p.scene.curves.size(), 2u);
+  EXPECT_EQ(p.artwork_items, 0u);  // the use's id marks the symbol's content as a curve
+  expect_near(start_of(p.scene.curves[0]), {50, 50});
+  expect_near(end_of(p.scene.curves[0]), {150, 150});
+  expect_near(start_of(p.scene.curves[1]), {200, 100});  // xMaxYMax slice
+  expect_near(end_of(p.scene.curves[1]), {400, 100});
+}
+
+TEST(Guide, HiddenElementsAndStyleSheets) {
+  const Project p = open_input(kGuides / "hidden-and-styles.svg", {});
+  ASSERT_EQ(p.scene.curves.size(), 1u);  // display:none and visibility:hidden are not drawn
+  EXPECT_EQ(p.scene.curves[0].color, "#0000ff");
+  EXPECT_NEAR(p.scene.curves[0].width, 2.5, 1e-12);
+  ASSERT_EQ(p.scene.no_draw.size(), 1u);  // the layer label's case does not matter
+  EXPECT_EQ(p.scene.no_draw[0].size(), 4u);
+  ASSERT_EQ(p.warnings.size(), 1u);  // the unfilled rect
+  EXPECT_NE(p.warnings[0].find("has no fill"), std::string::npos);
+  EXPECT_THROW(open_input(kGuides / "hidden-and-styles.svg", {.strict = true}), InputError);
+}
+
+TEST(Guide, LengthUnits) {
+  const Project p = open_input(kGuides / "units.svg", {});
+  EXPECT_EQ(p.scene.canvas.unit, CanvasUnit::px);
+  EXPECT_NEAR(p.scene.canvas.dpi, 96.0, 1e-9);
+  ASSERT_EQ(p.scene.curves.size(), 1u);
+  expect_near(start_of(p.scene.curves[0]), {48, 96});
+  expect_near(end_of(p.scene.curves[0]), {336, 96});
+  ASSERT_EQ(p.scene.no_draw.size(), 1u);
+  const Vec2 corner{10 * 96 / 25.4, 2 * 96 / 2.54};
+  expect_near(p.scene.no_draw[0][0], corner);
+  expect_near(p.scene.no_draw[0][2], corner + Vec2{48, 48});  // 36pt and 3pc are 48 px
+}
+
+// The reader's verdict and the artwork document agree: what is a curve or no-draw is never
+// also drawn as artwork, and what is artwork is never left out of it.
+TEST(Guide, CurvesAndNoDrawAreNeverArtworkAndArtworkIsAlwaysDrawn) {
+  TempDir dir;
+  const fs::path file = dir.write("g.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 400 300">
+    <g id="Curves"><path d="M20 150 C 120 20 280 280 380 150" fill="none" stroke="#000" stroke-width="30"/></g>
+    <g inkscape:groupmode="layer" inkscape:label="Art" id="no-draw"><circle cx="60" cy="60" r="20"/></g>
+    <g inkscape:groupmode="layer" inkscape:label="Curves-extra" id="layer9"><path d="M20 280 H380" stroke="#000"/></g>
+  </svg>)");
+  const Project p = open_input(file, {});
+  EXPECT_EQ(p.scene.curves.size(), 2u);  // any case, a group's id or a layer's label
+  EXPECT_EQ(p.artwork_items, 1u);        // the circle: its layer is named by its label, "Art"
+  ASSERT_EQ(p.artworks.size(), 1u);
+  std::vector<std::string> warnings;
+  const CoverageMask m = rasterize_artwork(p.artworks, 400, 300, 1.0, warnings);
+  EXPECT_GT(m.coverage[60 * 400 + 60], 0);    // the circle is drawn
+  EXPECT_EQ(m.coverage[150 * 400 + 20], 0);   // the 30-wide curve stroke is not
+  EXPECT_EQ(m.coverage[280 * 400 + 200], 0);  // nor the second curve
+}
+
+TEST(Guide, AWideDrawingsArtworkIsCoarsenedToFitCairo) {
+  TempDir dir;
+  const fs::path file =
+      dir.write("wide.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100000 40">
+    <path id="curve" d="M10 20 H99990" stroke="#000"/><rect x="50000" y="0" width="500" height="10"/></svg>)");
+  OpenOptions o;
+  o.settings = dir.write(
+      "s.json",
+      R"({"flourish": 1, "radius": {"min": 2, "max": 8}, "seeding": {"sample_distance": 50}})");
+  const SceneLayout r = lay_out_input(file, o);
+  ASSERT_TRUE(r.input.raster.has_value());
+  EXPECT_LE(r.input.raster->width, 32767);
+  bool said = false;
+  for (const std::string& w : r.layout.warnings)
+    said = said || w.find("coarsened") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+// A settings file's style resolves against its own folder, not the drawing's.
+TEST(Guide, SettingsStylesResolveBesideTheSettings) {
+  TempDir dir;
+  dir.write("settings/mine.json",
+            R"({"flourish": 1, "motifs": [{"file": "m.svg", "min": 5, "max": 40}]})");
+  const fs::path settings =
+      dir.write("settings/s.json", R"({"flourish": 1, "style": "mine.json"})");
+  OpenOptions o;
+  o.settings = settings;
+  EXPECT_NO_THROW(lay_out_input(kGuides / "closed-and-arcs.svg", o));
+  // A style outside the settings' folder and the motif library is not read.
+  dir.write("elsewhere/far.json", R"({"flourish": 1, "motifs": []})");
+  o.settings =
+      dir.write("settings/far.json", R"({"flourish": 1, "style": "../elsewhere/far.json"})");
+  try {
+    lay_out_input(kGuides / "closed-and-arcs.svg", o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), o.settings->string());
+    EXPECT_NE(e.reason().find("outside the scene's folder"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Guide, WithoutACurveSaysHowToMarkOne) {
   const fs::path file = kGuides / "no-curve.svg";
   try {

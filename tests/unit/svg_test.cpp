@@ -176,7 +176,8 @@ TEST(Transform, ListsComposeRightmostFirst) {
   expect_point(parse_transform("translate(5)").apply({0, 0}), {5, 0});
   expect_point(parse_transform(" scale( 2 , 3 ) ,translate(1 1)").apply({0, 0}), {2, 3});
   expect_point(parse_transform("").apply({3, 4}), {3, 4});
-  for (const char* bad : {"rotate(1 2)", "scale()", "foo(1)", "translate(1", "matrix(1 2 3)"}) {
+  for (const char* bad : {"rotate(1 2)", "scale()", "foo(1)", "translate(1", "matrix(1 2 3)",
+                          "translate(1,,2)", "scale(1,)"}) {
     EXPECT_THROW(parse_transform(bad), TransformError) << bad;
   }
 }
@@ -288,8 +289,8 @@ TEST(SvgReader, UseCyclesAndDeepNestingAreErrors) {
   for (int i = 0; i < 300; ++i) deep += "<g>";
   for (int i = 0; i < 300; ++i) deep += "</g>";
   EXPECT_NE(error_of(deep).find("nested more than 256"), std::string::npos);
-  // A use chain that multiplies: 10 uses of 10 uses of ... of a path.
-  std::string bomb = "<defs><path id='l0' d='M0 0 L1 1'/>";
+  // A use chain that multiplies: 10 uses of 10 uses of ... of an empty group.
+  std::string bomb = "<defs><g id='l0'/>";
   for (int level = 1; level <= 7; ++level) {
     bomb += "<g id='l" + std::to_string(level) + "'>";
     for (int k = 0; k < 10; ++k) bomb += "<use href='#l" + std::to_string(level - 1) + "'/>";
@@ -328,11 +329,11 @@ TEST(SvgReader, InkscapeLayersAndIds) {
       "<g inkscape:groupmode='layer' id='layer2'><path d='M0 0 L1 0'/></g>"
       "<path d='M5 5 h1'/>");
   ASSERT_EQ(d.items.size(), 4u);
-  EXPECT_EQ(d.items[0].layer, "curves");
+  EXPECT_EQ(d.layer_of(d.items[0]), "curves");
   EXPECT_EQ(d.items[0].id, "curve1");
-  EXPECT_EQ(d.items[1].layer, "curves");
-  EXPECT_EQ(d.items[2].layer, "layer2");  // no label: the id
-  EXPECT_EQ(d.items[3].layer, "");
+  EXPECT_EQ(d.layer_of(d.items[1]), "curves");
+  EXPECT_EQ(d.layer_of(d.items[2]), "layer2");  // no label: the id
+  EXPECT_EQ(d.layer_of(d.items[3]), "");
 }
 
 TEST(SvgReader, MalformedInputNamesThePlace) {
@@ -346,6 +347,34 @@ TEST(SvgReader, MalformedInputNamesThePlace) {
   EXPECT_THROW(read_svg(std::string("<svg>\0</svg>", 12), "x.svg"), InputError);
   EXPECT_NE(error_of("", "viewBox='0 0 0 10'").find("above zero"), std::string::npos);
   EXPECT_NE(error_of("<g transform='rotate(1 2)'/>").find("transform"), std::string::npos);
+}
+
+TEST(SvgReader, TheRootsStyleSwitchesAndClones) {
+  // The root's presentation attributes start the cascade, as icon exporters rely on.
+  const Document root = read("<path d='M0 0 H10'/>",
+                             "viewBox='0 0 100 100' fill='none' stroke='#f00' stroke-width='4'");
+  ASSERT_EQ(root.items.size(), 1u);
+  EXPECT_EQ(root.items[0].fill, "none");
+  EXPECT_EQ(root.items[0].stroke, "#f00");
+  EXPECT_NEAR(root.items[0].stroke_width, 4, kEps);
+  // A switch draws its first child whose conditions hold.
+  const Document sw = read(
+      "<switch><path id='other' systemLanguage='fr' d='M0 0 H1'/><path id='first' d='M0 0 H2'/>"
+      "<path id='second' d='M0 0 H3'/></switch>");
+  ASSERT_EQ(sw.items.size(), 1u);
+  EXPECT_EQ(sw.items[0].id, "first");
+  // A hidden clone draws nothing and renames nothing.
+  const Document hid =
+      read("<path id='p' d='M0 0 H1'/><use id='copy' href='#p' visibility='hidden'/>");
+  ASSERT_EQ(hid.items.size(), 1u);
+  EXPECT_EQ(hid.items[0].id, "p");
+  // A use of an svg keeps that svg's own x and y.
+  const Document usesvg = read(
+      "<defs><svg id='s' x='30' y='30' width='20' height='20'><rect width='20' "
+      "height='20'/></svg></defs>"
+      "<use href='#s' x='5'/>");
+  ASSERT_EQ(usesvg.items.size(), 1u);
+  expect_point(usesvg.items[0].path[0].start, {35, 30});
 }
 
 TEST(SvgReader, UnsupportedElementsWarnOrFailWhenStrict) {
