@@ -8,8 +8,11 @@
 //   and elliptical arcs are split into cubics of at most a quarter turn each (within 3e-4 of
 //   the radius).
 // - flatten() turns a path into polylines whose chords stay within the tolerance given.
-// - Each item keeps its element's id, tag, the label of the innermost Inkscape layer holding
-//   it, and its paint (fill, stroke, stroke width in document units, fill rule, opacity).
+// - Each item keeps its element's id, tag and line, the layers and named groups holding it
+//   (Document::layer_of gives the innermost layer's label), and its paint (fill, stroke,
+//   stroke width in document units, fill rule, opacity).
+// - Reading is bounded: a file of at most 64 MB, 256 levels of nesting, 5,000,000 elements
+//   drawn (counting each use), 5,000,000 path segments, 512 MB of geometry.
 // No pugixml type appears here. Bad input is an InputError naming the file and the place
 // (line:column, element id, character index in path data).
 #pragma once

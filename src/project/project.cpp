@@ -195,6 +195,9 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   s.no_draw.clear();
   for (const svg::GuidePolygon& poly : guide.no_draw) s.no_draw.push_back(poly.points);
   p.artwork_items = guide.artwork_items;
+  p.elements = doc.items.size();
+  p.width_px = doc.width_px;
+  p.height_px = doc.height_px;
   p.text_items = guide.artwork_texts;
   if (!guide.artwork_svg.empty()) {
     Artwork art;
@@ -288,6 +291,8 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
          plural(p.artwork_items, "artwork element", "artwork elements") +
          (p.text_items ? " (" + plural(p.text_items, "text", "texts") + ")" : ""));
     if (s.curves.empty()) line("  no curves marked: " + std::string(svg::kHowToMarkCurves));
+    line("  as a motif: " + number(p.width_px) + " x " + number(p.height_px) + " px, " +
+         plural(p.elements, "element", "elements") + " drawn");
   } else {
     line(p.name + ": a scene, canvas " + size);
     line("  " + plural(s.curves.size(), "curve", "curves") +

@@ -311,6 +311,7 @@ TEST_F(Cli, CheckSaysWhatAFileHolds) {
   r = flourish("check " + quote((guides / "no-curve.svg").string()));
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("no curves marked"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("as a motif: 100 x 100 px, 1 element drawn"), std::string::npos) << r.out;
   fs::path scene = write("s.json", kGoodScene);
   r = flourish("check " + quote(scene.string()));
   EXPECT_EQ(r.status, 0);
