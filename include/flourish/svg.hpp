@@ -95,8 +95,9 @@ struct Group {
 inline constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
 
 struct Item {
-  std::string id;   // the element's id (a clone of one shape: the use element's), or empty
-  std::string tag;  // path, rect, circle, ellipse, line, polyline, polygon, text, image, ...
+  std::string id;         // the element's id (a clone of one shape: the use element's), or empty
+  std::string source_id;  // the id of the element that drew it (a clone's: the original's)
+  std::string tag;        // path, rect, circle, ellipse, line, polyline, polygon, text, image, ...
   std::size_t group = kNoGroup;  // the innermost group holding it (Document::groups)
   int line = 0;                  // line of the element in the file (1-based)
   Path path;                     // empty for text and images, which librsvg draws

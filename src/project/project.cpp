@@ -244,11 +244,25 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
     throw InputError(project.name, "",
                      "no structural curve in the drawing: " + std::string(svg::kHowToMarkCurves));
   }
-  check_scene(project.scene, project.name,
-              project.kind == InputKind::guide
-                  ? std::string(svg::kHowToMarkCurves)
-                  : "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or "
-                    "\"fill\"");
+  if (project.kind != InputKind::guide) {
+    check_scene(project.scene, project.name,
+                "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or "
+                "\"fill\"");
+  } else {
+    // A guide's canvas, curves and no-draw regions are its drawing's: no JSON pointer to
+    // give. The rest came from the settings file, which is named instead.
+    try {
+      check_scene(project.scene, project.name, svg::kHowToMarkCurves);
+    } catch (const InputError& e) {
+      const std::string& w = e.where();
+      if (w.starts_with("/curves") || w.starts_with("/no_draw") || w.starts_with("/canvas")) {
+        throw InputError(project.name, "",
+                         "the drawing's " + w.substr(1, w.find('/', 1) - 1) + ": " + e.reason());
+      }
+      if (!project.settings_name.empty()) throw InputError(project.settings_name, w, e.reason());
+      throw;
+    }
+  }
   std::vector<std::string> warnings = project.warnings;
   std::optional<CoverageMask> mask;
   if (!project.artworks.empty()) {

@@ -32,6 +32,8 @@ std::string format_cell(double v) {
 void draw(const Artwork& art, cairo_t* cr) {
   std::unique_ptr<RsvgHandle, GObjectFree> handle(
       rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE));
+  // CSS's 96 px an inch, as flourish's reader measures lengths (librsvg's default is 90).
+  rsvg_handle_set_dpi(handle.get(), 96.0);
   if (!art.base_dir.empty()) {
     // librsvg then loads only files in this folder or below it.
     std::unique_ptr<GFile, GObjectFree> base(

@@ -1,13 +1,16 @@
 // Guide drawings: the structural curves, no-draw regions and artwork of an SVG.
 //
 // What is a curve, a no-draw region or artwork is decided twice, the same way: once on the
-// items the reader gives (by the groups holding them), once on the XML when the artwork
-// document is made (by removing those groups and elements). Both follow these rules:
+// items the reader gives (by the groups holding them as they are drawn, through use too),
+// once on the XML when the artwork document is made. Both follow these rules:
 // - a group names what it holds: a layer by its label (its id when unlabelled), another
-//   group (g, a, switch, svg, use) by its id;
+//   container (g, a, switch, svg, symbol, use) by its id;
 // - a name beginning with "curve" (any case) marks curves; "no-draw" (also no_draw, nodraw,
 //   "no draw", any case) marks no-draw regions;
-// - an element whose own id begins with "curve" is a curve.
+// - an element whose own id begins with "curve" is a curve, and so is every clone of it.
+// The artwork document keeps every element (so that clones of geometry drawn elsewhere, and
+// switches, still draw as the reader saw them) and makes the marked ones transparent: an
+// element's own opacity reaches its content and every clone of it, and nothing else.
 #include "flourish/guide.hpp"
 
 #include <algorithm>
@@ -34,7 +37,8 @@ bool marks_no_draw(std::string_view name) {
 }
 
 bool is_group_tag(std::string_view tag) {
-  return tag == "g" || tag == "a" || tag == "switch" || tag == "svg" || tag == "use";
+  return tag == "g" || tag == "a" || tag == "switch" || tag == "svg" || tag == "symbol" ||
+         tag == "use";
 }
 
 std::string describe(const Item& item) {
@@ -43,29 +47,29 @@ std::string describe(const Item& item) {
   return s + "> on line " + std::to_string(item.line);
 }
 
-// Removes what the guide uses as geometry, leaving its artwork (the rules at the top).
-void strip_geometry(pugi::xml_node node, const std::string& inkscape) {
-  for (pugi::xml_node child = node.first_child(); child;) {
-    pugi::xml_node next = child.next_sibling();
-    if (child.type() == pugi::node_element) {
-      const std::string_view id = child.attribute("id").value();
-      const std::string_view tag = xml::local_name(child);
-      bool geometry;
-      if (tag == "g" &&
-          std::string_view(child.attribute((inkscape + ":groupmode").c_str()).value()) == "layer") {
-        const pugi::xml_attribute label = child.attribute((inkscape + ":label").c_str());
-        const std::string_view name = label ? std::string_view(label.value()) : id;
-        geometry = marks_curves(name) || marks_no_draw(name);
-      } else {
-        geometry = marks_curves(id) || (is_group_tag(tag) && marks_no_draw(id));
-      }
-      if (geometry) {
-        node.remove_child(child);
-      } else {
-        strip_geometry(child, inkscape);
-      }
+// Makes what the guide uses as geometry transparent, leaving its artwork (the rules at the
+// top).
+void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    const std::string_view id = child.attribute("id").value();
+    const std::string_view tag = xml::local_name(child);
+    bool geometry;
+    if (tag == "g" &&
+        std::string_view(child.attribute((inkscape + ":groupmode").c_str()).value()) == "layer") {
+      const pugi::xml_attribute label = child.attribute((inkscape + ":label").c_str());
+      const std::string_view name = label ? std::string_view(label.value()) : id;
+      geometry = marks_curves(name) || marks_no_draw(name);
+    } else {
+      geometry = marks_curves(id) || (is_group_tag(tag) && marks_no_draw(id));
     }
-    child = next;
+    if (geometry) {
+      child.remove_attribute("opacity");
+      pugi::xml_attribute style = child.attribute("style");
+      if (!style) style = child.append_attribute("style");
+      style.set_value((std::string(style.value()) + ";opacity:0 !important").c_str());
+    }
+    hide_geometry(child, inkscape);
   }
 }
 
@@ -102,7 +106,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   std::size_t outline_points = 0;
   for (const Item& item : doc.items) {
     const std::uint8_t m = item.group == kNoGroup ? 0 : marks[item.group];
-    const bool curve = marks_curves(item.id) || (m & kCurves) != 0;
+    const bool curve = marks_curves(item.source_id) || (m & kCurves) != 0;
     const bool no_draw = !curve && (m & kNoDraw) != 0;
     if (curve) {
       if (item.path.empty()) {
@@ -132,7 +136,13 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
         g.curves.push_back(std::move(c));
       }
     } else if (no_draw) {
-      if (!item.filled() || item.path.empty()) {
+      if (item.path.empty()) {
+        skip(item,
+             "is in the no-draw layer but is not a shape: skipped (draw the region as a "
+             "filled shape)");
+        continue;
+      }
+      if (!item.filled()) {
         skip(item,
              "is in the no-draw layer but has no fill: skipped (give it a fill to make it "
              "a no-draw region)");
@@ -167,7 +177,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   if (g.artwork_items > 0) {
     xml::Parsed parsed = xml::parse(text, name);
     pugi::xml_node root = parsed.doc.document_element();
-    strip_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
+    hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
     g.artwork_svg = xml::serialize(parsed.doc);
   }
   return g;

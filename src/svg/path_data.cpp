@@ -132,6 +132,12 @@ void arc_to(Subpath& sub, Vec2 from, double rx, double ry, double angle_deg, boo
   double delta = angle(u, v);
   if (!sweep && delta > 0.0) delta -= 2.0 * std::numbers::pi;
   if (sweep && delta < 0.0) delta += 2.0 * std::numbers::pi;
+  // Numbers so large that the arithmetic overflows leave no arc to draw: the chord stands in.
+  if (!std::isfinite(delta) || !std::isfinite(theta) || !std::isfinite(rx) || !std::isfinite(ry) ||
+      !std::isfinite(centre.x) || !std::isfinite(centre.y)) {
+    sub.segments.push_back(line_segment(from, to));
+    return;
+  }
   append_arc(sub, centre, rx, ry, phi, theta, delta, to);
 }
 

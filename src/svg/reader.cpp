@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <pugixml.hpp>
@@ -25,8 +27,9 @@ namespace {
 constexpr double kCssDpi = 96.0;
 constexpr double kKappa = 0.5522847498307936;  // cubic control distance of a quarter circle
 constexpr std::size_t kMaxVisits = 5000000;    // elements drawn, counting each use
+constexpr std::size_t kMaxUses = 500000;       // use instances, as librsvg allows
 constexpr std::size_t kMaxDocumentBytes = std::size_t{512} << 20;
-constexpr std::size_t kMaxWork = 400000000;  // attribute bytes and style rules looked at
+constexpr std::size_t kMaxWork = 200000000;  // attribute bytes and style rules looked at
 
 std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r\n\f");
@@ -61,7 +64,8 @@ struct CssRule {
   std::vector<std::string> classes;
   int specificity = 0;
   std::size_t order = 0;
-  std::vector<std::pair<std::string, std::string>> declarations;
+  // Shared by every selector of its rule: a block is stored once however many list it.
+  std::shared_ptr<const std::vector<std::pair<std::string, std::string>>> declarations;
 };
 
 std::vector<std::pair<std::string, std::string>> parse_declarations(std::string_view text) {
@@ -113,7 +117,8 @@ void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
     const std::string body = text.substr(open + 1, std::min(close, text.size()) - open - 1);
     i = close + 1;
     if (prelude.empty() || prelude[0] == '@') continue;
-    const auto decls = parse_declarations(body);
+    const auto decls = std::make_shared<const std::vector<std::pair<std::string, std::string>>>(
+        parse_declarations(body));
     std::stringstream selectors(prelude);
     std::string sel;
     while (std::getline(selectors, sel, ',')) {
@@ -165,7 +170,9 @@ class Reader {
     }
     inkscape_ = xml::prefix_for(root, xml::kInkscapeNs, "inkscape");
     xlink_ = xml::prefix_for(root, xml::kXlinkNs, "xlink");
+    if (const pugi::xml_attribute id = root.attribute("id")) ids_.emplace(id.value(), root);
     index(root, 0);
+    walking_.insert(root.internal_object());
 
     Document out;
     // The viewport: width and height (CSS px), the viewBox (user units).
@@ -269,10 +276,10 @@ class Reader {
       scale = kCssDpi / 72.0;
     } else if (unit == "pc") {
       scale = kCssDpi / 6.0;
-    } else if (unit == "em") {
-      scale = 16.0;
+    } else if (unit == "em") {  // librsvg's default font size, so that both agree
+      scale = 12.0;
     } else if (unit == "ex") {
-      scale = 8.0;
+      scale = 6.0;
     } else if (unit == "%") {
       const double ref = axis == Axis::x   ? viewport_.x
                          : axis == Axis::y ? viewport_.y
@@ -390,8 +397,12 @@ class Reader {
         return a->specificity != b->specificity ? a->specificity < b->specificity
                                                 : a->order < b->order;
       });
-      for (const CssRule* r : hits)
-        out.insert(out.end(), r->declarations.begin(), r->declarations.end());
+      for (const CssRule* r : hits) {
+        work_ += r->declarations->size();
+        if (work_ > kMaxWork)
+          fail(node, "the file takes too long to read (a style-sheet fan-out?)");
+        out.insert(out.end(), r->declarations->begin(), r->declarations->end());
+      }
     }
     if (const auto s = node.attribute("style")) {
       const auto d = parse_declarations(s.value());
@@ -470,18 +481,45 @@ class Reader {
     if (work_ > kMaxWork) fail(node, "the file takes too long to read (a <use> fan-out?)");
   }
 
-  // The first child of a switch whose conditions hold (librsvg's choice, with English as
-  // the user's language), or none.
+  // The user's languages as librsvg reads them from the locale (LANGUAGE, LC_ALL,
+  // LC_MESSAGES, LANG), lower case without region: "en" when none is set.
+  static const std::vector<std::string>& user_languages() {
+    static const std::vector<std::string> langs = [] {
+      std::vector<std::string> out;
+      auto add = [&](std::string l) {
+        l = lower(l.substr(0, l.find_first_of("_.@")));
+        if (!l.empty() && l != "c" && l != "posix") out.push_back(l);
+      };
+      if (const char* v = std::getenv("LANGUAGE"); v && *v) {
+        std::stringstream list(v);
+        for (std::string l; std::getline(list, l, ':');) add(l);
+      }
+      for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANG"}) {
+        if (const char* v = std::getenv(name); v && *v) {
+          add(v);
+          break;
+        }
+      }
+      if (out.empty()) out.push_back("en");
+      return out;
+    }();
+    return langs;
+  }
+
+  // The first child of a switch whose conditions hold, as librsvg chooses, or none.
   static pugi::xml_node switch_choice(const pugi::xml_node& node) {
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
       if (!trim(child.attribute("requiredExtensions").value()).empty()) continue;
+      if (!trim(child.attribute("requiredFeatures").value()).empty()) continue;
       if (const pugi::xml_attribute lang = child.attribute("systemLanguage")) {
         bool ok = false;
         std::stringstream langs(lang.value());
         for (std::string l; std::getline(langs, l, ',');) {
           l = lower(trim(l));
-          ok = ok || l == "en" || l.rfind("en-", 0) == 0;
+          for (const std::string& user : user_languages()) {
+            ok = ok || l == user || l.rfind(user + "-", 0) == 0;
+          }
         }
         if (!ok) continue;
       }
@@ -573,6 +611,7 @@ class Reader {
     Item item;
     item.tag = tag;
     item.id = id;
+    item.source_id = id;
     item.group = group;
     item.line = lines_.line(node);
     item.fill = style.fill;
@@ -628,7 +667,8 @@ class Reader {
     const std::string ref = trim(href.value());
     if (ref.empty()) return;
     if (ref[0] != '#') {
-      warn(node, "refers to \"" + ref + "\" outside this file, which is not read; skipped");
+      warn(node, "refers to another file (\"" + ref +
+                     "\"): not read as geometry (librsvg draws it with the artwork)");
       return;
     }
     const auto it = ids_.find(ref.substr(1));
@@ -642,6 +682,9 @@ class Reader {
     }
     if (walking_.contains(target.internal_object())) {
       fail(node, "<use> refers to an element holding it (\"" + ref + "\"): a cycle");
+    }
+    if (++uses_ > kMaxUses) {
+      fail(node, "the file draws more than 500,000 elements through <use> (librsvg's limit)");
     }
     active_uses_.insert(node.internal_object());
     const double x = attr_length(node, "x", Axis::x, 0.0), y = attr_length(node, "y", Axis::y, 0.0);
@@ -657,7 +700,8 @@ class Reader {
           attr_length(node, "width", Axis::x, attr_length(target, "width", Axis::x, viewport_.x));
       const double h =
           attr_length(node, "height", Axis::y, attr_length(target, "height", Axis::y, viewport_.y));
-      Affine at = placed;
+      // Its transform applies outside its own x and y, as when it is drawn where it stands.
+      Affine at = placed * own_transform(target);
       if (target_tag == "svg") {
         at = at * Affine{1,
                          0,
@@ -668,9 +712,13 @@ class Reader {
       }
       Style inner = style;
       const double inherited = style.opacity;
+      const std::string target_id = target.attribute("id").value();
       if (cascade(target, inner)) {
         inner.opacity *= inherited;
-        viewport(target, at * own_transform(target), inner, inner_group, w, h, depth + 1);
+        // The symbol's (or svg's) id names its content wherever it is drawn.
+        const std::size_t content =
+            target_id.empty() ? inner_group : enter_group(target, inner_group, false, target_id);
+        viewport(target, at, inner, content, w, h, depth + 1);
       }
     } else {
       const std::size_t before = doc_out_->items.size();
@@ -839,6 +887,7 @@ class Reader {
   Vec2 viewport_{};
   std::size_t segments_ = 0;
   std::size_t visits_ = 0;
+  std::size_t uses_ = 0;
   std::size_t bytes_ = 0;
   std::size_t work_ = 0;
   Document* doc_out_ = nullptr;

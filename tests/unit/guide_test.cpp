@@ -237,6 +237,30 @@ TEST(Guide, CurvesAndNoDrawAreNeverArtworkAndArtworkIsAlwaysDrawn) {
   EXPECT_EQ(m.coverage[280 * 400 + 200], 0);  // nor the second curve
 }
 
+// Clones follow the same rule: a clone drawn outside the curves layer of a shape inside it
+// is artwork, and drawn; a clone of a shape whose own id marks a curve is a curve, and not.
+TEST(Guide, ClonesOfGeometryAreClassifiedAndDrawnAlike) {
+  TempDir dir;
+  const fs::path file = dir.write("g.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 400 300">
+    <g inkscape:groupmode="layer" inkscape:label="curves">
+      <path id="p" d="M20 150 H380" fill="none" stroke="#000" stroke-width="20"/>
+    </g>
+    <use href="#p" y="100"/>
+    <path id="curve-b" d="M20 50 H380" fill="none" stroke="#000" stroke-width="20"/>
+    <use href="#curve-b" id="copy" y="-40"/>
+  </svg>)");
+  const Project p = open_input(file, {});
+  EXPECT_EQ(p.scene.curves.size(), 3u);  // p, curve-b and its clone
+  EXPECT_EQ(p.artwork_items, 1u);        // the clone of p, below the layer
+  std::vector<std::string> warnings;
+  const CoverageMask m = rasterize_artwork(p.artworks, 400, 300, 1.0, warnings);
+  EXPECT_GT(m.coverage[250 * 400 + 200], 0);  // the clone of p, at y 250
+  EXPECT_EQ(m.coverage[150 * 400 + 200], 0);  // p itself
+  EXPECT_EQ(m.coverage[50 * 400 + 200], 0);   // curve-b
+  EXPECT_EQ(m.coverage[10 * 400 + 200], 0);   // its clone
+}
+
 TEST(Guide, AWideDrawingsArtworkIsCoarsenedToFitCairo) {
   TempDir dir;
   const fs::path file =

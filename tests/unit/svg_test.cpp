@@ -142,6 +142,12 @@ TEST(PathData, DegenerateArcs) {
   EXPECT_TRUE(line[0].segments[0].line);
   const Path none = parse_path_data("M5 5 A3 3 0 0 1 5 5");
   EXPECT_TRUE(none[0].segments.empty());
+  // Found by fuzzing: an end point so far away that the radius correction overflows. The
+  // chord stands in for the arc (no NaN reaches the geometry).
+  const Path huge = parse_path_data("M0 0a1 1 0 015e+155.1e-3");
+  ASSERT_EQ(huge[0].segments.size(), 1u);
+  EXPECT_TRUE(huge[0].segments[0].line);
+  EXPECT_TRUE(std::isfinite(huge[0].segments[0].c1.x));
   const Path negative = parse_path_data("M10 0 A-10 -10 0 0 1 0 10");  // |r| is used
   expect_point(at({10, 0}, negative[0].segments[0], 0.5), Vec2{1, 1} * (10 / std::sqrt(2.0)), 3e-3);
 }
@@ -285,6 +291,8 @@ TEST(SvgReader, UseCyclesAndDeepNestingAreErrors) {
   EXPECT_NE(error_of("<g id='a'><use href='#b'/></g><g id='b'><use href='#a'/></g>").find("cycle"),
             std::string::npos);
   EXPECT_NE(error_of("<g id='a'><use href='#a'/></g>").find("holding it"), std::string::npos);
+  EXPECT_NE(error_of("<use href='#root'/>", "id='root' viewBox='0 0 10 10'").find("holding it"),
+            std::string::npos);
   std::string deep;
   for (int i = 0; i < 300; ++i) deep += "<g>";
   for (int i = 0; i < 300; ++i) deep += "</g>";
@@ -297,7 +305,7 @@ TEST(SvgReader, UseCyclesAndDeepNestingAreErrors) {
     bomb += "</g>";
   }
   bomb += "</defs><use href='#l7'/>";
-  EXPECT_NE(error_of(bomb).find("more than 5,000,000"), std::string::npos);
+  EXPECT_NE(error_of(bomb).find("more than 500,000 elements through <use>"), std::string::npos);
 }
 
 TEST(SvgReader, DisplayVisibilityAndTheStyleCascade) {
