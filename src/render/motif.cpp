@@ -1,0 +1,75 @@
+// Motif measurement: the document drawn by librsvg into an A8 surface of 512 pixels along
+// its longer side; the ink's farthest pixel corner from the anchor and its summed alpha.
+#include "flourish/motif.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <vector>
+
+#include "flourish/artwork.hpp"
+#include "flourish/error.hpp"
+#include "flourish/svg.hpp"
+
+namespace flourish {
+namespace {
+
+constexpr double kMeasureCells = 512.0;  // cells along the box's longer side
+
+}  // namespace
+
+Motif read_motif(std::string_view text, const std::string& name,
+                 const std::filesystem::path& base_dir, const MotifOptions& options) {
+  const svg::Document doc = svg::read_svg(text, name);
+  if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
+    throw InputError(name, "",
+                     "the motif has no size: give its root a viewBox, or a width and height");
+  }
+  Motif m;
+  m.name = name;
+  m.svg = svg::normalized_svg(text, name);
+  m.base_dir = base_dir;
+  m.width = doc.width_px;
+  m.height = doc.height_px;
+  m.anchor = options.anchor.value_or(Vec2{m.width / 2.0, m.height / 2.0});
+  const double up_len = glm::length(options.up);
+  m.up = up_len > 0.0 ? options.up / up_len : Vec2{0.0, -1.0};
+
+  // Draw it at its own size scaled so that the longer side has kMeasureCells cells: the
+  // mask's cell is then box units per cell.
+  const double cell = std::max(m.width, m.height) / kMeasureCells;
+  Artwork art;
+  art.name = name;
+  art.svg = m.svg;
+  art.base_dir = base_dir;
+  art.width = m.width;
+  art.height = m.height;
+  std::vector<std::string> warnings;
+  const CoverageMask mask = rasterize_artwork({art}, m.width, m.height, cell, warnings);
+  double ink = 0.0, far2 = 0.0;
+  for (int j = 0; j < mask.height; ++j) {
+    for (int i = 0; i < mask.width; ++i) {
+      const std::uint8_t a =
+          mask.coverage[static_cast<std::size_t>(j) * static_cast<std::size_t>(mask.width) +
+                        static_cast<std::size_t>(i)];
+      if (a == 0) continue;
+      ink += a / 255.0;
+      // The cell's corner farthest from the anchor: every point of the cell is nearer.
+      const double x0 = i * mask.cell, x1 = (i + 1) * mask.cell;
+      const double y0 = j * mask.cell, y1 = (j + 1) * mask.cell;
+      const double dx = std::max(std::abs(x0 - m.anchor.x), std::abs(x1 - m.anchor.x));
+      const double dy = std::max(std::abs(y0 - m.anchor.y), std::abs(y1 - m.anchor.y));
+      far2 = std::max(far2, dx * dx + dy * dy);
+    }
+  }
+  m.radius = std::sqrt(far2);
+  m.coverage = ink * mask.cell * mask.cell / (m.width * m.height);
+  return m;
+}
+
+Motif load_motif(const std::filesystem::path& file, const MotifOptions& options) {
+  const std::string name = file.string();
+  return read_motif(svg::read_svg_text(file), name, file.parent_path(), options);
+}
+
+}  // namespace flourish
