@@ -69,6 +69,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 add_library(flourish_render
   src/render/artwork.cpp
+  src/render/compose.cpp
   src/render/motif.cpp)
 add_library(flourish::render ALIAS flourish_render)
 target_link_libraries(flourish_render PUBLIC flourish_svg PRIVATE PkgConfig::RSVG PkgConfig::CAIRO)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flourish/artwork.hpp"
+#include "flourish/render.hpp"
 #include "flourish/scene.hpp"
 
 namespace flourish {
@@ -52,6 +53,13 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options);
 // open_input, then lay_out_project: what `flourish layout` does.
 SceneLayout lay_out_input(const std::optional<std::filesystem::path>& input,
                           const OpenOptions& options);
+
+// What render() needs to draw a laid-out project: its canvas at its physical size, its
+// artwork, each effective motif loaded (a motif file resolves against the scene's folder —
+// a guide's settings' — then the motif library, and must lie in one of them; an entry with
+// no file draws no element), the curves as the scene shows them, its layers. Throws
+// InputError for a motif file that is missing or bad.
+Drawing drawing_for(const Project& project, const SceneLayout& result);
 
 // A few lines for people on what a file holds: for a scene its canvas, curves, no-draw
 // regions, seeding and imports; for an SVG its size, layers, and the curves, no-draw

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <filesystem>
@@ -145,6 +146,16 @@ struct InputOptions {
   }
 };
 
+// An output never replaces an input of the same run.
+void refuse_input_as_output(const InputOptions& in, const std::string& output) {
+  std::error_code ec;
+  for (const std::string& source : {in.input, in.settings}) {
+    if (!source.empty() && fs::equivalent(source, output, ec)) {
+      throw flourish::InputError(output, "", "is an input of this run; name another output");
+    }
+  }
+}
+
 void add_input_options(CLI::App* sub, InputOptions& o) {
   sub->add_option("--scene", o.settings,
                   "Settings for a guide drawing: a scene file whose canvas, curves and no-draw "
@@ -169,12 +180,7 @@ struct LayoutOptions {
 
 int run_layout(const LayoutOptions& o) {
   const std::optional<fs::path> input = o.in.path();
-  std::error_code ec;
-  for (const std::string& source : {o.in.input, o.in.settings}) {
-    if (!source.empty() && !o.output.empty() && fs::equivalent(source, o.output, ec)) {
-      throw flourish::InputError(o.output, "", "is an input of this run; name another output");
-    }
-  }
+  if (!o.output.empty()) refuse_input_as_output(o.in, o.output);
   flourish::SceneLayout result = flourish::lay_out_input(input, o.in.open());
   for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
   std::string json;
@@ -220,6 +226,100 @@ Command add_check(CLI::App& app) {
           }};
 }
 
+// flourish render [INPUT] -o OUT.pdf|OUT.png [-o ...] [--dpi N] [--show LAYERS] ...
+struct RenderCommandOptions {
+  InputOptions in;
+  std::vector<std::string> outputs;
+  double dpi = 96.0;
+  std::vector<std::string> show;
+};
+
+// --show names layers to show, and with a leading '-' to hide, over the scene's own choice.
+void apply_show(const std::vector<std::string>& names, flourish::LayerSwitches& show) {
+  for (std::string name : names) {
+    const bool on = name.empty() || name[0] != '-';
+    if (!on) name.erase(0, 1);
+    std::replace(name.begin(), name.end(), '_', '-');
+    bool* layer = name == "elements"         ? &show.elements
+                  : name == "curve"          ? &show.curve
+                  : name == "no-draw"        ? &show.no_draw
+                  : name == "proxies"        ? &show.proxies
+                  : name == "normals"        ? &show.normals
+                  : name == "control-points" ? &show.control_points
+                  : name == "grid"           ? &show.grid
+                                             : nullptr;
+    if (!layer) {
+      throw flourish::InputError("--show", "",
+                                 "unknown layer \"" + name +
+                                     "\" (elements, curve, no-draw, proxies, "
+                                     "normals, control-points, grid)");
+    }
+    *layer = on;
+  }
+}
+
+int run_render(const RenderCommandOptions& o) {
+  std::vector<std::pair<std::string, flourish::RenderFormat>> outputs;
+  for (const std::string& out : o.outputs) {
+    std::string ext = fs::path(out).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".pdf") {
+      outputs.emplace_back(out, flourish::RenderFormat::pdf);
+    } else if (ext == ".png") {
+      outputs.emplace_back(out, flourish::RenderFormat::png);
+    } else if (ext == ".svg") {
+      throw flourish::InputError(out, "", "SVG output is not built yet; write .pdf or .png");
+    } else {
+      throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.pdf or .png)");
+    }
+    refuse_input_as_output(o.in, out);
+  }
+  const flourish::OpenOptions open = o.in.open();
+  const flourish::Project project = flourish::open_input(o.in.path(), open);
+  const flourish::SceneLayout result = flourish::lay_out_project(project, open);
+  for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
+  flourish::Drawing drawing = flourish::drawing_for(project, result);
+  apply_show(o.show, drawing.show);
+  // Everything is drawn before anything is written: a failed render leaves every output as
+  // it was.
+  std::vector<std::string> files;
+  for (const auto& [path, format] : outputs) {
+    files.push_back(flourish::render(drawing, format, {.dpi = o.dpi}));
+  }
+  std::string said = flourish::layout_summary(result);
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    write_file_atomically(outputs[i].first, files[i]);
+    said += "wrote " + outputs[i].first + "\n";
+  }
+  print(said);
+  return kExitOk;
+}
+
+Command add_render(CLI::App& app) {
+  auto o = std::make_shared<RenderCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "render",
+      "Lay out a scene or a guide drawing and draw it: PDF at its physical size, PNG at --dpi. "
+      "Several -o share one layout.");
+  sub->add_option("INPUT", o->in.input,
+                  "Scene file (JSON) or guide drawing (SVG); the built-in default scene when "
+                  "omitted");
+  sub->add_option("-o,--output", o->outputs, "Output file, .pdf or .png (repeatable)")
+      ->type_name("FILE")
+      ->required();
+  sub->add_option("--dpi", o->dpi, "PNG pixels per inch (default 96)")
+      ->type_name("N")
+      ->check(CLI::Range(1.0, 10000.0));
+  sub->add_option("--show", o->show,
+                  "Layers to show (elements, curve, no-draw, proxies, normals, control-points, "
+                  "grid); a leading '-' hides one")
+      ->type_name("LAYER,...")
+      ->delimiter(',');
+  add_input_options(sub, o->in);
+  return {sub, [o] { return run_render(*o); }};
+}
+
 int run(const Command& command) {
   try {
     return command.run();
@@ -238,7 +338,7 @@ int main(int argc, char** argv) {
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
   app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands{add_layout(app), add_check(app)};
+  std::vector<Command> commands{add_layout(app), add_render(app), add_check(app)};
 
   try {
     app.parse(argc, argv);

@@ -11,6 +11,7 @@
 
 #include "flourish/error.hpp"
 #include "flourish/guide.hpp"
+#include "flourish/motif.hpp"
 
 namespace flourish {
 namespace fs = std::filesystem;
@@ -280,6 +281,81 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
 
 SceneLayout lay_out_input(const std::optional<fs::path>& input, const OpenOptions& options) {
   return lay_out_project(open_input(input, options), options);
+}
+
+Drawing drawing_for(const Project& project, const SceneLayout& result) {
+  const Scene& s = project.scene;
+  Drawing d;
+  d.width = s.canvas.width;
+  d.height = s.canvas.height;
+  double points_per_unit = 72.0 / s.canvas.dpi;  // px at the canvas's dpi
+  if (s.canvas.unit == CanvasUnit::mm) points_per_unit = 72.0 / 25.4;
+  if (s.canvas.unit == CanvasUnit::in) points_per_unit = 72.0;
+  if (s.canvas.unit == CanvasUnit::pt) points_per_unit = 1.0;
+  d.width_pt = d.width * points_per_unit;
+  d.height_pt = d.height * points_per_unit;
+  d.background = s.canvas.background;
+  d.artworks = project.artworks;
+  d.fit = s.fit == Fit::square ? Drawing::Fit::square : Drawing::Fit::contain;
+  d.layout = &result.layout;
+  d.no_draw = s.no_draw;
+  d.title = project.name;
+  d.show = {.elements = s.show.elements,
+            .curve = s.show.curve,
+            .no_draw = s.show.no_draw,
+            .proxies = s.show.proxies,
+            .normals = s.show.normals,
+            .control_points = s.show.control_points,
+            .grid = s.show.grid};
+  for (const SceneCurve& c : s.curves) {
+    CurveLook look;
+    look.display = c.display == CurveDisplay::hidden   ? CurveLook::Display::hidden
+                   : c.display == CurveDisplay::points ? CurveLook::Display::points
+                                                       : CurveLook::Display::solid;
+    look.width = c.width;
+    look.color = c.color;
+    look.outline = c.outline.show;
+    look.outline_width = c.outline.width;
+    look.outline_color = c.outline.color;
+    look.control_points = c.points;
+    d.curves.push_back(std::move(look));
+  }
+  // Motif files: beside the scene (a guide's settings), then in the motif library.
+  const fs::path scene_dir = project.settings_name.empty() ? project.dir : project.settings_dir;
+  const std::string scene_name =
+      project.settings_name.empty() ? project.name : project.settings_name;
+  const fs::path library = motif_library_dir();
+  for (const MotifEntry& m : result.motifs) {
+    if (m.file.empty()) {
+      d.motifs.emplace_back();
+      continue;
+    }
+    const fs::path file = m.file;
+    std::vector<fs::path> candidates{file.is_absolute() ? file : scene_dir / file};
+    if (file.is_relative()) candidates.push_back(library / file);
+    std::optional<fs::path> found;
+    std::error_code ec;
+    for (const fs::path& c : candidates) {
+      if (fs::is_regular_file(c, ec)) {
+        found = c;
+        break;
+      }
+    }
+    if (!found) {
+      throw InputError(scene_name, "",
+                       "motif file \"" + m.file + "\" not found (looked in " +
+                           (scene_dir.empty() ? fs::path(".") : scene_dir).string() + " and " +
+                           library.string() + ")");
+    }
+    if (!is_within(*found, scene_dir) && !is_within(*found, library)) {
+      throw InputError(scene_name, "",
+                       "motif file " + found->string() +
+                           " is outside the scene's folder and the motif library, which is all "
+                           "flourish reads");
+    }
+    d.motifs.push_back(load_motif(*found));
+  }
+  return d;
 }
 
 std::string describe_input(const fs::path& input, const OpenOptions& options) {

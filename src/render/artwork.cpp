@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "flourish/error.hpp"
+#include "render_detail.hpp"
 
 namespace flourish {
 namespace {
@@ -29,7 +30,9 @@ std::string format_cell(double v) {
   return buf;
 }
 
-void draw(const Artwork& art, cairo_t* cr) {
+}  // namespace
+
+void detail::draw_svg(const Artwork& art, cairo_t* cr) {
   std::unique_ptr<RsvgHandle, GObjectFree> handle(
       rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE));
   // CSS's 96 px an inch, as flourish's reader measures lengths (librsvg's default is 90).
@@ -63,8 +66,6 @@ void draw(const Artwork& art, cairo_t* cr) {
   cairo_restore(cr);
 }
 
-}  // namespace
-
 CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double width, double height,
                                double cell, std::vector<std::string>& warnings) {
   CoverageMask mask;
@@ -97,7 +98,7 @@ CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double widt
   {
     std::unique_ptr<cairo_t, ContextFree> cr(cairo_create(surface.get()));
     cairo_scale(cr.get(), 1.0 / cell, 1.0 / cell);
-    for (const Artwork& art : artworks) draw(art, cr.get());
+    for (const Artwork& art : artworks) detail::draw_svg(art, cr.get());
   }
   cairo_surface_flush(surface.get());
   const unsigned char* data = cairo_image_surface_get_data(surface.get());

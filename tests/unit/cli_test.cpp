@@ -323,4 +323,38 @@ TEST_F(Cli, CheckSaysWhatAFileHolds) {
   EXPECT_EQ(flourish("check").status, 2);  // FILE is required
 }
 
+// render draws every -o from one layout; a bad output name, layer or motif exits 2 and
+// leaves every output as it was.
+TEST_F(Cli, RenderWritesEachOutputOrNone) {
+  write("bud.svg",
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>"
+        "<circle cx='5' cy='5' r='4'/></svg>");
+  fs::path scene =
+      write("s.json", R"({"flourish": 1, "curves": [{"points": [[50, 700], [700, 100]]}],
+    "motifs": {"list": [{"file": "bud.svg", "min": 5, "max": 40}]}})");
+  const fs::path png = dir_ / "out.png", pdf = dir_ / "out.pdf";
+  Result r = flourish("render " + quote(scene.string()) + " -o " + quote(png.string()) + " -o " +
+                      quote(pdf.string()) + " --dpi 48 --show proxies,-curve");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read(png).substr(1, 3), "PNG");
+  EXPECT_EQ(read(pdf).substr(0, 5), "%PDF-");
+  EXPECT_NE(r.out.find("wrote " + png.string()), std::string::npos);
+
+  fs::path kept = write("kept.png", "precious");
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(kept.string()) +
+               " --show nothing");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1u) << r.err;
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o x.svg");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("SVG output is not built yet"), std::string::npos) << r.err;
+  fs::path missing =
+      write("m.json", R"({"flourish": 1, "curves": [{"points": [[50, 700], [700, 100]]}],
+    "motifs": {"list": [{"file": "gone.svg", "min": 5, "max": 40}]}})");
+  r = flourish("render " + quote(missing.string()) + " -o " + quote(kept.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1u) << r.err;
+  EXPECT_EQ(read(kept), "precious");
+}
+
 }  // namespace

@@ -41,6 +41,19 @@ TEST(Examples, EveryExampleLaysOut) {
   EXPECT_GE(guides, 2);
 }
 
+// The garland names its own motifs: every proxy gets one, and it renders.
+TEST(Examples, GarlandRendersItsMotifs) {
+  const std::filesystem::path scene = kExamples / "garland.json";
+  const Project p = open_input(scene, {});
+  const SceneLayout r = lay_out_project(p, {});
+  for (const Proxy& q : r.layout.proxies) EXPECT_TRUE(q.motif.has_value());
+  const Drawing d = drawing_for(p, r);
+  ASSERT_EQ(d.motifs.size(), 3u);
+  for (const auto& m : d.motifs) ASSERT_TRUE(m.has_value());
+  const std::string png = render(d, RenderFormat::png, {.dpi = 48});
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
 // Figure 7.1 D: the name is artwork, so no proxy covers its letters; groups of five left
 // to one right.
 TEST(Examples, ZoeGrowsAroundTheName) {

@@ -1,0 +1,70 @@
+// Composition: a laid-out ornament drawn with Cairo, layer by layer, into PDF or PNG (SVG
+// with Inkscape layers comes next). Layers, bottom to top: background, artwork, elements,
+// curve, no-draw regions, proxies with their centres, normals, control points, a 10 x 10
+// grid. Each distinct motif is drawn once (a Cairo recording surface) and reused by every
+// element that shows it. No Cairo or librsvg type appears here.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flourish/artwork.hpp"
+#include "flourish/layout.hpp"
+#include "flourish/motif.hpp"
+
+namespace flourish {
+
+enum class RenderFormat { pdf, png };
+
+// How a curve is drawn: SCENE.md's display, width, colour and outline.
+struct CurveLook {
+  enum class Display { solid, points, hidden } display = Display::solid;
+  double width = 3.0;
+  std::string color = "#000000";
+  bool outline = false;
+  double outline_width = 2.0;
+  std::string outline_color = "#ff8800";
+  std::vector<Vec2> control_points;
+};
+
+struct LayerSwitches {
+  bool elements = true;
+  bool curve = true;
+  bool no_draw = false;
+  bool proxies = false;
+  bool normals = false;
+  bool control_points = false;
+  bool grid = false;
+};
+
+// Everything a render needs, in canvas units.
+struct Drawing {
+  double width = 0.0;  // the canvas
+  double height = 0.0;
+  double width_pt = 0.0;  // its physical size in points (1/72 in)
+  double height_pt = 0.0;
+  std::string background = "#ffffff";
+  std::vector<Artwork> artworks;
+  // Motif i is what Proxy::motif == i shows; none: the element is not drawn.
+  std::vector<std::optional<Motif>> motifs;
+  enum class Fit { contain, square } fit = Fit::contain;
+  const Layout* layout = nullptr;
+  std::vector<CurveLook> curves;           // one per layout curve
+  std::vector<std::vector<Vec2>> no_draw;  // the scene's no-draw polygons
+  LayerSwitches show;
+  std::string title;  // the PDF's title
+};
+
+struct RenderOptions {
+  double dpi = 96.0;  // PNG pixels per inch, > 0
+};
+
+// The file's bytes. Throws InputError when a motif or artwork cannot be drawn, and
+// std::runtime_error when Cairo cannot make the surface (a PNG too large, memory).
+std::string render(const Drawing& drawing, RenderFormat format, const RenderOptions& options);
+
+// PNG pixels for a drawing at `dpi`: its physical size times the dpi, at least 1 a side.
+std::pair<int, int> png_size(const Drawing& drawing, double dpi);
+
+}  // namespace flourish

@@ -1,0 +1,283 @@
+// The composer: layers drawn in order into one Cairo context, motifs recorded once.
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+
+#include "flourish/error.hpp"
+#include "flourish/render.hpp"
+#include "render_detail.hpp"
+
+namespace flourish {
+namespace {
+
+struct SurfaceFree {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextFree {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceFree>;
+using Context = std::unique_ptr<cairo_t, ContextFree>;
+
+struct Rgb {
+  double r = 0, g = 0, b = 0;
+};
+
+// "#rrggbb" (the scene's colours are validated so); black otherwise.
+Rgb rgb(const std::string& hex) {
+  if (hex.size() != 7 || hex[0] != '#') return {};
+  auto byte = [&](std::size_t i) { return std::stoi(hex.substr(i, 2), nullptr, 16) / 255.0; };
+  try {
+    return {byte(1), byte(3), byte(5)};
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+void set_colour(cairo_t* cr, const std::string& hex, double alpha = 1.0) {
+  const Rgb c = rgb(hex);
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// One recording per motif, bounded by its box, so that every element showing it paints the
+// same surface (PDF then holds it once, as a form).
+std::vector<Surface> record_motifs(const Drawing& d) {
+  std::vector<Surface> out;
+  for (const std::optional<Motif>& m : d.motifs) {
+    if (!m) {
+      out.emplace_back();
+      continue;
+    }
+    const cairo_rectangle_t box{0.0, 0.0, m->width, m->height};
+    Surface rec(cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &box));
+    Context cr(cairo_create(rec.get()));
+    Artwork art;
+    art.name = m->name;
+    art.svg = m->svg;
+    art.base_dir = m->base_dir;
+    art.width = m->width;
+    art.height = m->height;
+    detail::draw_svg(art, cr.get());
+    out.push_back(std::move(rec));
+  }
+  return out;
+}
+
+// Hairlines for the overlays: a thousandth of the canvas diagonal.
+double hairline(const Drawing& d) { return std::hypot(d.width, d.height) / 1000.0; }
+
+void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& motifs) {
+  for (const Proxy& p : d.layout->proxies) {
+    if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) continue;
+    const Motif& m = *d.motifs[*p.motif];
+    cairo_save(cr);
+    cairo_translate(cr, p.center.x, p.center.y);
+    // The layout's angle turns an upright motif (up the page) to its place; a motif whose
+    // up is elsewhere turns first to stand upright.
+    const double own = std::atan2(m.up.x, -m.up.y);
+    cairo_rotate(cr, p.angle * std::numbers::pi / 180.0 - own);
+    if (p.flip) cairo_scale(cr, -1.0, 1.0);
+    if (d.fit == Drawing::Fit::contain) {
+      if (m.radius <= 0.0) {
+        cairo_restore(cr);
+        continue;  // no ink: nothing to fit
+      }
+      const double s = p.radius / m.radius;
+      cairo_scale(cr, s, s);
+    } else {
+      cairo_scale(cr, 2.0 * p.radius / m.width, 2.0 * p.radius / m.height);
+    }
+    cairo_translate(cr, -m.anchor.x, -m.anchor.y);
+    cairo_set_source_surface(cr, motifs[*p.motif].get(), 0.0, 0.0);
+    cairo_paint(cr);
+    cairo_restore(cr);
+  }
+}
+
+void polyline_path(cairo_t* cr, const std::vector<Vec2>& pts) {
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (i == 0) {
+      cairo_move_to(cr, pts[i].x, pts[i].y);
+    } else {
+      cairo_line_to(cr, pts[i].x, pts[i].y);
+    }
+  }
+}
+
+void draw_curves(const Drawing& d, cairo_t* cr) {
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t i = 0; i < d.curves.size() && i < d.layout->sampled.size(); ++i) {
+    const CurveLook& look = d.curves[i];
+    const SampledCurve& s = d.layout->sampled[i];
+    if (look.display == CurveLook::Display::hidden) continue;
+    if (look.display == CurveLook::Display::points) {
+      set_colour(cr, look.color);
+      for (Vec2 v : s.points) {
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, v.x, v.y, std::max(look.width, hairline(d)) / 2.0, 0.0,
+                  2.0 * std::numbers::pi);
+      }
+      cairo_fill(cr);
+      continue;
+    }
+    if (look.outline) {
+      polyline_path(cr, s.polyline);
+      set_colour(cr, look.outline_color);
+      cairo_set_line_width(cr, look.width + 2.0 * look.outline_width);
+      cairo_stroke(cr);
+    }
+    if (look.width > 0.0) {
+      polyline_path(cr, s.polyline);
+      set_colour(cr, look.color);
+      cairo_set_line_width(cr, look.width);
+      cairo_stroke(cr);
+    }
+  }
+}
+
+void draw_no_draw(const Drawing& d, cairo_t* cr) {
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  for (const auto& poly : d.no_draw) {
+    polyline_path(cr, poly);
+    cairo_close_path(cr);
+    cairo_set_source_rgba(cr, 1.0, 0.0, 0.0, 0.35);
+    cairo_fill(cr);
+  }
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+}
+
+void draw_proxies(const Drawing& d, cairo_t* cr) {
+  const double w = hairline(d);
+  cairo_set_line_width(cr, w);
+  for (const Proxy& p : d.layout->proxies) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.center.x, p.center.y, p.radius, 0.0, 2.0 * std::numbers::pi);
+  }
+  cairo_set_source_rgba(cr, 0.0, 0.55, 0.25, 0.9);
+  cairo_stroke(cr);
+  for (const Proxy& p : d.layout->proxies) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.center.x, p.center.y, 1.5 * w, 0.0, 2.0 * std::numbers::pi);
+  }
+  cairo_fill(cr);
+}
+
+void draw_normals(const Drawing& d, cairo_t* cr) {
+  cairo_set_line_width(cr, hairline(d));
+  for (const Proxy& p : d.layout->proxies) {
+    if (!p.foot) continue;
+    cairo_move_to(cr, p.foot->x, p.foot->y);
+    cairo_line_to(cr, p.center.x, p.center.y);
+  }
+  cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.9);
+  cairo_stroke(cr);
+}
+
+void draw_control_points(const Drawing& d, cairo_t* cr) {
+  const double h = 3.0 * hairline(d);
+  for (const CurveLook& c : d.curves) {
+    for (Vec2 v : c.control_points) cairo_rectangle(cr, v.x - h, v.y - h, 2.0 * h, 2.0 * h);
+  }
+  cairo_set_source_rgba(cr, 0.85, 0.1, 0.6, 1.0);
+  cairo_fill(cr);
+}
+
+void draw_grid(const Drawing& d, cairo_t* cr) {
+  cairo_set_line_width(cr, hairline(d));
+  for (int k = 1; k < 10; ++k) {
+    cairo_move_to(cr, d.width * k / 10.0, 0.0);
+    cairo_line_to(cr, d.width * k / 10.0, d.height);
+    cairo_move_to(cr, 0.0, d.height * k / 10.0);
+    cairo_line_to(cr, d.width, d.height * k / 10.0);
+  }
+  cairo_set_source_rgba(cr, 0.5, 0.5, 0.5, 0.6);
+  cairo_stroke(cr);
+}
+
+void draw(const Drawing& d, cairo_t* cr) {
+  const std::vector<Surface> motifs = record_motifs(d);
+  // Nothing outside the canvas.
+  cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
+  cairo_clip(cr);
+  set_colour(cr, d.background);
+  cairo_paint(cr);
+  for (const Artwork& art : d.artworks) detail::draw_svg(art, cr);
+  if (!d.layout) return;
+  if (d.show.elements) draw_elements(d, cr, motifs);
+  if (d.show.curve) draw_curves(d, cr);
+  if (d.show.no_draw) draw_no_draw(d, cr);
+  if (d.show.proxies) draw_proxies(d, cr);
+  if (d.show.normals) draw_normals(d, cr);
+  if (d.show.control_points) draw_control_points(d, cr);
+  if (d.show.grid) draw_grid(d, cr);
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("drawing failed: ") +
+                             cairo_status_to_string(cairo_status(cr)));
+  }
+}
+
+}  // namespace
+
+std::pair<int, int> png_size(const Drawing& d, double dpi) {
+  auto px = [&](double pt) { return std::max(1, static_cast<int>(std::lround(pt / 72.0 * dpi))); };
+  return {px(d.width_pt), px(d.height_pt)};
+}
+
+std::string render(const Drawing& d, RenderFormat format, const RenderOptions& options) {
+  std::string out;
+  if (format == RenderFormat::png) {
+    const auto [w, h] = png_size(d, options.dpi);
+    if (static_cast<double>(w) * h > 400e6 || w > 32767 || h > 32767) {
+      throw std::runtime_error("a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
+                               " pixels is too large (at most 32767 a side, 400 million in all); "
+                               "lower --dpi");
+    }
+    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
+    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+      throw std::runtime_error("cannot make a " + std::to_string(w) + " x " + std::to_string(h) +
+                               " image");
+    }
+    {
+      Context cr(cairo_create(surface.get()));
+      cairo_scale(cr.get(), w / d.width, h / d.height);
+      draw(d, cr.get());
+    }
+    if (cairo_surface_write_to_png_stream(surface.get(), append_to_string, &out) !=
+        CAIRO_STATUS_SUCCESS) {
+      throw std::runtime_error("cannot encode the PNG");
+    }
+    return out;
+  }
+  Surface surface(
+      cairo_pdf_surface_create_for_stream(append_to_string, &out, d.width_pt, d.height_pt));
+  // Metadata fixed so that the same scene gives the same bytes.
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, d.title.c_str());
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "flourish");
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
+                                 "2007-06-01T00:00:00Z");
+  {
+    Context cr(cairo_create(surface.get()));
+    cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);
+    draw(d, cr.get());
+  }
+  cairo_surface_finish(surface.get());
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("cannot write the PDF: ") +
+                             cairo_status_to_string(cairo_surface_status(surface.get())));
+  }
+  return out;
+}
+
+}  // namespace flourish

@@ -1,0 +1,140 @@
+// Composition into PDF and PNG: physical size, pixels per inch, layers, motif reuse and
+// reproducible bytes.
+#include "flourish/render.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <regex>
+
+#include "flourish/error.hpp"
+#include "flourish/project.hpp"
+#include "temp_dir.hpp"
+
+namespace flourish {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+constexpr const char* kBud = R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
+  <circle cx="50" cy="50" r="44" fill="#a33b4c"/><circle cx="50" cy="50" r="18" fill="#f2c14e"/></svg>)";
+
+// A scene of one curve and one motif (the bud) in `dir`, with the canvas given.
+fs::path write_scene(const TempDir& dir, const std::string& canvas, const std::string& extra = "") {
+  dir.write("bud.svg", kBud);
+  return dir.write("scene.json", R"({"flourish": 1, "canvas": )" + canvas + R"(,
+    "curves": [{"points": [[20, 80], [100, 30], [180, 70]], "width": 2}],
+    "seeding": {"sample_distance": 8}, "radius": {"min": 3, "max": 12},
+    "motifs": {"list": [{"file": "bud.svg", "min": 3, "max": 12}]})" +
+                                     extra + "}");
+}
+
+struct Rendered {
+  Project project;
+  SceneLayout result;
+  Drawing drawing;
+};
+
+Rendered prepare(const fs::path& scene) {
+  Rendered r{open_input(scene, {}), {}, {}};
+  r.result = lay_out_project(r.project, {});
+  r.drawing = drawing_for(r.project, r.result);
+  return r;
+}
+
+std::pair<int, int> png_header_size(const std::string& png) {
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  return {be32(16), be32(20)};
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Render, PdfPageIsTheCanvasPhysicalSize) {
+  TempDir dir;
+  Rendered r = prepare(write_scene(dir, R"({"width": 200, "height": 100, "unit": "mm"})"));
+  const std::string pdf = render(r.drawing, RenderFormat::pdf, {});
+  std::smatch box;
+  ASSERT_TRUE(
+      std::regex_search(pdf, box, std::regex(R"(/MediaBox \[\s*0 0 ([0-9.]+) ([0-9.]+)\s*\])")));
+  EXPECT_NEAR(std::stod(box[1]), 200 / 25.4 * 72, 0.01);
+  EXPECT_NEAR(std::stod(box[2]), 100 / 25.4 * 72, 0.01);
+  EXPECT_NE(pdf.find("flourish"), std::string::npos);  // the creator
+  // Vector all through: the motif is a form, drawn once and reused; no raster image.
+  EXPECT_GT(r.result.layout.proxies.size(), 20u);
+  EXPECT_EQ(count(pdf, "/Subtype /Image"), 0u);
+  EXPECT_LE(count(pdf, "/Subtype /Form"), 3u);
+  // The same scene gives the same bytes.
+  EXPECT_EQ(render(r.drawing, RenderFormat::pdf, {}), pdf);
+}
+
+TEST(Render, PngHasTheCanvasSizeAtTheDpi) {
+  TempDir dir;
+  Rendered r = prepare(write_scene(dir, R"({"width": 200, "height": 100})"));  // px at 96 dpi
+  EXPECT_EQ(png_header_size(render(r.drawing, RenderFormat::png, {})), std::make_pair(200, 100));
+  EXPECT_EQ(png_header_size(render(r.drawing, RenderFormat::png, {.dpi = 192})),
+            std::make_pair(400, 200));
+  Drawing inches = r.drawing;  // 2 x 1 inches
+  inches.width_pt = 144;
+  inches.height_pt = 72;
+  EXPECT_EQ(png_size(inches, 300), std::make_pair(600, 300));
+}
+
+// Layers draw what they say: the elements layer holds the motif's colour and nothing else
+// does; proxies, grid and no-draw add their own marks.
+TEST(Render, LayersAppearAndDisappear) {
+  TempDir dir;
+  Rendered r =
+      prepare(write_scene(dir, R"({"width": 200, "height": 100})",
+                          R"(, "no_draw": [{"polygon": [[150, 5], [195, 5], [195, 25]]}])"));
+  auto pixels = [&](const Drawing& d) {
+    const std::string png = render(d, RenderFormat::png, {});
+    return png;  // compared as encoded bytes: equal images encode equally
+  };
+  const std::string base = pixels(r.drawing);
+  Drawing no_elements = r.drawing;
+  no_elements.show.elements = false;
+  Drawing proxies = r.drawing;
+  proxies.show.proxies = true;
+  Drawing grid = r.drawing;
+  grid.show.grid = true;
+  Drawing no_draw = r.drawing;
+  no_draw.show.no_draw = true;
+  EXPECT_NE(pixels(no_elements), base);
+  EXPECT_NE(pixels(proxies), base);
+  EXPECT_NE(pixels(grid), base);
+  EXPECT_NE(pixels(no_draw), base);
+  Drawing nothing = r.drawing;
+  nothing.show = {.elements = false, .curve = false};
+  Drawing blank = nothing;
+  blank.layout = nullptr;
+  EXPECT_EQ(pixels(nothing), pixels(blank));  // nothing shown but the background
+}
+
+TEST(Render, MissingMotifFileIsAnInputError) {
+  TempDir dir;
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1,
+    "curves": [{"points": [[20, 80], [700, 500]]}],
+    "motifs": {"list": [{"file": "nowhere.svg", "min": 5, "max": 40}]}})");
+  const Project p = open_input(scene, {});
+  const SceneLayout l = lay_out_project(p, {});
+  try {
+    drawing_for(p, l);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), scene.string());
+    EXPECT_NE(e.reason().find("nowhere.svg"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace flourish
