@@ -58,6 +58,7 @@ add_library(flourish_svg
   src/svg/geometry.cpp
   src/svg/reader.cpp
   src/svg/guide.cpp
+  src/svg/layers.cpp
   src/svg/svg_xml.cpp)
 add_library(flourish::svg ALIAS flourish_svg)
 target_link_libraries(flourish_svg PUBLIC flourish_core PRIVATE pugixml::pugixml)

@@ -1,5 +1,8 @@
-// Composition: a laid-out ornament drawn with Cairo, layer by layer, into PDF or PNG (SVG
-// with Inkscape layers comes next). Layers, bottom to top: background, artwork, elements,
+// Composition: a laid-out ornament drawn with Cairo, layer by layer, into SVG, PDF or PNG.
+// In SVG each layer is an Inkscape layer (<g inkscape:groupmode="layer"
+// inkscape:label="elements">), the ones not shown present with display:none, so the file
+// opened in Inkscape is the thesis's buffer window; PDF and PNG hold the shown layers.
+// Layers, bottom to top: background, artwork, elements,
 // curve, no-draw regions, proxies with their centres, normals, control points, a 10 x 10
 // grid. Each distinct motif is drawn once (a Cairo recording surface) and reused by every
 // element that shows it. No Cairo or librsvg type appears here.
@@ -15,7 +18,7 @@
 
 namespace flourish {
 
-enum class RenderFormat { pdf, png };
+enum class RenderFormat { svg, pdf, png };
 
 // How a curve is drawn: SCENE.md's display, width, colour and outline.
 struct CurveLook {

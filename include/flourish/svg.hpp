@@ -149,6 +149,19 @@ Document load_svg(const std::filesystem::path& path, const ReadOptions& options 
 // The text of an SVG file, read under the same limits.
 std::string read_svg_text(const std::filesystem::path& path);
 
+// One layer of a composed drawing: an SVG document (as Cairo writes them) to become a layer.
+struct LayerDocument {
+  std::string label;
+  bool visible = true;
+  std::string svg;
+};
+
+// One SVG of the layers in order: the first document's size and viewBox; each document's
+// drawing in a <g inkscape:groupmode="layer" inkscape:label="..."> (style="display:none"
+// when not visible); their defs merged, every id given its layer's prefix so none collide.
+// `title` becomes the document's <title>.
+std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title);
+
 // The document as pugixml writes it back: well-formed, without its DOCTYPE (so that no
 // entity is ever declared, let alone expanded, when librsvg reads it). Throws InputError
 // for malformed XML.

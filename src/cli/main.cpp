@@ -269,9 +269,10 @@ int run_render(const RenderCommandOptions& o) {
     } else if (ext == ".png") {
       outputs.emplace_back(out, flourish::RenderFormat::png);
     } else if (ext == ".svg") {
-      throw flourish::InputError(out, "", "SVG output is not built yet; write .pdf or .png");
+      outputs.emplace_back(out, flourish::RenderFormat::svg);
     } else {
-      throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.pdf or .png)");
+      throw flourish::InputError(out, "",
+                                 "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
     }
     refuse_input_as_output(o.in, out);
   }
@@ -300,12 +301,12 @@ Command add_render(CLI::App& app) {
   auto o = std::make_shared<RenderCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "render",
-      "Lay out a scene or a guide drawing and draw it: PDF at its physical size, PNG at --dpi. "
-      "Several -o share one layout.");
+      "Lay out a scene or a guide drawing and draw it: SVG (Inkscape layers) and PDF at its "
+      "physical size, PNG at --dpi. Several -o share one layout.");
   sub->add_option("INPUT", o->in.input,
                   "Scene file (JSON) or guide drawing (SVG); the built-in default scene when "
                   "omitted");
-  sub->add_option("-o,--output", o->outputs, "Output file, .pdf or .png (repeatable)")
+  sub->add_option("-o,--output", o->outputs, "Output file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE")
       ->required();
   sub->add_option("--dpi", o->dpi, "PNG pixels per inch (default 96)")

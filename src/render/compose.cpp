@@ -1,5 +1,6 @@
 // The composer: layers drawn in order into one Cairo context, motifs recorded once.
 #include <cairo-pdf.h>
+#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "flourish/error.hpp"
 #include "flourish/render.hpp"
+#include "flourish/svg.hpp"
 #include "render_detail.hpp"
 
 namespace flourish {
@@ -206,26 +208,153 @@ void draw_grid(const Drawing& d, cairo_t* cr) {
   cairo_stroke(cr);
 }
 
-void draw(const Drawing& d, cairo_t* cr) {
-  const std::vector<Surface> motifs = record_motifs(d);
-  // Nothing outside the canvas.
-  cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
-  cairo_clip(cr);
-  set_colour(cr, d.background);
-  cairo_paint(cr);
-  for (const Artwork& art : d.artworks) detail::draw_svg(art, cr);
+// The layers, bottom to top, with their labels in SVG output.
+enum class LayerId {
+  background,
+  artwork,
+  elements,
+  curve,
+  no_draw,
+  proxies,
+  normals,
+  control_points,
+  grid
+};
+constexpr LayerId kLayers[] = {LayerId::background, LayerId::artwork,        LayerId::elements,
+                               LayerId::curve,      LayerId::no_draw,        LayerId::proxies,
+                               LayerId::normals,    LayerId::control_points, LayerId::grid};
+
+const char* label(LayerId id) {
+  switch (id) {
+    case LayerId::background:
+      return "background";
+    case LayerId::artwork:
+      return "artwork";
+    case LayerId::elements:
+      return "elements";
+    case LayerId::curve:
+      return "curve";
+    case LayerId::no_draw:
+      return "no-draw";
+    case LayerId::proxies:
+      return "proxies";
+    case LayerId::normals:
+      return "normals";
+    case LayerId::control_points:
+      return "control points";
+    case LayerId::grid:
+      return "grid";
+  }
+  return "";
+}
+
+bool shown(const Drawing& d, LayerId id) {
+  switch (id) {
+    case LayerId::background:
+    case LayerId::artwork:
+      return true;
+    case LayerId::elements:
+      return d.show.elements;
+    case LayerId::curve:
+      return d.show.curve;
+    case LayerId::no_draw:
+      return d.show.no_draw;
+    case LayerId::proxies:
+      return d.show.proxies;
+    case LayerId::normals:
+      return d.show.normals;
+    case LayerId::control_points:
+      return d.show.control_points;
+    case LayerId::grid:
+      return d.show.grid;
+  }
+  return false;
+}
+
+void draw_layer(const Drawing& d, LayerId id, cairo_t* cr, const std::vector<Surface>& motifs) {
+  if (id == LayerId::background) {
+    set_colour(cr, d.background);
+    cairo_paint(cr);
+    return;
+  }
+  if (id == LayerId::artwork) {
+    for (const Artwork& art : d.artworks) detail::draw_svg(art, cr);
+    return;
+  }
   if (!d.layout) return;
-  if (d.show.elements) draw_elements(d, cr, motifs);
-  if (d.show.curve) draw_curves(d, cr);
-  if (d.show.no_draw) draw_no_draw(d, cr);
-  if (d.show.proxies) draw_proxies(d, cr);
-  if (d.show.normals) draw_normals(d, cr);
-  if (d.show.control_points) draw_control_points(d, cr);
-  if (d.show.grid) draw_grid(d, cr);
+  switch (id) {
+    case LayerId::elements:
+      draw_elements(d, cr, motifs);
+      break;
+    case LayerId::curve:
+      draw_curves(d, cr);
+      break;
+    case LayerId::no_draw:
+      draw_no_draw(d, cr);
+      break;
+    case LayerId::proxies:
+      draw_proxies(d, cr);
+      break;
+    case LayerId::normals:
+      draw_normals(d, cr);
+      break;
+    case LayerId::control_points:
+      draw_control_points(d, cr);
+      break;
+    case LayerId::grid:
+      draw_grid(d, cr);
+      break;
+    default:
+      break;
+  }
+}
+
+void check(cairo_t* cr) {
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(std::string("drawing failed: ") +
                              cairo_status_to_string(cairo_status(cr)));
   }
+}
+
+// The visible layers, in order, nothing outside the canvas.
+void draw(const Drawing& d, cairo_t* cr) {
+  const std::vector<Surface> motifs = record_motifs(d);
+  cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
+  cairo_clip(cr);
+  for (LayerId id : kLayers) {
+    if (shown(d, id)) draw_layer(d, id, cr, motifs);
+  }
+  check(cr);
+}
+
+// Each layer, shown or not, drawn alone into an SVG document by Cairo, then the documents
+// made one with a layer group each (svg::merge_layers).
+std::string render_svg(const Drawing& d) {
+  const std::vector<Surface> motifs = record_motifs(d);
+  std::vector<svg::LayerDocument> layers;
+  for (LayerId id : kLayers) {
+    std::string text;
+    {
+      Surface surface(
+          cairo_svg_surface_create_for_stream(append_to_string, &text, d.width_pt, d.height_pt));
+      cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+      {
+        Context cr(cairo_create(surface.get()));
+        cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);
+        cairo_rectangle(cr.get(), 0.0, 0.0, d.width, d.height);
+        cairo_clip(cr.get());
+        draw_layer(d, id, cr.get(), motifs);
+        check(cr.get());
+      }
+      cairo_surface_finish(surface.get());
+      if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+        throw std::runtime_error(std::string("cannot write the SVG: ") +
+                                 cairo_status_to_string(cairo_surface_status(surface.get())));
+      }
+    }
+    layers.push_back({label(id), shown(d, id), std::move(text)});
+  }
+  return svg::merge_layers(layers, d.title);
 }
 
 }  // namespace
@@ -236,6 +365,7 @@ std::pair<int, int> png_size(const Drawing& d, double dpi) {
 }
 
 std::string render(const Drawing& d, RenderFormat format, const RenderOptions& options) {
+  if (format == RenderFormat::svg) return render_svg(d);
   std::string out;
   if (format == RenderFormat::png) {
     const auto [w, h] = png_size(d, options.dpi);

@@ -332,12 +332,14 @@ TEST_F(Cli, RenderWritesEachOutputOrNone) {
   fs::path scene =
       write("s.json", R"({"flourish": 1, "curves": [{"points": [[50, 700], [700, 100]]}],
     "motifs": {"list": [{"file": "bud.svg", "min": 5, "max": 40}]}})");
-  const fs::path png = dir_ / "out.png", pdf = dir_ / "out.pdf";
+  const fs::path png = dir_ / "out.png", pdf = dir_ / "out.pdf", svg = dir_ / "out.svg";
   Result r = flourish("render " + quote(scene.string()) + " -o " + quote(png.string()) + " -o " +
-                      quote(pdf.string()) + " --dpi 48 --show proxies,-curve");
+                      quote(pdf.string()) + " -o " + quote(svg.string()) +
+                      " --dpi 48 --show proxies,-curve");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read(png).substr(1, 3), "PNG");
   EXPECT_EQ(read(pdf).substr(0, 5), "%PDF-");
+  EXPECT_NE(read(svg).find("inkscape:label=\"proxies\""), std::string::npos);
   EXPECT_NE(r.out.find("wrote " + png.string()), std::string::npos);
 
   fs::path kept = write("kept.png", "precious");
@@ -345,9 +347,9 @@ TEST_F(Cli, RenderWritesEachOutputOrNone) {
                " --show nothing");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(line_count(r.err), 1u) << r.err;
-  r = flourish("render " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o x.svg");
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o x.bmp");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("SVG output is not built yet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown output type \".bmp\""), std::string::npos) << r.err;
   fs::path missing =
       write("m.json", R"({"flourish": 1, "curves": [{"points": [[50, 700], [700, 100]]}],
     "motifs": {"list": [{"file": "gone.svg", "min": 5, "max": 40}]}})");

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <regex>
+#include <set>
 
 #include "flourish/error.hpp"
 #include "flourish/project.hpp"
@@ -118,6 +119,37 @@ TEST(Render, LayersAppearAndDisappear) {
   Drawing blank = nothing;
   blank.layout = nullptr;
   EXPECT_EQ(pixels(nothing), pixels(blank));  // nothing shown but the background
+}
+
+// SVG: every layer present as an Inkscape layer with its label, the hidden ones with
+// display:none; vector only; ids unique across layers; each motif defined once and used
+// by every element.
+TEST(Render, SvgHoldsEveryLayerAsAnInkscapeLayer) {
+  TempDir dir;
+  Rendered r = prepare(write_scene(dir, R"({"width": 200, "height": 100, "unit": "mm"})"));
+  r.drawing.show.proxies = true;
+  const std::string svg = render(r.drawing, RenderFormat::svg, {});
+  EXPECT_NE(svg.find("width=\"566.929"), std::string::npos) << svg.substr(0, 400);
+  for (const char* label : {"background", "artwork", "elements", "curve", "no-draw", "proxies",
+                            "normals", "control points", "grid"}) {
+    const std::string tag = std::string("inkscape:label=\"") + label + "\"";
+    const std::size_t at = svg.find(tag);
+    ASSERT_NE(at, std::string::npos) << label;
+    const bool hidden = svg.compare(at + tag.size(), 21, " style=\"display:none\"") == 0;
+    const bool want_hidden = std::string(label) == "no-draw" || std::string(label) == "normals" ||
+                             std::string(label) == "control points" || std::string(label) == "grid";
+    EXPECT_EQ(hidden, want_hidden) << label;
+  }
+  EXPECT_EQ(count(svg, "inkscape:groupmode=\"layer\""), 9u);
+  EXPECT_EQ(count(svg, "<image"), 0u);
+  std::set<std::string> ids;
+  const std::regex id_re(R"re( id="([^"]+)")re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id_re); it != std::sregex_iterator();
+       ++it) {
+    EXPECT_TRUE(ids.insert((*it)[1]).second) << "duplicate id " << (*it)[1];
+  }
+  EXPECT_GE(count(svg, "<use"), r.result.layout.proxies.size());
+  EXPECT_EQ(render(r.drawing, RenderFormat::svg, {}), svg);  // reproducible
 }
 
 TEST(Render, MissingMotifFileIsAnInputError) {

@@ -1,0 +1,128 @@
+// Layer documents (one SVG per layer, as Cairo writes them) merged into one SVG with an
+// Inkscape layer each.
+#include <cctype>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "flourish/svg.hpp"
+#include "svg_xml.hpp"
+
+namespace flourish::svg {
+namespace {
+
+using Names = std::map<std::string, std::string>;  // old id -> new id
+
+// `value` with each reference to an id of `names` ("#id" as a whole href, "url(#id)"
+// anywhere) renamed.
+std::string renamed_references(std::string_view value, bool href, const Names& names) {
+  if (href) {
+    if (value.starts_with("#")) {
+      if (const auto it = names.find(std::string(value.substr(1))); it != names.end()) {
+        return "#" + it->second;
+      }
+    }
+    return std::string(value);
+  }
+  std::string out;
+  std::size_t i = 0;
+  while (i < value.size()) {
+    const std::size_t at = value.find("url(#", i);
+    if (at == std::string_view::npos) break;
+    const std::size_t close = value.find(')', at);
+    if (close == std::string_view::npos) break;
+    const std::string id(value.substr(at + 5, close - at - 5));
+    out.append(value.substr(i, at + 5 - i));
+    const auto it = names.find(id);
+    out += it != names.end() ? it->second : id;
+    i = close;
+  }
+  out.append(value.substr(i));
+  return out;
+}
+
+// New names for the ids of a layer's document, in document order: the layer's prefix, the
+// id's letters, a counter. Cairo numbers its ids across a whole process; these depend on
+// the document alone, so the same drawing gives the same bytes.
+void name_ids(const pugi::xml_node& node, const std::string& prefix, Names& names) {
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    if (const pugi::xml_attribute id = c.attribute("id")) {
+      std::string base = id.value();
+      while (!base.empty() &&
+             (std::isdigit(static_cast<unsigned char>(base.back())) || base.back() == '-')) {
+        base.pop_back();
+      }
+      names.emplace(id.value(), prefix + base + std::to_string(names.size() + 1));
+    }
+    name_ids(c, prefix, names);
+  }
+}
+
+void rename(pugi::xml_node node, const Names& names) {
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    for (pugi::xml_attribute a : c.attributes()) {
+      const std::string_view name = a.name();
+      if (name == "id") {
+        if (const auto it = names.find(a.value()); it != names.end())
+          a.set_value(it->second.c_str());
+      } else {
+        const bool href = name == "href" || name.ends_with(":href");
+        const std::string v = renamed_references(a.value(), href, names);
+        if (v != a.value()) a.set_value(v.c_str());
+      }
+    }
+    rename(c, names);
+  }
+}
+
+std::string layer_id(const std::string& label) {
+  std::string id = "layer-";
+  for (char c : label) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return id;
+}
+
+}  // namespace
+
+std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title) {
+  pugi::xml_document out;
+  pugi::xml_node root = out.append_child("svg");
+  root.append_attribute("xmlns") = xml::kSvgNs;
+  root.append_attribute("xmlns:xlink") = xml::kXlinkNs;
+  root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
+  root.append_attribute("version") = "1.1";
+  if (!title.empty()) root.append_child("title").text() = title.c_str();
+  pugi::xml_node defs = root.append_child("defs");
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const LayerDocument& layer = layers[k];
+    xml::Parsed parsed = xml::parse(layer.svg, "layer " + layer.label);
+    const pugi::xml_node doc = parsed.doc.document_element();
+    if (k == 0) {
+      for (const char* a : {"width", "height", "viewBox"}) {
+        if (const pugi::xml_attribute v = doc.attribute(a)) root.append_attribute(a) = v.value();
+      }
+    }
+    Names names;
+    name_ids(doc, "l" + std::to_string(k) + "-", names);
+    rename(doc, names);
+    pugi::xml_node group = root.append_child("g");
+    group.append_attribute("id") = layer_id(layer.label).c_str();
+    group.append_attribute("inkscape:groupmode") = "layer";
+    group.append_attribute("inkscape:label") = layer.label.c_str();
+    if (!layer.visible) group.append_attribute("style") = "display:none";
+    for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
+      if (c.type() != pugi::node_element) continue;
+      if (xml::local_name(c) == "defs") {
+        for (pugi::xml_node d = c.first_child(); d; d = d.next_sibling()) defs.append_copy(d);
+      } else {
+        group.append_copy(c);
+      }
+    }
+  }
+  std::ostringstream text;
+  out.save(text, "", pugi::format_raw);
+  return text.str();
+}
+
+}  // namespace flourish::svg
