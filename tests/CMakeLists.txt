@@ -28,6 +28,10 @@ foreach(source ${FLOURISH_UNIT_TESTS})
   add_dependencies(${name} flourish)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+# The render test reads its outputs back with Cairo and librsvg, as a viewer would.
+if(TARGET render_test)
+  target_link_libraries(render_test PRIVATE PkgConfig::CAIRO PkgConfig::RSVG)
+endif()
 
 if(FLOURISH_BUILD_BENCH)
   find_package(benchmark QUIET)

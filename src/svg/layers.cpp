@@ -104,7 +104,10 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
       }
     }
     Names names;
-    name_ids(doc, "l" + std::to_string(k) + "-", names);
+    std::string prefix = "l";  // (appended in steps: GCC 12 warns falsely on "l" + ... + "-")
+    prefix += std::to_string(k);
+    prefix += '-';
+    name_ids(doc, prefix, names);
     rename(doc, names);
     pugi::xml_node group = root.append_child("g");
     group.append_attribute("id") = layer_id(layer.label).c_str();

@@ -2,9 +2,12 @@
 // reproducible bytes.
 #include "flourish/render.hpp"
 
+#include <cairo.h>
 #include <gtest/gtest.h>
+#include <librsvg/rsvg.h>
 
 #include <cstdio>
+#include <cstring>
 #include <regex>
 #include <set>
 
@@ -150,6 +153,78 @@ TEST(Render, SvgHoldsEveryLayerAsAnInkscapeLayer) {
   }
   EXPECT_GE(count(svg, "<use"), r.result.layout.proxies.size());
   EXPECT_EQ(render(r.drawing, RenderFormat::svg, {}), svg);  // reproducible
+}
+
+// Pixels of an ARGB32 surface (premultiplied, native order), read row by row.
+std::vector<std::uint32_t> pixels_of(cairo_surface_t* s) {
+  cairo_surface_flush(s);
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  std::vector<std::uint32_t> out;
+  for (int j = 0; j < h; ++j) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + j * stride);
+    out.insert(out.end(), row, row + w);
+  }
+  return out;
+}
+
+struct PngReader {
+  const std::string& bytes;
+  std::size_t at = 0;
+  static cairo_status_t read(void* closure, unsigned char* data, unsigned int length) {
+    auto* r = static_cast<PngReader*>(closure);
+    if (r->at + length > r->bytes.size()) return CAIRO_STATUS_READ_ERROR;
+    std::memcpy(data, r->bytes.data() + r->at, length);
+    r->at += length;
+    return CAIRO_STATUS_SUCCESS;
+  }
+};
+
+// The SVG output, drawn back by librsvg at the PNG's size, matches the PNG output: the
+// same picture to within antialiasing.
+TEST(Render, SvgDrawnBackMatchesThePng) {
+  TempDir dir;
+  Rendered r =
+      prepare(write_scene(dir, R"({"width": 200, "height": 100, "background": "#fbf7ee"})",
+                          R"(, "no_draw": [{"polygon": [[150, 5], [195, 5], [195, 25]]}])"));
+  r.drawing.show.proxies = true;
+  r.drawing.show.no_draw = true;
+  const std::string png = render(r.drawing, RenderFormat::png, {});
+  const std::string svg = render(r.drawing, RenderFormat::svg, {});
+
+  PngReader reader{png};
+  cairo_surface_t* want = cairo_image_surface_create_from_png_stream(PngReader::read, &reader);
+  ASSERT_EQ(cairo_surface_status(want), CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(want), h = cairo_image_surface_get_height(want);
+  cairo_surface_t* got = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(got);
+  GError* error = nullptr;
+  RsvgHandle* handle =
+      rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()), svg.size(), &error);
+  ASSERT_NE(handle, nullptr) << (error ? error->message : "");
+  const RsvgRectangle viewport{0, 0, static_cast<double>(w), static_cast<double>(h)};
+  ASSERT_TRUE(rsvg_handle_render_document(handle, cr, &viewport, &error));
+  g_object_unref(handle);
+  cairo_destroy(cr);
+
+  const auto a = pixels_of(want), b = pixels_of(got);
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t far = 0;
+  double total = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    int worst = 0;
+    for (int shift = 0; shift < 32; shift += 8) {
+      worst = std::max(worst, std::abs(static_cast<int>((a[i] >> shift) & 255) -
+                                       static_cast<int>((b[i] >> shift) & 255)));
+    }
+    total += worst;
+    far += worst > 48 ? 1 : 0;
+  }
+  EXPECT_LT(total / a.size(), 2.0);  // mean channel difference
+  EXPECT_LT(far, a.size() / 100);    // and few pixels differ visibly at all
+  cairo_surface_destroy(want);
+  cairo_surface_destroy(got);
 }
 
 TEST(Render, MissingMotifFileIsAnInputError) {
