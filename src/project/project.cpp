@@ -285,6 +285,13 @@ SceneLayout lay_out_input(const std::optional<fs::path>& input, const OpenOption
 
 Drawing drawing_for(const Project& project, const SceneLayout& result) {
   const Scene& s = project.scene;
+  const std::string& settings =
+      project.settings_name.empty() ? project.name : project.settings_name;
+  if (s.invert) {
+    // Said, never ignored: the composer does not invert colours yet.
+    throw InputError(settings, "/invert",
+                     "inverted element colours are not drawn yet; set invert to false to render");
+  }
   Drawing d;
   d.width = s.canvas.width;
   d.height = s.canvas.height;
