@@ -56,60 +56,86 @@ void write_all(int fd, const std::string& text, const std::function<void()>& fai
 // text goes to a new file beside it (with its permissions), which is then renamed over it.
 // A symbolic link is followed, so the link stays and its target is replaced. Anything else
 // that exists and is not a regular file (a pipe, /dev/stdout) is simply written to.
-void write_file_atomically(const fs::path& requested, const std::string& text) {
-  std::error_code ec;
-  fs::path path = requested;
-  if (fs::is_symlink(fs::symlink_status(path, ec))) {
-    const fs::path target = fs::weakly_canonical(path, ec);
-    if (!ec) path = target;
-  }
-  const fs::file_status status = fs::status(path, ec);
-  if (fs::exists(status) && !fs::is_regular_file(status)) {
-    if (fs::is_directory(status))
-      throw std::runtime_error("cannot write " + requested.string() + ": it is a folder");
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-    if (fd < 0) throw_errno("cannot write " + requested.string());
-    write_all(fd, text, [&] {
+// A file written in two steps, so that several outputs change together or not at all: the
+// text first goes to a new file beside the target (with its permissions), then commit()
+// renames it over the target. A symbolic link is followed, so the link stays and its target
+// is replaced. Anything else that exists and is not a regular file (a pipe, /dev/stdout) is
+// simply written to, at commit.
+class StagedFile {
+ public:
+  StagedFile(const fs::path& requested, std::string text)
+      : requested_(requested), path_(requested), text_(std::move(text)) {
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(path_, ec))) {
+      const fs::path target = fs::weakly_canonical(path_, ec);
+      if (!ec) path_ = target;
+    }
+    const fs::file_status status = fs::status(path_, ec);
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+      if (fs::is_directory(status))
+        throw std::runtime_error("cannot write " + name() + ": it is a folder");
+      direct_ = true;
+      return;
+    }
+    const mode_t mode = fs::exists(status) ? static_cast<mode_t>(status.permissions()) : 0666;
+    const fs::path dir = path_.parent_path().empty() ? fs::path(".") : path_.parent_path();
+    int fd = -1;
+    for (int attempt = 0; fd < 0; ++attempt) {
+      temp_ = dir / ("." + path_.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
+                     std::to_string(attempt));
+      fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd < 0 && (errno != EEXIST || attempt > 100)) throw_errno("cannot write " + name());
+    }
+    auto fail = [&]() {
       int saved = errno;
       ::close(fd);
+      discard();
       errno = saved;
-      throw_errno("cannot write " + requested.string());
-    });
-    if (::close(fd) != 0) throw_errno("cannot write " + requested.string());
-    return;
-  }
-  const mode_t mode = fs::exists(status) ? static_cast<mode_t>(status.permissions()) : 0666;
-  fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  fs::path temp;
-  int fd = -1;
-  for (int attempt = 0; fd < 0; ++attempt) {
-    temp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
-                  std::to_string(attempt));
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && (errno != EEXIST || attempt > 100)) {
-      throw_errno("cannot write " + requested.string());
+      throw_errno("cannot write " + name());
+    };
+    write_all(fd, text_, fail);
+    if (fs::exists(status) && ::fchmod(fd, mode) != 0) fail();
+    if (::fsync(fd) != 0) fail();
+    if (::close(fd) != 0) {
+      discard();
+      throw_errno("cannot write " + name());
     }
   }
-  auto fail = [&]() {
-    int saved = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());
-    errno = saved;
-    throw_errno("cannot write " + requested.string());
-  };
-  write_all(fd, text, fail);
-  if (fs::exists(status) && ::fchmod(fd, mode) != 0) fail();
-  if (::fsync(fd) != 0) fail();
-  if (::close(fd) != 0) {
-    ::unlink(temp.c_str());
-    throw_errno("cannot write " + requested.string());
+  StagedFile(const StagedFile&) = delete;
+  StagedFile& operator=(const StagedFile&) = delete;
+  ~StagedFile() { discard(); }
+
+  void commit() {
+    if (direct_) {
+      const int fd = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd < 0) throw_errno("cannot write " + name());
+      write_all(fd, text_, [&] {
+        int saved = errno;
+        ::close(fd);
+        errno = saved;
+        throw_errno("cannot write " + name());
+      });
+      if (::close(fd) != 0) throw_errno("cannot write " + name());
+      return;
+    }
+    if (::rename(temp_.c_str(), path_.c_str()) != 0) throw_errno("cannot write " + name());
+    temp_.clear();
   }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    int saved = errno;
-    ::unlink(temp.c_str());
-    errno = saved;
-    throw_errno("cannot write " + requested.string());
+
+ private:
+  std::string name() const { return requested_.string(); }
+  void discard() {
+    if (!temp_.empty()) ::unlink(temp_.c_str());
+    temp_.clear();
   }
+
+  fs::path requested_, path_, temp_;
+  std::string text_;
+  bool direct_ = false;
+};
+
+void write_file_atomically(const fs::path& requested, const std::string& text) {
+  StagedFile(requested, text).commit();
 }
 
 void print(const std::string& text) {
@@ -288,9 +314,15 @@ int run_render(const RenderCommandOptions& o) {
   for (const auto& [path, format] : outputs) {
     files.push_back(flourish::render(drawing, format, {.dpi = o.dpi}));
   }
+  // Every file staged beside its target before any replaces it: a failure on the way leaves
+  // every output as it was.
+  std::vector<std::unique_ptr<StagedFile>> staged;
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    staged.push_back(std::make_unique<StagedFile>(outputs[i].first, std::move(files[i])));
+  }
   std::string said = flourish::layout_summary(result);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
-    write_file_atomically(outputs[i].first, files[i]);
+    staged[i]->commit();
     said += "wrote " + outputs[i].first + "\n";
   }
   print(said);

@@ -87,9 +87,11 @@ void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& mo
     cairo_translate(cr, p.center.x, p.center.y);
     // The layout's angle turns an upright motif (up the page) to its place; a motif whose
     // up is elsewhere turns first to stand upright.
+    // The flip mirrors the upright motif about its vertical axis, before the layout's turn.
     const double own = std::atan2(m.up.x, -m.up.y);
-    cairo_rotate(cr, p.angle * std::numbers::pi / 180.0 - own);
+    cairo_rotate(cr, p.angle * std::numbers::pi / 180.0);
     if (p.flip) cairo_scale(cr, -1.0, 1.0);
+    cairo_rotate(cr, -own);
     if (d.fit == Drawing::Fit::contain) {
       if (m.radius <= 0.0) {
         cairo_restore(cr);

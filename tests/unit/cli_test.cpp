@@ -357,6 +357,15 @@ TEST_F(Cli, RenderWritesEachOutputOrNone) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(line_count(r.err), 1u) << r.err;
   EXPECT_EQ(read(kept), "precious");
+  // An output that cannot be written: the others are not written either.
+  fs::path first = write("first.png", "old");
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(first.string()) + " -o " +
+               quote((dir_ / "no-such-folder" / "x.pdf").string()));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(read(first), "old");
+  EXPECT_EQ(stray_files({"bud.svg", "s.json", "out.png", "out.pdf", "out.svg", "kept.png", "m.json",
+                         "first.png"}),
+            0u);
 }
 
 }  // namespace
