@@ -61,8 +61,4 @@ inline constexpr const char* kHowToMarkCurves =
     "Add Layer, then move the paths there with Shift+PgUp/PgDn), or give each an id starting "
     "with \"curve\" (Object > Object Properties)";
 
-// Whether a text looks like an SVG document (its root element is svg), to tell guides from
-// scene files.
-bool looks_like_svg(std::string_view text);
-
 }  // namespace flourish::svg

@@ -151,6 +151,14 @@ std::string scene_to_json(const Scene& scene);
 // links followed): the rule for every file a scene names (styles, imports).
 bool is_within(const std::filesystem::path& path, const std::filesystem::path& dir);
 
+// A file a scene names (a style file, a motif): an absolute path as it is; a relative one in
+// `scene_dir`, then in the motif library. It must lie in one of the two. Throws InputError
+// (`scene_name`, `where`) when it is missing or lies elsewhere; `what` names it in messages.
+std::filesystem::path find_scene_file(const std::string& file,
+                                      const std::filesystem::path& scene_dir,
+                                      const std::string& scene_name, const std::string& where,
+                                      const std::string& what);
+
 // The built-in default scene: an S-shaped flourish of 13 points across the 800 x 800
 // canvas, radius 4 to 36, sample distance 10.
 Scene default_scene();

@@ -123,14 +123,6 @@ struct Document {
 
   // The label of the innermost layer holding `item`, or empty.
   std::string layer_of(const Item& item) const;
-  // Whether `item` is inside a group (a layer, or a named group) for which is(name) holds.
-  template <class Pred>
-  bool inside(const Item& item, Pred&& is) const {
-    for (std::size_t g = item.group; g != kNoGroup; g = groups[g].parent) {
-      if (is(groups[g])) return true;
-    }
-    return false;
-  }
 };
 
 struct ReadOptions {

@@ -81,21 +81,25 @@ void set_physical_size(Canvas& canvas, const svg::Document& doc) {
   }
 }
 
+// The scene's imports as artwork. They resolve where the scene is: for a guide, its
+// settings file.
 void add_imports(Project& project, const OpenOptions& options) {
   const Scene& scene = project.scene;
+  const bool settings = !project.settings_name.empty();
+  const std::string& scene_name = settings ? project.settings_name : project.name;
+  const fs::path& scene_dir = settings ? project.settings_dir : project.dir;
   for (std::size_t i = 0; i < scene.imports.size(); ++i) {
     const Import& im = scene.imports[i];
     const std::string where = "/imports/" + std::to_string(i) + "/file";
-    const fs::path file =
-        fs::path(im.file).is_absolute() ? fs::path(im.file) : project.dir / im.file;
-    if (!is_within(file, project.dir)) {
+    const fs::path file = fs::path(im.file).is_absolute() ? fs::path(im.file) : scene_dir / im.file;
+    if (!is_within(file, scene_dir)) {
       throw InputError(
-          project.name, where,
+          scene_name, where,
           "\"" + im.file + "\" is outside the scene's folder, which is all flourish reads");
     }
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
-      throw InputError(project.name, where, "no such file: " + file.string());
+      throw InputError(scene_name, where, "no such file: " + file.string());
     }
     const std::string text = svg::read_svg_text(file);
     const svg::Document doc = svg::read_svg(text, file.string(), {.strict = options.strict});
@@ -140,14 +144,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
       p.warnings.push_back(options.settings->string() +
                            ": its curves and no_draw polygons are replaced by the guide's");
     }
-    // The settings' imports resolve against the settings file's folder.
-    Project imports;
-    imports.name = options.settings->string();
-    imports.dir = options.settings->parent_path();
-    imports.scene.imports = p.scene.imports;
-    add_imports(imports, options);
-    p.artworks = std::move(imports.artworks);
-    p.warnings.insert(p.warnings.end(), imports.warnings.begin(), imports.warnings.end());
+    add_imports(p, options);  // against the settings file's folder
   }
   Scene& s = p.scene;
   s.canvas.width = doc.width;
@@ -329,38 +326,21 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
   }
   // Motif files: beside the scene (a guide's settings), then in the motif library.
   const fs::path scene_dir = project.settings_name.empty() ? project.dir : project.settings_dir;
-  const std::string scene_name =
-      project.settings_name.empty() ? project.name : project.settings_name;
-  const fs::path library = motif_library_dir();
-  for (const MotifEntry& m : result.motifs) {
+  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
+    const MotifEntry& m = result.motifs[i];
     if (m.file.empty()) {
       d.motifs.emplace_back();
       continue;
     }
-    const fs::path file = m.file;
-    std::vector<fs::path> candidates{file.is_absolute() ? file : scene_dir / file};
-    if (file.is_relative()) candidates.push_back(library / file);
-    std::optional<fs::path> found;
-    std::error_code ec;
-    for (const fs::path& c : candidates) {
-      if (fs::is_regular_file(c, ec)) {
-        found = c;
-        break;
-      }
+    // From the scene's own list, or from its style file.
+    std::string where = "/style";
+    if (s.motifs) {
+      where = "/motifs/list/";
+      where += std::to_string(i);
+      where += "/file";
     }
-    if (!found) {
-      throw InputError(scene_name, "",
-                       "motif file \"" + m.file + "\" not found (looked in " +
-                           (scene_dir.empty() ? fs::path(".") : scene_dir).string() + " and " +
-                           library.string() + ")");
-    }
-    if (!is_within(*found, scene_dir) && !is_within(*found, library)) {
-      throw InputError(scene_name, "",
-                       "motif file " + found->string() +
-                           " is outside the scene's folder and the motif library, which is all "
-                           "flourish reads");
-    }
-    d.motifs.push_back(load_motif(*found));
+    d.motifs.push_back(load_motif(
+        find_scene_file(m.file, scene_dir, settings, where, "motif file \"" + m.file + "\"")));
   }
   return d;
 }

@@ -320,7 +320,8 @@ void check(cairo_t* cr) {
 
 // The visible layers, in order, nothing outside the canvas.
 void draw(const Drawing& d, cairo_t* cr) {
-  const std::vector<Surface> motifs = record_motifs(d);
+  const std::vector<Surface> motifs =
+      shown(d, LayerId::elements) ? record_motifs(d) : std::vector<Surface>{};
   cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
   cairo_clip(cr);
   for (LayerId id : kLayers) {

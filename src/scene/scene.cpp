@@ -126,6 +126,29 @@ bool is_within(const fs::path& path, const fs::path& dir) {
   return true;
 }
 
+fs::path find_scene_file(const std::string& file, const fs::path& scene_dir,
+                         const std::string& scene_name, const std::string& where,
+                         const std::string& what) {
+  const fs::path library = motif_library_dir();
+  const fs::path named = file;
+  std::vector<fs::path> candidates{named.is_absolute() ? named : scene_dir / named};
+  if (named.is_relative()) candidates.push_back(library / named);
+  std::error_code ec;
+  for (const fs::path& c : candidates) {
+    if (!fs::exists(c, ec)) continue;
+    if (!is_within(c, scene_dir) && !is_within(c, library)) {
+      throw InputError(scene_name, where,
+                       "the " + what + " " + c.string() +
+                           " is outside the scene's folder and the motif library, which is all "
+                           "flourish reads");
+    }
+    return c;
+  }
+  std::string looked;
+  for (const fs::path& c : candidates) looked += (looked.empty() ? "" : ", ") + c.string();
+  throw InputError(scene_name, where, what + " not found (looked for " + looked + ")");
+}
+
 fs::path motif_library_dir() {
   if (const char* env = std::getenv("FLOURISH_MOTIFS"); env != nullptr && *env != '\0') {
     return fs::path(env);
@@ -186,27 +209,7 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& 
       return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
     }
   } else {
-    // A style path resolves against the scene's folder, then the motif library.
-    fs::path style = scene.style;
-    std::vector<fs::path> candidates{style.is_absolute() ? style : scene_dir / style};
-    if (style.is_relative()) candidates.push_back(library / style);
-    for (const fs::path& c : candidates) {
-      if (fs::exists(c, ec)) {
-        file = c;
-        break;
-      }
-    }
-    if (!file.empty() && !is_within(file, scene_dir) && !is_within(file, library)) {
-      throw InputError(scene_name, "/style",
-                       "the style file " + file.string() +
-                           " is outside the scene's folder and the motif library, which is all "
-                           "flourish reads");
-    }
-    if (file.empty()) {
-      std::string looked;
-      for (const fs::path& c : candidates) looked += (looked.empty() ? "" : ", ") + c.string();
-      throw InputError(scene_name, "/style", "style file not found (looked for " + looked + ")");
-    }
+    file = find_scene_file(scene.style, scene_dir, scene_name, "/style", "style file");
   }
   std::string name = file.string();
   return detail::parse_style_motifs(detail::read_text_file(file, name), name);
@@ -369,8 +372,13 @@ std::string layout_summary(const SceneLayout& r) {
   s += "proxies per motif:";
   for (std::size_t i = 0; i < r.motifs.size(); ++i) {
     const MotifEntry& m = r.motifs[i];
-    std::string label = m.file.empty() ? "#" + std::to_string(i) + " (no file)"
-                                       : fs::path(m.file).filename().string();
+    std::string label = "#";  // (in steps: GCC 12 warns falsely on "#" + ... + "...")
+    if (m.file.empty()) {
+      label += std::to_string(i);
+      label += " (no file)";
+    } else {
+      label = fs::path(m.file).filename().string();
+    }
     s += (i == 0 ? " " : ", ") + label + " " + std::to_string(per_motif[i]);
   }
   if (r.motifs.empty()) s += " none";

@@ -75,13 +75,6 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
 
 }  // namespace
 
-bool looks_like_svg(std::string_view text) {
-  pugi::xml_document doc;
-  const auto r = doc.load_buffer(text.data(), std::min<std::size_t>(text.size(), kMaxSvgBytes),
-                                 pugi::parse_default, pugi::encoding_utf8);
-  return r && xml::local_name(doc.document_element()) == "svg";
-}
-
 Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options) {
   Guide g;
   g.document = read_svg(text, name, options);

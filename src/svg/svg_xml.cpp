@@ -67,22 +67,6 @@ std::string Lines::where(const pugi::xml_node& node) const {
   return "line " + std::to_string(l) + ":" + std::to_string(column);
 }
 
-std::string where(std::string_view text, const pugi::xml_node& node) {
-  const std::ptrdiff_t offset = node.offset_debug();
-  if (offset < 0) return "";
-  return line_column(text, static_cast<std::size_t>(offset));
-}
-
-int line_of(std::string_view text, const pugi::xml_node& node) {
-  const std::ptrdiff_t offset = node.offset_debug();
-  if (offset < 0) return 0;
-  int line = 1;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(offset) && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line;
-  }
-  return line;
-}
-
 std::string_view local_name(const pugi::xml_node& node) {
   const std::string_view n = node.name();
   const auto colon = n.find(':');

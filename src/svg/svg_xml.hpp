@@ -34,9 +34,7 @@ class Lines {
   std::vector<std::size_t> starts_;
 };
 
-// "line L:C" of a node parsed from `text` (or "" when unknown).
-std::string where(std::string_view text, const pugi::xml_node& node);
-int line_of(std::string_view text, const pugi::xml_node& node);
+// "line L:C" of a byte offset in `text`.
 std::string line_column(std::string_view text, std::size_t offset);
 
 // The element name without its prefix.

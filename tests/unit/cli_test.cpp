@@ -347,7 +347,8 @@ TEST_F(Cli, RenderWritesEachOutputOrNone) {
                " --show nothing");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(line_count(r.err), 1u) << r.err;
-  r = flourish("render " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o x.bmp");
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o " +
+               quote((dir_ / "x.bmp").string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown output type \".bmp\""), std::string::npos) << r.err;
   fs::path missing =

@@ -289,6 +289,15 @@ TEST(Guide, SettingsStylesResolveBesideTheSettings) {
   OpenOptions o;
   o.settings = settings;
   EXPECT_NO_THROW(lay_out_input(kGuides / "closed-and-arcs.svg", o));
+  // The settings' imports resolve there too.
+  dir.write(
+      "settings/bar.svg",
+      R"(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><rect width="10" height="10"/></svg>)");
+  o.settings = dir.write("settings/imp.json",
+                         R"({"flourish": 1, "imports": [{"file": "bar.svg", "at": [5, 5]}]})");
+  const Project imported = open_input(kGuides / "closed-and-arcs.svg", o);
+  ASSERT_EQ(imported.artworks.size(), 1u);  // the drawing itself has no artwork
+  EXPECT_EQ(imported.artworks[0].name, (dir.path() / "settings" / "bar.svg").string());
   // A style outside the settings' folder and the motif library is not read.
   dir.write("elsewhere/far.json", R"({"flourish": 1, "motifs": []})");
   o.settings =
