@@ -17,7 +17,9 @@
 namespace flourish {
 
 enum class SeedingMode { curve, scatter, blue_noise, fill };
-enum class Balance { none, radius, area };
+// How a side is weighed: the sum of radii, of areas, or of the ink its elements cover
+// (MotifRange::ink times radius squared, by the motif each radius maps to).
+enum class Balance { none, radius, area, ink };
 
 struct LayoutCurve {
   CurveShape shape;
@@ -41,6 +43,9 @@ struct MotifRange {
   double min = 0.0;
   double max = 0.0;
   bool enabled = true;
+  // For ink balance: the ink area of this motif's element on a proxy of radius r is
+  // ink * r * r (its coverage at the size it is drawn). 0 for a motif that draws nothing.
+  double ink = 0.0;
 };
 
 struct LayoutInput {
@@ -129,9 +134,14 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                            OccupancyGrid& grid, std::vector<std::string>& warnings);
 
-// Balances left against right in place (thesis 5.2.5). Returns the totals.
+// Balances left against right in place (thesis 5.2.5). Returns the totals. For ink, `ranges`
+// are the effective motif ranges (effective_ranges) with their ink: a proxy weighs what the
+// motif its radius maps to covers, so a shrinking proxy may change motif and weight; the
+// heavier side shrinks in turn as for area, and the last proxy takes a radius that makes the
+// totals equal where one exists.
 Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
-                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings);
+                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings,
+                       const std::vector<MotifRange>& ranges = {});
 
 // The effective ranges after smart ranges (thesis 6.2), one per motif, in list order.
 std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, bool smart_ranges,

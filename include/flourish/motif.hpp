@@ -14,8 +14,9 @@
 namespace flourish {
 
 struct MotifOptions {
-  // The point that touches the curve, in the motif's box (CSS px from its top-left): the
-  // base of a leaf's stem, say. Default: the box's centre.
+  // The point that touches the curve, as fractions of the motif's box from its top-left
+  // ([0.5, 1] is the middle of the bottom edge): the base of a leaf's stem, say. Default: the
+  // box's centre.
   std::optional<Vec2> anchor{};
   Vec2 up{0.0, -1.0};  // the motif's up direction in its box (unit); default: up the page
 };
@@ -31,9 +32,18 @@ struct Motif {
   // The circle about the anchor that holds all its ink (to within a measuring cell of 1/512
   // of the box's longer side, on the outside); 0 when it has none.
   double radius = 0.0;
+  // The diameter of the smallest circle resting on the anchor (its centre straight up from
+  // there) that holds all its ink to within kStandTolerance, but for ink within three times
+  // that of the anchor (a stem's foot): the size of the motif standing on its anchor. 0 when
+  // ink lies below the anchor beyond that (it cannot stand).
+  double stand = 0.0;
   // The fraction of its box its ink covers, partly covered pixels counting by their alpha.
   double coverage = 0.0;
 };
+
+// How far ink may reach beyond the circle a motif stands in, as a fraction of its box's
+// longer side: a stem drawn a little past the anchor, its width at the anchor, antialiasing.
+inline constexpr double kStandTolerance = 0.02;
 
 // Measures the SVG at `file`; `base_dir` for its images is its folder. Throws InputError for
 // a file that is missing, not SVG, or has no size.

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct OpenOptions {
   bool strict = false;        // an SVG warning (an unsupported element skipped) is an error
   double artwork_cell = 1.0;  // canvas units per cell of the artwork mask, > 0
   std::optional<std::uint64_t> seed{};  // replaces the scene's seed
+  // Draw with this style instead of the scene's (and instead of its own motifs.list): a
+  // built-in style name, or a style file's path (read where it is: the person named it).
+  std::optional<std::string> style{};
 };
 
 enum class InputKind { default_scene, scene, guide };
@@ -60,6 +64,20 @@ SceneLayout lay_out_input(const std::optional<std::filesystem::path>& input,
 // no file draws no element), the curves as the scene shows them, its layers. Throws
 // InputError for a motif file that is missing or bad.
 Drawing drawing_for(const Project& project, const SceneLayout& result);
+
+// The style --style (OpenOptions::style) names: a built-in name (motif_library_dir()/styles),
+// or a style file's path, read where it is. Throws InputError naming it.
+Style style_option(const std::string& style);
+
+// A style's contact sheet: each motif upright in a cell on its largest proxy (the circle
+// shown), its file name under it, then the default scene's S-curve laid out with the style,
+// on the style's page colour. `layout` holds the proxies the drawing points to.
+struct StyleSheet {
+  std::unique_ptr<Layout> layout;
+  Drawing drawing;
+};
+// Throws InputError for a motif that is missing or bad, naming the style file.
+StyleSheet style_sheet(const Style& style);
 
 // A few lines for people on what a file holds: for a scene its canvas, curves, no-draw
 // regions, seeding and imports; for an SVG its size, layers, and the curves, no-draw

@@ -52,6 +52,7 @@ struct Drawing {
   // Motif i is what Proxy::motif == i shows; none: the element is not drawn.
   std::vector<std::optional<Motif>> motifs;
   enum class Fit { contain, square } fit = Fit::contain;
+  bool invert = false;  // the elements' colours inverted (svg::invert_colours)
   const Layout* layout = nullptr;
   std::vector<CurveLook> curves;           // one per layout curve
   std::vector<std::vector<Vec2>> no_draw;  // the scene's no-draw polygons
@@ -66,6 +67,19 @@ struct RenderOptions {
 // The file's bytes. Throws InputError when a motif or artwork cannot be drawn, and
 // std::runtime_error when Cairo cannot make the surface (a PNG too large, memory).
 std::string render(const Drawing& drawing, RenderFormat format, const RenderOptions& options);
+
+// How an element of `motif` sits on a proxy of radius r with fit contain, whichever makes it
+// larger: centred on its anchor (its bounding circle about the anchor inside the proxy), or
+// standing on its anchor at the proxy's edge towards the curve (the circle of Motif::stand
+// on the proxy, so the anchor touches the curve). Scale 0: no ink, nothing drawn.
+struct ElementFit {
+  double scale = 0.0;  // box units to canvas units
+  bool standing = false;
+};
+ElementFit contain_fit(const Motif& motif, double r);
+// The ink an element of `motif` covers on a proxy of radius 1 (it grows as r^2), as drawn with
+// `fit`: MotifRange::ink for ink balance.
+double element_ink(const Motif& motif, Drawing::Fit fit);
 
 // PNG pixels for a drawing at `dpi`: its physical size times the dpi, at least 1 a side.
 std::pair<int, int> png_size(const Drawing& drawing, double dpi);

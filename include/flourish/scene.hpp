@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,14 +26,14 @@ struct Canvas {
   double height = 800.0;
   CanvasUnit unit = CanvasUnit::px;
   double dpi = 96.0;
-  std::string background = "#ffffff";
+  std::optional<std::string> background{};  // absent: the style's, else white
   bool operator==(const Canvas&) const = default;
 };
 
 struct Outline {
   bool show = false;
   double width = 2.0;
-  std::string color = "#ff8800";
+  std::optional<std::string> color{};  // absent: the style's outline colour, else #ff8800
   bool operator==(const Outline&) const = default;
 };
 
@@ -43,7 +44,7 @@ struct SceneCurve {
   bool closed = false;
   CurveDisplay display = CurveDisplay::solid;
   double width = 3.0;
-  std::string color = "#000000";
+  std::optional<std::string> color{};  // absent: the style's curve colour, else black
   Outline outline;
   // A guide's curve as drawn (Bezier segments); when set, `points` holds their end points
   // and the curve follows the segments. Scene files cannot hold it: guides only.
@@ -58,6 +59,11 @@ struct MotifEntry {
   double min = 0.0;
   double max = 0.0;
   bool enabled = true;
+  // The point that touches the curve, as fractions of the motif's box ([0.5, 1] is the
+  // middle of its bottom edge); absent: the box's centre.
+  std::optional<Vec2> anchor{};
+  // The motif's up in its box (y down); absent: up the page, [0, -1].
+  std::optional<Vec2> up{};
   bool operator==(const MotifEntry&) const = default;
 };
 
@@ -98,7 +104,7 @@ struct Scene {
   bool smart_ranges = true;
   std::optional<std::vector<MotifEntry>> motifs;  // absent: the style's list
   Show show;
-  bool invert = false;
+  std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;
 
   bool operator==(const Scene&) const;
@@ -168,19 +174,50 @@ Scene default_scene();
 // installed one. The folder need not exist.
 std::filesystem::path motif_library_dir();
 
-// The effective motif list of a scene, in order: motifs.list when given; else the style file's
-// list (a built-in name is motif_library_dir()/styles/<name>.json; a path ending .json resolves
-// against `scene_dir`, then the motif library); else, when a built-in style has no file, one
-// motif covering [radius.min, radius.max], with a warning. Throws InputError for a named style
-// file that is missing or invalid (the message names the style file).
-std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& scene_name,
-                                         const std::filesystem::path& scene_dir,
+// A style (thesis 5.2.4, 6.4): a set of motifs with their radius ranges, colour inversion,
+// curve and outline colour and a page colour. The built-in ones are
+// motif_library_dir()/styles/<name>.json; docs/scene.md, "Style files", has the format.
+struct Style {
+  std::string name;
+  std::string description;
+  bool invert = false;
+  std::optional<std::string> curve_color{};
+  std::optional<std::string> outline_color{};
+  std::optional<std::string> background{};
+  std::vector<MotifEntry> motifs;
+  // The file it was read from: its motif files resolve against this file's folder, then
+  // the motif library. Empty for a style made in code (the library only).
+  std::filesystem::path file{};
+  bool operator==(const Style&) const = default;
+};
+
+// Parses and validates a style file's JSON; throws InputError naming `name` and the pointer.
+Style parse_style(std::string_view text, const std::string& name);
+// Reads one (Style::file is set to `path`).
+Style load_style(const std::filesystem::path& path);
+// Its JSON, every key it has written.
+std::string style_to_json(const Style& style);
+// The built-in style names (the styles/*.json of the motif library), sorted.
+std::vector<std::string> builtin_style_names();
+
+// The style a scene names: a built-in name is motif_library_dir()/styles/<name>.json; a path
+// ending .json resolves against `scene_dir`, then the motif library (find_scene_file). None
+// when a built-in name has no file (effective_motifs then warns). Throws InputError for a style
+// file that is missing (a path) or invalid; messages name the style file.
+std::optional<Style> scene_style(const Scene& scene, const std::string& scene_name,
+                                 const std::filesystem::path& scene_dir);
+
+// The effective motif list of a scene, in order: motifs.list when given; else `style`'s list;
+// else (no style file) one motif with no file covering [radius.min, radius.max], with a
+// warning.
+std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,
                                          std::vector<std::string>& warnings);
 
 // What a layout needs from a scene, its motif ranges from effective_motifs() (so that a
 // proxy's motif indexes that list). `scene_dir` is where relative paths resolve.
-// Throws InputError for what the scene asks but this build cannot do yet (ink balance,
-// imports). Warnings (for example, no style file found) are appended to `warnings`.
+// Throws InputError for what the scene library alone cannot do (imports and ink balance
+// need their files drawn: lay_out_input in project.hpp does). Warnings (for example, no
+// style file found) are appended to `warnings`.
 LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
                             const std::filesystem::path& scene_dir,
                             std::vector<std::string>& warnings);
@@ -195,6 +232,13 @@ struct SceneLayout {
   std::string name;  // the scene as messages name it
   Scene scene;
   std::vector<MotifEntry> motifs;  // the effective motif list; Proxy::motif indexes it
+  std::optional<Style> style;      // the style it draws with (colours, inversion), if any
+  // Where the motifs' relative files resolve first (the scene's folder, or the style file's
+  // when the list is the style's; then the motif library), and who named them, for messages:
+  // the scene with JSON pointer prefix "/motifs/list", or the style file with "/motifs".
+  std::filesystem::path motif_dir;
+  std::string motif_source;
+  std::string motif_pointer;
   LayoutInput input;
   Layout layout;  // warnings: the scene's (style lookup) first, then the layout's
 };
@@ -202,13 +246,22 @@ struct SceneLayout {
 // Loads the scene file at `path` (the default scene when empty), resolves its motifs and lays
 // it out. Throws InputError for every bad input; never prints.
 SceneLayout lay_out_scene_file(const std::optional<std::filesystem::path>& path);
+// What the scene library cannot compute itself, for lay_out_scene: flourish::lay_out_input
+// (project.hpp) supplies it with librsvg.
+struct SceneLayoutOptions {
+  // The coverage of the scene's imports (and a guide's artwork). A scene with imports and
+  // none given is an InputError.
+  std::optional<CoverageMask> artwork{};
+  // Draw with this style instead of the one the scene names (its own motifs.list too).
+  std::optional<Style> style{};
+  // For ink balance: MotifRange::ink of each motif of the effective list, given the result so
+  // far (motifs, style, motif_dir). A scene balanced by ink without it is an InputError.
+  std::function<std::vector<double>(const SceneLayout&)> ink{};
+};
+
 // Lays out a scene already in memory; relative paths resolve against `scene_dir`.
-// `artwork` is the coverage of the scene's imports (and a guide's artwork), which the scene
-// library cannot draw: flourish::lay_out_input (project.hpp) draws it with librsvg. A scene
-// with imports and no artwork given is an InputError.
 SceneLayout lay_out_scene(Scene scene, const std::string& name,
-                          const std::filesystem::path& scene_dir,
-                          std::optional<CoverageMask> artwork = std::nullopt);
+                          const std::filesystem::path& scene_dir, SceneLayoutOptions options = {});
 
 // A few lines for people: proxies per side and curve, totals, proxies per motif.
 std::string layout_summary(const SceneLayout& result);

@@ -159,4 +159,11 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
 // for malformed XML.
 std::string normalized_svg(std::string_view text, const std::string& name);
 
+// The document with every paint colour inverted (255 - each channel, alpha kept): in
+// presentation attributes (fill, stroke, stop-color, flood-color, lighting-color, color),
+// style attributes and <style> sheets, paint fallbacks after url(); the initial black fill
+// and color become white, as does a gradient stop without a colour. Gradients, patterns and
+// everything else stay vector. Throws InputError naming `name` on malformed XML.
+std::string invert_colours(std::string_view text, const std::string& name);
+
 }  // namespace flourish::svg

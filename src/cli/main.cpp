@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -156,6 +157,7 @@ struct InputOptions {
   std::string settings;
   bool strict = false;
   std::optional<std::uint64_t> seed;
+  std::string style;
   double artwork_cell = 1.0;
 
   flourish::OpenOptions open() const {
@@ -163,6 +165,7 @@ struct InputOptions {
     if (!settings.empty()) o.settings = settings;
     o.strict = strict;
     o.seed = seed;
+    if (!style.empty()) o.style = style;
     o.artwork_cell = artwork_cell;
     return o;
   }
@@ -175,7 +178,7 @@ struct InputOptions {
 // An output never replaces an input of the same run.
 void refuse_input_as_output(const InputOptions& in, const std::string& output) {
   std::error_code ec;
-  for (const std::string& source : {in.input, in.settings}) {
+  for (const std::string& source : {in.input, in.settings, in.style}) {
     if (!source.empty() && fs::equivalent(source, output, ec)) {
       throw flourish::InputError(output, "", "is an input of this run; name another output");
     }
@@ -188,6 +191,10 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
                   "polygons the guide replaces")
       ->type_name("FILE");
   sub->add_option("--seed", o.seed, "Random seed, replacing the scene's")->type_name("N");
+  sub->add_option("--style", o.style,
+                  "Draw with this style instead of the scene's (its motifs, colours and "
+                  "inversion): a built-in name (see flourish styles) or a style file")
+      ->type_name("NAME|FILE");
   sub->add_option("--artwork-cell", o.artwork_cell,
                   "Canvas units per cell of the artwork mask (imported artwork, a guide's "
                   "drawing); default 1")
@@ -353,6 +360,90 @@ Command add_render(CLI::App& app) {
   return {sub, [o] { return run_render(*o); }};
 }
 
+// flourish styles [STYLE -o SHEET.png|.svg|.pdf]
+struct StylesOptions {
+  std::string style;
+  std::vector<std::string> outputs;
+  double dpi = 96.0;
+};
+
+flourish::RenderFormat format_of(const std::string& out) {
+  std::string ext = fs::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".pdf") return flourish::RenderFormat::pdf;
+  if (ext == ".png") return flourish::RenderFormat::png;
+  if (ext == ".svg") return flourish::RenderFormat::svg;
+  throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
+}
+
+int run_styles(const StylesOptions& o) {
+  if (o.style.empty()) {
+    if (!o.outputs.empty()) {
+      throw flourish::InputError("-o", "",
+                                 "a contact sheet needs a style: flourish styles NAME -o FILE");
+    }
+    const std::vector<std::string> names = flourish::builtin_style_names();
+    if (names.empty()) {
+      print("no built-in styles in " + flourish::motif_library_dir().string() + "\n");
+      return kExitOk;
+    }
+    std::size_t wide = 0;
+    for (const std::string& n : names) wide = std::max(wide, n.size());
+    std::string out;
+    for (const std::string& n : names) {
+      const flourish::Style s = flourish::style_option(n);
+      out += n + std::string(wide + 2 - n.size(), ' ') + s.description + " (" +
+             std::to_string(s.motifs.size()) + " motifs)\n";
+    }
+    print(out);
+    return kExitOk;
+  }
+  const flourish::Style style = flourish::style_option(o.style);
+  if (o.outputs.empty()) {
+    std::string out = (style.name.empty() ? o.style : style.name) + ": " + style.description + "\n";
+    for (const flourish::MotifEntry& m : style.motifs) {
+      std::ostringstream line;
+      line << "  " << m.file << "  radius " << m.min << "\u2013" << m.max
+           << (m.enabled ? "" : " (disabled)") << "\n";
+      out += line.str();
+    }
+    print(out);
+    return kExitOk;
+  }
+  std::vector<flourish::RenderFormat> formats;
+  for (const std::string& out : o.outputs) formats.push_back(format_of(out));
+  const flourish::StyleSheet sheet = flourish::style_sheet(style);
+  std::vector<std::unique_ptr<StagedFile>> staged;
+  for (std::size_t i = 0; i < o.outputs.size(); ++i) {
+    staged.push_back(std::make_unique<StagedFile>(
+        o.outputs[i], flourish::render(sheet.drawing, formats[i], {.dpi = o.dpi})));
+  }
+  std::string said;
+  for (std::size_t i = 0; i < o.outputs.size(); ++i) {
+    staged[i]->commit();
+    said += "wrote " + o.outputs[i] + "\n";
+  }
+  print(said);
+  return kExitOk;
+}
+
+Command add_styles(CLI::App& app) {
+  auto o = std::make_shared<StylesOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "styles",
+      "List the built-in styles; with a STYLE, its motifs; with -o, draw its contact sheet "
+      "(every motif, then the default curve ornamented with it).");
+  sub->add_option("STYLE", o->style, "A built-in style name or a style file")
+      ->type_name("NAME|FILE");
+  sub->add_option("-o,--output", o->outputs, "Contact sheet file, .svg, .pdf or .png (repeatable)")
+      ->type_name("FILE");
+  sub->add_option("--dpi", o->dpi, "PNG pixels per inch (default 96)")
+      ->type_name("N")
+      ->check(CLI::Range(1.0, 10000.0));
+  return {sub, [o] { return run_styles(*o); }};
+}
+
 int run(const Command& command) {
   try {
     return command.run();
@@ -371,7 +462,7 @@ int main(int argc, char** argv) {
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
   app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands{add_layout(app), add_render(app), add_check(app)};
+  std::vector<Command> commands{add_layout(app), add_render(app), add_check(app), add_styles(app)};
 
   try {
     app.parse(argc, argv);

@@ -3,21 +3,22 @@
 // total below the other side's; that proxy then gets the exact radius that makes the totals
 // equal. A proxy that shrinks stays tangent at its foot (or, if it was shrunk in place,
 // keeps its centre), so it can never run into anything new.
+//
+// By ink (the thesis's "balancing by texture map density", its future work) a proxy weighs
+// the ink its element covers: ink(motif(r)) * r^2. The weight jumps where the mapping
+// changes motif, so shrinking may even add weight, and an exact radius may not exist for
+// the last proxy: then it takes the nearest weight above and the next proxy goes on.
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "flourish/layout.hpp"
 
 namespace flourish {
 namespace {
-
-double weight(double r, Balance by) { return by == Balance::area ? std::numbers::pi * r * r : r; }
-double radius_for(double w, Balance by) {
-  return by == Balance::area ? std::sqrt(std::max(0.0, w) / std::numbers::pi) : w;
-}
 
 std::string format_total(double v) {
   std::ostringstream s;
@@ -26,15 +27,93 @@ std::string format_total(double v) {
   return s.str();
 }
 
+const char* name_of(Balance by) {
+  switch (by) {
+    case Balance::area:
+      return "area";
+    case Balance::ink:
+      return "ink";
+    default:
+      return "radius";
+  }
+}
+
+// A proxy's weight by its radius, and radii for weights.
+class Weigher {
+ public:
+  Weigher(Balance by, const std::vector<MotifRange>& ranges) : by_(by), ranges_(ranges) {}
+
+  double operator()(double r) const {
+    switch (by_) {
+      case Balance::area:
+        return std::numbers::pi * r * r;
+      case Balance::ink: {
+        const MotifRange* m = motif_of(r);
+        return m ? m->ink * r * r : 0.0;
+      }
+      default:
+        return r;
+    }
+  }
+
+  // The radius that weighs `w`, by radius or area.
+  double radius_for(double w) const {
+    return by_ == Balance::area ? std::sqrt(std::max(0.0, w) / std::numbers::pi) : w;
+  }
+
+  // By ink: the largest radius in [lo, hi] that weighs exactly `w`, if there is one.
+  std::optional<double> exact_radius(double w, double lo, double hi) const {
+    w = std::max(0.0, w);
+    auto within = [&](double r) { return r >= lo && r <= hi; };
+    std::optional<double> best;
+    for (const MotifRange& m : ranges_) {
+      if (!m.enabled || !(m.ink > 0.0)) continue;
+      const double r = std::sqrt(w / m.ink);
+      if (within(r) && motif_of(r) == &m && (!best || r > *best)) best = r;
+    }
+    return best;
+  }
+
+  // The radius in [lo, hi] of the least weight that is at least `w` (ink only; hi weighs
+  // at least w): hi, or where a range starts or ends.
+  double lightest_above(double w, double lo, double hi) const {
+    double best = hi, best_w = (*this)(hi);
+    for (const MotifRange& m : ranges_) {
+      for (double r : {m.min, m.max}) {
+        const double rw = (*this)(r);
+        if (r >= lo && r <= hi && rw >= w && rw < best_w) {
+          best = r;
+          best_w = rw;
+        }
+      }
+    }
+    return best;
+  }
+
+ private:
+  // The first enabled range that holds r, as the mapping chooses.
+  const MotifRange* motif_of(double r) const {
+    for (const MotifRange& m : ranges_) {
+      if (m.enabled && r >= m.min && r <= m.max) return &m;
+    }
+    return nullptr;
+  }
+
+  Balance by_;
+  const std::vector<MotifRange>& ranges_;
+};
+
 }  // namespace
 
 Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
-                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings) {
+                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings,
+                       const std::vector<MotifRange>& ranges) {
+  const Weigher weight(by, ranges);
   Totals totals{.by = by};
   bool any_scattered = false;
   for (const Proxy& p : proxies) {
-    if (p.side == Side::left) totals.left += weight(p.radius, by);
-    if (p.side == Side::right) totals.right += weight(p.radius, by);
+    if (p.side == Side::left) totals.left += weight(p.radius);
+    if (p.side == Side::right) totals.right += weight(p.radius);
     any_scattered = any_scattered || p.side == Side::none;
   }
   totals.before_left = totals.left;
@@ -58,7 +137,7 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   for (std::size_t i = 0; i < proxies.size(); ++i) {
     if (proxies[i].side != heavy_side) continue;
     heavy_proxies.push_back(i);
-    heavy_floor += weight(min_radius, by);
+    heavy_floor += std::min(weight(min_radius), weight(proxies[i].radius));
   }
 
   auto resize = [&](Proxy& p, double r) {
@@ -71,14 +150,26 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
     }
     p.radius = r;
   };
+  auto total = [&] {
+    double sum = 0.0;
+    for (std::size_t i : heavy_proxies) sum += weight(proxies[i].radius);
+    return sum;
+  };
+  auto totals_text = [&](double h) {
+    return "left " + format_total(left_heavy ? h : light) + ", right " +
+           format_total(left_heavy ? light : h) + " by " + name_of(by);
+  };
 
+  bool warned = false;
   if (heavy_floor > light) {
-    for (std::size_t i : heavy_proxies) resize(proxies[i], std::min(proxies[i].radius, min_radius));
-    heavy = heavy_floor;
-    warnings.push_back("cannot be fully balanced (balanced as much as possible): left " +
-                       format_total(left_heavy ? heavy : light) + ", right " +
-                       format_total(left_heavy ? light : heavy) + " by " +
-                       (by == Balance::area ? "area" : "radius"));
+    for (std::size_t i : heavy_proxies) {
+      Proxy& p = proxies[i];
+      if (p.radius > min_radius && weight(min_radius) <= weight(p.radius)) resize(p, min_radius);
+    }
+    heavy = total();
+    warnings.push_back("cannot be fully balanced (balanced as much as possible): " +
+                       totals_text(heavy));
+    warned = true;
   } else if (heavy > light) {
     bool done = false;
     while (!done) {
@@ -87,12 +178,27 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
         Proxy& p = proxies[i];
         const double next = std::max(min_radius, p.radius - 1.0);
         if (next >= p.radius) continue;
-        const double lost = weight(p.radius, by) - weight(next, by);
+        const double lost = weight(p.radius) - weight(next);
         if (heavy - lost <= light) {
-          const double r = radius_for(light - (heavy - weight(p.radius, by)), by);
-          resize(p, std::clamp(r, min_radius, p.radius));
-          done = true;
-          break;
+          const double target = light - (heavy - weight(p.radius));
+          if (by != Balance::ink) {
+            resize(p, std::clamp(weight.radius_for(target), min_radius, p.radius));
+            done = true;
+            break;
+          }
+          if (const auto r = weight.exact_radius(target, next, p.radius)) {
+            resize(p, *r);
+            done = true;
+            break;
+          }
+          // No radius weighs exactly that: the nearest weight above, and on to the next.
+          const double r = weight.lightest_above(target, next, p.radius);
+          if (r < p.radius) {
+            heavy += weight(r) - weight(p.radius);
+            resize(p, r);
+            shrunk = true;
+          }
+          continue;
         }
         heavy -= lost;
         resize(p, next);
@@ -100,12 +206,15 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
       }
       if (!shrunk) break;
     }
-    heavy = 0.0;
-    for (std::size_t i : heavy_proxies) heavy += weight(proxies[i].radius, by);
+    heavy = total();
   }
   (left_heavy ? totals.left : totals.right) = heavy;
   totals.balanced = std::abs(totals.left - totals.right) <=
                     1e-9 * std::max({1.0, std::abs(totals.left), std::abs(totals.right)});
+  if (!totals.balanced && !warned) {
+    warnings.push_back("cannot be fully balanced (balanced as much as possible): " +
+                       totals_text(heavy));
+  }
   return totals;
 }
 

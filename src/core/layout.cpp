@@ -29,8 +29,11 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
   } else {
     out.proxies = scatter(input, out.sampled, grid, out.warnings);
   }
-  out.totals = balance_proxies(out.proxies, input.balance, input.min_radius, input.seeding.gap,
-                               input.curves, out.warnings);
+  out.totals = balance_proxies(
+      out.proxies, input.balance, input.min_radius, input.seeding.gap, input.curves, out.warnings,
+      input.balance == Balance::ink
+          ? effective_ranges(input.motifs, input.smart_ranges, input.min_radius, input.max_radius)
+          : std::vector<MotifRange>{});
   map_motifs(out.proxies, input.motifs, input.smart_ranges, input.min_radius, input.max_radius,
              out.warnings);
 

@@ -27,6 +27,51 @@ std::string plural(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+Drawing::Fit drawing_fit(Fit fit) {
+  return fit == Fit::square ? Drawing::Fit::square : Drawing::Fit::contain;
+}
+
+// Motif i of a laid-out scene, measured: its file beside whoever named it (the scene, a
+// guide's settings, the style file), then in the motif library. None for an entry with no
+// file (no style file: nothing to draw).
+std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
+  const MotifEntry& m = r.motifs[i];
+  if (m.file.empty()) return std::nullopt;
+  const std::string where = r.motif_pointer + "/" + std::to_string(i) + "/file";
+  const fs::path file =
+      find_scene_file(m.file, r.motif_dir, r.motif_source, where, "motif file \"" + m.file + "\"");
+  try {
+    return load_motif(file, {.anchor = m.anchor, .up = m.up.value_or(Vec2{0.0, -1.0})});
+  } catch (const InputError& e) {
+    // Name who asked for it, then what is wrong with the file.
+    throw InputError(r.motif_source, where, std::string("motif ") + e.what());
+  }
+}
+
+}  // namespace
+
+Style style_option(const std::string& style) {
+  const bool is_path = style.ends_with(".json") || style.find('/') != std::string::npos;
+  if (!is_path) {
+    const fs::path file = motif_library_dir() / "styles" / (style + ".json");
+    std::error_code ec;
+    if (!fs::exists(file, ec)) {
+      std::string known;
+      for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("--style " + style, "",
+                       "no such built-in style" +
+                           (known.empty() ? std::string(" (the motif library at " +
+                                                        motif_library_dir().string() + " has none)")
+                                          : "; the built-in styles are " + known) +
+                           "; or give a style file's path ending .json");
+    }
+    return load_style(file);
+  }
+  return load_style(fs::absolute(style));
+}
+
+namespace {
+
 // The first non-blank byte of a file, to tell an SVG from JSON by content.
 char first_char(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -50,7 +95,7 @@ bool is_guide_file(const fs::path& path) {
 }
 
 // "#rrggbb" for the forms a drawing gives ("#rgb", "#rrggbb", any case), else `fallback`.
-std::string scene_colour(const std::string& paint, const std::string& fallback) {
+std::optional<std::string> scene_colour(const std::string& paint) {
   auto hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
   std::string p = paint;
   std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -60,7 +105,7 @@ std::string scene_colour(const std::string& paint, const std::string& fallback) 
   }
   if (p == "black") return "#000000";
   if (p == "white") return "#ffffff";
-  return fallback;
+  return std::nullopt;
 }
 
 // One canvas unit's physical size from the guide's width and height: mm, in or pt when it is
@@ -184,7 +229,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
     // Drawn without a stroke: a hidden curve, seeded along but neither drawn nor an obstacle.
     if (gc.stroke_width > 0.0) {
       c.width = gc.stroke_width;
-      c.color = scene_colour(gc.stroke, c.color);
+      c.color = scene_colour(gc.stroke);
     } else {
       c.display = CurveDisplay::hidden;
     }
@@ -268,9 +313,21 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
                              project.scene.canvas.height, options.artwork_cell, warnings);
   }
   // Styles and motifs resolve where the settings are (for a guide, its settings file).
+  SceneLayoutOptions scene_options;
+  scene_options.artwork = std::move(mask);
+  if (options.style) scene_options.style = style_option(*options.style);
+  const Drawing::Fit fit = drawing_fit(project.scene.fit);
+  scene_options.ink = [fit](const SceneLayout& r) {
+    std::vector<double> ink;
+    for (std::size_t i = 0; i < r.motifs.size(); ++i) {
+      const std::optional<Motif> m = scene_motif(r, i);
+      ink.push_back(m ? element_ink(*m, fit) : 0.0);
+    }
+    return ink;
+  };
   SceneLayout result = lay_out_scene(
       project.scene, project.settings_name.empty() ? project.name : project.settings_name,
-      project.settings_name.empty() ? project.dir : project.settings_dir, std::move(mask));
+      project.settings_name.empty() ? project.dir : project.settings_dir, std::move(scene_options));
   result.name = project.name;
   result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
   return result;
@@ -282,13 +339,7 @@ SceneLayout lay_out_input(const std::optional<fs::path>& input, const OpenOption
 
 Drawing drawing_for(const Project& project, const SceneLayout& result) {
   const Scene& s = project.scene;
-  const std::string& settings =
-      project.settings_name.empty() ? project.name : project.settings_name;
-  if (s.invert) {
-    // Said, never ignored: the composer does not invert colours yet.
-    throw InputError(settings, "/invert",
-                     "inverted element colours are not drawn yet; set invert to false to render");
-  }
+  const std::optional<Style>& style = result.style;
   Drawing d;
   d.width = s.canvas.width;
   d.height = s.canvas.height;
@@ -298,9 +349,12 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
   if (s.canvas.unit == CanvasUnit::pt) points_per_unit = 1.0;
   d.width_pt = d.width * points_per_unit;
   d.height_pt = d.height * points_per_unit;
-  d.background = s.canvas.background;
+  // The scene's colours where it gives them, else its style's, else SCENE.md's defaults.
+  d.background = s.canvas.background.value_or(style && style->background ? *style->background
+                                                                         : std::string("#ffffff"));
+  d.invert = s.invert.value_or(style && style->invert);
   d.artworks = project.artworks;
-  d.fit = s.fit == Fit::square ? Drawing::Fit::square : Drawing::Fit::contain;
+  d.fit = drawing_fit(s.fit);
   d.layout = &result.layout;
   d.no_draw = s.no_draw;
   d.title = project.name;
@@ -317,32 +371,99 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
                    : c.display == CurveDisplay::points ? CurveLook::Display::points
                                                        : CurveLook::Display::solid;
     look.width = c.width;
-    look.color = c.color;
+    look.color = c.color.value_or(style && style->curve_color ? *style->curve_color
+                                                              : std::string("#000000"));
     look.outline = c.outline.show;
     look.outline_width = c.outline.width;
-    look.outline_color = c.outline.color;
+    look.outline_color = c.outline.color.value_or(
+        style && style->outline_color ? *style->outline_color : std::string("#ff8800"));
     look.control_points = c.points;
     d.curves.push_back(std::move(look));
   }
-  // Motif files: beside the scene (a guide's settings), then in the motif library.
-  const fs::path scene_dir = project.settings_name.empty() ? project.dir : project.settings_dir;
-  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
-    const MotifEntry& m = result.motifs[i];
-    if (m.file.empty()) {
-      d.motifs.emplace_back();
-      continue;
-    }
-    // From the scene's own list, or from its style file.
-    std::string where = "/style";
-    if (s.motifs) {
-      where = "/motifs/list/";
-      where += std::to_string(i);
-      where += "/file";
-    }
-    d.motifs.push_back(load_motif(
-        find_scene_file(m.file, scene_dir, settings, where, "motif file \"" + m.file + "\"")));
-  }
+  for (std::size_t i = 0; i < result.motifs.size(); ++i) d.motifs.push_back(scene_motif(result, i));
   return d;
+}
+
+StyleSheet style_sheet(const Style& style) {
+  constexpr double kCell = 200.0, kRadius = 78.0, kColumns = 5.0, kLabel = 16.0;
+  const std::size_t n = style.motifs.size();
+  const double rows = std::ceil(static_cast<double>(n) / kColumns);
+  const double sheet_h = rows * (kCell + kLabel + 8.0);
+  // The ornament: the default scene laid out with the style, below the cells.
+  const Scene scene = default_scene();
+  SceneLayoutOptions options;
+  options.style = style;
+  SceneLayout ornament = lay_out_scene(scene, "default scene", fs::path(), std::move(options));
+  const double width = kCell * kColumns, ox = (width - scene.canvas.width) / 2.0, oy = sheet_h;
+
+  StyleSheet sheet;
+  sheet.layout = std::make_unique<Layout>();
+  Layout& l = *sheet.layout;
+  std::string labels;
+  auto escape = [](const std::string& text) {
+    std::string out;
+    for (char c : text) {
+      out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    }
+    return out;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const double col = static_cast<double>(i % 5), row = static_cast<double>(i / 5);
+    const Vec2 c{(col + 0.5) * kCell, row * (kCell + kLabel + 8.0) + kCell / 2.0};
+    Proxy p;
+    p.center = c;
+    p.radius = kRadius;
+    p.side = Side::left;
+    p.foot = c + Vec2{0.0, kRadius};  // the curve would be below: standing motifs rest there
+    p.motif = i;
+    l.proxies.push_back(p);
+    const MotifEntry& m = style.motifs[i];
+    const std::string range = number(m.min) + "\u2013" + number(m.max);
+    labels += "<text x='" + number(c.x) + "' y='" + number(c.y + kCell / 2.0 + kLabel / 2.0) +
+              "'>" + escape(fs::path(m.file).stem().string() + "  r " + range) + "</text>";
+  }
+  for (Proxy p : ornament.layout.proxies) {
+    p.center += Vec2{ox, oy};
+    if (p.foot) *p.foot += Vec2{ox, oy};
+    l.proxies.push_back(p);
+  }
+  for (SampledCurve c : ornament.layout.sampled) {
+    for (Vec2& v : c.points) v += Vec2{ox, oy};
+    for (Vec2& v : c.polyline) v += Vec2{ox, oy};
+    l.sampled.push_back(std::move(c));
+  }
+
+  Drawing& d = sheet.drawing;
+  d.width = width;
+  d.height = oy + scene.canvas.height;
+  d.width_pt = d.width * 0.75;
+  d.height_pt = d.height * 0.75;
+  d.background = style.background.value_or("#ffffff");
+  d.invert = style.invert;
+  d.layout = &l;
+  d.title = style.name.empty() ? "style" : style.name;
+  d.show = {.elements = true, .curve = true};
+  for (std::size_t i = 0; i < ornament.motifs.size(); ++i) {
+    d.motifs.push_back(scene_motif(ornament, i));
+  }
+  for (const SceneCurve& c : scene.curves) {
+    CurveLook look;
+    look.width = c.width;
+    look.color = style.curve_color.value_or("#000000");
+    d.curves.push_back(look);
+  }
+  // The cells' curve-less proxies draw no curve; the ornament's curves are the layout's.
+  // Labels are an SVG drawn in the artwork layer, by librsvg like any artwork.
+  Artwork text;
+  text.name = "labels";
+  text.width = d.width;
+  text.height = d.height;
+  text.svg = "<svg xmlns='http://www.w3.org/2000/svg' width='" + number(d.width) + "' height='" +
+             number(d.height) + "'><g font-family='DejaVu Sans' font-size='13' fill='" +
+             std::string(style.invert ? "#dddddd" : "#555555") + "' text-anchor='middle'>" +
+             labels + "</g></svg>";
+  d.artworks.push_back(std::move(text));
+  return sheet;
 }
 
 std::string describe_input(const fs::path& input, const OpenOptions& options) {

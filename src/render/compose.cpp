@@ -66,7 +66,7 @@ std::vector<Surface> record_motifs(const Drawing& d) {
     Context cr(cairo_create(rec.get()));
     Artwork art;
     art.name = m->name;
-    art.svg = m->svg;
+    art.svg = d.invert ? svg::invert_colours(m->svg, m->name) : m->svg;
     art.base_dir = m->base_dir;
     art.width = m->width;
     art.height = m->height;
@@ -83,26 +83,25 @@ void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& mo
   for (const Proxy& p : d.layout->proxies) {
     if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) continue;
     const Motif& m = *d.motifs[*p.motif];
+    const ElementFit fit = d.fit == Drawing::Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
+    if (d.fit == Drawing::Fit::contain && !(fit.scale > 0.0)) continue;  // no ink to fit
     cairo_save(cr);
     cairo_translate(cr, p.center.x, p.center.y);
-    // The layout's angle turns an upright motif (up the page) to its place; a motif whose
-    // up is elsewhere turns first to stand upright.
-    // The flip mirrors the upright motif about its vertical axis, before the layout's turn.
-    const double own = std::atan2(m.up.x, -m.up.y);
+    // The layout's angle turns an upright motif (up the page) to its place; the flip mirrors
+    // it about its vertical axis first. A motif whose own up is elsewhere turns upright first.
     cairo_rotate(cr, p.angle * std::numbers::pi / 180.0);
     if (p.flip) cairo_scale(cr, -1.0, 1.0);
-    cairo_rotate(cr, -own);
-    if (d.fit == Drawing::Fit::contain) {
-      if (m.radius <= 0.0) {
-        cairo_restore(cr);
-        continue;  // no ink: nothing to fit
-      }
-      const double s = p.radius / m.radius;
-      cairo_scale(cr, s, s);
-    } else {
+    if (d.fit == Drawing::Fit::square) {
+      // The thesis's texture quad: the box on the proxy's 2r square, upright.
       cairo_scale(cr, 2.0 * p.radius / m.width, 2.0 * p.radius / m.height);
+      cairo_translate(cr, -m.width / 2.0, -m.height / 2.0);
+    } else {
+      // Standing: the base sits on the proxy's edge below its centre (towards the curve).
+      if (fit.standing) cairo_translate(cr, 0.0, p.radius);
+      cairo_rotate(cr, -std::atan2(m.up.x, -m.up.y));
+      cairo_scale(cr, fit.scale, fit.scale);
+      cairo_translate(cr, -m.anchor.x, -m.anchor.y);
     }
-    cairo_translate(cr, -m.anchor.x, -m.anchor.y);
     cairo_set_source_surface(cr, motifs[*p.motif].get(), 0.0, 0.0);
     cairo_paint(cr);
     cairo_restore(cr);
@@ -411,6 +410,19 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
                              cairo_status_to_string(cairo_surface_status(surface.get())));
   }
   return out;
+}
+
+ElementFit contain_fit(const Motif& m, double r) {
+  const double centred = m.radius > 0.0 ? r / m.radius : 0.0;
+  const double standing = m.stand > 0.0 ? 2.0 * r / m.stand : 0.0;
+  if (standing > centred) return {.scale = standing, .standing = true};
+  return {.scale = centred, .standing = false};
+}
+
+double element_ink(const Motif& m, Drawing::Fit fit) {
+  if (fit == Drawing::Fit::square) return 4.0 * m.coverage;
+  const double s = contain_fit(m, 1.0).scale;
+  return m.coverage * m.width * m.height * s * s;
 }
 
 }  // namespace flourish

@@ -1,5 +1,6 @@
 // Motif measurement: the document drawn by librsvg into an A8 surface of 512 pixels along
-// its longer side; the ink's farthest pixel corner from the anchor and its summed alpha.
+// its longer side; the ink's farthest pixel corner from the anchor, the circle it needs to
+// stand on its anchor, and its summed alpha.
 #include "flourish/motif.hpp"
 
 #include <algorithm>
@@ -31,7 +32,8 @@ Motif read_motif(std::string_view text, const std::string& name,
   m.base_dir = base_dir;
   m.width = doc.width_px;
   m.height = doc.height_px;
-  m.anchor = options.anchor.value_or(Vec2{m.width / 2.0, m.height / 2.0});
+  const Vec2 fraction = options.anchor.value_or(Vec2{0.5, 0.5});
+  m.anchor = Vec2{fraction.x * m.width, fraction.y * m.height};
   const double up_len = glm::length(options.up);
   m.up = up_len > 0.0 ? options.up / up_len : Vec2{0.0, -1.0};
 
@@ -47,6 +49,13 @@ Motif read_motif(std::string_view text, const std::string& name,
   std::vector<std::string> warnings;
   const CoverageMask mask = rasterize_artwork({art}, m.width, m.height, cell, warnings);
   double ink = 0.0, far2 = 0.0;
+  // Standing: the diameter each ink corner q (from the anchor) asks of a circle resting on the
+  // anchor, its centre up from there, widened by e: |q - (D/2) up| <= D/2 + e, that is
+  // D >= (|q|^2 - e^2) / (q . up + e). Ink within 3e of the anchor (the foot of a stem, drawn
+  // a little past it) is where the curve is, and asks nothing.
+  const double e = kStandTolerance * std::max(m.width, m.height);
+  double stand = 0.0;
+  bool can_stand = true;
   for (int j = 0; j < mask.height; ++j) {
     for (int i = 0; i < mask.width; ++i) {
       const std::uint8_t a =
@@ -60,9 +69,21 @@ Motif read_motif(std::string_view text, const std::string& name,
       const double dx = std::max(std::abs(x0 - m.anchor.x), std::abs(x1 - m.anchor.x));
       const double dy = std::max(std::abs(y0 - m.anchor.y), std::abs(y1 - m.anchor.y));
       far2 = std::max(far2, dx * dx + dy * dy);
+      for (Vec2 corner : {Vec2{x0, y0}, Vec2{x1, y0}, Vec2{x0, y1}, Vec2{x1, y1}}) {
+        const Vec2 q = corner - m.anchor;
+        const double q2 = glm::dot(q, q);
+        if (q2 <= 9.0 * e * e) continue;
+        const double along = glm::dot(q, m.up) + e;
+        if (along <= 0.0) {
+          can_stand = false;  // below the anchor: no circle resting there holds it
+        } else {
+          stand = std::max(stand, (q2 - e * e) / along);
+        }
+      }
     }
   }
   m.radius = std::sqrt(far2);
+  m.stand = can_stand ? stand : 0.0;
   m.coverage = ink * mask.cell * mask.cell / (m.width * m.height);
   return m;
 }

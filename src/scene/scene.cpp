@@ -2,6 +2,7 @@
 // mapping to the core's LayoutInput. The only file reads are the scene and its style file.
 #include "flourish/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,17 +32,10 @@ Balance layout_balance(SceneBalance b) {
       return Balance::radius;
     case SceneBalance::area:
       return Balance::area;
+    case SceneBalance::ink:
+      return Balance::ink;
     default:
       return Balance::none;
-  }
-}
-
-// What a scene may ask that this build cannot do yet: said as an error, never ignored.
-void check_supported(const Scene& scene, const std::string& name) {
-  if (scene.balance == SceneBalance::ink) {
-    throw InputError(name, "/balance",
-                     "balance \"ink\" needs motif files, which this build cannot read yet; "
-                     "use none, radius or area");
   }
 }
 
@@ -75,7 +69,9 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   in.balance = layout_balance(scene.balance);
   in.orient = scene.orient;
   in.smart_ranges = scene.smart_ranges;
-  for (const MotifEntry& m : motifs) in.motifs.push_back({m.min, m.max, m.enabled});
+  for (const MotifEntry& m : motifs) {
+    in.motifs.push_back({.min = m.min, .max = m.max, .enabled = m.enabled});
+  }
   in.seed = scene.seed;
   return in;
 }
@@ -186,52 +182,113 @@ std::string detail::read_text_file(const fs::path& path, const std::string& name
   return text;
 }
 
-std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::string& scene_name,
-                                         const fs::path& scene_dir,
-                                         std::vector<std::string>& warnings) {
-  if (scene.motifs) return *scene.motifs;
-  fs::path library = motif_library_dir();
+std::vector<std::string> builtin_style_names() {
+  std::vector<std::string> names;
   std::error_code ec;
-  fs::path file;
+  for (fs::directory_iterator it(motif_library_dir() / "styles", ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const fs::path& f = it->path();
+    if (f.extension() == ".json" && detail::is_style_name(f.stem().string())) {
+      names.push_back(f.stem().string());
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::optional<Style> scene_style(const Scene& scene, const std::string& scene_name,
+                                 const fs::path& scene_dir) {
   if (!scene.style.ends_with(".json") && !detail::is_style_name(scene.style)) {
     // parse_scene never gives such a scene, but a scene built in code might.
     throw InputError(
         scene_name, "/style",
         "expected a built-in style name or a path ending .json, got \"" + scene.style + "\"");
   }
-  if (detail::is_style_name(scene.style)) {
-    file = library / "styles" / (scene.style + ".json");
-    if (!fs::exists(file, ec)) {
-      warnings.push_back("style \"" + scene.style + "\" not found (no " + file.string() +
-                         "): laying out with one motif covering radius " +
-                         detail::format_number(scene.min_radius) + "\u2013" +
-                         detail::format_number(scene.max_radius));
-      return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
-    }
-  } else {
-    file = find_scene_file(scene.style, scene_dir, scene_name, "/style", "style file");
+  if (!detail::is_style_name(scene.style)) {
+    return load_style(find_scene_file(scene.style, scene_dir, scene_name, "/style", "style file"));
   }
-  std::string name = file.string();
-  return detail::parse_style_motifs(detail::read_text_file(file, name), name);
+  const fs::path file = motif_library_dir() / "styles" / (scene.style + ".json");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return std::nullopt;  // effective_motifs says so
+  return load_style(file);
 }
+
+std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,
+                                         std::vector<std::string>& warnings) {
+  if (scene.motifs) return *scene.motifs;
+  if (style) return style->motifs;
+  std::string known;
+  for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
+  warnings.push_back("style \"" + scene.style + "\" not found (no " +
+                     (motif_library_dir() / "styles" / (scene.style + ".json")).string() +
+                     "): laying out with one motif covering radius " +
+                     detail::format_number(scene.min_radius) + "\u2013" +
+                     detail::format_number(scene.max_radius) +
+                     (known.empty() ? "" : " (the built-in styles are " + known + ")"));
+  return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
+}
+
+namespace {
+
+// The motif list of `scene` and where its files are, into `result`.
+void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
+                    std::optional<Style> override_style, SceneLayout& result,
+                    std::vector<std::string>& warnings) {
+  Scene effective = scene;
+  if (override_style) {
+    result.style = std::move(override_style);
+    effective.motifs.reset();
+  } else {
+    result.style = scene_style(scene, scene_name, scene_dir);
+  }
+  result.motifs = effective_motifs(effective, result.style, warnings);
+  if (effective.motifs) {
+    result.motif_dir = scene_dir;
+    result.motif_source = scene_name;
+    result.motif_pointer = "/motifs/list";
+  } else if (result.style) {
+    result.motif_dir = result.style->file.empty() ? fs::path() : result.style->file.parent_path();
+    result.motif_source =
+        result.style->file.empty() ? result.style->name : result.style->file.string();
+    result.motif_pointer = "/motifs";
+  }
+}
+
+}  // namespace
 
 LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
                             const fs::path& scene_dir, std::vector<std::string>& warnings) {
-  check_supported(scene, scene_name);
+  if (scene.balance == SceneBalance::ink) {
+    throw InputError(scene_name, "/balance",
+                     "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
+                     "scene out with flourish::lay_out_input (project.hpp)");
+  }
   check_imports_drawn(scene, scene_name, std::nullopt);
-  return make_input(scene, effective_motifs(scene, scene_name, scene_dir, warnings));
+  SceneLayout r;
+  resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
+  return make_input(scene, r.motifs);
 }
 
 SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& scene_dir,
-                          std::optional<CoverageMask> artwork) {
+                          SceneLayoutOptions options) {
   SceneLayout result;
   result.name = name;
   std::vector<std::string> warnings;
-  check_supported(scene, name);
-  check_imports_drawn(scene, name, artwork);
-  result.motifs = effective_motifs(scene, name, scene_dir, warnings);
+  check_imports_drawn(scene, name, options.artwork);
+  if (scene.balance == SceneBalance::ink && !options.ink) {
+    throw InputError(name, "/balance",
+                     "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
+                     "scene out with flourish::lay_out_input (project.hpp)");
+  }
+  resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
   result.input = make_input(scene, result.motifs);
-  result.input.raster = std::move(artwork);
+  if (scene.balance == SceneBalance::ink) {
+    const std::vector<double> ink = options.ink(result);
+    for (std::size_t i = 0; i < ink.size() && i < result.input.motifs.size(); ++i) {
+      result.input.motifs[i].ink = ink[i];
+    }
+  }
+  result.input.raster = std::move(options.artwork);
   result.layout = layout(result.input);
   result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
   result.scene = std::move(scene);

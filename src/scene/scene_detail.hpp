@@ -16,10 +16,6 @@ namespace flourish::detail {
 // as `name` when it is missing, a folder, too large or unreadable.
 std::string read_text_file(const std::filesystem::path& path, const std::string& name);
 
-// The "motifs" list of a style file (docs/scene.md, "Style files"), validated as strictly as
-// a scene. Throws InputError naming `name`.
-std::vector<MotifEntry> parse_style_motifs(std::string_view text, const std::string& name);
-
 // Whether `style` is a built-in style name: letters, digits, '-' and '_', so that a name can
 // never reach outside the styles folder.
 bool is_style_name(std::string_view style);

@@ -66,7 +66,7 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
   Range radius{.lo = 0, .hi = kMaxCoordinate};
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string mp = pointer_to(p, i);
-    r.object(v[i], mp, {"file", "min", "max", "enabled"});
+    r.object(v[i], mp, {"file", "min", "max", "enabled", "anchor", "up"});
     MotifEntry m;
     m.file = r.string(r.required(v[i], mp, "file", "the motif's SVG file"), mp + "/file", false);
     m.min = r.number(r.required(v[i], mp, "min", "the smallest radius it is used for"), mp + "/min",
@@ -78,6 +78,28 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
                      detail::format_number(m.max));
     }
     if (auto e = JsonReader::member(v[i], "enabled")) m.enabled = r.boolean(*e, mp + "/enabled");
+    if (auto a = JsonReader::member(v[i], "anchor")) {
+      const std::string ap = mp + "/anchor";
+      if (!a->is_array() || a->size() != 2) {
+        r.fail(ap, "expected [x, y] as fractions of the motif's box (0 to 1), got " +
+                       detail::describe(*a));
+      }
+      const Range unit{.lo = 0, .hi = 1};
+      m.anchor = Vec2{r.number((*a)[0], pointer_to(ap, 0), unit),
+                      r.number((*a)[1], pointer_to(ap, 1), unit)};
+    }
+    if (auto u = JsonReader::member(v[i], "up")) {
+      const std::string up = mp + "/up";
+      if (!u->is_array() || u->size() != 2) {
+        r.fail(up, "expected a direction [x, y] in the motif's box (y down), got " +
+                       detail::describe(*u));
+      }
+      const Range any{.lo = -1e6, .hi = 1e6};
+      const Vec2 dir{r.number((*u)[0], pointer_to(up, 0), any),
+                     r.number((*u)[1], pointer_to(up, 1), any)};
+      if (dir.x == 0.0 && dir.y == 0.0) r.fail(up, "expected a direction, got [0, 0]");
+      m.up = dir;
+    }
     list.push_back(std::move(m));
   }
   return list;
@@ -355,6 +377,18 @@ Json points(const std::vector<Vec2>& pts) {
   return a;
 }
 
+Json motif_list_json(const std::vector<MotifEntry>& motifs) {
+  Json list = Json::array();
+  for (const MotifEntry& m : motifs) {
+    Json e = {
+        {"file", m.file}, {"min", number(m.min)}, {"max", number(m.max)}, {"enabled", m.enabled}};
+    if (m.anchor) e["anchor"] = {number(m.anchor->x), number(m.anchor->y)};
+    if (m.up) e["up"] = {number(m.up->x), number(m.up->y)};
+    list.push_back(std::move(e));
+  }
+  return list;
+}
+
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::string& name, const SceneReadOptions& options) {
@@ -368,27 +402,61 @@ Scene load_scene(const std::filesystem::path& path, const SceneReadOptions& opti
   return parse_scene(detail::read_text_file(path, name), name, options);
 }
 
-std::vector<MotifEntry> detail::parse_style_motifs(std::string_view text, const std::string& name) {
+Style parse_style(std::string_view text, const std::string& name) {
   JsonReader r(name);
-  Json root = parse_json(text, name);
+  Json root = detail::parse_json(text, name);
+  if (!root.is_object()) {
+    r.fail("", "expected a style object {\"flourish\": 1, \"motifs\": [...]}, got " +
+                   detail::describe(root));
+  }
   r.object(root, "",
            {"flourish", "name", "description", "motifs", "invert", "curve_color", "outline_color",
             "background"});
   if (auto v = JsonReader::member(root, "flourish")) {
     if (!v->is_number_integer() || v->get<std::int64_t>() != 1) {
-      r.fail("/flourish", "expected 1 (the only style format version), got " + describe(*v));
+      r.fail("/flourish",
+             "expected 1 (the only style format version), got " + detail::describe(*v));
     }
   }
-  for (std::string_view key : {"name", "description"}) {
-    if (auto v = JsonReader::member(root, key)) r.string(*v, pointer_to("", key), true);
+  Style style;
+  if (auto v = JsonReader::member(root, "name")) style.name = r.string(*v, "/name", true);
+  if (auto v = JsonReader::member(root, "description")) {
+    style.description = r.string(*v, "/description", true);
   }
-  if (auto v = JsonReader::member(root, "invert")) r.boolean(*v, "/invert");
-  for (std::string_view key : {"curve_color", "outline_color", "background"}) {
-    if (auto v = JsonReader::member(root, key)) r.colour(*v, pointer_to("", key));
+  if (auto v = JsonReader::member(root, "invert")) style.invert = r.boolean(*v, "/invert");
+  if (auto v = JsonReader::member(root, "curve_color")) {
+    style.curve_color = r.colour(*v, "/curve_color");
   }
-  return read_motif_list(
+  if (auto v = JsonReader::member(root, "outline_color")) {
+    style.outline_color = r.colour(*v, "/outline_color");
+  }
+  if (auto v = JsonReader::member(root, "background")) {
+    style.background = r.colour(*v, "/background");
+  }
+  style.motifs = read_motif_list(
       r, r.required(root, "", "motifs", "a style is a list of motifs with radius ranges"),
       "/motifs");
+  return style;
+}
+
+Style load_style(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  Style style = parse_style(detail::read_text_file(path, name), name);
+  style.file = path;
+  return style;
+}
+
+std::string style_to_json(const Style& style) {
+  Json root;
+  root["flourish"] = 1;
+  root["name"] = style.name;
+  root["description"] = style.description;
+  root["invert"] = style.invert;
+  if (style.curve_color) root["curve_color"] = *style.curve_color;
+  if (style.outline_color) root["outline_color"] = *style.outline_color;
+  if (style.background) root["background"] = *style.background;
+  root["motifs"] = motif_list_json(style.motifs);
+  return root.dump(2) + "\n";
 }
 
 std::string scene_to_json(const Scene& s) {
@@ -398,8 +466,8 @@ std::string scene_to_json(const Scene& s) {
   root["canvas"] = {{"width", number(s.canvas.width)},
                     {"height", number(s.canvas.height)},
                     {"unit", name_of(kUnits, s.canvas.unit)},
-                    {"dpi", number(s.canvas.dpi)},
-                    {"background", s.canvas.background}};
+                    {"dpi", number(s.canvas.dpi)}};
+  if (s.canvas.background) root["canvas"]["background"] = *s.canvas.background;
   Json curves = Json::array();
   for (const SceneCurve& c : s.curves) {
     Json curve;
@@ -409,9 +477,9 @@ std::string scene_to_json(const Scene& s) {
     curve["closed"] = c.closed;
     curve["display"] = name_of(kDisplays, c.display);
     curve["width"] = number(c.width);
-    curve["color"] = c.color;
-    curve["outline"] = {
-        {"show", c.outline.show}, {"width", number(c.outline.width)}, {"color", c.outline.color}};
+    if (c.color) curve["color"] = *c.color;
+    curve["outline"] = {{"show", c.outline.show}, {"width", number(c.outline.width)}};
+    if (c.outline.color) curve["outline"]["color"] = *c.outline.color;
     curves.push_back(std::move(curve));
   }
   root["curves"] = std::move(curves);
@@ -435,16 +503,7 @@ std::string scene_to_json(const Scene& s) {
   root["style"] = s.style;
   Json motifs;
   motifs["smart_ranges"] = s.smart_ranges;
-  if (s.motifs) {
-    Json list = Json::array();
-    for (const MotifEntry& m : *s.motifs) {
-      list.push_back({{"file", m.file},
-                      {"min", number(m.min)},
-                      {"max", number(m.max)},
-                      {"enabled", m.enabled}});
-    }
-    motifs["list"] = std::move(list);
-  }
+  if (s.motifs) motifs["list"] = motif_list_json(*s.motifs);
   root["motifs"] = std::move(motifs);
   root["show"] = {{"elements", s.show.elements},
                   {"curve", s.show.curve},
@@ -453,7 +512,7 @@ std::string scene_to_json(const Scene& s) {
                   {"normals", s.show.normals},
                   {"grid", s.show.grid},
                   {"no_draw", s.show.no_draw}};
-  root["invert"] = s.invert;
+  if (s.invert) root["invert"] = *s.invert;
   Json imports = Json::array();
   for (const Import& im : s.imports) {
     imports.push_back({{"file", im.file},

@@ -136,12 +136,18 @@ TEST_F(Cli, FailedRunDoesNotClobberTheOutput) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(read(output), "precious");
 
-  fs::path ink = write("ink.json", std::string(kGoodScene).insert(1, "\"balance\": \"ink\", "));
+  // Ink balance measures motif files: a missing one fails before anything is written.
+  fs::path ink =
+      write("ink.json", std::string(kGoodScene)
+                            .insert(1,
+                                    "\"balance\": \"ink\", \"motifs\": {\"list\": [{\"file\": "
+                                    "\"gone.svg\", \"min\": 1, \"max\": 50}]}, "));
   r = flourish("layout " + quote(ink.string()) + " -o " + quote(output.string()));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: " + ink.string() +
-                       ": /balance: balance \"ink\" needs motif files, which this build cannot "
-                       "read yet; use none, radius or area\n");
+  EXPECT_EQ(line_count(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("error: " + ink.string() + ": /motifs/list/0/file: motif file \"gone.svg\""),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(read(output), "precious");
 
   // The scene itself is never the output.

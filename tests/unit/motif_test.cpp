@@ -36,7 +36,7 @@ TEST(Motif, ASquaresCircleAndCoverage) {
 TEST(Motif, ADiscAboutAnAnchorAtItsBase) {
   // A leaf-like motif grows from the bottom centre: its circle about that anchor reaches
   // the disc's top, 90 units up.
-  const Motif m = motif("<circle cx='50' cy='50' r='40'/>", {.anchor = Vec2{50, 100}});
+  const Motif m = motif("<circle cx='50' cy='50' r='40'/>", {.anchor = Vec2{0.5, 1.0}});
   EXPECT_GE(m.radius, 90.0 - 1e-9);
   EXPECT_LE(m.radius, 90.0 + kDiagonal);
   EXPECT_NEAR(m.coverage, std::numbers::pi * 0.16, 0.002);

@@ -227,20 +227,6 @@ TEST(Render, SvgDrawnBackMatchesThePng) {
   cairo_surface_destroy(got);
 }
 
-TEST(Render, InvertIsRefusedUntilItIsDrawn) {
-  TempDir dir;
-  const fs::path scene =
-      write_scene(dir, R"({"width": 200, "height": 100})", R"(, "invert": true)");
-  const Project p = open_input(scene, {});
-  const SceneLayout l = lay_out_project(p, {});
-  try {
-    drawing_for(p, l);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), "/invert");
-  }
-}
-
 TEST(Render, MissingMotifFileIsAnInputError) {
   TempDir dir;
   const fs::path scene = dir.write("scene.json", R"({"flourish": 1,

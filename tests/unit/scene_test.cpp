@@ -548,6 +548,8 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
   TempDir dir;
   Scene s = every_key_changed();
   s.imports.clear();
+  // The scene's own motif list is laid out; its style file still brings its colours.
+  dir.write("styles/mine.json", R"({"motifs": [{"file": "x.svg", "min": 1, "max": 2}]})");
   std::vector<std::string> warnings;
   LayoutInput in = to_layout_input(s, "all.json", dir.path(), warnings);
   EXPECT_TRUE(warnings.empty());
@@ -581,9 +583,9 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
   EXPECT_EQ(in.seed, s.seed);
 }
 
-// The scene library cannot draw artwork (that is librsvg's, in flourish::project): a scene
-// with imports is refused there, never laid out as if they were not there.
-TEST(LayoutInputMapping, InkBalanceAndUndrawnImportsAreRefused) {
+// The scene library cannot draw artwork or motifs (that is librsvg's, in flourish::project): a
+// scene with imports or ink balance is refused there, never laid out as if they were not.
+TEST(LayoutInputMapping, InkBalanceAndUndrawnImportsNeedTheProject) {
   TempDir dir;
   std::vector<std::string> warnings;
   Scene s = parse_scene(scene_with(R"("balance": "ink")"), "ink.json");
@@ -592,8 +594,8 @@ TEST(LayoutInputMapping, InkBalanceAndUndrawnImportsAreRefused) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "ink.json: /balance: balance \"ink\" needs motif files, which this build cannot read "
-              "yet; use none, radius or area");
+              "ink.json: /balance: balance \"ink\" measures the motifs' ink, which needs them "
+              "drawn: lay the scene out with flourish::lay_out_input (project.hpp)");
   }
   s = parse_scene(scene_with(R"("imports": [{"file": "logo.svg"}])"), "imp.json");
   try {
@@ -631,20 +633,21 @@ TEST(Styles, BuiltInAndSceneRelativeStyleFilesAreRead) {
 
   Scene s = parse_scene(scene_with(R"("style": "waves")"), "s.json");
   std::vector<std::string> warnings;
-  std::vector<MotifEntry> motifs = effective_motifs(s, "s.json", dir.path() / "scenes", warnings);
+  std::vector<MotifEntry> motifs =
+      effective_motifs(s, scene_style(s, "s.json", dir.path() / "scenes"), warnings);
   EXPECT_TRUE(warnings.empty());
   ASSERT_EQ(motifs.size(), 2u);
   EXPECT_EQ(motifs[0].file, "waves/crest.svg");
   EXPECT_FALSE(motifs[1].enabled);
 
   s.style = "mine.json";  // beside the scene
-  motifs = effective_motifs(s, "s.json", dir.path() / "scenes", warnings);
+  motifs = effective_motifs(s, scene_style(s, "s.json", dir.path() / "scenes"), warnings);
   ASSERT_EQ(motifs.size(), 1u);
   EXPECT_EQ(motifs[0].file, "dot.svg");
 
   // The scene's own list wins over its style.
   s.motifs = std::vector<MotifEntry>{{"own.svg", 3, 4, true}};
-  motifs = effective_motifs(s, "s.json", dir.path() / "scenes", warnings);
+  motifs = effective_motifs(s, scene_style(s, "s.json", dir.path() / "scenes"), warnings);
   ASSERT_EQ(motifs.size(), 1u);
   EXPECT_EQ(motifs[0].file, "own.svg");
   EXPECT_TRUE(warnings.empty());
@@ -660,7 +663,7 @@ TEST(Styles, BadOrMissingStyleFilesAreInputErrors) {
   auto message_of = [&](const std::string& style) -> std::string {
     Scene s = parse_scene(scene_with("\"style\": \"" + style + "\""), "s.json");
     try {
-      effective_motifs(s, "s.json", dir.path(), warnings);
+      scene_style(s, "s.json", dir.path());
     } catch (const InputError& e) {
       return e.what();
     }
