@@ -59,9 +59,10 @@ class Cli : public ::testing::Test {
 
   // Runs flourish with `args` (already quoted) and an empty motif library, so that the
   // result does not depend on which styles exist yet.
-  Result flourish(const std::string& args) {
+  Result flourish(const std::string& args, const fs::path& library = {}) {
     fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    std::string command = "FLOURISH_MOTIFS=" + quote((dir_ / "no-motifs").string()) + " " +
+    const fs::path motifs = library.empty() ? dir_ / "no-motifs" : library;
+    std::string command = "FLOURISH_MOTIFS=" + quote(motifs.string()) + " " +
                           quote(FLOURISH_BINARY) + " " + args + " >" + quote(out.string()) + " 2>" +
                           quote(err.string()) + " </dev/null";
     int raw = std::system(command.c_str());
@@ -93,6 +94,70 @@ const char* kBadScene =
 const char* kGoodScene =
     R"({"flourish": 1, "curves": [{"points": [[100, 100], [400, 300], [700, 600]]}],
         "radius": {"min": 5, "max": 30}})";
+
+// A motif library of two styles, for the styles command and --style.
+fs::path two_style_library(const fs::path& dir) {
+  fs::create_directories(dir / "styles");
+  fs::create_directories(dir / "dots");
+  std::ofstream(dir / "dots" / "dot.svg")
+      << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'><circle cx='5' cy='5' "
+         "r='4' fill='#336699'/></svg>";
+  std::ofstream(dir / "styles" / "dots.json")
+      << R"({"name": "dots", "description": "Blue dots", "background": "#102030",
+             "motifs": [{"file": "dots/dot.svg", "min": 2, "max": 50}]})";
+  std::ofstream(dir / "styles" / "bare.json")
+      << R"({"description": "Nothing but a range", "motifs": [{"file": "dots/dot.svg",
+             "min": 1, "max": 9, "anchor": [0.5, 1]}]})";
+  return dir;
+}
+
+TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
+  const fs::path library = two_style_library(dir_ / "lib");
+  Result r = flourish("styles", library);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "bare  Nothing but a range (1 motifs)\ndots  Blue dots (1 motifs)\n");
+  r = flourish("styles dots", library);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350\n");
+  const fs::path sheet = dir_ / "sheet.png";
+  r = flourish("styles dots -o " + quote(sheet.string()), library);
+  EXPECT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(sheet));
+  EXPECT_EQ(read(sheet).substr(1, 3), "PNG");
+  r = flourish("styles nothing -o " + quote((dir_ / "none.png").string()), library);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no such built-in style; the built-in styles are bare, dots"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "none.png"));
+}
+
+TEST_F(Cli, StyleOptionReplacesTheScenesStyle) {
+  const fs::path library = two_style_library(dir_ / "lib");
+  fs::path scene = write("scene.json", kGoodScene);
+  Result r = flourish("layout " + quote(scene.string()) + " --style dots", library);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // the scene's floral is not in this library, but dots replaces it
+  EXPECT_NE(r.out.find("proxies per motif: dot.svg 77"), std::string::npos) << r.out;
+  // A style file by its path, wherever it is.
+  fs::create_directories(dir_ / "elsewhere" / "m");
+  std::ofstream(dir_ / "elsewhere" / "m" / "sq.svg")
+      << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'><rect width='10' "
+         "height='10'/></svg>";
+  const fs::path mine = write("elsewhere/mine.json",
+                              R"({"motifs": [{"file": "m/sq.svg", "min": 5, "max": 30}]})");
+  const fs::path png = dir_ / "out.png";
+  r = flourish("render " + quote(scene.string()) + " --style " + quote(mine.string()) + " -o " +
+                   quote(png.string()),
+               library);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(png));
+  r = flourish("layout " + quote(scene.string()) + " --style waves", library);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "error: --style waves: no such built-in style; the built-in styles are bare, dots; or "
+            "give a style file's path ending .json\n");
+}
 
 TEST_F(Cli, VersionAndHelp) {
   Result v = flourish("--version");

@@ -225,6 +225,63 @@ TEST(Balance, ByRadiusShrinksTheHeavierSideInTurnAndFinishesExactly) {
   EXPECT_DOUBLE_EQ(ps[3].radius, 8.0);
 }
 
+// Ink balance: a proxy weighs ink * r^2 of the motif its radius maps to.
+TEST(Balance, ByInkWeighsTheMotifEachRadiusMapsTo) {
+  // Motif 0 (radius 2-10) covers 1 per r^2, motif 1 (10-40) covers 0.5 per r^2.
+  const std::vector<MotifRange> ranges{{.min = 2, .max = 10, .enabled = true, .ink = 1.0},
+                                       {.min = 10, .max = 40, .enabled = true, .ink = 0.5}};
+  // Left: one of 20 (motif 1: 0.5 * 400 = 200); right: two of 12 (motif 1: 72 each, 144).
+  // Left is heavier: 20 -> 19 (180.5) -> 18 (162) -> 17 (144.5) -> 16 would be 128 < 144, so
+  // it takes sqrt(144 / 0.5) = 16.97, within motif 1's range.
+  std::vector<Proxy> ps{sided(Side::left, 20), sided(Side::right, 12), sided(Side::right, 12)};
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::ink, 2, 0, {}, warnings, ranges);
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  EXPECT_TRUE(t.balanced);
+  EXPECT_DOUBLE_EQ(t.before_left, 200.0);
+  EXPECT_DOUBLE_EQ(t.before_right, 144.0);
+  EXPECT_NEAR(ps[0].radius, std::sqrt(288.0), 1e-12);
+  EXPECT_NEAR(t.left, 144.0, 1e-9);
+  EXPECT_NEAR(t.right, 144.0, 1e-9);
+}
+
+TEST(Balance, ByInkCrossesIntoADenserMotifAndStillFinishesExactly) {
+  // Motif 0 (2-10) is dense (ink 2), motif 1 (10-40) sparse (ink 0.5). Left: one of 11
+  // (motif 1: 60.5). Right: A of 11 (60.5) and B of 3 (motif 0: 18), 78.5 in all.
+  // Right shrinks in turn: A 11 -> 10 changes motif and gains weight (200), B 3 -> 2 (8);
+  // then A alone: 9 (162), 8 (128), 7 (98), 6 (72), and 5 would weigh 50, below what is
+  // left (60.5 - 8 = 52.5): A takes sqrt(52.5 / 2), still motif 0.
+  const std::vector<MotifRange> ranges{{.min = 2, .max = 10, .enabled = true, .ink = 2.0},
+                                       {.min = 10, .max = 40, .enabled = true, .ink = 0.5}};
+  std::vector<Proxy> ps{sided(Side::left, 11), sided(Side::right, 11), sided(Side::right, 3)};
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::ink, 2, 0, {}, warnings, ranges);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_TRUE(t.balanced);
+  EXPECT_DOUBLE_EQ(t.before_right, 78.5);
+  EXPECT_DOUBLE_EQ(ps[0].radius, 11.0);
+  EXPECT_NEAR(ps[1].radius, std::sqrt(26.25), 1e-12);
+  EXPECT_DOUBLE_EQ(ps[2].radius, 2.0);
+  EXPECT_NEAR(t.right, 60.5, 1e-9);
+  EXPECT_NEAR(t.left, 60.5, 1e-12);
+}
+
+TEST(Balance, ByInkImpossibleWarnsWithBothTotals) {
+  // One small left proxy against many right ones that weigh more even at the minimum.
+  const std::vector<MotifRange> ranges{{.min = 5, .max = 40, .enabled = true, .ink = 1.0}};
+  std::vector<Proxy> ps{sided(Side::left, 5)};
+  for (int i = 0; i < 4; ++i) ps.push_back(sided(Side::right, 20));
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::ink, 5, 0, {}, warnings, ranges);
+  EXPECT_FALSE(t.balanced);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("cannot be fully balanced (balanced as much as possible): left 25, "
+                             "right 100 by ink"),
+            std::string::npos)
+      << warnings[0];
+  for (std::size_t i = 1; i < ps.size(); ++i) EXPECT_DOUBLE_EQ(ps[i].radius, 5.0);
+}
+
 TEST(Balance, ByAreaGivesTheLastProxyTheExactRadius) {
   // left: one of 10 (area 100 pi); right: two of 8 (128 pi). Right shrinks 8 -> 7 (113 pi),
   // then the second would go to 7 (98 pi < 100 pi): it gets sqrt(100 - 49) instead.

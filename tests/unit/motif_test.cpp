@@ -45,6 +45,24 @@ TEST(Motif, ADiscAboutAnAnchorAtItsBase) {
   EXPECT_LE(centred.radius, 40.0 + kDiagonal);
 }
 
+TEST(Motif, StandsOnAnAnchorAtItsBase) {
+  // A disc resting on the box's bottom edge, anchored there: the smallest circle resting on
+  // the anchor that holds it is the disc itself, diameter 80.
+  const Motif m = motif("<circle cx='50' cy='60' r='40'/>", {.anchor = Vec2{0.5, 1.0}});
+  EXPECT_GE(m.stand, 80.0 - 2.0);
+  EXPECT_LE(m.stand, 80.0 + 2.0);
+  // Standing makes it larger than centring it on that anchor (radius 80 about it).
+  EXPECT_GT(2.0 / m.stand, 1.0 / m.radius);
+  // Centred on its middle, ink lies on every side: it cannot stand.
+  EXPECT_EQ(motif("<circle cx='50' cy='50' r='40'/>").stand, 0.0);
+  // A stem drawn a little past the anchor still stands: the circle reaches the top of the
+  // head, 87 units above the anchor (less the tolerance).
+  const Motif stem = motif("<path d='M47 99 V40 H53 V99 Z'/><circle cx='50' cy='30' r='20'/>",
+                           {.anchor = Vec2{0.5, 0.97}});
+  EXPECT_GT(stem.stand, 87.0 - 2.0 * kStandTolerance * 100.0);
+  EXPECT_LT(stem.stand, 87.0 + 1.0);
+}
+
 TEST(Motif, StrokesGradientsAndTextAreInk) {
   // A stroked line: its ink is the stroke, as librsvg draws it.
   const Motif line = motif("<path d='M10 50 H90' stroke='#000' stroke-width='10'/>");

@@ -227,6 +227,92 @@ TEST(Render, SvgDrawnBackMatchesThePng) {
   cairo_surface_destroy(got);
 }
 
+// The pixel at (x, y) of a PNG as 0xRRGGBB (opaque images only).
+std::uint32_t rgb_at(const std::string& png, int x, int y) {
+  PngReader reader{png};
+  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(PngReader::read, &reader);
+  const auto px = pixels_of(s);
+  const int w = cairo_image_surface_get_width(s);
+  cairo_surface_destroy(s);
+  return px[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] &
+         0xffffffu;
+}
+
+TEST(Render, InvertDrawsTheElementsInTheirComplementaryColours) {
+  TempDir dir;
+  dir.write("square.svg",
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>"
+            "<rect width='10' height='10' fill='#204060'/></svg>");
+  auto scene = [&](const std::string& extra) {
+    return dir.write("scene.json", R"({"flourish": 1, "canvas": {"width": 100, "height": 100},
+      "seeding": {"mode": "fill", "scatter_count": 1}, "radius": {"min": 30, "max": 30},
+      "elements": {"fit": "square"},
+      "motifs": {"list": [{"file": "square.svg", "min": 30, "max": 30}]})" + extra + "}");
+  };
+  Rendered plain = prepare(scene(""));
+  ASSERT_EQ(plain.result.layout.proxies.size(), 1u);
+  const Vec2 c = plain.result.layout.proxies[0].center;
+  EXPECT_EQ(rgb_at(render(plain.drawing, RenderFormat::png, {}), int(c.x), int(c.y)), 0x204060u);
+  Rendered inverted = prepare(scene(R"(, "invert": true)"));
+  const std::string png = render(inverted.drawing, RenderFormat::png, {});
+  EXPECT_EQ(rgb_at(png, int(c.x), int(c.y)), 0xdfbf9fu);
+  // The background is not an element's.
+  EXPECT_EQ(rgb_at(png, 1, 1), rgb_at(render(plain.drawing, RenderFormat::png, {}), 1, 1));
+  // Still vector: the SVG holds the inverted colour, and no image.
+  const std::string svg = render(inverted.drawing, RenderFormat::svg, {});
+  EXPECT_EQ(count(svg, "<image"), 0u);
+  EXPECT_NE(svg.find("rgb(87.45"), std::string::npos);  // 0xdf / 255 in Cairo's percent form
+}
+
+TEST(Render, TheStylesColoursApplyWhereTheSceneGivesNone) {
+  TempDir dir;
+  dir.write("dot.svg", kBud);
+  dir.write("mine.json", R"({"flourish": 1, "name": "mine", "invert": true,
+    "curve_color": "#112233", "outline_color": "#445566", "background": "#778899",
+    "motifs": [{"file": "dot.svg", "min": 3, "max": 12}]})");
+  auto scene = [&](const std::string& curve_extra, const std::string& extra) {
+    return dir.write("scene.json", R"({"flourish": 1, "style": "mine.json",
+      "curves": [{"points": [[20, 80], [180, 70]], "outline": {"show": true})" + curve_extra +
+                                        "}]" + extra + "}");
+  };
+  Rendered styled = prepare(scene("", ""));
+  EXPECT_EQ(styled.drawing.background, "#778899");
+  EXPECT_TRUE(styled.drawing.invert);
+  ASSERT_EQ(styled.drawing.curves.size(), 1u);
+  EXPECT_EQ(styled.drawing.curves[0].color, "#112233");
+  EXPECT_EQ(styled.drawing.curves[0].outline_color, "#445566");
+  Rendered own = prepare(scene(R"(, "color": "#010101")",
+                               R"(, "canvas": {"background": "#020202"}, "invert": false)"));
+  EXPECT_EQ(own.drawing.background, "#020202");
+  EXPECT_FALSE(own.drawing.invert);
+  EXPECT_EQ(own.drawing.curves[0].color, "#010101");
+  EXPECT_EQ(own.drawing.curves[0].outline_color, "#445566");
+  // --style replaces the scene's style and its own list; a missing built-in name is refused.
+  EXPECT_THROW(style_option("no-such-style"), InputError);
+  const Style mine = style_option((dir.path() / "mine.json").string());
+  EXPECT_EQ(mine.name, "mine");
+  EXPECT_EQ(mine.motifs.size(), 1u);
+}
+
+TEST(Render, AStyleMotifThatIsBadNamesTheStyleFile) {
+  TempDir dir;
+  dir.write("broken.svg", "<svg xmlns='http://www.w3.org/2000/svg'><rect</svg>");
+  const fs::path style = dir.write(
+      "s.json", R"({"motifs": [{"file": "broken.svg", "min": 3, "max": 12}]})");
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "style": "s.json",
+    "curves": [{"points": [[20, 80], [180, 70]]}]})");
+  const Project p = open_input(scene, {});
+  const SceneLayout l = lay_out_project(p, {});
+  try {
+    drawing_for(p, l);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), style.string());
+    EXPECT_EQ(e.where(), "/motifs/0/file");
+    EXPECT_NE(e.reason().find("broken.svg"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Render, MissingMotifFileIsAnInputError) {
   TempDir dir;
   const fs::path scene = dir.write("scene.json", R"({"flourish": 1,

@@ -653,6 +653,55 @@ TEST(Styles, BuiltInAndSceneRelativeStyleFilesAreRead) {
   EXPECT_TRUE(warnings.empty());
 }
 
+TEST(Styles, ColoursAStyleMayGiveStayUnsetUntilTheSceneSetsThem) {
+  Scene s = parse_scene(scene_with(R"("style": "snow")"), "s.json");
+  EXPECT_FALSE(s.canvas.background);
+  EXPECT_FALSE(s.curves[0].color);
+  EXPECT_FALSE(s.curves[0].outline.color);
+  EXPECT_FALSE(s.invert);
+  // Written back without them, so that the style still decides after a round trip.
+  const std::string json = scene_to_json(s);
+  EXPECT_EQ(json.find("background"), std::string::npos);
+  EXPECT_EQ(json.find("\"invert\""), std::string::npos);
+  EXPECT_EQ(parse_scene(json, "again.json"), s);
+  s = parse_scene(scene_with(R"("invert": false, "canvas": {"background": "#ABCDEF"})"), "t.json");
+  EXPECT_EQ(s.invert, std::optional<bool>(false));
+  EXPECT_EQ(s.canvas.background, std::optional<std::string>("#abcdef"));
+  EXPECT_EQ(parse_scene(scene_to_json(s), "again.json"), s);
+}
+
+TEST(Styles, AStyleFileWithAnchorsAndUpReadsAndWritesBack) {
+  const Style style = parse_style(R"({"flourish": 1, "name": "n", "description": "d",
+    "invert": true, "curve_color": "#010203", "motifs": [
+      {"file": "a.svg", "min": 1, "max": 5, "anchor": [0.5, 0.96]},
+      {"file": "b.svg", "min": 5, "max": 9, "up": [1, 0], "enabled": false}]})",
+                                  "n.json");
+  EXPECT_EQ(style.name, "n");
+  EXPECT_TRUE(style.invert);
+  EXPECT_EQ(style.curve_color, std::optional<std::string>("#010203"));
+  EXPECT_FALSE(style.background);
+  ASSERT_EQ(style.motifs.size(), 2u);
+  EXPECT_EQ(style.motifs[0].anchor, std::optional<Vec2>(Vec2(0.5, 0.96)));
+  EXPECT_FALSE(style.motifs[0].up);
+  EXPECT_EQ(style.motifs[1].up, std::optional<Vec2>(Vec2(1, 0)));
+  EXPECT_EQ(parse_style(style_to_json(style), "again.json"), style);
+  auto message = [](const std::string& text) -> std::string {
+    try {
+      parse_style(text, "bad.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message(R"({"motifs": [{"file": "a.svg", "min": 1, "max": 5, "anchor": [0.5, 2]}]})"),
+            "bad.json: /motifs/0/anchor/1: expected a number from 0 to 1, got 2");
+  EXPECT_EQ(message(R"({"motifs": [{"file": "a.svg", "min": 1, "max": 5, "up": [0, 0]}]})"),
+            "bad.json: /motifs/0/up: expected a direction, got [0, 0]");
+  EXPECT_EQ(message(R"([1])"),
+            "bad.json: expected a style object {\"flourish\": 1, \"motifs\": [...]}, got an array "
+            "of 1 value");
+}
+
 TEST(Styles, BadOrMissingStyleFilesAreInputErrors) {
   TempDir dir;
   MotifLibrary library(dir.path() / "library");

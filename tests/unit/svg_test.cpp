@@ -395,5 +395,34 @@ TEST(SvgReader, UnsupportedElementsWarnOrFailWhenStrict) {
                InputError);
 }
 
+// A style's invert: every paint colour becomes its complement, and stays vector.
+TEST(InvertColours, EveryWayOfGivingAColour) {
+  const std::string out = invert_colours(
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>"
+      "<style>.a { fill: #102030; stroke: rgb(255, 0, 0) } .b{stop-color:Navy!important}</style>"
+      "<linearGradient id='g'><stop offset='0' stop-color='#abc'/><stop offset='1'/>"
+      "</linearGradient>"
+      "<rect class='a' width='5' height='5'/>"
+      "<rect fill='white' stroke='none' width='1' height='1'/>"
+      "<path style='fill:url(#g) #00ff00; stroke-width:2; stroke:rgba(0,0,255,0.5)' d='M0 0H1'/>"
+      "<circle fill='url(#g)' color='#000000' r='1'/></svg>",
+      "m.svg");
+  EXPECT_NE(out.find(".a { fill:#efdfcf; stroke:#00ffff}"), std::string::npos) << out;
+  EXPECT_NE(out.find("stop-color:#ffff7f !important"), std::string::npos) << out;
+  EXPECT_NE(out.find("stop-color=\"#554433\""), std::string::npos) << out;
+  EXPECT_NE(out.find("offset=\"1\" stop-color=\"#ffffff\""), std::string::npos) << out;
+  EXPECT_NE(out.find("fill=\"#000000\" stroke=\"none\""), std::string::npos) << out;
+  EXPECT_NE(out.find("fill:url(#g) #ff00ff"), std::string::npos) << out;
+  EXPECT_NE(out.find("stroke-width:2"), std::string::npos) << out;
+  EXPECT_NE(out.find("stroke:rgba(255,255,0,0.5)"), std::string::npos) << out;
+  EXPECT_NE(out.find("fill=\"url(#g)\" color=\"#ffffff\""), std::string::npos) << out;
+  // The initial fill (black) becomes white on the root; inverting twice gives the colours back.
+  EXPECT_NE(out.find("fill=\"#ffffff\""), std::string::npos);
+  const std::string twice = invert_colours(out, "m.svg");
+  EXPECT_NE(twice.find(".a { fill:#102030; stroke:#ff0000}"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("stroke:rgba(0,0,255,0.5)"), std::string::npos) << twice;
+  EXPECT_THROW(invert_colours("<svg><rect></svg>", "bad.svg"), InputError);
+}
+
 }  // namespace
 }  // namespace flourish::svg
