@@ -24,20 +24,24 @@ foreach(source ${FLOURISH_UNIT_TESTS})
   target_compile_definitions(${name} PRIVATE
     FLOURISH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FLOURISH_BINARY="$<TARGET_FILE:flourish>"
-    FLOURISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    FLOURISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLOURISH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    FLOURISH_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden-failures")
   add_dependencies(${name} flourish)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 # The render test reads its outputs back with Cairo and librsvg, as a viewer would.
-if(TARGET render_test)
-  target_link_libraries(render_test PRIVATE PkgConfig::CAIRO PkgConfig::RSVG)
-endif()
+foreach(reader render_test golden_test)
+  if(TARGET ${reader})
+    target_link_libraries(${reader} PRIVATE PkgConfig::CAIRO PkgConfig::RSVG)
+  endif()
+endforeach()
 
 if(FLOURISH_BUILD_BENCH)
   find_package(benchmark QUIET)
   file(GLOB FLOURISH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(benchmark_FOUND AND FLOURISH_BENCH_SOURCES AND TARGET flourish_reference)
     add_executable(flourish_bench ${FLOURISH_BENCH_SOURCES})
-    target_link_libraries(flourish_bench PRIVATE flourish_core flourish_reference benchmark::benchmark)
+    target_link_libraries(flourish_bench PRIVATE flourish_render flourish_reference benchmark::benchmark)
   endif()
 endif()

@@ -32,11 +32,16 @@ struct Motif {
   // The circle about the anchor that holds all its ink (to within a measuring cell of 1/512
   // of the box's longer side, on the outside); 0 when it has none.
   double radius = 0.0;
+  // The same about the box's centre.
+  double centre_radius = 0.0;
   // The diameter of the smallest circle resting on the anchor (its centre straight up from
   // there) that holds all its ink to within kStandTolerance, but for ink within three times
   // that of the anchor (a stem's foot): the size of the motif standing on its anchor. 0 when
   // ink lies below the anchor beyond that (it cannot stand).
   double stand = 0.0;
+  // The box of its ink, in its box's units (to within a measuring cell); all 0 without ink.
+  Vec2 ink_min{};
+  Vec2 ink_max{};
   // The fraction of its box its ink covers, partly covered pixels counting by their alpha.
   double coverage = 0.0;
 };

@@ -8,6 +8,7 @@
 // element that shows it. No Cairo or librsvg type appears here.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,19 +63,25 @@ struct Drawing {
 
 struct RenderOptions {
   double dpi = 96.0;  // PNG pixels per inch, > 0
+  // Told the fraction done (0 to 1, at most once a percent) as motifs are recorded and
+  // elements drawn; empty: nothing is told.
+  std::function<void(double)> progress{};
 };
 
 // The file's bytes. Throws InputError when a motif or artwork cannot be drawn, and
 // std::runtime_error when Cairo cannot make the surface (a PNG too large, memory).
 std::string render(const Drawing& drawing, RenderFormat format, const RenderOptions& options);
 
-// How an element of `motif` sits on a proxy of radius r with fit contain, whichever makes it
-// larger: centred on its anchor (its bounding circle about the anchor inside the proxy), or
-// standing on its anchor at the proxy's edge towards the curve (the circle of Motif::stand
-// on the proxy, so the anchor touches the curve). Scale 0: no ink, nothing drawn.
+// How an element of `motif` sits on a proxy of radius r with fit contain: standing on its
+// anchor at the proxy's edge towards the curve (the circle of Motif::stand on the proxy, so
+// the anchor touches the curve), unless centring it makes it larger by more than
+// 1 / kStandPreference; then centred on its anchor (its bounding circle about the anchor on
+// the proxy) or on its box's centre, whichever is larger. Scale 0: no ink, nothing drawn.
+inline constexpr double kStandPreference = 1.15;
 struct ElementFit {
   double scale = 0.0;  // box units to canvas units
   bool standing = false;
+  Vec2 origin{};  // the box point on the proxy's centre (or, standing, on its edge)
 };
 ElementFit contain_fit(const Motif& motif, double r);
 // The ink an element of `motif` covers on a proxy of radius 1 (it grows as r^2), as drawn with

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -143,6 +144,34 @@ void print(const std::string& text) {
   std::cout << text << std::flush;
   if (!std::cout) throw std::runtime_error("cannot write to standard output");
 }
+
+// "rendering out.pdf  42%" on stderr, redrawn in place, once a render has taken a second,
+// and only when stderr is a terminal; cleared when the render is done.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string what)
+      : what_(std::move(what)), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressLine() {
+    if (shown_) std::cerr << '\r' << std::string(what_.size() + 16, ' ') << '\r' << std::flush;
+  }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  std::function<void(double)> callback() {
+    if (!::isatty(STDERR_FILENO)) return {};
+    return [this](double fraction) {
+      if (std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;
+      shown_ = true;
+      std::cerr << "\rrendering " << what_ << "  " << static_cast<int>(fraction * 100.0 + 0.5)
+                << "%" << std::flush;
+    };
+  }
+
+ private:
+  std::string what_;
+  std::chrono::steady_clock::time_point start_;
+  bool shown_ = false;
+};
 
 // A subcommand and what it does once its options are parsed.
 struct Command {
@@ -291,22 +320,40 @@ void apply_show(const std::vector<std::string>& names, flourish::LayerSwitches& 
   }
 }
 
+// The render's format from a file's extension.
+flourish::RenderFormat format_of(const std::string& out) {
+  std::string ext = fs::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".pdf") return flourish::RenderFormat::pdf;
+  if (ext == ".png") return flourish::RenderFormat::png;
+  if (ext == ".svg") return flourish::RenderFormat::svg;
+  throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
+}
+
+// Draws `drawing` into every output, then writes them: each staged beside its target before
+// any replaces it, so that a failure on the way leaves every output as it was. Returns a
+// "wrote FILE" line for each.
+std::string write_drawings(const flourish::Drawing& drawing,
+                           const std::vector<std::string>& outputs, double dpi) {
+  std::vector<std::unique_ptr<StagedFile>> staged;
+  for (const std::string& out : outputs) {
+    const flourish::RenderFormat format = format_of(out);
+    ProgressLine progress(out);
+    staged.push_back(std::make_unique<StagedFile>(
+        out, flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()})));
+  }
+  std::string said;
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    staged[i]->commit();
+    said += "wrote " + outputs[i] + "\n";
+  }
+  return said;
+}
+
 int run_render(const RenderCommandOptions& o) {
-  std::vector<std::pair<std::string, flourish::RenderFormat>> outputs;
   for (const std::string& out : o.outputs) {
-    std::string ext = fs::path(out).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    if (ext == ".pdf") {
-      outputs.emplace_back(out, flourish::RenderFormat::pdf);
-    } else if (ext == ".png") {
-      outputs.emplace_back(out, flourish::RenderFormat::png);
-    } else if (ext == ".svg") {
-      outputs.emplace_back(out, flourish::RenderFormat::svg);
-    } else {
-      throw flourish::InputError(out, "",
-                                 "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
-    }
+    format_of(out);  // an unknown extension is said before any work
     refuse_input_as_output(o.in, out);
   }
   const flourish::OpenOptions open = o.in.open();
@@ -315,24 +362,9 @@ int run_render(const RenderCommandOptions& o) {
   for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
   flourish::Drawing drawing = flourish::drawing_for(project, result);
   apply_show(o.show, drawing.show);
-  // Everything is drawn before anything is written: a failed render leaves every output as
-  // it was.
-  std::vector<std::string> files;
-  for (const auto& [path, format] : outputs) {
-    files.push_back(flourish::render(drawing, format, {.dpi = o.dpi}));
-  }
-  // Every file staged beside its target before any replaces it: a failure on the way leaves
-  // every output as it was.
-  std::vector<std::unique_ptr<StagedFile>> staged;
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    staged.push_back(std::make_unique<StagedFile>(outputs[i].first, std::move(files[i])));
-  }
-  std::string said = flourish::layout_summary(result);
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    staged[i]->commit();
-    said += "wrote " + outputs[i].first + "\n";
-  }
-  print(said);
+  // Everything is drawn before anything is written.
+  const std::string wrote = write_drawings(drawing, o.outputs, o.dpi);
+  print(flourish::layout_summary(result) + wrote);
   return kExitOk;
 }
 
@@ -367,16 +399,6 @@ struct StylesOptions {
   double dpi = 96.0;
 };
 
-flourish::RenderFormat format_of(const std::string& out) {
-  std::string ext = fs::path(out).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".pdf") return flourish::RenderFormat::pdf;
-  if (ext == ".png") return flourish::RenderFormat::png;
-  if (ext == ".svg") return flourish::RenderFormat::svg;
-  throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
-}
-
 int run_styles(const StylesOptions& o) {
   if (o.style.empty()) {
     if (!o.outputs.empty()) {
@@ -402,29 +424,28 @@ int run_styles(const StylesOptions& o) {
   const flourish::Style style = flourish::style_option(o.style);
   if (o.outputs.empty()) {
     std::string out = (style.name.empty() ? o.style : style.name) + ": " + style.description + "\n";
-    for (const flourish::MotifEntry& m : style.motifs) {
+    for (std::size_t i = 0; i < style.motifs.size(); ++i) {
+      const flourish::MotifEntry& m = style.motifs[i];
+      const flourish::Motif motif = flourish::style_motif(style, i);
+      const bool stands = flourish::contain_fit(motif, 1.0).standing;
       std::ostringstream line;
       line << "  " << m.file << "  radius " << m.min << "\u2013" << m.max
-           << (m.enabled ? "" : " (disabled)") << "\n";
+           << (m.enabled ? "" : " (disabled)") << (stands ? ", stands on its anchor" : ", centred");
+      // An anchor away from the ink leaves a gap between the curve and the element.
+      const flourish::Vec2 a = motif.anchor, lo = motif.ink_min, hi = motif.ink_max;
+      const double slack = 0.06 * std::max(motif.width, motif.height);
+      if (a.x < lo.x - slack || a.x > hi.x + slack || a.y < lo.y - slack || a.y > hi.y + slack) {
+        line << " (its anchor lies outside its ink's box: the element will not touch the curve)";
+      }
+      line << "\n";
       out += line.str();
     }
     print(out);
     return kExitOk;
   }
-  std::vector<flourish::RenderFormat> formats;
-  for (const std::string& out : o.outputs) formats.push_back(format_of(out));
+  for (const std::string& out : o.outputs) format_of(out);
   const flourish::StyleSheet sheet = flourish::style_sheet(style);
-  std::vector<std::unique_ptr<StagedFile>> staged;
-  for (std::size_t i = 0; i < o.outputs.size(); ++i) {
-    staged.push_back(std::make_unique<StagedFile>(
-        o.outputs[i], flourish::render(sheet.drawing, formats[i], {.dpi = o.dpi})));
-  }
-  std::string said;
-  for (std::size_t i = 0; i < o.outputs.size(); ++i) {
-    staged[i]->commit();
-    said += "wrote " + o.outputs[i] + "\n";
-  }
-  print(said);
+  print(write_drawings(sheet.drawing, o.outputs, o.dpi));
   return kExitOk;
 }
 

@@ -34,21 +34,34 @@ Drawing::Fit drawing_fit(Fit fit) {
 // Motif i of a laid-out scene, measured: its file beside whoever named it (the scene, a
 // guide's settings, the style file), then in the motif library. None for an entry with no
 // file (no style file: nothing to draw).
-std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
-  const MotifEntry& m = r.motifs[i];
+std::optional<Motif> listed_motif(const MotifEntry& m, const fs::path& dir,
+                                  const std::string& source, const std::string& where) {
   if (m.file.empty()) return std::nullopt;
-  const std::string where = r.motif_pointer + "/" + std::to_string(i) + "/file";
   const fs::path file =
-      find_scene_file(m.file, r.motif_dir, r.motif_source, where, "motif file \"" + m.file + "\"");
+      find_scene_file(m.file, dir, source, where, "motif file \"" + m.file + "\"");
   try {
     return load_motif(file, {.anchor = m.anchor, .up = m.up.value_or(Vec2{0.0, -1.0})});
   } catch (const InputError& e) {
     // Name who asked for it, then what is wrong with the file.
-    throw InputError(r.motif_source, where, std::string("motif ") + e.what());
+    throw InputError(source, where, std::string("motif ") + e.what());
   }
 }
 
+std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
+  return listed_motif(r.motifs[i], r.motif_dir, r.motif_source,
+                      r.motif_pointer + "/" + std::to_string(i) + "/file");
+}
+
 }  // namespace
+
+Motif style_motif(const Style& style, std::size_t i) {
+  const std::string source = style.file.empty() ? style.name : style.file.string();
+  const std::string where = "/motifs/" + std::to_string(i) + "/file";
+  std::optional<Motif> m = listed_motif(
+      style.motifs[i], style.file.empty() ? fs::path() : style.file.parent_path(), source, where);
+  if (!m) throw InputError(source, where, "a motif needs a file");
+  return std::move(*m);
+}
 
 Style style_option(const std::string& style) {
   const bool is_path = style.ends_with(".json") || style.find('/') != std::string::npos;

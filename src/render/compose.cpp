@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <memory>
 #include <numbers>
@@ -52,9 +53,31 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
   return CAIRO_STATUS_SUCCESS;
 }
 
+// Work done so far, told to RenderOptions::progress: one unit per motif recorded and per
+// element drawn, at most once per percent.
+class Progress {
+ public:
+  Progress(const Drawing& d, const RenderOptions& o)
+      : report_(o.progress),
+        total_(static_cast<double>(d.motifs.size() + (d.layout ? d.layout->proxies.size() : 0))) {}
+  void step() {
+    if (!report_ || total_ <= 0.0) return;
+    ++done_;
+    const double f = std::min(1.0, done_ / total_);
+    if (f - told_ >= 0.01 || f == 1.0) {
+      told_ = f;
+      report_(f);
+    }
+  }
+
+ private:
+  const std::function<void(double)>& report_;
+  double total_, done_ = 0.0, told_ = 0.0;
+};
+
 // One recording per motif, bounded by its box, so that every element showing it paints the
 // same surface (PDF then holds it once, as a form).
-std::vector<Surface> record_motifs(const Drawing& d) {
+std::vector<Surface> record_motifs(const Drawing& d, Progress& progress) {
   std::vector<Surface> out;
   for (const std::optional<Motif>& m : d.motifs) {
     if (!m) {
@@ -72,6 +95,7 @@ std::vector<Surface> record_motifs(const Drawing& d) {
     art.height = m->height;
     detail::draw_svg(art, cr.get());
     out.push_back(std::move(rec));
+    progress.step();
   }
   return out;
 }
@@ -79,8 +103,10 @@ std::vector<Surface> record_motifs(const Drawing& d) {
 // Hairlines for the overlays: a thousandth of the canvas diagonal.
 double hairline(const Drawing& d) { return std::hypot(d.width, d.height) / 1000.0; }
 
-void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& motifs) {
+void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& motifs,
+                   Progress& progress) {
   for (const Proxy& p : d.layout->proxies) {
+    progress.step();
     if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) continue;
     const Motif& m = *d.motifs[*p.motif];
     const ElementFit fit = d.fit == Drawing::Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
@@ -100,7 +126,7 @@ void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& mo
       if (fit.standing) cairo_translate(cr, 0.0, p.radius);
       cairo_rotate(cr, -std::atan2(m.up.x, -m.up.y));
       cairo_scale(cr, fit.scale, fit.scale);
-      cairo_translate(cr, -m.anchor.x, -m.anchor.y);
+      cairo_translate(cr, -fit.origin.x, -fit.origin.y);
     }
     cairo_set_source_surface(cr, motifs[*p.motif].get(), 0.0, 0.0);
     cairo_paint(cr);
@@ -272,7 +298,8 @@ bool shown(const Drawing& d, LayerId id) {
   return false;
 }
 
-void draw_layer(const Drawing& d, LayerId id, cairo_t* cr, const std::vector<Surface>& motifs) {
+void draw_layer(const Drawing& d, LayerId id, cairo_t* cr, const std::vector<Surface>& motifs,
+                Progress& progress) {
   if (id == LayerId::background) {
     set_colour(cr, d.background);
     cairo_paint(cr);
@@ -285,7 +312,7 @@ void draw_layer(const Drawing& d, LayerId id, cairo_t* cr, const std::vector<Sur
   if (!d.layout) return;
   switch (id) {
     case LayerId::elements:
-      draw_elements(d, cr, motifs);
+      draw_elements(d, cr, motifs, progress);
       break;
     case LayerId::curve:
       draw_curves(d, cr);
@@ -318,21 +345,21 @@ void check(cairo_t* cr) {
 }
 
 // The visible layers, in order, nothing outside the canvas.
-void draw(const Drawing& d, cairo_t* cr) {
+void draw(const Drawing& d, cairo_t* cr, Progress& progress) {
   const std::vector<Surface> motifs =
-      shown(d, LayerId::elements) ? record_motifs(d) : std::vector<Surface>{};
+      shown(d, LayerId::elements) ? record_motifs(d, progress) : std::vector<Surface>{};
   cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
   cairo_clip(cr);
   for (LayerId id : kLayers) {
-    if (shown(d, id)) draw_layer(d, id, cr, motifs);
+    if (shown(d, id)) draw_layer(d, id, cr, motifs, progress);
   }
   check(cr);
 }
 
 // Each layer, shown or not, drawn alone into an SVG document by Cairo, then the documents
 // made one with a layer group each (svg::merge_layers).
-std::string render_svg(const Drawing& d) {
-  const std::vector<Surface> motifs = record_motifs(d);
+std::string render_svg(const Drawing& d, Progress& progress) {
+  const std::vector<Surface> motifs = record_motifs(d, progress);
   std::vector<svg::LayerDocument> layers;
   for (LayerId id : kLayers) {
     std::string text;
@@ -345,7 +372,7 @@ std::string render_svg(const Drawing& d) {
         cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);
         cairo_rectangle(cr.get(), 0.0, 0.0, d.width, d.height);
         cairo_clip(cr.get());
-        draw_layer(d, id, cr.get(), motifs);
+        draw_layer(d, id, cr.get(), motifs, progress);
         check(cr.get());
       }
       cairo_surface_finish(surface.get());
@@ -367,7 +394,8 @@ std::pair<int, int> png_size(const Drawing& d, double dpi) {
 }
 
 std::string render(const Drawing& d, RenderFormat format, const RenderOptions& options) {
-  if (format == RenderFormat::svg) return render_svg(d);
+  Progress progress(d, options);
+  if (format == RenderFormat::svg) return render_svg(d, progress);
   std::string out;
   if (format == RenderFormat::png) {
     const auto [w, h] = png_size(d, options.dpi);
@@ -384,7 +412,7 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
     {
       Context cr(cairo_create(surface.get()));
       cairo_scale(cr.get(), w / d.width, h / d.height);
-      draw(d, cr.get());
+      draw(d, cr.get(), progress);
     }
     if (cairo_surface_write_to_png_stream(surface.get(), append_to_string, &out) !=
         CAIRO_STATUS_SUCCESS) {
@@ -402,7 +430,7 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
   {
     Context cr(cairo_create(surface.get()));
     cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);
-    draw(d, cr.get());
+    draw(d, cr.get(), progress);
   }
   cairo_surface_finish(surface.get());
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
@@ -413,10 +441,17 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
 }
 
 ElementFit contain_fit(const Motif& m, double r) {
-  const double centred = m.radius > 0.0 ? r / m.radius : 0.0;
+  const double on_anchor = m.radius > 0.0 ? r / m.radius : 0.0;
+  const double on_centre = m.centre_radius > 0.0 ? r / m.centre_radius : 0.0;
   const double standing = m.stand > 0.0 ? 2.0 * r / m.stand : 0.0;
-  if (standing > centred) return {.scale = standing, .standing = true};
-  return {.scale = centred, .standing = false};
+  // Standing unless centring makes the element clearly larger; centred on the anchor unless
+  // on the box's centre is.
+  const double centred = std::max(on_anchor, on_centre);
+  if (standing > 0.0 && standing * kStandPreference >= centred) {
+    return {.scale = standing, .standing = true, .origin = m.anchor};
+  }
+  if (on_anchor >= on_centre) return {.scale = on_anchor, .standing = false, .origin = m.anchor};
+  return {.scale = on_centre, .standing = false, .origin = Vec2{m.width / 2.0, m.height / 2.0}};
 }
 
 double element_ink(const Motif& m, Drawing::Fit fit) {

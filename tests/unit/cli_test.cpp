@@ -118,7 +118,14 @@ TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
   EXPECT_EQ(r.out, "bare  Nothing but a range (1 motifs)\ndots  Blue dots (1 motifs)\n");
   r = flourish("styles dots", library);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350\n");
+  EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350, centred\n");
+  // bare's dot is anchored at its bottom edge, below its ink: it stands, with a gap.
+  r = flourish("styles bare", library);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("dots/dot.svg  radius 1\u20139, stands on its anchor (its anchor lies "
+                       "outside its ink's box"),
+            std::string::npos)
+      << r.out;
   const fs::path sheet = dir_ / "sheet.png";
   r = flourish("styles dots -o " + quote(sheet.string()), library);
   EXPECT_EQ(r.status, 0) << r.err;
@@ -144,8 +151,8 @@ TEST_F(Cli, StyleOptionReplacesTheScenesStyle) {
   std::ofstream(dir_ / "elsewhere" / "m" / "sq.svg")
       << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'><rect width='10' "
          "height='10'/></svg>";
-  const fs::path mine = write("elsewhere/mine.json",
-                              R"({"motifs": [{"file": "m/sq.svg", "min": 5, "max": 30}]})");
+  const fs::path mine =
+      write("elsewhere/mine.json", R"({"motifs": [{"file": "m/sq.svg", "min": 5, "max": 30}]})");
   const fs::path png = dir_ / "out.png";
   r = flourish("render " + quote(scene.string()) + " --style " + quote(mine.string()) + " -o " +
                    quote(png.string()),

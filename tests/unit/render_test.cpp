@@ -234,7 +234,8 @@ std::uint32_t rgb_at(const std::string& png, int x, int y) {
   const auto px = pixels_of(s);
   const int w = cairo_image_surface_get_width(s);
   cairo_surface_destroy(s);
-  return px[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] &
+  return px[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+            static_cast<std::size_t>(x)] &
          0xffffffu;
 }
 
@@ -247,7 +248,8 @@ TEST(Render, InvertDrawsTheElementsInTheirComplementaryColours) {
     return dir.write("scene.json", R"({"flourish": 1, "canvas": {"width": 100, "height": 100},
       "seeding": {"mode": "fill", "scatter_count": 1}, "radius": {"min": 30, "max": 30},
       "elements": {"fit": "square"},
-      "motifs": {"list": [{"file": "square.svg", "min": 30, "max": 30}]})" + extra + "}");
+      "motifs": {"list": [{"file": "square.svg", "min": 30, "max": 30}]})" +
+                                       extra + "}");
   };
   Rendered plain = prepare(scene(""));
   ASSERT_EQ(plain.result.layout.proxies.size(), 1u);
@@ -272,8 +274,8 @@ TEST(Render, TheStylesColoursApplyWhereTheSceneGivesNone) {
     "motifs": [{"file": "dot.svg", "min": 3, "max": 12}]})");
   auto scene = [&](const std::string& curve_extra, const std::string& extra) {
     return dir.write("scene.json", R"({"flourish": 1, "style": "mine.json",
-      "curves": [{"points": [[20, 80], [180, 70]], "outline": {"show": true})" + curve_extra +
-                                        "}]" + extra + "}");
+      "curves": [{"points": [[20, 80], [180, 70]], "outline": {"show": true})" +
+                                       curve_extra + "}]" + extra + "}");
   };
   Rendered styled = prepare(scene("", ""));
   EXPECT_EQ(styled.drawing.background, "#778899");
@@ -297,8 +299,8 @@ TEST(Render, TheStylesColoursApplyWhereTheSceneGivesNone) {
 TEST(Render, AStyleMotifThatIsBadNamesTheStyleFile) {
   TempDir dir;
   dir.write("broken.svg", "<svg xmlns='http://www.w3.org/2000/svg'><rect</svg>");
-  const fs::path style = dir.write(
-      "s.json", R"({"motifs": [{"file": "broken.svg", "min": 3, "max": 12}]})");
+  const fs::path style =
+      dir.write("s.json", R"({"motifs": [{"file": "broken.svg", "min": 3, "max": 12}]})");
   const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "style": "s.json",
     "curves": [{"points": [[20, 80], [180, 70]]}]})");
   const Project p = open_input(scene, {});
