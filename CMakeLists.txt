@@ -49,7 +49,8 @@ add_library(flourish::scene ALIAS flourish_scene)
 target_link_libraries(flourish_scene PUBLIC flourish_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(flourish_scene PRIVATE
   FLOURISH_MOTIFS_BUILD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/motifs"
-  FLOURISH_MOTIFS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/flourish/motifs")
+  FLOURISH_MOTIFS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/flourish/motifs"
+  FLOURISH_MOTIFS_BESIDE_BINARY="../${CMAKE_INSTALL_DATADIR}/flourish/motifs")
 set_target_properties(flourish_scene PROPERTIES EXPORT_NAME scene OUTPUT_NAME flourish_scene)
 
 # --- svg: SVG geometry (pugixml, private) ----------------------------------------------

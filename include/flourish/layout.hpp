@@ -20,6 +20,8 @@ enum class SeedingMode { curve, scatter, blue_noise, fill };
 // How a side is weighed: the sum of radii, of areas, or of the ink its elements cover
 // (MotifRange::ink times radius squared, by the motif each radius maps to).
 enum class Balance { none, radius, area, ink };
+// "none", "radius", "area" or "ink", as the scene and the layout output spell them.
+const char* balance_name(Balance by);
 
 struct LayoutCurve {
   CurveShape shape;

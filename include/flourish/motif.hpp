@@ -46,7 +46,7 @@ struct Motif {
   double coverage = 0.0;
 };
 
-// How far ink may reach beyond the circle a motif stands in, as a fraction of its box's
+// How far ink may reach beyond the circle a motif stands in, as a fraction of its ink's
 // longer side: a stem drawn a little past the anchor, its width at the anchor, antialiasing.
 inline constexpr double kStandTolerance = 0.02;
 

@@ -58,6 +58,10 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options);
 SceneLayout lay_out_input(const std::optional<std::filesystem::path>& input,
                           const OpenOptions& options);
 
+// Every file a laid-out project reads, as found: the input, a guide's settings, imported
+// artwork, the style file and the motif files that exist. An output must be none of them.
+std::vector<std::filesystem::path> files_read(const Project& project, const SceneLayout& result);
+
 // What render() needs to draw a laid-out project: its canvas at its physical size, its
 // artwork, each effective motif loaded (a motif file resolves against the scene's folder —
 // a guide's settings' — then the motif library, and must lie in one of them; an entry with

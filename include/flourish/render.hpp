@@ -68,8 +68,9 @@ struct RenderOptions {
   std::function<void(double)> progress{};
 };
 
-// The file's bytes. Throws InputError when a motif or artwork cannot be drawn, and
-// std::runtime_error when Cairo cannot make the surface (a PNG too large, memory).
+// The file's bytes. Throws InputError when a motif or artwork cannot be drawn or a PNG would
+// be too large (over 32767 pixels a side or 400 million in all: lower the dpi), and
+// std::runtime_error when Cairo cannot make the surface (memory).
 std::string render(const Drawing& drawing, RenderFormat format, const RenderOptions& options);
 
 // How an element of `motif` sits on a proxy of radius r with fit contain: standing on its

@@ -158,20 +158,24 @@ std::string scene_to_json(const Scene& scene);
 bool is_within(const std::filesystem::path& path, const std::filesystem::path& dir);
 
 // A file a scene names (a style file, a motif): an absolute path as it is; a relative one in
-// `scene_dir`, then in the motif library. It must lie in one of the two. Throws InputError
-// (`scene_name`, `where`) when it is missing or lies elsewhere; `what` names it in messages.
+// `scene_dir`, then in the motif library. It must lie in `allowed_dir` (default `scene_dir`)
+// or the library. Throws InputError (`scene_name`, `where`) when it is missing or lies
+// elsewhere; `what` names it in messages.
 std::filesystem::path find_scene_file(const std::string& file,
                                       const std::filesystem::path& scene_dir,
                                       const std::string& scene_name, const std::string& where,
-                                      const std::string& what);
+                                      const std::string& what,
+                                      const std::filesystem::path& allowed_dir = {});
 
 // The built-in default scene: an S-shaped flourish of 13 points across the 800 x 800
 // canvas, radius 4 to 36, sample distance 10.
 Scene default_scene();
 
 // The folder of the built-in motif library (motifs/<style>/*.svg, motifs/styles/*.json):
-// $FLOURISH_MOTIFS when set, else the source tree's motifs/ when it exists, else the
-// installed one. The folder need not exist.
+// $FLOURISH_MOTIFS when set; else, for a program installed with flourish, the library
+// installed beside it (<prefix>/share/flourish/motifs for <prefix>/bin/flourish, wherever
+// the prefix now is); else the source tree's motifs/ when it exists; else the install
+// prefix's. The folder need not exist.
 std::filesystem::path motif_library_dir();
 
 // A style (thesis 5.2.4, 6.4): a set of motifs with their radius ranges, colour inversion,
@@ -237,6 +241,7 @@ struct SceneLayout {
   // when the list is the style's; then the motif library), and who named them, for messages:
   // the scene with JSON pointer prefix "/motifs/list", or the style file with "/motifs".
   std::filesystem::path motif_dir;
+  std::filesystem::path motif_root;  // the folder they must lie in (or the library)
   std::string motif_source;
   std::string motif_pointer;
   LayoutInput input;

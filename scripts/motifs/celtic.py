@@ -16,13 +16,15 @@ suffices. Outlines are fitted with tangent-continuous cubic Beziers.
 Python 3 standard library only.
 """
 
-import json
 import math
 import os
+import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-OUT_DIR = os.path.join(ROOT, "motifs", "celtic")
-STYLE_FILE = os.path.join(ROOT, "motifs", "styles", "celtic.json")
+sys.dont_write_bytecode = True  # keep __pycache__ out of the tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from motiflib.common import (ROOT, add, sub, mul, dot, cross, lerp, polar,  # noqa: E402
+                             resample_even, pt, path_element, svg_doc, publish)
+from motiflib.common import length as norm  # noqa: E402  (a vector's length)
 
 INK = "#1a1611"    # the dark rim of every band
 GREEN = "#1d6a3a"  # deep green bands
@@ -35,42 +37,9 @@ CX = CY = 50.0
 
 # ----------------------------------------------------------------------------- vectors
 
-def add(a, b):
-    return (a[0] + b[0], a[1] + b[1])
-
-
-def sub(a, b):
-    return (a[0] - b[0], a[1] - b[1])
-
-
-def mul(a, s):
-    return (a[0] * s, a[1] * s)
-
-
-def dot(a, b):
-    return a[0] * b[0] + a[1] * b[1]
-
-
-def cross(a, b):
-    return a[0] * b[1] - a[1] * b[0]
-
-
-def norm(a):
-    return math.hypot(a[0], a[1])
-
-
 def unit(a):
     n = norm(a)
     return (a[0] / n, a[1] / n) if n > 1e-12 else (1.0, 0.0)
-
-
-def lerp(a, b, t):
-    return (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
-
-
-def polar(r, deg):
-    a = math.radians(deg)
-    return (r * math.cos(a), r * math.sin(a))
 
 
 def seg_intersect(p1, p2, q1, q2):
@@ -94,25 +63,6 @@ def sample(f, t0, t1, n=2000):
     return [f(t0 + (t1 - t0) * i / n) for i in range(n + 1)]
 
 
-def resample(pts, step=STEP):
-    """Uniform arc-length resampling of an open polyline, keeping both ends."""
-    cum = [0.0]
-    for a, b in zip(pts, pts[1:]):
-        cum.append(cum[-1] + norm(sub(b, a)))
-    total = cum[-1]
-    n = max(2, int(math.ceil(total / step)))
-    out = []
-    j = 0
-    for i in range(n + 1):
-        s = total * i / n
-        while j < len(cum) - 2 and cum[j + 1] < s:
-            j += 1
-        seg = cum[j + 1] - cum[j]
-        t = 0.0 if seg <= 0 else (s - cum[j]) / seg
-        out.append(lerp(pts[j], pts[j + 1], min(1.0, max(0.0, t))))
-    return out
-
-
 def arc_pts(c, r, a0, a1, n=600):
     return sample(lambda a: add(c, polar(r, a)), a0, a1, n)
 
@@ -131,7 +81,7 @@ class Strand:
     def __init__(self, strokes, color, closed=True, caps=("flat", "flat")):
         pts, corner = [], []
         for k, s in enumerate(strokes):
-            r = resample(s)
+            r = resample_even(s, step=STEP)
             if pts:
                 r = r[1:]
                 corner[-1] = True  # the join between strokes (tested below)
@@ -427,17 +377,6 @@ def _round_cap(c, t, r, end):
 
 # ----------------------------------------------------------------------------- paths
 
-def fmt(v):
-    s = "%.2f" % v
-    if "." in s:
-        s = s.rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def pt(p):
-    return fmt(p[0]) + " " + fmt(p[1])
-
-
 def fit(poly, corner_deg=22.0, max_turn=28.0, max_len=14.0):
     """A closed polygon (dense) as smooth cubic Bezier path data, sharp where it turns."""
     pts = []
@@ -547,9 +486,7 @@ def circle_poly(c, r, n=360):
 
 def svg(comment, layers):
     """layers: [(colour, path data)] in painting order."""
-    body = "".join('<path fill="%s" d="%s"/>\n' % (c, d) for c, d in layers if d)
-    return ('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100" '
-            'width="100" height="100">\n<!-- %s -->\n%s</svg>\n' % (comment, body))
+    return svg_doc(comment, [path_element(c, d) for c, d in layers if d])
 
 
 def merge(*groups):
@@ -774,32 +711,15 @@ MOTIFS = [
 
 
 def main():
-    os.makedirs(OUT_DIR, exist_ok=True)
-    os.makedirs(os.path.dirname(STYLE_FILE), exist_ok=True)
-    entries = []
-    for name, comment, build, lo, hi, anchor in MOTIFS:
-        layers, scale = normalise(build())
-        if abs(scale - 1.0) > 0.08:
-            print("note: %s scaled by %.3f to fit" % (name, scale))
-        with open(os.path.join(OUT_DIR, name + ".svg"), "w") as f:
-            f.write(svg(comment, to_paths(layers)))
-        e = {"file": "celtic/%s.svg" % name, "min": lo, "max": hi}
-        if anchor:
-            e["anchor"] = anchor
-        entries.append(e)
-    style = {
-        "flourish": 1,
-        "name": "celtic",
-        "description": "Interlaced knots, rings and spirals in deep green and gold",
-        "invert": False,
-        "curve_color": "#1d4f30",
-        "outline_color": INK,
-        "background": CREAM,
-        "motifs": entries,
-    }
-    with open(STYLE_FILE, "w") as f:
-        json.dump(style, f, indent=2)
-        f.write("\n")
+    def drawn():
+        for name, comment, build, lo, hi, anchor in MOTIFS:
+            layers, scale = normalise(build())
+            if abs(scale - 1.0) > 0.08:
+                print("note: %s scaled by %.3f to fit" % (name, scale))
+            yield name, svg(comment, to_paths(layers)), lo, hi, anchor
+
+    publish(ROOT, "celtic", "Interlaced knots, rings and spirals in deep green and gold",
+            "#1d4f30", INK, CREAM, drawn(), motif_rows=False)
 
 
 if __name__ == "__main__":

@@ -11,11 +11,15 @@ gold (black for the centre eyes), set apart by even gaps of the page colour, lik
 strapwork bands of one width that pass over and under each other.  Every field is a closed
 filled path (no strokes).  Small motifs have wider gaps and fewer parts (optical sizing).
 """
-import json
 import math
 import os
+import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.dont_write_bytecode = True  # keep __pycache__ out of the tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from motiflib.common import ROOT, pt, poly_d, svg_doc, publish  # noqa: E402
+from motiflib.common import area as signed_area  # noqa: E402
+
 STYLE = "geometric"
 
 BLUE = "#1f3f73"
@@ -26,22 +30,8 @@ C = (50.0, 50.0)
 
 
 # ---------------------------------------------------------------------------------------
-# Numbers, paths, plane geometry
+# Paths, plane geometry
 # ---------------------------------------------------------------------------------------
-
-
-def f(x):
-    s = "%.2f" % x
-    s = s.rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def pt(p):
-    return f(p[0]) + " " + f(p[1])
-
-
-def poly_d(pts):
-    return "M" + " L".join(pt(p) for p in pts) + "Z"
 
 
 def circle_d(cx, cy, r, ccw=False):
@@ -72,10 +62,6 @@ def polar(r, deg, c=C):
 
 def regular(n, r, rot=0.0, c=C):
     return [polar(r, rot + 360.0 * k / n, c) for k in range(n)]
-
-
-def signed_area(pts):
-    return 0.5 * sum(pts[i - 1][0] * p[1] - p[0] * pts[i - 1][1] for i, p in enumerate(pts))
 
 
 def reverse(pts):
@@ -207,9 +193,7 @@ class Doc:
                          (d, fill, ' fill-rule="evenodd"' if evenodd else ""))
 
     def text(self):
-        return "\n".join(['<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100" '
-                          'width="100" height="100">', "<!-- %s -->" % self.comment] +
-                         self.body + ["</svg>"]) + "\n"
+        return svg_doc(self.comment, self.body)
 
 
 # ---------------------------------------------------------------------------------------
@@ -409,40 +393,14 @@ MOTIFS = [
 
 
 def main():
-    out_dir = os.path.join(ROOT, "motifs", STYLE)
-    os.makedirs(out_dir, exist_ok=True)
-    os.makedirs(os.path.join(ROOT, "motifs", "styles"), exist_ok=True)
-    entries = []
-    for name, build, lo, hi in MOTIFS:
-        doc, anchor = build()
-        with open(os.path.join(out_dir, name + ".svg"), "w") as fh:
-            fh.write(doc.text())
-        e = {"file": "%s/%s.svg" % (STYLE, name), "min": lo, "max": hi}
-        if anchor is not None:
-            e["anchor"] = [anchor[0], anchor[1]]
-        entries.append(e)
-    style = {
-        "flourish": 1,
-        "name": STYLE,
-        "description": "Compass-and-straightedge stars, rings, rhombi and chevrons in blue, "
-                       "terracotta and gold",
-        "invert": False,
-        "curve_color": BLUE,
-        "outline_color": GOLD,
-        "background": "#f7f2e7",
-        "motifs": entries,
-    }
-    lines = ["{"]
-    for key in ("flourish", "name", "description", "invert", "curve_color", "outline_color",
-                "background"):
-        lines.append("  %s: %s," % (json.dumps(key), json.dumps(style[key])))
-    lines.append('  "motifs": [')
-    for i, e in enumerate(entries):
-        lines.append("    " + json.dumps(e) + ("," if i + 1 < len(entries) else ""))
-    lines.append("  ]")
-    lines.append("}")
-    with open(os.path.join(ROOT, "motifs", "styles", STYLE + ".json"), "w") as fh:
-        fh.write("\n".join(lines) + "\n")
+    def drawn():
+        for name, build, lo, hi in MOTIFS:
+            doc, anchor = build()
+            yield name, doc.text(), lo, hi, anchor
+
+    publish(ROOT, STYLE, "Compass-and-straightedge stars, rings, rhombi and chevrons in blue, "
+                         "terracotta and gold",
+            BLUE, GOLD, "#f7f2e7", drawn())
 
 
 if __name__ == "__main__":

@@ -14,11 +14,15 @@ shrunk by half), so outer edges and the edges between faces have one weight.  Cu
 have a small white glint; every resting solid sits on a soft contact shadow.  Small motifs
 have heavier lines and fewer details (optical sizing).
 """
-import json
 import math
 import os
+import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.dont_write_bytecode = True  # keep __pycache__ out of the tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from motiflib.common import ROOT, num, pt, poly_d, svg_doc, publish  # noqa: E402
+from motiflib.common import area as signed_area  # noqa: E402
+
 STYLE = "shapes3d"
 
 INK = "#22303c"
@@ -29,18 +33,8 @@ LIGHT = (-0.45, 0.85, 0.30)
 
 
 # ---------------------------------------------------------------------------------------
-# Numbers, colours, paths
+# Colours, paths
 # ---------------------------------------------------------------------------------------
-
-
-def f(x):
-    s = "%.2f" % x
-    s = s.rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def pt(p):
-    return f(p[0]) + " " + f(p[1])
 
 
 def hex2rgb(c):
@@ -79,10 +73,6 @@ def tone(colour, i):
     return keys[-1][1]
 
 
-def poly_d(pts):
-    return "M" + " L".join(pt(p) for p in pts) + "Z"
-
-
 def smooth_d(pts):
     """Closed Catmull-Rom spline through pts as cubic Beziers."""
     n = len(pts)
@@ -118,10 +108,6 @@ def ellipse_d(cx, cy, rx, ry):
 
 def circle_d(cx, cy, r):
     return ellipse_d(cx, cy, r, r)
-
-
-def signed_area(pts):
-    return 0.5 * sum(pts[i - 1][0] * p[1] - p[0] * pts[i - 1][1] for i, p in enumerate(pts))
 
 
 def offset_polygon(pts, d):
@@ -202,7 +188,6 @@ class Fit:
         return (50 + (p[0] - self.x0) * self.s, self.base + (p[1] - self.y0) * self.s)
 
 
-
 # ---------------------------------------------------------------------------------------
 # SVG document
 # ---------------------------------------------------------------------------------------
@@ -224,15 +209,15 @@ class Doc:
         out = []
         for s in stops:
             off, col = s[0], s[1]
-            op = "" if len(s) < 3 else ' stop-opacity="%s"' % f(s[2])
-            out.append('<stop offset="%s" stop-color="%s"%s/>' % (f(off), col, op))
+            op = "" if len(s) < 3 else ' stop-opacity="%s"' % num(s[2])
+            out.append('<stop offset="%s" stop-color="%s"%s/>' % (num(off), col, op))
         return "".join(out)
 
     def linear(self, p1, p2, stops):
         i = self.gid()
         self.defs.append(
             '<linearGradient id="%s" gradientUnits="userSpaceOnUse" x1="%s" y1="%s" x2="%s" '
-            'y2="%s">%s</linearGradient>' % (i, f(p1[0]), f(p1[1]), f(p2[0]), f(p2[1]),
+            'y2="%s">%s</linearGradient>' % (i, num(p1[0]), num(p1[1]), num(p2[0]), num(p2[1]),
                                               self.stops(stops)))
         return "url(#%s)" % i
 
@@ -242,32 +227,26 @@ class Doc:
         i = self.gid()
         tr = ""
         if abs(sy - 1.0) > 1e-9:
-            tr = ' gradientTransform="matrix(1 0 0 %s 0 %s)"' % (f(sy), f(c[1] * (1 - sy)))
+            tr = ' gradientTransform="matrix(1 0 0 %s 0 %s)"' % (num(sy), num(c[1] * (1 - sy)))
             focal = (focal[0], c[1] + (focal[1] - c[1]) / sy)
         self.defs.append(
             '<radialGradient id="%s" gradientUnits="userSpaceOnUse" cx="%s" cy="%s" r="%s" '
-            'fx="%s" fy="%s"%s>%s</radialGradient>' % (i, f(c[0]), f(c[1]), f(r), f(focal[0]),
-                                                      f(focal[1]), tr, self.stops(stops)))
+            'fx="%s" fy="%s"%s>%s</radialGradient>' % (i, num(c[0]), num(c[1]), num(r),
+                                                      num(focal[0]), num(focal[1]), tr,
+                                                      self.stops(stops)))
         return "url(#%s)" % i
 
     def path(self, d, fill, opacity=None, evenodd=False):
         a = '<path d="%s" fill="%s"' % (d, fill)
         if opacity is not None:
-            a += ' fill-opacity="%s"' % f(opacity)
+            a += ' fill-opacity="%s"' % num(opacity)
         if evenodd:
             a += ' fill-rule="evenodd"'
         self.body.append(a + "/>")
 
     def text(self):
-        out = ['<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100" width="100" '
-               'height="100">', "<!-- %s -->" % self.comment]
-        if self.defs:
-            out.append("<defs>")
-            out.extend(self.defs)
-            out.append("</defs>")
-        out.extend(self.body)
-        out.append("</svg>")
-        return "\n".join(out) + "\n"
+        defs = ["<defs>"] + self.defs + ["</defs>"] if self.defs else []
+        return svg_doc(self.comment, defs + self.body)
 
 
 def shadow(doc, cx, cy, rx, ry, strength=0.32):
@@ -596,39 +575,13 @@ MOTIFS = [
 
 
 def main():
-    out_dir = os.path.join(ROOT, "motifs", STYLE)
-    os.makedirs(out_dir, exist_ok=True)
-    os.makedirs(os.path.join(ROOT, "motifs", "styles"), exist_ok=True)
-    entries = []
-    for name, build, lo, hi in MOTIFS:
-        doc, anchor = build()
-        with open(os.path.join(out_dir, name + ".svg"), "w") as fh:
-            fh.write(doc.text())
-        e = {"file": "%s/%s.svg" % (STYLE, name), "min": lo, "max": hi}
-        if anchor is not None:
-            e["anchor"] = [anchor[0], anchor[1]]
-        entries.append(e)
-    style = {
-        "flourish": 1,
-        "name": STYLE,
-        "description": "Shaded solids, from beads to cubes and rings, in teal, coral and gold",
-        "invert": False,
-        "curve_color": INK,
-        "outline_color": PALETTE["gold"],
-        "background": "#f6f3ec",
-        "motifs": entries,
-    }
-    lines = ["{"]
-    for key in ("flourish", "name", "description", "invert", "curve_color", "outline_color",
-                "background"):
-        lines.append("  %s: %s," % (json.dumps(key), json.dumps(style[key])))
-    lines.append('  "motifs": [')
-    for i, e in enumerate(entries):
-        lines.append("    " + json.dumps(e) + ("," if i + 1 < len(entries) else ""))
-    lines.append("  ]")
-    lines.append("}")
-    with open(os.path.join(ROOT, "motifs", "styles", STYLE + ".json"), "w") as fh:
-        fh.write("\n".join(lines) + "\n")
+    def drawn():
+        for name, build, lo, hi in MOTIFS:
+            doc, anchor = build()
+            yield name, doc.text(), lo, hi, anchor
+
+    publish(ROOT, STYLE, "Shaded solids, from beads to cubes and rings, in teal, coral and gold",
+            INK, PALETTE["gold"], "#f6f3ec", drawn())
 
 
 if __name__ == "__main__":

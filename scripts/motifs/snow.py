@@ -13,44 +13,26 @@ polygon, so the flake is one filled path with crisp facets and no overlapping pi
 y-up frame centred on the flake and written into the viewBox 0 0 100 100 (y down).
 """
 
-import json
 import math
 import os
+import sys
+
+sys.dont_write_bytecode = True  # keep __pycache__ out of the tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from motiflib.common import (add, sub, mul, cross, rot, polar, pt, path_element,  # noqa: E402
+                             poly_cmds, svg_doc, publish)
 
 STYLE = "snow"
 DEEP = "#1d4f8c"   # deep ice blue
 MID = "#3f8fcf"    # mid blue
 PALE = "#a9d6f2"   # pale ice
-OUT_DIR = os.path.join("motifs", STYLE)
-STYLE_FILE = os.path.join("motifs", "styles", STYLE + ".json")
 
 
 # ---------------------------------------------------------------- vector helpers
 
-def add(a, b):
-    return (a[0] + b[0], a[1] + b[1])
-
-
-def sub(a, b):
-    return (a[0] - b[0], a[1] - b[1])
-
-
-def mul(a, s):
-    return (a[0] * s, a[1] * s)
-
-
-def rot(v, deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    return (v[0] * c - v[1] * s, v[0] * s + v[1] * c)
-
-
 def right_of(d):
     """The unit normal to the right of direction d (y up)."""
     return (d[1], -d[0])
-
-
-def cross(a, b):
-    return a[0] * b[1] - a[1] * b[0]
 
 
 def meet(p, d, q, e):
@@ -58,10 +40,6 @@ def meet(p, d, q, e):
     den = cross(d, e)
     s = cross(sub(q, p), e) / den
     return add(p, mul(d, s))
-
-
-def polar(r, deg):
-    return (r * math.cos(math.radians(deg)), r * math.sin(math.radians(deg)))
 
 
 def hexagon(c, r, first_deg):
@@ -308,16 +286,6 @@ def circle(c, r, ccw=False, k=0.5523):
     return out
 
 
-def poly_cmds(pts):
-    return [("M", [pts[0]])] + [("L", [p]) for p in pts[1:]] + [("Z", [])]
-
-
-def fmt(v):
-    s = "%.2f" % v
-    s = s.rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
 def to_svg_pt(p, c=(50.0, 50.0)):
     return (c[0] + p[0], c[1] - p[1])
 
@@ -326,7 +294,7 @@ def path_d(cmds):
     out = []
     last = None
     for op, ps in cmds:
-        coords = " ".join("%s %s" % (fmt(x), fmt(y)) for x, y in (to_svg_pt(p) for p in ps))
+        coords = " ".join(pt(to_svg_pt(p)) for p in ps)
         if op == "Z":
             out.append("Z")
         elif op == last and op == "L":
@@ -343,13 +311,8 @@ def reverse_poly(pts):
 
 def svg(comment, layers):
     """layers: (colour, [command lists]) drawn in order, one path each."""
-    lines = ['<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100" width="100" height="100">',
-             "<!-- %s -->" % comment]
-    for colour, shapes in layers:
-        d = " ".join(path_d(s) for s in shapes)
-        lines.append('<path fill="%s" fill-rule="evenodd" d="%s"/>' % (colour, d))
-    lines.append("</svg>")
-    return "\n".join(lines) + "\n"
+    return svg_doc(comment, [path_element(colour, " ".join(path_d(s) for s in shapes), "evenodd")
+                             for colour, shapes in layers])
 
 
 def scale_pts(pts, s):
@@ -494,29 +457,13 @@ MOTIFS = [
 
 
 def main():
-    os.makedirs(OUT_DIR, exist_ok=True)
-    os.makedirs(os.path.dirname(STYLE_FILE), exist_ok=True)
-    entries = []
-    for name, build, lo, hi in MOTIFS:
-        comment, layers = build()
-        with open(os.path.join(OUT_DIR, name + ".svg"), "w") as f:
-            f.write(svg(comment, layers))
-        entries.append({"file": "%s/%s.svg" % (STYLE, name), "min": lo, "max": hi})
-    style = {
-        "flourish": 1,
-        "name": STYLE,
-        "description": "Six-fold snowflakes, ice crystals and flurry dots in icy blues",
-        "invert": False,
-        "curve_color": "#2a5d96",
-        "outline_color": "#bfe0f5",
-        "background": "#ffffff",
-        "motifs": entries,
-    }
-    # two-space indented, one motif a line
-    head = json.dumps({k: v for k, v in style.items() if k != "motifs"}, indent=2)[:-2]
-    rows = ",\n".join("    " + json.dumps(e) for e in entries)
-    with open(STYLE_FILE, "w") as f:
-        f.write(head + ',\n  "motifs": [\n' + rows + "\n  ]\n}\n")
+    def drawn():
+        for name, build, lo, hi in MOTIFS:
+            comment, layers = build()
+            yield name, svg(comment, layers), lo, hi, None
+
+    publish("", STYLE, "Six-fold snowflakes, ice crystals and flurry dots in icy blues",
+            "#2a5d96", "#bfe0f5", "#ffffff", drawn())
 
 
 if __name__ == "__main__":

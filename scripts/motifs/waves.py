@@ -15,40 +15,23 @@ wave, teal for its body and the small fry, white foam drawn as filled shapes ove
 Coordinates are the viewBox's (0 0 100 100, y down).
 """
 
-import json
 import math
 import os
+import sys
+
+sys.dont_write_bytecode = True  # keep __pycache__ out of the tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from motiflib.common import (add, sub, mul, lerp, length, resample_even, pt,  # noqa: E402
+                             path_element, svg_doc, publish)
 
 STYLE = "waves"
 NAVY = "#1b2d5b"
 TEAL = "#2a8a9c"
 FOAM = "#ffffff"
-OUT_DIR = os.path.join("motifs", STYLE)
-STYLE_FILE = os.path.join("motifs", "styles", STYLE + ".json")
 BASE = 96.0   # the trough line every wave grows from
 
 
 # ---------------------------------------------------------------- vector helpers
-
-def add(a, b):
-    return (a[0] + b[0], a[1] + b[1])
-
-
-def sub(a, b):
-    return (a[0] - b[0], a[1] - b[1])
-
-
-def mul(a, s):
-    return (a[0] * s, a[1] * s)
-
-
-def lerp(a, b, t):
-    return (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
-
-
-def length(v):
-    return math.hypot(v[0], v[1])
-
 
 def unit(v):
     n = length(v)
@@ -187,23 +170,6 @@ def ribbon_pts(cs, ws, start="point", end="point"):
     return o
 
 
-def resample(pts, n):
-    """n + 1 points evenly spaced by arc length along a polyline."""
-    acc = [0.0]
-    for a, b in zip(pts, pts[1:]):
-        acc.append(acc[-1] + length(sub(b, a)))
-    total = acc[-1]
-    out, j = [], 0
-    for i in range(n + 1):
-        s_ = total * i / n
-        while j < len(pts) - 2 and acc[j + 1] < s_:
-            j += 1
-        seg = acc[j + 1] - acc[j]
-        t = 0.0 if seg <= 0 else (s_ - acc[j]) / seg
-        out.append(lerp(pts[j], pts[j + 1], min(1.0, max(0.0, t))))
-    return out
-
-
 def circle(c, r, k=0.5523):
     cx, cy = c
     p = [(cx + r, cy), (cx, cy + r), (cx - r, cy), (cx, cy - r)]
@@ -235,37 +201,20 @@ def drop(tail, tip_end, width, m=1.6, n=20):
 
 # ---------------------------------------------------------------- output
 
-def fmt(v):
-    s = "%.2f" % v
-    s = s.rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
 def path_d(cmds):
     out = []
     for op, ps in cmds:
         if op == "Z":
             out.append("Z")
         else:
-            out.append(op + " ".join("%s %s" % (fmt(x), fmt(y)) for x, y in ps))
+            out.append(op + " ".join(pt(p) for p in ps))
     return " ".join(out).replace(" Z", "Z")
 
 
 def svg(comment, layers):
     """layers: (colour, [command lists]) drawn in order, one path each."""
-    lines = ['<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100" width="100" height="100">',
-             "<!-- %s -->" % comment]
-    for colour, shapes in layers:
-        if not shapes:
-            continue
-        d = " ".join(path_d(s) for s in shapes)
-        lines.append('<path fill="%s" fill-rule="evenodd" d="%s"/>' % (colour, d))
-    lines.append("</svg>")
-    return "\n".join(lines) + "\n"
-
-
-def poly_cmds(pts):
-    return [("M", [pts[0]])] + [("L", [p]) for p in pts[1:]] + [("Z", [])]
+    return svg_doc(comment, [path_element(colour, " ".join(path_d(s) for s in shapes), "evenodd")
+                             for colour, shapes in layers if shapes])
 
 
 # ---------------------------------------------------------------- wave pieces
@@ -326,8 +275,8 @@ class Wave:
         # the face leaves the underside along it (no kink), as far as f0 asks
         f0 = mul(unit(sub(self.inner_sp[0], self.inner_sp[1])), length(f0))
         face_pts = bezier_pts(s1, add(s1, f0), add(right, f1), right, 60)
-        self.back = resample(back, n_low)
-        self.face = resample(list(reversed(face_pts)), n_low)   # from the foot up
+        self.back = resample_even(back, n_low)
+        self.face = resample_even(list(reversed(face_pts)), n_low)   # from the foot up
         self.outer = self.back + self.outer_sp[1:]
         self.inner = self.face + self.inner_sp[1:]
         self.n_low = n_low
@@ -413,7 +362,7 @@ def stripe(wave, f, k0, k1, w, n=18, share=0.32):
     most `share` of the wave's thickness there."""
     line = wave.line(f, k0, k1)
     thick = [length(sub(wave.outer[i], wave.inner[i])) for i in range(k0, k1 + 1)]
-    pts = resample(line, n)
+    pts = resample_even(line, n)
     out = []
     for i in range(n + 1):
         # the thickness at the matching place along the line
@@ -576,33 +525,14 @@ MOTIFS = [
 
 
 def main():
-    os.makedirs(OUT_DIR, exist_ok=True)
-    os.makedirs(os.path.dirname(STYLE_FILE), exist_ok=True)
-    entries = []
-    for name, build, lo, hi, anchor in MOTIFS:
-        comment, layers = build()
-        check_inside(name, layers)
-        with open(os.path.join(OUT_DIR, name + ".svg"), "w") as f:
-            f.write(svg(comment, layers))
-        e = {"file": "%s/%s.svg" % (STYLE, name), "min": lo, "max": hi}
-        if anchor:
-            e["anchor"] = anchor
-        entries.append(e)
-    style = {
-        "flourish": 1,
-        "name": STYLE,
-        "description": "Breaking waves, scroll waves, ripples, spray and foam in navy and teal",
-        "invert": False,
-        "curve_color": "#1b2d5b",
-        "outline_color": "#8fc9d3",
-        "background": "#f6f0e1",
-        "motifs": entries,
-    }
-    # two-space indented, one motif a line
-    head = json.dumps({k: v for k, v in style.items() if k != "motifs"}, indent=2)[:-2]
-    rows = ",\n".join("    " + json.dumps(e) for e in entries)
-    with open(STYLE_FILE, "w") as f:
-        f.write(head + ',\n  "motifs": [\n' + rows + "\n  ]\n}\n")
+    def drawn():
+        for name, build, lo, hi, anchor in MOTIFS:
+            comment, layers = build()
+            check_inside(name, layers)
+            yield name, svg(comment, layers), lo, hi, anchor
+
+    publish("", STYLE, "Breaking waves, scroll waves, ripples, spray and foam in navy and teal",
+            "#1b2d5b", "#8fc9d3", "#f6f0e1", drawn())
 
 
 if __name__ == "__main__":

@@ -204,6 +204,17 @@ struct InputOptions {
   }
 };
 
+// An output never replaces a file the run reads.
+void refuse_read_files(const std::vector<fs::path>& read, const std::string& output) {
+  std::error_code ec;
+  for (const fs::path& source : read) {
+    if (fs::equivalent(source, output, ec)) {
+      throw flourish::InputError(
+          output, "", "is a file this run reads (" + source.string() + "); name another output");
+    }
+  }
+}
+
 // An output never replaces an input of the same run.
 void refuse_input_as_output(const InputOptions& in, const std::string& output) {
   std::error_code ec;
@@ -221,8 +232,9 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
       ->type_name("FILE");
   sub->add_option("--seed", o.seed, "Random seed, replacing the scene's")->type_name("N");
   sub->add_option("--style", o.style,
-                  "Draw with this style instead of the scene's (its motifs, colours and "
-                  "inversion): a built-in name (see flourish styles) or a style file")
+                  "Draw with this style instead of the scene's: its motifs, and its colours and "
+                  "inversion where the scene gives none; a built-in name (see flourish styles) "
+                  "or a style file")
       ->type_name("NAME|FILE");
   sub->add_option("--artwork-cell", o.artwork_cell,
                   "Canvas units per cell of the artwork mask (imported artwork, a guide's "
@@ -243,7 +255,10 @@ struct LayoutOptions {
 int run_layout(const LayoutOptions& o) {
   const std::optional<fs::path> input = o.in.path();
   if (!o.output.empty()) refuse_input_as_output(o.in, o.output);
-  flourish::SceneLayout result = flourish::lay_out_input(input, o.in.open());
+  const flourish::OpenOptions open = o.in.open();
+  const flourish::Project project = flourish::open_input(input, open);
+  flourish::SceneLayout result = flourish::lay_out_project(project, open);
+  if (!o.output.empty()) refuse_read_files(flourish::files_read(project, result), o.output);
   for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
   std::string json;
   if (o.json || !o.output.empty()) json = flourish::layout_to_json(result.layout, result.input);
@@ -359,6 +374,8 @@ int run_render(const RenderCommandOptions& o) {
   const flourish::OpenOptions open = o.in.open();
   const flourish::Project project = flourish::open_input(o.in.path(), open);
   const flourish::SceneLayout result = flourish::lay_out_project(project, open);
+  const std::vector<fs::path> read = flourish::files_read(project, result);
+  for (const std::string& out : o.outputs) refuse_read_files(read, out);
   for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
   flourish::Drawing drawing = flourish::drawing_for(project, result);
   apply_show(o.show, drawing.show);
@@ -418,7 +435,7 @@ int run_styles(const StylesOptions& o) {
       out += n + std::string(wide + 2 - n.size(), ' ') + s.description + " (" +
              std::to_string(s.motifs.size()) + " motifs)\n";
     }
-    print(out);
+    print(out + "(in " + flourish::motif_library_dir().string() + ")\n");
     return kExitOk;
   }
   const flourish::Style style = flourish::style_option(o.style);
@@ -443,7 +460,15 @@ int run_styles(const StylesOptions& o) {
     print(out);
     return kExitOk;
   }
-  for (const std::string& out : o.outputs) format_of(out);
+  std::vector<fs::path> read;
+  if (!style.file.empty()) read.push_back(style.file);
+  for (std::size_t i = 0; i < style.motifs.size(); ++i) {
+    read.emplace_back(flourish::style_motif(style, i).name);
+  }
+  for (const std::string& out : o.outputs) {
+    format_of(out);
+    refuse_read_files(read, out);
+  }
   const flourish::StyleSheet sheet = flourish::style_sheet(style);
   print(write_drawings(sheet.drawing, o.outputs, o.dpi));
   return kExitOk;

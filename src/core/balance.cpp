@@ -27,17 +27,6 @@ std::string format_total(double v) {
   return s.str();
 }
 
-const char* name_of(Balance by) {
-  switch (by) {
-    case Balance::area:
-      return "area";
-    case Balance::ink:
-      return "ink";
-    default:
-      return "radius";
-  }
-}
-
 // A proxy's weight by its radius, and radii for weights.
 class Weigher {
  public:
@@ -74,23 +63,48 @@ class Weigher {
     return best;
   }
 
-  // The radius in [lo, hi] of the least weight that is at least `w` (ink only; hi weighs
-  // at least w): hi, or where a range starts or ends.
+  // The radius in [lo, hi] of the least weight that is at least `w` (hi weighs at least w).
   double lightest_above(double w, double lo, double hi) const {
     double best = hi, best_w = (*this)(hi);
-    for (const MotifRange& m : ranges_) {
-      for (double r : {m.min, m.max}) {
-        const double rw = (*this)(r);
-        if (r >= lo && r <= hi && rw >= w && rw < best_w) {
-          best = r;
-          best_w = rw;
-        }
+    for (double r : turning_points(lo, hi)) {
+      const double rw = (*this)(r);
+      if (rw >= w && rw < best_w) {
+        best = r;
+        best_w = rw;
+      }
+    }
+    return best;
+  }
+
+  // The radius in [lo, hi] that weighs least (the smallest such).
+  double lightest(double lo, double hi) const {
+    double best = hi, best_w = (*this)(hi);
+    for (double r : turning_points(lo, hi)) {
+      if ((*this)(r) < best_w || ((*this)(r) == best_w && r < best)) {
+        best = r;
+        best_w = (*this)(r);
       }
     }
     return best;
   }
 
  private:
+  // Where the least weight of a stretch of radii can be: its ends and, by ink, each range's
+  // ends and the radius just past them (where the next motif takes over); within one motif
+  // the weight grows with r.
+  std::vector<double> turning_points(double lo, double hi) const {
+    std::vector<double> out{lo, hi};
+    if (by_ != Balance::ink) return out;
+    for (const MotifRange& m : ranges_) {
+      for (double b : {m.min, m.max}) {
+        for (double r : {b, std::nextafter(b, hi + 1.0)}) {
+          if (r >= lo && r <= hi) out.push_back(r);
+        }
+      }
+    }
+    return out;
+  }
+
   // The first enabled range that holds r, as the mapping chooses.
   const MotifRange* motif_of(double r) const {
     for (const MotifRange& m : ranges_) {
@@ -104,6 +118,19 @@ class Weigher {
 };
 
 }  // namespace
+
+const char* balance_name(Balance by) {
+  switch (by) {
+    case Balance::radius:
+      return "radius";
+    case Balance::area:
+      return "area";
+    case Balance::ink:
+      return "ink";
+    default:
+      return "none";
+  }
+}
 
 Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
                        const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings,
@@ -137,7 +164,7 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   for (std::size_t i = 0; i < proxies.size(); ++i) {
     if (proxies[i].side != heavy_side) continue;
     heavy_proxies.push_back(i);
-    heavy_floor += std::min(weight(min_radius), weight(proxies[i].radius));
+    heavy_floor += weight(weight.lightest(min_radius, proxies[i].radius));
   }
 
   auto resize = [&](Proxy& p, double r) {
@@ -157,14 +184,14 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   };
   auto totals_text = [&](double h) {
     return "left " + format_total(left_heavy ? h : light) + ", right " +
-           format_total(left_heavy ? light : h) + " by " + name_of(by);
+           format_total(left_heavy ? light : h) + " by " + balance_name(by);
   };
 
   bool warned = false;
   if (heavy_floor > light) {
     for (std::size_t i : heavy_proxies) {
       Proxy& p = proxies[i];
-      if (p.radius > min_radius && weight(min_radius) <= weight(p.radius)) resize(p, min_radius);
+      if (p.radius > min_radius) resize(p, weight.lightest(min_radius, p.radius));
     }
     heavy = total();
     warnings.push_back("cannot be fully balanced (balanced as much as possible): " +
@@ -179,7 +206,9 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
         const double next = std::max(min_radius, p.radius - 1.0);
         if (next >= p.radius) continue;
         const double lost = weight(p.radius) - weight(next);
-        if (heavy - lost <= light) {
+        // By ink the least weight on the way to `next` may lie between (a sparser motif).
+        const double most_lost = weight(p.radius) - weight(weight.lightest(next, p.radius));
+        if (heavy - std::max(lost, most_lost) <= light) {
           const double target = light - (heavy - weight(p.radius));
           if (by != Balance::ink) {
             resize(p, std::clamp(weight.radius_for(target), min_radius, p.radius));

@@ -34,11 +34,11 @@ Drawing::Fit drawing_fit(Fit fit) {
 // Motif i of a laid-out scene, measured: its file beside whoever named it (the scene, a
 // guide's settings, the style file), then in the motif library. None for an entry with no
 // file (no style file: nothing to draw).
-std::optional<Motif> listed_motif(const MotifEntry& m, const fs::path& dir,
+std::optional<Motif> listed_motif(const MotifEntry& m, const fs::path& dir, const fs::path& root,
                                   const std::string& source, const std::string& where) {
   if (m.file.empty()) return std::nullopt;
   const fs::path file =
-      find_scene_file(m.file, dir, source, where, "motif file \"" + m.file + "\"");
+      find_scene_file(m.file, dir, source, where, "motif file \"" + m.file + "\"", root);
   try {
     return load_motif(file, {.anchor = m.anchor, .up = m.up.value_or(Vec2{0.0, -1.0})});
   } catch (const InputError& e) {
@@ -48,7 +48,7 @@ std::optional<Motif> listed_motif(const MotifEntry& m, const fs::path& dir,
 }
 
 std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
-  return listed_motif(r.motifs[i], r.motif_dir, r.motif_source,
+  return listed_motif(r.motifs[i], r.motif_dir, r.motif_root, r.motif_source,
                       r.motif_pointer + "/" + std::to_string(i) + "/file");
 }
 
@@ -57,8 +57,8 @@ std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
 Motif style_motif(const Style& style, std::size_t i) {
   const std::string source = style.file.empty() ? style.name : style.file.string();
   const std::string where = "/motifs/" + std::to_string(i) + "/file";
-  std::optional<Motif> m = listed_motif(
-      style.motifs[i], style.file.empty() ? fs::path() : style.file.parent_path(), source, where);
+  const fs::path dir = style.file.empty() ? motif_library_dir() : style.file.parent_path();
+  std::optional<Motif> m = listed_motif(style.motifs[i], dir, dir, source, where);
   if (!m) throw InputError(source, where, "a motif needs a file");
   return std::move(*m);
 }
@@ -71,7 +71,7 @@ Style style_option(const std::string& style) {
     if (!fs::exists(file, ec)) {
       std::string known;
       for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("--style " + style, "",
+      throw InputError("style \"" + style + "\"", "",
                        "no such built-in style" +
                            (known.empty() ? std::string(" (the motif library at " +
                                                         motif_library_dir().string() + " has none)")
@@ -348,6 +348,24 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
 
 SceneLayout lay_out_input(const std::optional<fs::path>& input, const OpenOptions& options) {
   return lay_out_project(open_input(input, options), options);
+}
+
+std::vector<fs::path> files_read(const Project& project, const SceneLayout& result) {
+  std::vector<fs::path> files;
+  if (project.kind != InputKind::default_scene) files.emplace_back(project.name);
+  if (!project.settings_name.empty()) files.emplace_back(project.settings_name);
+  for (const Artwork& art : project.artworks) files.emplace_back(art.name);
+  if (result.style && !result.style->file.empty()) files.push_back(result.style->file);
+  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
+    if (result.motifs[i].file.empty()) continue;
+    try {
+      files.push_back(find_scene_file(result.motifs[i].file, result.motif_dir, result.motif_source,
+                                      "", "motif file", result.motif_root));
+    } catch (const InputError&) {
+      // Missing or refused: drawing it says so; nothing there to overwrite.
+    }
+  }
+  return files;
 }
 
 Drawing drawing_for(const Project& project, const SceneLayout& result) {

@@ -400,9 +400,10 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
   if (format == RenderFormat::png) {
     const auto [w, h] = png_size(d, options.dpi);
     if (static_cast<double>(w) * h > 400e6 || w > 32767 || h > 32767) {
-      throw std::runtime_error("a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
-                               " pixels is too large (at most 32767 a side, 400 million in all); "
-                               "lower --dpi");
+      throw InputError("", "",
+                       "a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
+                           " pixels is too large (at most 32767 a side, 400 million in all); "
+                           "lower --dpi");
     }
     Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
     if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {

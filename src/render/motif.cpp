@@ -49,46 +49,55 @@ Motif read_motif(std::string_view text, const std::string& name,
   std::vector<std::string> warnings;
   const CoverageMask mask = rasterize_artwork({art}, m.width, m.height, cell, warnings);
   double ink = 0.0, far2 = 0.0, centre2 = 0.0;
+  bool any = false;
+  auto each_inked_cell = [&](auto&& visit) {
+    for (int j = 0; j < mask.height; ++j) {
+      for (int i = 0; i < mask.width; ++i) {
+        const std::uint8_t a =
+            mask.coverage[static_cast<std::size_t>(j) * static_cast<std::size_t>(mask.width) +
+                          static_cast<std::size_t>(i)];
+        if (a != 0) visit(Vec2{i * mask.cell, j * mask.cell}, mask.cell, a);
+      }
+    }
+  };
+  // The farthest corner of any inked cell from the anchor and from the centre (every point
+  // of the cell is nearer), the ink's box and its sum.
+  auto farthest2 = [](Vec2 lo, Vec2 hi, Vec2 from) {
+    const double dx = std::max(std::abs(lo.x - from.x), std::abs(hi.x - from.x));
+    const double dy = std::max(std::abs(lo.y - from.y), std::abs(hi.y - from.y));
+    return dx * dx + dy * dy;
+  };
+  each_inked_cell([&](Vec2 lo, double size, std::uint8_t a) {
+    const Vec2 hi = lo + Vec2{size, size};
+    ink += a / 255.0;
+    m.ink_min = any ? glm::min(m.ink_min, lo) : lo;
+    m.ink_max = any ? glm::max(m.ink_max, hi) : hi;
+    any = true;
+    far2 = std::max(far2, farthest2(lo, hi, m.anchor));
+    centre2 = std::max(centre2, farthest2(lo, hi, Vec2{m.width / 2.0, m.height / 2.0}));
+  });
   // Standing: the diameter each ink corner q (from the anchor) asks of a circle resting on the
   // anchor, its centre up from there, widened by e: |q - (D/2) up| <= D/2 + e, that is
   // D >= (|q|^2 - e^2) / (q . up + e). Ink within 3e of the anchor (the foot of a stem, drawn
-  // a little past it) is where the curve is, and asks nothing.
-  const double e = kStandTolerance * std::max(m.width, m.height);
+  // a little past it) is where the curve is, and asks nothing. e is a fraction of the ink's
+  // own size, so that a small drawing on a large page is judged as itself.
+  const Vec2 extent = m.ink_max - m.ink_min;
+  const double e = kStandTolerance * std::max(extent.x, extent.y);
   double stand = 0.0;
-  bool can_stand = true, any = false;
-  for (int j = 0; j < mask.height; ++j) {
-    for (int i = 0; i < mask.width; ++i) {
-      const std::uint8_t a =
-          mask.coverage[static_cast<std::size_t>(j) * static_cast<std::size_t>(mask.width) +
-                        static_cast<std::size_t>(i)];
-      if (a == 0) continue;
-      ink += a / 255.0;
-      const Vec2 lo{i * mask.cell, j * mask.cell}, hi{(i + 1) * mask.cell, (j + 1) * mask.cell};
-      m.ink_min = any ? glm::min(m.ink_min, lo) : lo;
-      m.ink_max = any ? glm::max(m.ink_max, hi) : hi;
-      any = true;
-      // The cell's corner farthest from the anchor: every point of the cell is nearer.
-      const double x0 = i * mask.cell, x1 = (i + 1) * mask.cell;
-      const double y0 = j * mask.cell, y1 = (j + 1) * mask.cell;
-      const double dx = std::max(std::abs(x0 - m.anchor.x), std::abs(x1 - m.anchor.x));
-      const double dy = std::max(std::abs(y0 - m.anchor.y), std::abs(y1 - m.anchor.y));
-      far2 = std::max(far2, dx * dx + dy * dy);
-      const double cx = std::max(std::abs(x0 - m.width / 2.0), std::abs(x1 - m.width / 2.0));
-      const double cy = std::max(std::abs(y0 - m.height / 2.0), std::abs(y1 - m.height / 2.0));
-      centre2 = std::max(centre2, cx * cx + cy * cy);
-      for (Vec2 corner : {Vec2{x0, y0}, Vec2{x1, y0}, Vec2{x0, y1}, Vec2{x1, y1}}) {
-        const Vec2 q = corner - m.anchor;
-        const double q2 = glm::dot(q, q);
-        if (q2 <= 9.0 * e * e) continue;
-        const double along = glm::dot(q, m.up) + e;
-        if (along <= 0.0) {
-          can_stand = false;  // below the anchor: no circle resting there holds it
-        } else {
-          stand = std::max(stand, (q2 - e * e) / along);
-        }
+  bool can_stand = any;
+  each_inked_cell([&](Vec2 lo, double size, std::uint8_t) {
+    for (Vec2 corner : {lo, lo + Vec2{size, 0.0}, lo + Vec2{0.0, size}, lo + Vec2{size, size}}) {
+      const Vec2 q = corner - m.anchor;
+      const double q2 = glm::dot(q, q);
+      if (q2 <= 9.0 * e * e) continue;
+      const double along = glm::dot(q, m.up) + e;
+      if (along <= 0.0) {
+        can_stand = false;  // below the anchor: no circle resting there holds it
+      } else {
+        stand = std::max(stand, (q2 - e * e) / along);
       }
     }
-  }
+  });
   m.radius = std::sqrt(far2);
   m.centre_radius = std::sqrt(centre2);
   m.stand = can_stand ? stand : 0.0;

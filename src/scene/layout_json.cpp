@@ -34,17 +34,6 @@ const char* side_name(Side s) {
   }
 }
 
-const char* balance_name(Balance b) {
-  switch (b) {
-    case Balance::radius:
-      return "radius";
-    case Balance::area:
-      return "area";
-    default:
-      return "none";
-  }
-}
-
 void append_number(std::string& s, double v) {
   char buf[32];
   const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;

@@ -124,19 +124,22 @@ bool is_within(const fs::path& path, const fs::path& dir) {
 
 fs::path find_scene_file(const std::string& file, const fs::path& scene_dir,
                          const std::string& scene_name, const std::string& where,
-                         const std::string& what) {
+                         const std::string& what, const fs::path& allowed_dir) {
   const fs::path library = motif_library_dir();
+  const fs::path& allowed = allowed_dir.empty() ? scene_dir : allowed_dir;
   const fs::path named = file;
   std::vector<fs::path> candidates{named.is_absolute() ? named : scene_dir / named};
   if (named.is_relative()) candidates.push_back(library / named);
   std::error_code ec;
   for (const fs::path& c : candidates) {
     if (!fs::exists(c, ec)) continue;
-    if (!is_within(c, scene_dir) && !is_within(c, library)) {
-      throw InputError(scene_name, where,
-                       "the " + what + " " + c.string() +
-                           " is outside the scene's folder and the motif library, which is all "
-                           "flourish reads");
+    if (!is_within(c, allowed) && !is_within(c, library)) {
+      throw InputError(
+          scene_name, where,
+          "the " + what + " " + c.string() + " is outside " +
+              (allowed_dir.empty() || allowed_dir == scene_dir ? std::string("the scene's folder")
+                                                               : allowed.string()) +
+              " and the motif library, which is all flourish reads");
     }
     return c;
   }
@@ -150,6 +153,13 @@ fs::path motif_library_dir() {
     return fs::path(env);
   }
   std::error_code ec;
+  // An installed program finds the library installed beside it, wherever the prefix was
+  // moved; a program in the build tree finds the source tree's.
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = (exe.parent_path() / FLOURISH_MOTIFS_BESIDE_BINARY).lexically_normal();
+    if (fs::is_directory(beside, ec)) return beside;
+  }
   fs::path build = FLOURISH_MOTIFS_BUILD_DIR;
   if (fs::is_directory(build, ec)) return build;
   return fs::path(FLOURISH_MOTIFS_INSTALL_DIR);
@@ -235,6 +245,7 @@ void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs:
                     std::optional<Style> override_style, SceneLayout& result,
                     std::vector<std::string>& warnings) {
   Scene effective = scene;
+  const bool override = override_style.has_value();
   if (override_style) {
     result.style = std::move(override_style);
     effective.motifs.reset();
@@ -244,12 +255,20 @@ void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs:
   result.motifs = effective_motifs(effective, result.style, warnings);
   if (effective.motifs) {
     result.motif_dir = scene_dir;
+    result.motif_root = scene_dir;
     result.motif_source = scene_name;
     result.motif_pointer = "/motifs/list";
   } else if (result.style) {
-    result.motif_dir = result.style->file.empty() ? fs::path() : result.style->file.parent_path();
-    result.motif_source =
-        result.style->file.empty() ? result.style->name : result.style->file.string();
+    const Style& style = *result.style;
+    // A style made in code reads the library only; a style file its own folder first. The
+    // files a style names lie where it does: beside the scene that names it (anywhere in
+    // the scene's folder), in the library, or (given on the command line) in its folder.
+    result.motif_dir = style.file.empty() ? motif_library_dir() : style.file.parent_path();
+    result.motif_root = result.motif_dir;
+    if (!override && !style.file.empty() && is_within(style.file, scene_dir)) {
+      result.motif_root = scene_dir;
+    }
+    result.motif_source = style.file.empty() ? style.name : style.file.string();
     result.motif_pointer = "/motifs";
   }
 }
@@ -421,10 +440,9 @@ std::string layout_summary(const SceneLayout& r) {
   } else if (left + right == 0) {
     s += "balance: nothing to balance (no proxy is on a side of a curve)\n";
   } else {
-    s += std::string("balanced by ") + (t.by == Balance::radius ? "radius" : "area") + ": left " +
-         fixed(t.left) + ", right " + fixed(t.right) + " (before: left " + fixed(t.before_left) +
-         ", right " + fixed(t.before_right) + ")" + (t.balanced ? "" : ", not fully balanced") +
-         "\n";
+    s += std::string("balanced by ") + balance_name(t.by) + ": left " + fixed(t.left) + ", right " +
+         fixed(t.right) + " (before: left " + fixed(t.before_left) + ", right " +
+         fixed(t.before_right) + ")" + (t.balanced ? "" : ", not fully balanced") + "\n";
   }
   s += "proxies per motif:";
   for (std::size_t i = 0; i < r.motifs.size(); ++i) {

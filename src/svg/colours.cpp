@@ -2,15 +2,20 @@
 // its complement (255 - c per channel, alpha kept), in presentation attributes, style
 // attributes and <style> sheets, so that the result stays vector. Defaults that are
 // colours are inverted too: the initial fill and `color` (black) are set to white on the
-// root, and a gradient stop without a colour gets a white one.
+// root, a gradient stop without a colour gets a white one, a flood black, lighting white.
+// Masks are left as they are (their colours are luminance). Not inverted: embedded raster
+// images, var() and other values that are not colours.
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "flourish/svg.hpp"
 #include "svg_xml.hpp"
@@ -203,7 +208,7 @@ std::optional<int> channel(std::string_view s) {
   if (percent) s.remove_suffix(1);
   double v = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
   if (percent) v = v * 255.0 / 100.0;
   return static_cast<int>(std::clamp(v, 0.0, 255.0) + 0.5);
 }
@@ -250,9 +255,9 @@ std::optional<std::string> invert_token(std::string_view token) {
       alpha = std::string(trim(std::string_view(a).substr(slash + 1)));
       a.resize(slash);
     }
-    std::array<std::string, 4> parts;
+    std::array<std::string, 5> parts;
     std::size_t n = 0, i = 0;
-    while (i < a.size() && n < 4) {
+    while (i < a.size() && n < 5) {
       while (i < a.size() && a[i] == ' ') ++i;
       std::size_t j = i;
       while (j < a.size() && a[j] != ' ') ++j;
@@ -260,10 +265,63 @@ std::optional<std::string> invert_token(std::string_view token) {
       i = j;
     }
     if (n == 4 && alpha.empty()) alpha = parts[3];
-    if (n < 3 || (n == 4 && !alpha.empty() && alpha != parts[3])) return std::nullopt;
+    if (n < 3 || n > 4 || (n == 4 && alpha != parts[3])) return std::nullopt;
     const auto r = channel(parts[0]), g = channel(parts[1]), b = channel(parts[2]);
     if (!r || !g || !b) return std::nullopt;
     const Rgb c = complement({*r, *g, *b});
+    if (alpha.empty()) return hex(c);
+    return "rgba(" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) +
+           "," + alpha + ")";
+  }
+  const bool hsla = t.starts_with("hsla(");
+  if ((t.starts_with("hsl(") || hsla) && t.back() == ')') {
+    std::string a(std::string_view(t).substr(hsla ? 5 : 4));
+    a.pop_back();
+    std::replace(a.begin(), a.end(), ',', ' ');
+    std::string alpha;
+    if (const auto slash = a.find('/'); slash != std::string::npos) {
+      alpha = std::string(trim(std::string_view(a).substr(slash + 1)));
+      a.resize(slash);
+    }
+    std::istringstream in(a);
+    std::vector<std::string> parts;
+    for (std::string p; in >> p;) parts.push_back(p);
+    if (parts.size() == 4 && alpha.empty()) alpha = parts[3];
+    if (parts.size() < 3 || parts.size() > 4) return std::nullopt;
+    auto number = [](std::string v, bool percent) -> std::optional<double> {
+      if (percent && (v.empty() || v.back() != '%')) return std::nullopt;
+      if (percent) v.pop_back();
+      if (!percent && v.ends_with("deg")) v.resize(v.size() - 3);
+      double x = 0.0;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+      if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(x)) return std::nullopt;
+      return x;
+    };
+    const auto h = number(parts[0], false), sat = number(parts[1], true),
+               light = number(parts[2], true);
+    if (!h || !sat || !light) return std::nullopt;
+    const double hue = std::fmod(std::fmod(*h, 360.0) + 360.0, 360.0) / 60.0;
+    const double sv = std::clamp(*sat / 100.0, 0.0, 1.0), lv = std::clamp(*light / 100.0, 0.0, 1.0);
+    const double chroma = (1.0 - std::abs(2.0 * lv - 1.0)) * sv;
+    const double x = chroma * (1.0 - std::abs(std::fmod(hue, 2.0) - 1.0));
+    double r = 0, g = 0, b = 0;
+    if (hue < 1)
+      r = chroma, g = x;
+    else if (hue < 2)
+      r = x, g = chroma;
+    else if (hue < 3)
+      g = chroma, b = x;
+    else if (hue < 4)
+      g = x, b = chroma;
+    else if (hue < 5)
+      r = x, b = chroma;
+    else
+      r = chroma, b = x;
+    const double m = lv - chroma / 2.0;
+    auto byte = [&](double c) {
+      return static_cast<int>(std::clamp((c + m) * 255.0, 0.0, 255.0) + 0.5);
+    };
+    const Rgb c = complement({byte(r), byte(g), byte(b)});
     if (alpha.empty()) return hex(c);
     return "rgba(" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) +
            "," + alpha + ")";
@@ -294,8 +352,14 @@ std::string invert_value(std::string_view value) {
     const auto inv = invert_token(fallback);
     return inv ? std::string(v.substr(0, close + 1)) + " " + *inv + important : std::string(value);
   }
+  // Inkscape's "#rrggbb icc-color(...)": the sRGB colour inverted, the ICC one kept.
+  std::string suffix;
+  if (const auto icc = v.find("icc-color("); icc != std::string_view::npos && icc > 0) {
+    suffix = " " + std::string(trim(v.substr(icc)));
+    v = trim(v.substr(0, icc));
+  }
   const auto inv = invert_token(v);
-  return inv ? *inv + important : std::string(value);
+  return inv ? *inv + suffix + important : std::string(value);
 }
 
 bool is_colour_property(std::string_view name) {
@@ -382,6 +446,19 @@ void invert_element(pugi::xml_node e) {
     }
   }
   const std::string_view name = xml::local_name(e);
+  if (name == "mask") {
+    // A mask's colours are its luminance, not paint: kept, and kept from the inverted
+    // defaults the root is given.
+    if (!sets(e, "fill")) e.append_attribute("fill") = "#000000";
+    if (!sets(e, "color")) e.append_attribute("color") = "#000000";
+    return;
+  }
+  if ((name == "feFlood" || name == "feDropShadow") && !sets(e, "flood-color")) {
+    e.append_attribute("flood-color") = "#ffffff";
+  }
+  if ((name == "feDiffuseLighting" || name == "feSpecularLighting") && !sets(e, "lighting-color")) {
+    e.append_attribute("lighting-color") = "#000000";
+  }
   if (name == "style") {
     std::string css;
     for (pugi::xml_node c : e.children()) {

@@ -115,7 +115,8 @@ TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
   const fs::path library = two_style_library(dir_ / "lib");
   Result r = flourish("styles", library);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "bare  Nothing but a range (1 motifs)\ndots  Blue dots (1 motifs)\n");
+  EXPECT_EQ(r.out, "bare  Nothing but a range (1 motifs)\ndots  Blue dots (1 motifs)\n(in " +
+                       library.string() + ")\n");
   r = flourish("styles dots", library);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350, centred\n");
@@ -137,6 +138,46 @@ TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "none.png"));
+}
+
+TEST_F(Cli, ABadMotifIsOneErrorNamingItsStyleAndNoOutput) {
+  fs::create_directories(dir_ / "st");
+  std::ofstream(dir_ / "st" / "png.svg", std::ios::binary) << "\x89PNG\r\n\x1a\n not svg";
+  std::ofstream(dir_ / "st" / "torn.svg")
+      << "<svg xmlns='http://www.w3.org/2000/svg'><path d='M0 0";
+  fs::path scene = write("scene.json", kGoodScene);
+  const fs::path out = write("out.png", "precious");
+  for (const std::string motif : {"gone.svg", "png.svg", "torn.svg"}) {
+    const fs::path style =
+        write("st/s.json", R"({"motifs": [{"file": ")" + motif + R"(", "min": 1, "max": 50}]})");
+    Result r = flourish("render " + quote(scene.string()) + " --style " + quote(style.string()) +
+                        " -o " + quote(out.string()));
+    EXPECT_EQ(r.status, 2) << motif;
+    EXPECT_EQ(line_count(r.err), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + style.string() + ": /motifs/0/file: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(motif), std::string::npos) << r.err;
+    EXPECT_EQ(read(out), "precious");
+  }
+}
+
+TEST_F(Cli, NoOutputReplacesAStyleOrMotifTheRunReads) {
+  const std::string dot =
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'><circle cx='5' cy='5' "
+      "r='4'/></svg>";
+  const fs::path motif = write("dot.svg", dot);
+  const fs::path style =
+      write("st.json", R"({"motifs": [{"file": "dot.svg", "min": 1, "max": 50}]})");
+  fs::path scene =
+      write("scene.json", std::string(kGoodScene).insert(1, "\"style\": \"st.json\", "));
+  Result r = flourish("layout " + quote(scene.string()) + " -o " + quote(style.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("is a file this run reads"), std::string::npos) << r.err;
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(motif.string()));
+  EXPECT_EQ(r.status, 2);
+  r = flourish("styles " + quote(style.string()) + " -o " + quote(motif.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(read(motif), dot);
+  EXPECT_EQ(read(style), R"({"motifs": [{"file": "dot.svg", "min": 1, "max": 50}]})");
 }
 
 TEST_F(Cli, StyleOptionReplacesTheScenesStyle) {
@@ -161,9 +202,10 @@ TEST_F(Cli, StyleOptionReplacesTheScenesStyle) {
   EXPECT_TRUE(fs::exists(png));
   r = flourish("layout " + quote(scene.string()) + " --style waves", library);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err,
-            "error: --style waves: no such built-in style; the built-in styles are bare, dots; or "
-            "give a style file's path ending .json\n");
+  EXPECT_EQ(
+      r.err,
+      "error: style \"waves\": no such built-in style; the built-in styles are bare, dots; or "
+      "give a style file's path ending .json\n");
 }
 
 TEST_F(Cli, VersionAndHelp) {

@@ -28,8 +28,8 @@ const fs::path kSource = FLOURISH_SOURCE_DIR;
 const fs::path kFailures = FLOURISH_GOLDEN_OUT;
 
 // The comparison's tolerances, the same for every case.
-constexpr int kChannelTolerance = 16;         // of 255, per channel
-constexpr double kDifferingFraction = 0.003;  // of all pixels
+constexpr int kChannelTolerance = 16;          // of 255, per channel
+constexpr double kDifferingFraction = 0.0005;  // of all pixels: less than one small element
 
 struct Image {
   int width = 0;

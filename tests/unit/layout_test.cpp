@@ -266,6 +266,34 @@ TEST(Balance, ByInkCrossesIntoADenserMotifAndStillFinishesExactly) {
   EXPECT_NEAR(t.left, 60.5, 1e-12);
 }
 
+TEST(Balance, ByInkFindsTheSparserMotifPastABoundary) {
+  // Motif 0 (5-10) dense, motif 1 (10-40) sparse: just past 10 a proxy weighs less than at
+  // the minimum. Left r = 40 (160) against right 12: shrinking left to sqrt(120) (motif 1)
+  // balances exactly; stepping through 10 (motif 0, 100) must not hide that.
+  const std::vector<MotifRange> ranges{{.min = 5, .max = 10, .enabled = true, .ink = 1.0},
+                                       {.min = 10, .max = 40, .enabled = true, .ink = 0.1}};
+  std::vector<Proxy> ps{sided(Side::left, 40), sided(Side::right, std::sqrt(120.0))};
+  std::vector<std::string> warnings;
+  const Totals t = balance_proxies(ps, Balance::ink, 5, 0, {}, warnings, ranges);
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  EXPECT_TRUE(t.balanced);
+  EXPECT_NEAR(ps[0].radius, std::sqrt(120.0), 1e-9);
+  EXPECT_NEAR(t.left, 12.0, 1e-9);
+  // When even the lightest radii are too heavy, each proxy takes its lightest radius (just
+  // past 10, weighing 10), not the minimum (25).
+  std::vector<Proxy> qs{sided(Side::left, 40), sided(Side::left, 30),
+                        sided(Side::right, std::sqrt(120.0))};
+  warnings.clear();
+  const Totals u = balance_proxies(qs, Balance::ink, 5, 0, {}, warnings, ranges);
+  EXPECT_FALSE(u.balanced);
+  for (int i : {0, 1}) {
+    EXPECT_GT(qs[i].radius, 10.0);
+    EXPECT_LT(qs[i].radius, 10.0 + 1e-9);
+  }
+  EXPECT_NEAR(u.left, 20.0, 1e-6);
+  ASSERT_EQ(warnings.size(), 1u);
+}
+
 TEST(Balance, ByInkImpossibleWarnsWithBothTotals) {
   // One small left proxy against many right ones that weigh more even at the minimum.
   const std::vector<MotifRange> ranges{{.min = 5, .max = 40, .enabled = true, .ink = 1.0}};

@@ -61,6 +61,16 @@ TEST(Motif, StandsOnAnAnchorAtItsBase) {
                            {.anchor = Vec2{0.5, 0.97}});
   EXPECT_GT(stem.stand, 87.0 - 2.0 * kStandTolerance * 100.0);
   EXPECT_LT(stem.stand, 87.0 + 1.0);
+  // A small drawing on a large page is judged at its own size: a flat ellipse 20 x 12 resting
+  // on the bottom edge needs, near its foot, a circle of x^2 / y -> 100 / 3 = 33.3 (less the
+  // tolerance, a fraction of the ellipse, not of the page).
+  const Motif sprout =
+      motif("<ellipse cx='50' cy='94' rx='10' ry='6'/>", {.anchor = Vec2{0.5, 1.0}});
+  EXPECT_GT(sprout.stand, 25.0);
+  EXPECT_LT(sprout.stand, 33.4);
+  // A dot on its centre anchor with a speck far above cannot stand: the dot lies below it.
+  EXPECT_EQ(motif("<circle cx='50' cy='50' r='6'/><rect x='49' y='5' width='2' height='2'/>").stand,
+            0.0);
 }
 
 TEST(Motif, StrokesGradientsAndTextAreInk) {

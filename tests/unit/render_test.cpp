@@ -296,6 +296,61 @@ TEST(Render, TheStylesColoursApplyWhereTheSceneGivesNone) {
   EXPECT_EQ(mine.motifs.size(), 1u);
 }
 
+TEST(Render, AStyleBesideTheSceneMayNameMotifsAnywhereInTheScenesFolder) {
+  TempDir dir;
+  dir.write("dot.svg", kBud);
+  dir.write("styles/mine.json", R"({"motifs": [{"file": "../dot.svg", "min": 3, "max": 12}]})");
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "style": "styles/mine.json",
+    "curves": [{"points": [[20, 80], [180, 70]]}], "radius": {"min": 3, "max": 12}})");
+  Rendered r = prepare(scene);
+  ASSERT_EQ(r.drawing.motifs.size(), 1u);
+  ASSERT_TRUE(r.drawing.motifs[0]);
+  EXPECT_EQ(fs::path(r.drawing.motifs[0]->name), dir.path() / "styles" / ".." / "dot.svg");
+  // But not outside it: a scene in inner/ whose style reaches up to the dot.
+  dir.write("inner/styles/far.json",
+            R"({"motifs": [{"file": "../../dot.svg", "min": 3, "max": 12}]})");
+  const fs::path far = dir.write("inner/far.json", R"({"flourish": 1, "style": "styles/far.json",
+    "curves": [{"points": [[20, 80], [180, 70]]}], "radius": {"min": 3, "max": 12}})");
+  try {
+    prepare(far);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/motifs/0/file");
+    EXPECT_NE(e.reason().find("is outside"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Render, InkBalanceWeighsTheElementsAndSaysSo) {
+  TempDir dir;
+  dir.write("bud.svg", kBud);
+  dir.write("thin.svg",
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+            "<rect x='48' y='4' width='4' height='92'/></svg>");
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "balance": "ink",
+    "curves": [{"points": [[40, 400], [300, 200], [500, 500], [760, 300]]}],
+    "seeding": {"group_sizes": [2, 1], "sample_distance": 12}, "radius": {"min": 4, "max": 30},
+    "motifs": {"list": [{"file": "bud.svg", "min": 4, "max": 12},
+                        {"file": "thin.svg", "min": 12, "max": 30}]}})");
+  const Project p = open_input(scene, {});
+  const SceneLayout l = lay_out_project(p, {});
+  EXPECT_EQ(l.layout.totals.by, Balance::ink);
+  EXPECT_NE(l.layout.totals.before_left, l.layout.totals.before_right);
+  // The totals are the ink of the elements as drawn: coverage x box area x scale^2.
+  const Drawing d = drawing_for(p, l);
+  double left = 0.0, right = 0.0;
+  for (const Proxy& x : l.layout.proxies) {
+    ASSERT_TRUE(x.motif);
+    const double ink = element_ink(*d.motifs[*x.motif], d.fit) * x.radius * x.radius;
+    (x.side == Side::left ? left : right) += ink;
+  }
+  EXPECT_NEAR(left, l.layout.totals.left, 1e-6 * left);
+  EXPECT_NEAR(right, l.layout.totals.right, 1e-6 * right);
+  if (l.layout.totals.balanced) EXPECT_NEAR(left, right, 1e-6 * left);
+  const std::string json = layout_to_json(l.layout, l.input);
+  EXPECT_NE(json.find("\"by\":\"ink\""), std::string::npos);
+  EXPECT_NE(layout_summary(l).find("balanced by ink"), std::string::npos) << layout_summary(l);
+}
+
 TEST(Render, AStyleMotifThatIsBadNamesTheStyleFile) {
   TempDir dir;
   dir.write("broken.svg", "<svg xmlns='http://www.w3.org/2000/svg'><rect</svg>");

@@ -396,6 +396,31 @@ TEST(SvgReader, UnsupportedElementsWarnOrFailWhenStrict) {
 }
 
 // A style's invert: every paint colour becomes its complement, and stays vector.
+TEST(InvertColours, HslIccMasksFiltersAndWhatIsNotAColour) {
+  const std::string out = invert_colours(
+      "<svg xmlns='http://www.w3.org/2000/svg'>"
+      "<mask id='m'><rect width='9' height='9' fill='white'/><circle r='2'/></mask>"
+      "<filter id='f'><feFlood/><feDiffuseLighting/></filter>"
+      "<rect fill='hsl(120, 100%, 25%)' stroke='hsla(0deg 100% 50% / 0.5)' width='1' height='1'/>"
+      "<rect fill='#ff0000 icc-color(sRGB, 1, 0, 0)' stroke='var(--ink)' width='1' height='1'/>"
+      "<rect fill='rgb(nan, 0, 0)' stroke='rgb(1, 2, 3, 4, 5)' width='1' height='1'/></svg>",
+      "m.svg");
+  // Masks keep their luminance, and the default fill inside them stays black.
+  EXPECT_NE(out.find("<mask id=\"m\" fill=\"#000000\" color=\"#000000\"><rect width=\"9\" "
+                     "height=\"9\" fill=\"white\"/>"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("<feFlood flood-color=\"#ffffff\"/>"), std::string::npos) << out;
+  EXPECT_NE(out.find("<feDiffuseLighting lighting-color=\"#000000\"/>"), std::string::npos) << out;
+  EXPECT_NE(out.find("fill=\"#ff7fff\""), std::string::npos) << out;  // hsl(120,100%,25%) = #008000
+  EXPECT_NE(out.find("stroke=\"rgba(0,255,255,0.5)\""), std::string::npos) << out;
+  EXPECT_NE(out.find("fill=\"#00ffff icc-color(sRGB, 1, 0, 0)\""), std::string::npos) << out;
+  EXPECT_NE(out.find("stroke=\"var(--ink)\""), std::string::npos) << out;
+  // Not colours, left as they were (librsvg will say what it makes of them).
+  EXPECT_NE(out.find("fill=\"rgb(nan, 0, 0)\""), std::string::npos) << out;
+  EXPECT_NE(out.find("stroke=\"rgb(1, 2, 3, 4, 5)\""), std::string::npos) << out;
+}
+
 TEST(InvertColours, EveryWayOfGivingAColour) {
   const std::string out = invert_colours(
       "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>"
