@@ -96,7 +96,9 @@ struct Layout {
 };
 
 // Runs the whole pipeline: grid, seeding, balancing, mapping, element transforms.
-// Preconditions (asserts): valid ranges as the scene validator enforces them.
+// Preconditions (asserts): valid ranges as the scene validator enforces them. Safe to call
+// from several threads at once: each thread keeps its own working grid between calls (freed
+// when the thread ends); the result owns all its memory. Layouter keeps the rest too.
 Layout layout(const LayoutInput& input);
 
 // Lays out one input after another, keeping its working memory (samples, polylines, the

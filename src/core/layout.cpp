@@ -52,8 +52,10 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
 }  // namespace
 
 Layout layout(const LayoutInput& input) {
+  // The grid is working memory, not part of the result: each thread keeps its own from call
+  // to call (the grid's thousands of small bucket lists are most of a layout's allocations).
+  thread_local OccupancyGrid grid(1.0, 1.0, 1.0);  // lay_out gives it the canvas
   Layout out;
-  OccupancyGrid grid(1.0, 1.0, 1.0);  // lay_out gives it the canvas
   lay_out(input, out, grid);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <random>
+#include <thread>
 
 #include "flourish/layout.hpp"
 #include "geometry_oracle.hpp"
@@ -213,6 +214,36 @@ TEST(Property, ALayouterReusedGivesWhatAFreshLayoutGives) {
     const Layout fresh = layout(in);
     const Layout& reused = layouter.run(in);
     expect_same_layout(reused, fresh);
+  }
+}
+
+// layout() keeps a working grid per thread: a thread's first layout (a fresh grid) and one
+// after hundreds of others, and layouts running at once in two threads, are all the same.
+TEST(Property, LayoutGivesTheSameInAFreshThreadAndConcurrently) {
+  std::mt19937_64 rng(777);
+  std::vector<LayoutInput> inputs;
+  for (int i = 0; i < 40; ++i) inputs.push_back(random_input(rng));
+  std::vector<Layout> warm;
+  for (const LayoutInput& in : inputs) warm.push_back(layout(in));
+  for (std::size_t i = 0; i < inputs.size(); i += 7) {
+    Layout fresh;
+    std::thread([&] { fresh = layout(inputs[i]); }).join();
+    SCOPED_TRACE("scene " + std::to_string(i));
+    expect_same_layout(fresh, warm[i]);
+  }
+  std::vector<Layout> a(inputs.size()), b(inputs.size());
+  std::thread ta([&] {
+    for (std::size_t i = 0; i < inputs.size(); ++i) a[i] = layout(inputs[i]);
+  });
+  std::thread tb([&] {
+    for (std::size_t i = inputs.size(); i-- > 0;) b[i] = layout(inputs[i]);
+  });
+  ta.join();
+  tb.join();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    SCOPED_TRACE("scene " + std::to_string(i));
+    expect_same_layout(a[i], warm[i]);
+    expect_same_layout(b[i], warm[i]);
   }
 }
 
