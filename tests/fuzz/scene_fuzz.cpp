@@ -1,5 +1,5 @@
-// libFuzzer target: the scene loader. Any input loads or is refused with an InputError; a
-// scene that loads writes out as JSON that loads back as an equal scene.
+// libFuzzer target: the scene loader and the style reader. Any input loads or is refused
+// with an InputError; a scene or style that loads writes out as JSON that loads back equal.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -20,6 +20,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!(again == scene)) __builtin_trap();
     } catch (const flourish::InputError&) {
     }
+  }
+  // The same bytes as a style file: read or refused, and written back equal.
+  try {
+    const flourish::Style style = flourish::parse_style(text, "fuzz.json");
+    if (!(flourish::parse_style(flourish::style_to_json(style), "again.json") == style)) {
+      __builtin_trap();
+    }
+  } catch (const flourish::InputError&) {
   }
   return 0;
 }

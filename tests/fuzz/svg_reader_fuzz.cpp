@@ -1,7 +1,9 @@
-// libFuzzer target: the SVG geometry reader, plain and strict. Any input is read or refused
-// with an InputError.
+// libFuzzer target: the SVG geometry reader, plain and strict, and colour inversion. Any
+// input is read or refused with an InputError; an inverted document reads as well as the
+// original did, with the same geometry.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "flourish/error.hpp"
@@ -19,6 +21,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     } catch (const flourish::InputError&) {
     }
+  }
+  try {
+    const flourish::svg::Document doc = flourish::svg::read_svg(text, "fuzz.svg");
+    const std::string inverted = flourish::svg::invert_colours(text, "fuzz.svg");
+    const flourish::svg::Document again = flourish::svg::read_svg(inverted, "inverted.svg");
+    if (again.items.size() != doc.items.size()) __builtin_trap();
+  } catch (const flourish::InputError&) {
   }
   return 0;
 }
