@@ -48,6 +48,8 @@ struct Drawing {
   double height = 0.0;
   double width_pt = 0.0;  // its physical size in points (1/72 in)
   double height_pt = 0.0;
+  // The unit of the SVG's width and height (the canvas's own; the size is width_pt either way).
+  enum class Unit { px, mm, in, pt } unit = Unit::pt;
   std::string background = "#ffffff";
   std::vector<Artwork> artworks;
   // Motif i is what Proxy::motif == i shows; none: the element is not drawn.

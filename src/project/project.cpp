@@ -380,6 +380,10 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
   if (s.canvas.unit == CanvasUnit::pt) points_per_unit = 1.0;
   d.width_pt = d.width * points_per_unit;
   d.height_pt = d.height * points_per_unit;
+  d.unit = s.canvas.unit == CanvasUnit::mm   ? Drawing::Unit::mm
+           : s.canvas.unit == CanvasUnit::in ? Drawing::Unit::in
+           : s.canvas.unit == CanvasUnit::pt ? Drawing::Unit::pt
+                                             : Drawing::Unit::px;
   // The scene's colours where it gives them, else its style's, else SCENE.md's defaults.
   d.background = s.canvas.background.value_or(style && style->background ? *style->background
                                                                          : std::string("#ffffff"));
@@ -416,16 +420,18 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
 }
 
 StyleSheet style_sheet(const Style& style) {
-  constexpr double kCell = 200.0, kRadius = 78.0, kColumns = 5.0, kLabel = 16.0;
+  constexpr double kCell = 200.0, kRadius = 78.0, kLabel = 16.0;
+  constexpr std::size_t kColumns = 5;
   const std::size_t n = style.motifs.size();
-  const double rows = std::ceil(static_cast<double>(n) / kColumns);
+  const double rows = static_cast<double>((n + kColumns - 1) / kColumns);
   const double sheet_h = rows * (kCell + kLabel + 8.0);
   // The ornament: the default scene laid out with the style, below the cells.
   const Scene scene = default_scene();
   SceneLayoutOptions options;
   options.style = style;
   SceneLayout ornament = lay_out_scene(scene, "default scene", fs::path(), std::move(options));
-  const double width = kCell * kColumns, ox = (width - scene.canvas.width) / 2.0, oy = sheet_h;
+  const double width = kCell * static_cast<double>(kColumns),
+               ox = (width - scene.canvas.width) / 2.0, oy = sheet_h;
 
   StyleSheet sheet;
   sheet.layout = std::make_unique<Layout>();
@@ -439,7 +445,7 @@ StyleSheet style_sheet(const Style& style) {
     return out;
   };
   for (std::size_t i = 0; i < n; ++i) {
-    const double col = static_cast<double>(i % 5), row = static_cast<double>(i / 5);
+    const double col = static_cast<double>(i % kColumns), row = static_cast<double>(i / kColumns);
     const Vec2 c{(col + 0.5) * kCell, row * (kCell + kLabel + 8.0) + kCell / 2.0};
     Proxy p;
     p.center = c;

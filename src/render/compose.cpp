@@ -100,6 +100,33 @@ std::vector<Surface> record_motifs(const Drawing& d, Progress& progress) {
   return out;
 }
 
+// How many of the SVG's document unit make a point.
+double svg_units_per_point(Drawing::Unit unit) {
+  switch (unit) {
+    case Drawing::Unit::px:
+      return 96.0 / 72.0;
+    case Drawing::Unit::mm:
+      return 25.4 / 72.0;
+    case Drawing::Unit::in:
+      return 1.0 / 72.0;
+    default:
+      return 1.0;
+  }
+}
+
+cairo_svg_unit_t svg_unit(Drawing::Unit unit) {
+  switch (unit) {
+    case Drawing::Unit::px:
+      return CAIRO_SVG_UNIT_PX;
+    case Drawing::Unit::mm:
+      return CAIRO_SVG_UNIT_MM;
+    case Drawing::Unit::in:
+      return CAIRO_SVG_UNIT_IN;
+    default:
+      return CAIRO_SVG_UNIT_PT;
+  }
+}
+
 // Hairlines for the overlays: a thousandth of the canvas diagonal.
 double hairline(const Drawing& d) { return std::hypot(d.width, d.height) / 1000.0; }
 
@@ -364,12 +391,15 @@ std::string render_svg(const Drawing& d, Progress& progress) {
   for (LayerId id : kLayers) {
     std::string text;
     {
-      Surface surface(
-          cairo_svg_surface_create_for_stream(append_to_string, &text, d.width_pt, d.height_pt));
-      cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+      // Cairo writes the surface's size with the document unit's name as given, so the size
+      // is given in that unit: the SVG is w mm wide for an mm canvas, its user unit a mm.
+      const double per_pt = svg_units_per_point(d.unit);
+      Surface surface(cairo_svg_surface_create_for_stream(
+          append_to_string, &text, d.width_pt * per_pt, d.height_pt * per_pt));
+      cairo_svg_surface_set_document_unit(surface.get(), svg_unit(d.unit));
       {
         Context cr(cairo_create(surface.get()));
-        cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);
+        cairo_scale(cr.get(), d.width_pt * per_pt / d.width, d.height_pt * per_pt / d.height);
         cairo_rectangle(cr.get(), 0.0, 0.0, d.width, d.height);
         cairo_clip(cr.get());
         draw_layer(d, id, cr.get(), motifs, progress);

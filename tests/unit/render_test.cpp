@@ -126,13 +126,30 @@ TEST(Render, LayersAppearAndDisappear) {
 
 // SVG: every layer present as an Inkscape layer with its label, the hidden ones with
 // display:none; vector only; ids unique across layers; each motif defined once and used
-// by every element.
+// by every element; the document in the canvas's unit.
+TEST(Render, SvgSizeIsInTheCanvasUnit) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"width": 200, "height": 100, "unit": "in"})", R"(width="200in" height="100in")"},
+      {R"({"width": 200, "height": 100, "unit": "pt"})", R"(width="200pt" height="100pt")"},
+      {R"({"width": 200, "height": 100})", R"(width="200px" height="100px")"},
+      // px at another dpi: CSS px are 1/96 in, so 200 px at 192 dpi are 100 CSS px.
+      {R"({"width": 200, "height": 100, "dpi": 192})", R"(width="100px" height="50px")"}};
+  for (const auto& [canvas, size] : cases) {
+    TempDir dir;
+    Rendered r = prepare(write_scene(dir, canvas));
+    const std::string svg = render(r.drawing, RenderFormat::svg, {});
+    EXPECT_NE(svg.find(size), std::string::npos) << canvas << "\n" << svg.substr(0, 300);
+  }
+}
+
 TEST(Render, SvgHoldsEveryLayerAsAnInkscapeLayer) {
   TempDir dir;
   Rendered r = prepare(write_scene(dir, R"({"width": 200, "height": 100, "unit": "mm"})"));
   r.drawing.show.proxies = true;
   const std::string svg = render(r.drawing, RenderFormat::svg, {});
-  EXPECT_NE(svg.find("width=\"566.929"), std::string::npos) << svg.substr(0, 400);
+  // In the canvas's own unit: 200 x 100 mm, one user unit a millimetre.
+  EXPECT_NE(svg.find("width=\"200mm\" height=\"100mm\" viewBox=\"0 0 200 100\""), std::string::npos)
+      << svg.substr(0, 400);
   for (const char* label : {"background", "artwork", "elements", "curve", "no-draw", "proxies",
                             "normals", "control points", "grid"}) {
     const std::string tag = std::string("inkscape:label=\"") + label + "\"";
