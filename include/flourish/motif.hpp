@@ -50,6 +50,10 @@ struct Motif {
 // longer side: a stem drawn a little past the anchor, its width at the anchor, antialiasing.
 inline constexpr double kStandTolerance = 0.02;
 
+// Whether the anchor lies on or near the motif's ink (within 6 % of its box of the ink's
+// box): an anchor away from it leaves a gap between the curve and a standing element.
+bool anchor_near_ink(const Motif& motif);
+
 // Measures the SVG at `file`; `base_dir` for its images is its folder. Throws InputError for
 // a file that is missing, not SVG, or has no size.
 Motif load_motif(const std::filesystem::path& file, const MotifOptions& options = {});

@@ -73,9 +73,10 @@ Drawing drawing_for(const Project& project, const SceneLayout& result);
 // or a style file's path, read where it is. Throws InputError naming it.
 Style style_option(const std::string& style);
 
-// Motif i of a style, measured (its file beside the style file, then in the library).
-// Throws InputError naming the style file and /motifs/i/file.
+// Motif i of a style, measured (its file beside the style file, then in the library), and
+// the file alone. Throw InputError naming the style file and /motifs/i/file.
 Motif style_motif(const Style& style, std::size_t i);
+std::filesystem::path style_motif_file(const Style& style, std::size_t i);
 
 // A style's contact sheet: each motif upright in a cell on its largest proxy (the circle
 // shown), its file name under it, then the default scene's S-curve laid out with the style,

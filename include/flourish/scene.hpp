@@ -201,6 +201,8 @@ Style parse_style(std::string_view text, const std::string& name);
 Style load_style(const std::filesystem::path& path);
 // Its JSON, every key it has written.
 std::string style_to_json(const Style& style);
+// Where the built-in style `name` is (or would be): motif_library_dir()/styles/<name>.json.
+std::filesystem::path builtin_style_file(std::string_view name);
 // The built-in style names (the styles/*.json of the motif library), sorted.
 std::vector<std::string> builtin_style_names();
 

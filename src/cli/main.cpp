@@ -215,14 +215,21 @@ void refuse_read_files(const std::vector<fs::path>& read, const std::string& out
   }
 }
 
-// An output never replaces an input of the same run.
+// An output never replaces a file named on the command line, checked before any work (the
+// files the inputs name are checked once they are known, with refuse_read_files).
 void refuse_input_as_output(const InputOptions& in, const std::string& output) {
-  std::error_code ec;
+  std::vector<fs::path> named;
   for (const std::string& source : {in.input, in.settings, in.style}) {
-    if (!source.empty() && fs::equivalent(source, output, ec)) {
-      throw flourish::InputError(output, "", "is an input of this run; name another output");
-    }
+    if (!source.empty()) named.emplace_back(source);
   }
+  refuse_read_files(named, output);
+}
+
+// --dpi, for the commands that draw PNGs.
+void add_dpi_option(CLI::App* sub, double& dpi) {
+  sub->add_option("--dpi", dpi, "PNG pixels per inch (default 96)")
+      ->type_name("N")
+      ->check(CLI::Range(1.0, 10000.0));
 }
 
 void add_input_options(CLI::App* sub, InputOptions& o) {
@@ -397,9 +404,7 @@ Command add_render(CLI::App& app) {
   sub->add_option("-o,--output", o->outputs, "Output file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE")
       ->required();
-  sub->add_option("--dpi", o->dpi, "PNG pixels per inch (default 96)")
-      ->type_name("N")
-      ->check(CLI::Range(1.0, 10000.0));
+  add_dpi_option(sub, o->dpi);
   sub->add_option("--show", o->show,
                   "Layers to show (elements, curve, no-draw, proxies, normals, control-points, "
                   "grid); a leading '-' hides one")
@@ -448,10 +453,7 @@ int run_styles(const StylesOptions& o) {
       std::ostringstream line;
       line << "  " << m.file << "  radius " << m.min << "\u2013" << m.max
            << (m.enabled ? "" : " (disabled)") << (stands ? ", stands on its anchor" : ", centred");
-      // An anchor away from the ink leaves a gap between the curve and the element.
-      const flourish::Vec2 a = motif.anchor, lo = motif.ink_min, hi = motif.ink_max;
-      const double slack = 0.06 * std::max(motif.width, motif.height);
-      if (a.x < lo.x - slack || a.x > hi.x + slack || a.y < lo.y - slack || a.y > hi.y + slack) {
+      if (!flourish::anchor_near_ink(motif)) {
         line << " (its anchor lies outside its ink's box: the element will not touch the curve)";
       }
       line << "\n";
@@ -463,7 +465,7 @@ int run_styles(const StylesOptions& o) {
   std::vector<fs::path> read;
   if (!style.file.empty()) read.push_back(style.file);
   for (std::size_t i = 0; i < style.motifs.size(); ++i) {
-    read.emplace_back(flourish::style_motif(style, i).name);
+    read.push_back(flourish::style_motif_file(style, i));
   }
   for (const std::string& out : o.outputs) {
     format_of(out);
@@ -484,9 +486,7 @@ Command add_styles(CLI::App& app) {
       ->type_name("NAME|FILE");
   sub->add_option("-o,--output", o->outputs, "Contact sheet file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE");
-  sub->add_option("--dpi", o->dpi, "PNG pixels per inch (default 96)")
-      ->type_name("N")
-      ->check(CLI::Range(1.0, 10000.0));
+  add_dpi_option(sub, o->dpi);
   return {sub, [o] { return run_styles(*o); }};
 }
 

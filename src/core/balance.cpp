@@ -66,43 +66,44 @@ class Weigher {
   // The radius in [lo, hi] of the least weight that is at least `w` (hi weighs at least w).
   double lightest_above(double w, double lo, double hi) const {
     double best = hi, best_w = (*this)(hi);
-    for (double r : turning_points(lo, hi)) {
+    each_turning_point(lo, hi, [&](double r) {
       const double rw = (*this)(r);
       if (rw >= w && rw < best_w) {
         best = r;
         best_w = rw;
       }
-    }
+    });
     return best;
   }
 
   // The radius in [lo, hi] that weighs least (the smallest such).
   double lightest(double lo, double hi) const {
     double best = hi, best_w = (*this)(hi);
-    for (double r : turning_points(lo, hi)) {
-      if ((*this)(r) < best_w || ((*this)(r) == best_w && r < best)) {
+    each_turning_point(lo, hi, [&](double r) {
+      const double rw = (*this)(r);
+      if (rw < best_w || (rw == best_w && r < best)) {
         best = r;
-        best_w = (*this)(r);
+        best_w = rw;
       }
-    }
+    });
     return best;
   }
 
  private:
-  // Where the least weight of a stretch of radii can be: its ends and, by ink, each range's
-  // ends and the radius just past them (where the next motif takes over); within one motif
-  // the weight grows with r.
-  std::vector<double> turning_points(double lo, double hi) const {
-    std::vector<double> out{lo, hi};
-    if (by_ != Balance::ink) return out;
+  // Where the least weight of a stretch of radii [lo, hi] can be, besides hi (where the
+  // callers start): lo and, by ink, each range's ends and the radius just past them (where
+  // the next motif takes over); within one motif the weight grows with r.
+  template <class Visit>
+  void each_turning_point(double lo, double hi, Visit&& visit) const {
+    visit(lo);
+    if (by_ != Balance::ink) return;  // the weight grows with r: lo is the least
     for (const MotifRange& m : ranges_) {
       for (double b : {m.min, m.max}) {
         for (double r : {b, std::nextafter(b, hi + 1.0)}) {
-          if (r >= lo && r <= hi) out.push_back(r);
+          if (r >= lo && r <= hi) visit(r);
         }
       }
     }
-    return out;
   }
 
   // The first enabled range that holds r, as the mapping chooses.
@@ -207,7 +208,8 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
         if (next >= p.radius) continue;
         const double lost = weight(p.radius) - weight(next);
         // By ink the least weight on the way to `next` may lie between (a sparser motif).
-        const double most_lost = weight(p.radius) - weight(weight.lightest(next, p.radius));
+        const double most_lost =
+            by == Balance::ink ? weight(p.radius) - weight(weight.lightest(next, p.radius)) : lost;
         if (heavy - std::max(lost, most_lost) <= light) {
           const double target = light - (heavy - weight(p.radius));
           if (by != Balance::ink) {

@@ -31,6 +31,18 @@ Drawing::Fit drawing_fit(Fit fit) {
   return fit == Fit::square ? Drawing::Fit::square : Drawing::Fit::contain;
 }
 
+// A colour the scene may give and its style may: the scene's, else the style's, else
+// SCENE.md's default.
+std::string colour_of(const std::optional<std::string>& own, const std::optional<Style>& style,
+                      std::optional<std::string> Style::*key, const char* fallback) {
+  if (own) return *own;
+  if (style && (*style).*key) return *((*style).*key);
+  return fallback;
+}
+constexpr const char* kPage = "#ffffff";
+constexpr const char* kCurve = "#000000";
+constexpr const char* kOutline = "#ff8800";
+
 // Motif i of a laid-out scene, measured: its file beside whoever named it (the scene, a
 // guide's settings, the style file), then in the motif library. None for an entry with no
 // file (no style file: nothing to draw).
@@ -54,19 +66,37 @@ std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
 
 }  // namespace
 
+namespace {
+
+// Who names a style's motifs in messages, and where its motif files resolve first.
+std::string style_source(const Style& style) {
+  return style.file.empty() ? style.name : style.file.string();
+}
+fs::path style_dir(const Style& style) {
+  return style.file.empty() ? motif_library_dir() : style.file.parent_path();
+}
+std::string style_motif_pointer(std::size_t i) { return "/motifs/" + std::to_string(i) + "/file"; }
+
+}  // namespace
+
+fs::path style_motif_file(const Style& style, std::size_t i) {
+  const fs::path dir = style_dir(style);
+  return find_scene_file(style.motifs[i].file, dir, style_source(style), style_motif_pointer(i),
+                         "motif file \"" + style.motifs[i].file + "\"", dir);
+}
+
 Motif style_motif(const Style& style, std::size_t i) {
-  const std::string source = style.file.empty() ? style.name : style.file.string();
-  const std::string where = "/motifs/" + std::to_string(i) + "/file";
-  const fs::path dir = style.file.empty() ? motif_library_dir() : style.file.parent_path();
-  std::optional<Motif> m = listed_motif(style.motifs[i], dir, dir, source, where);
-  if (!m) throw InputError(source, where, "a motif needs a file");
+  const fs::path dir = style_dir(style);
+  std::optional<Motif> m =
+      listed_motif(style.motifs[i], dir, dir, style_source(style), style_motif_pointer(i));
+  if (!m) throw InputError(style_source(style), style_motif_pointer(i), "a motif needs a file");
   return std::move(*m);
 }
 
 Style style_option(const std::string& style) {
   const bool is_path = style.ends_with(".json") || style.find('/') != std::string::npos;
   if (!is_path) {
-    const fs::path file = motif_library_dir() / "styles" / (style + ".json");
+    const fs::path file = builtin_style_file(style);
     std::error_code ec;
     if (!fs::exists(file, ec)) {
       std::string known;
@@ -385,8 +415,7 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
            : s.canvas.unit == CanvasUnit::pt ? Drawing::Unit::pt
                                              : Drawing::Unit::px;
   // The scene's colours where it gives them, else its style's, else SCENE.md's defaults.
-  d.background = s.canvas.background.value_or(style && style->background ? *style->background
-                                                                         : std::string("#ffffff"));
+  d.background = colour_of(s.canvas.background, style, &Style::background, kPage);
   d.invert = s.invert.value_or(style && style->invert);
   d.artworks = project.artworks;
   d.fit = drawing_fit(s.fit);
@@ -406,12 +435,10 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
                    : c.display == CurveDisplay::points ? CurveLook::Display::points
                                                        : CurveLook::Display::solid;
     look.width = c.width;
-    look.color = c.color.value_or(style && style->curve_color ? *style->curve_color
-                                                              : std::string("#000000"));
+    look.color = colour_of(c.color, style, &Style::curve_color, kCurve);
     look.outline = c.outline.show;
     look.outline_width = c.outline.width;
-    look.outline_color = c.outline.color.value_or(
-        style && style->outline_color ? *style->outline_color : std::string("#ff8800"));
+    look.outline_color = colour_of(c.outline.color, style, &Style::outline_color, kOutline);
     look.control_points = c.points;
     d.curves.push_back(std::move(look));
   }
@@ -475,7 +502,7 @@ StyleSheet style_sheet(const Style& style) {
   d.height = oy + scene.canvas.height;
   d.width_pt = d.width * 0.75;
   d.height_pt = d.height * 0.75;
-  d.background = style.background.value_or("#ffffff");
+  d.background = colour_of(std::nullopt, style, &Style::background, kPage);
   d.invert = style.invert;
   d.layout = &l;
   d.title = style.name.empty() ? "style" : style.name;
@@ -486,7 +513,7 @@ StyleSheet style_sheet(const Style& style) {
   for (const SceneCurve& c : scene.curves) {
     CurveLook look;
     look.width = c.width;
-    look.color = style.curve_color.value_or("#000000");
+    look.color = colour_of(c.color, style, &Style::curve_color, kCurve);
     d.curves.push_back(look);
   }
   // The cells' curve-less proxies draw no curve; the ornament's curves are the layout's.

@@ -105,6 +105,13 @@ Motif read_motif(std::string_view text, const std::string& name,
   return m;
 }
 
+bool anchor_near_ink(const Motif& m) {
+  const double slack = 0.06 * std::max(m.width, m.height);
+  const Vec2 a = m.anchor;
+  return a.x >= m.ink_min.x - slack && a.x <= m.ink_max.x + slack && a.y >= m.ink_min.y - slack &&
+         a.y <= m.ink_max.y + slack;
+}
+
 Motif load_motif(const std::filesystem::path& file, const MotifOptions& options) {
   const std::string name = file.string();
   return read_motif(svg::read_svg_text(file), name, file.parent_path(), options);

@@ -192,6 +192,10 @@ std::string detail::read_text_file(const fs::path& path, const std::string& name
   return text;
 }
 
+fs::path builtin_style_file(std::string_view name) {
+  return motif_library_dir() / "styles" / (std::string(name) + ".json");
+}
+
 std::vector<std::string> builtin_style_names() {
   std::vector<std::string> names;
   std::error_code ec;
@@ -217,7 +221,7 @@ std::optional<Style> scene_style(const Scene& scene, const std::string& scene_na
   if (!detail::is_style_name(scene.style)) {
     return load_style(find_scene_file(scene.style, scene_dir, scene_name, "/style", "style file"));
   }
-  const fs::path file = motif_library_dir() / "styles" / (scene.style + ".json");
+  const fs::path file = builtin_style_file(scene.style);
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::nullopt;  // effective_motifs says so
   return load_style(file);
@@ -229,12 +233,11 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional
   if (style) return style->motifs;
   std::string known;
   for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
-  warnings.push_back("style \"" + scene.style + "\" not found (no " +
-                     (motif_library_dir() / "styles" / (scene.style + ".json")).string() +
-                     "): laying out with one motif covering radius " +
-                     detail::format_number(scene.min_radius) + "\u2013" +
-                     detail::format_number(scene.max_radius) +
-                     (known.empty() ? "" : " (the built-in styles are " + known + ")"));
+  warnings.push_back(
+      "style \"" + scene.style + "\" not found (no " + builtin_style_file(scene.style).string() +
+      "): laying out with one motif covering radius " + detail::format_number(scene.min_radius) +
+      "\u2013" + detail::format_number(scene.max_radius) +
+      (known.empty() ? "" : " (the built-in styles are " + known + ")"));
   return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
 }
 
@@ -244,16 +247,11 @@ namespace {
 void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
                     std::optional<Style> override_style, SceneLayout& result,
                     std::vector<std::string>& warnings) {
-  Scene effective = scene;
+  // An override style replaces the scene's own list too.
   const bool override = override_style.has_value();
-  if (override_style) {
-    result.style = std::move(override_style);
-    effective.motifs.reset();
-  } else {
-    result.style = scene_style(scene, scene_name, scene_dir);
-  }
-  result.motifs = effective_motifs(effective, result.style, warnings);
-  if (effective.motifs) {
+  result.style = override ? std::move(override_style) : scene_style(scene, scene_name, scene_dir);
+  result.motifs = override ? result.style->motifs : effective_motifs(scene, result.style, warnings);
+  if (scene.motifs && !override) {
     result.motif_dir = scene_dir;
     result.motif_root = scene_dir;
     result.motif_source = scene_name;
