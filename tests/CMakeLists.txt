@@ -28,7 +28,8 @@ foreach(source ${FLOURISH_UNIT_TESTS})
     FLOURISH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     FLOURISH_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden-failures")
   add_dependencies(${name} flourish)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Every test has a time limit: a hang is a failure, not a stalled run.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 # The render test reads its outputs back with Cairo and librsvg, as a viewer would.
 foreach(reader render_test golden_test)

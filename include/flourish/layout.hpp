@@ -1,6 +1,8 @@
 // Layout: proxies seeded along curves or scattered, balanced, and mapped to motifs
 // (thesis 5.2.3, 5.2.5, 6.2). Pure computation on GLM values: no I/O, never throws on hard
-// cases; what could not be placed or balanced is said in Layout::warnings.
+// cases; what could not be placed or balanced is said in Layout::warnings. An input with a
+// value outside limits.hpp is refused (InputError) before any work, so that no value given
+// through the API can hang, assert or crash a layout.
 // The same input (and seed) always gives a bit-identical layout.
 #pragma once
 
@@ -12,6 +14,7 @@
 
 #include "flourish/curve.hpp"
 #include "flourish/geometry.hpp"
+#include "flourish/limits.hpp"
 #include "flourish/occupancy.hpp"
 
 namespace flourish {
@@ -95,8 +98,25 @@ struct Layout {
   std::vector<std::string> warnings;
 };
 
+// A value of a LayoutInput outside its range: the JSON pointer of the scene key it comes from
+// (SCENE.md: /seeding/sample_distance, /curves/2/points, /motifs/list/0/min) and why, in the
+// words the scene reader uses ("expected a number from 1 to 100, got 0").
+struct InputProblem {
+  std::string pointer;
+  std::string reason;
+};
+// The first value of `input` outside limits.hpp (ranges, counts, coordinates, curves with no
+// length, the work budgets), or none. Linear in the input's size.
+std::optional<InputProblem> check_layout_input(const LayoutInput& input);
+// The work budgets alone (samples along curves whose control polygons are `curve_length`
+// long; blue-noise candidates).
+std::optional<InputProblem> check_work(const SeedingOptions& seeding, double curve_length);
+// The length of a curve's control polygon (of its Bezier controls when it has them).
+double control_polygon_length(const CurveShape& shape);
+
 // Runs the whole pipeline: grid, seeding, balancing, mapping, element transforms.
-// Preconditions (asserts): valid ranges as the scene validator enforces them. Safe to call
+// Throws InputError (file "layout input", the problem's pointer and reason) when
+// check_layout_input finds a problem; otherwise never throws but for memory. Safe to call
 // from several threads at once: each thread keeps its own working grid between calls (freed
 // when the thread ends); the result owns all its memory. Layouter keeps the rest too.
 Layout layout(const LayoutInput& input);
@@ -107,7 +127,8 @@ Layout layout(const LayoutInput& input);
 class Layouter {
  public:
   Layouter();
-  // The layout of `input`, valid until the next run (or until this Layouter goes).
+  // The layout of `input`, valid until the next run (or until this Layouter goes). Throws
+  // InputError as layout() does.
   const Layout& run(const LayoutInput& input);
 
  private:

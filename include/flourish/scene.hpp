@@ -110,25 +110,6 @@ struct Scene {
   bool operator==(const Scene&) const;
 };
 
-// Hard limits beyond SCENE.md's ranges, so that no scene can hang a layout or exhaust
-// memory (docs/scene.md lists them): a file holds at most kMaxSceneBytes; every coordinate
-// lies within kMaxCoordinate of the origin; the curves' control polygons together are at
-// most kMaxCurveLength long (the obstacle polyline has a vertex per canvas unit) and give at
-// most kMaxSamples samples at the scene's sample distance; blue-noise seeding tries at most
-// kMaxCandidateTrials candidates in all (scatter_count x candidates).
-inline constexpr std::size_t kMaxSceneBytes = 64u << 20;
-inline constexpr double kMaxCanvasSize = 100000.0;
-inline constexpr double kMaxCoordinate = 1000000.0;
-inline constexpr double kMaxCurveLength = 1000000.0;
-inline constexpr double kMaxStrokeWidth = 1000.0;
-inline constexpr std::size_t kMaxCurvePoints = 10000;
-inline constexpr std::size_t kMaxCurves = 1000;
-inline constexpr std::size_t kMaxPolygons = 1000;
-inline constexpr std::size_t kMaxPolygonPoints = 10000;
-inline constexpr std::size_t kMaxImports = 1000;
-inline constexpr double kMaxSamples = 100000.0;
-inline constexpr double kMaxCandidateTrials = 20000000.0;
-
 struct SceneReadOptions {
   // The settings for a guide drawing, which brings the canvas, curves and no-draw regions:
   // a curve-seeded scene needs no curves here, and the work budgets wait for check_scene()
@@ -144,10 +125,19 @@ Scene parse_scene(std::string_view text, const std::string& name,
 // the file as `path` is spelled.
 Scene load_scene(const std::filesystem::path& path, const SceneReadOptions& options = {});
 
-// The checks parse_scene makes across keys, for a scene put together in code (a guide's
-// geometry with a settings file): coordinates and sizes within the limits below, radii
-// within the canvas diagonal, curves for curve seeding (`no_curve_hint` says how to add one),
-// and the work budgets. Throws InputError naming `name`.
+// The one validator of scenes, whether read from a file, completed by a guide or built in
+// code: every value in its range (SCENE.md, limits.hpp), colours and names well formed,
+// curves with length, curves for curve seeding, the work budgets. parse_scene, lay_out_scene
+// and to_layout_input all call it; the first problem is given as a JSON pointer and a reason
+// in the reader's words. Linear in the scene's size.
+struct SceneCheck {
+  // A guide's settings: no curves needed, the samples budget waits for the guide.
+  bool settings_only = false;
+  // How to add a curve, said when curve seeding has none.
+  std::string no_curve_hint{};
+};
+std::optional<InputProblem> scene_problem(const Scene& scene, const SceneCheck& check = {});
+// The same, thrown as InputError naming `name`.
 void check_scene(const Scene& scene, const std::string& name, const std::string& no_curve_hint);
 // Canonical JSON of a scene: every key written (motifs.list only when the scene has its own
 // list), two-space indented, SCENE.md's key order, ending in a newline.

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include "flourish/error.hpp"
 #include "random.hpp"
 
 namespace flourish {
@@ -20,6 +21,9 @@ double upright_angle(Vec2 up) {
 
 // The pipeline into `out` and `grid`, reusing what memory they hold.
 void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
+  if (auto problem = check_layout_input(input)) {
+    throw InputError("layout input", problem->pointer, problem->reason);
+  }
   out.warnings.clear();
   sample_curves(input, out.sampled);
   make_grid(input, out.sampled, grid);

@@ -167,7 +167,10 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   const double gap = in.seeding.gap;
   const double cap = in.max_radius + gap;
   const double need = in.min_radius + gap;
+  // check_layout_input keeps min_radius above 0; a step that still rounds to nothing would
+  // never grow below, so it starts at a canvas at the least.
   double h = in.min_radius / 2.0;
+  if (!(h > 0.0)) h = std::max(in.width, in.height);
   auto lattice = [&](double step) {
     return std::max(1.0, std::floor(in.width / step)) * std::max(1.0, std::floor(in.height / step));
   };

@@ -192,35 +192,6 @@ bool is_style_name(std::string_view s) {
   });
 }
 
-std::string format_number(double value) {
-  // Fixed notation where people expect it ("1000000", not "1e+06"), shortest round trip.
-  char buffer[64];
-  double magnitude = std::abs(value);
-  bool fixed = magnitude == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
-  auto result = fixed
-                    ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
-                    : std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string expectation(const Range& r) {
-  // Bounds to six digits: a computed bound (the canvas diagonal) reads as 1131.37.
-  auto bound = [](double v) {
-    if (v == std::floor(v) && std::abs(v) < 1e15) return format_number(v);
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return std::string(buffer);
-  };
-  std::string s = r.whole ? "a whole number" : "a number";
-  bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
-  if (has_lo && has_hi && !r.lo_open) {
-    return s + " from " + bound(r.lo) + " to " + bound(r.hi) + r.note;
-  }
-  if (has_lo) s += (r.lo_open ? " > " : " \u2265 ") + bound(r.lo);
-  if (has_hi) s += (has_lo ? ", at most " : " at most ") + bound(r.hi) + r.note;
-  return s;
-}
-
 void JsonReader::object(const Json& value, const std::string& pointer,
                         std::initializer_list<std::string_view> known) const {
   if (!value.is_object()) fail(pointer, "expected an object, got " + describe(value));
@@ -251,13 +222,18 @@ double JsonReader::number(const Json& value, const std::string& pointer, const R
   double d = value.get<double>();
   if (!std::isfinite(d)) reject();
   if (r.whole && d != std::floor(d)) reject();
-  if (d < r.lo || (r.lo_open && d == r.lo) || d > r.hi) reject();
   return d;
 }
 
-int JsonReader::whole(const Json& value, const std::string& pointer, int lo, int hi) const {
-  return static_cast<int>(
-      number(value, pointer, {.lo = double(lo), .hi = double(hi), .whole = true}));
+int JsonReader::whole(const Json& value, const std::string& pointer, const Range& r) const {
+  Range whole = r;
+  whole.whole = true;
+  const double d = number(value, pointer, whole);
+  // Beyond an int it cannot be held to be checked: said here, in the range's words.
+  if (!(d >= -2147483648.0 && d <= 2147483647.0)) {
+    fail(pointer, "expected " + expectation(whole) + ", got " + describe(value));
+  }
+  return static_cast<int>(d);
 }
 
 std::uint64_t JsonReader::unsigned_whole(const Json& value, const std::string& pointer) const {
@@ -302,7 +278,7 @@ Vec2 JsonReader::point(const Json& value, const std::string& pointer) const {
   if (!value.is_array() || value.size() != 2) {
     fail(pointer, "expected a point [x, y], got " + describe(value));
   }
-  Range r{.lo = -kMaxCoordinate, .hi = kMaxCoordinate};
+  const Range& r = limits::kCoordinate;
   return {number(value[0], pointer_to(pointer, 0), r), number(value[1], pointer_to(pointer, 1), r)};
 }
 
@@ -311,9 +287,6 @@ std::vector<Vec2> JsonReader::points(const Json& value, const std::string& point
   std::string expected = "expected an array of " + std::to_string(lo) + " to " +
                          std::to_string(hi) + " " + std::string(what) + " [x, y]";
   if (!value.is_array()) fail(pointer, expected + ", got " + describe(value));
-  if (value.size() < lo || value.size() > hi) {
-    fail(pointer, expected + ", got " + std::to_string(value.size()));
-  }
   std::vector<Vec2> result;
   result.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
@@ -327,7 +300,6 @@ const Json& JsonReader::array(const Json& value, const std::string& pointer, std
   std::string expected =
       "expected an array of at most " + std::to_string(hi) + " " + std::string(what);
   if (!value.is_array()) fail(pointer, expected + ", got " + describe(value));
-  if (value.size() > hi) fail(pointer, expected + ", got " + std::to_string(value.size()));
   return value;
 }
 

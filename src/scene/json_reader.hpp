@@ -41,17 +41,7 @@ std::string describe(const Json& value);
 // The known key nearest to `key`, when it is close enough to be a likely typo; else empty.
 std::string_view nearest_key(std::string_view key, std::initializer_list<std::string_view> known);
 
-// A closed or half-open interval of numbers. `note` explains a bound that is not a constant,
-// e.g. " (the canvas diagonal)".
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;  // lo itself is excluded
-  bool whole = false;    // whole numbers only
-  std::string note{};
-};
-// "a number from 1 to 100", "a whole number ≥ 0", "a number > 0, at most 100000".
-std::string expectation(const Range& range);
+using flourish::Range;
 
 class JsonReader {
  public:
@@ -71,19 +61,23 @@ class JsonReader {
   const Json& required(const Json& object, const std::string& pointer, std::string_view key,
                        std::string_view why) const;
 
+  // A finite number (whole when `range` says so). The range names what is expected in the
+  // message when the value is not a number; whether it lies in the range is the scene
+  // validator's check (scene_problem), made once for every scene however it was made.
   double number(const Json& value, const std::string& pointer, const Range& range) const;
-  int whole(const Json& value, const std::string& pointer, int lo, int hi) const;
+  // A whole number that fits an int; `range` as for number().
+  int whole(const Json& value, const std::string& pointer, const Range& range) const;
   std::uint64_t unsigned_whole(const Json& value, const std::string& pointer) const;
   bool boolean(const Json& value, const std::string& pointer) const;
   std::string string(const Json& value, const std::string& pointer, bool allow_empty) const;
   // "#rrggbb", any case; returned in lower case.
   std::string colour(const Json& value, const std::string& pointer) const;
-  // [x, y], each coordinate within kMaxCoordinate of 0.
+  // [x, y] of two numbers.
   Vec2 point(const Json& value, const std::string& pointer) const;
-  // An array of `lo` to `hi` points; `what` names them ("control points").
+  // An array of points; `lo`, `hi` and `what` ("control points") name what is expected.
   std::vector<Vec2> points(const Json& value, const std::string& pointer, std::size_t lo,
                            std::size_t hi, std::string_view what) const;
-  // An array of at most `hi` values (the elements are checked by the caller).
+  // An array (its elements are checked by the caller); `hi` and `what` name what is expected.
   const Json& array(const Json& value, const std::string& pointer, std::size_t hi,
                     std::string_view what) const;
 

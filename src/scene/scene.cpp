@@ -48,6 +48,9 @@ void check_imports_drawn(const Scene& scene, const std::string& name,
   }
 }
 
+constexpr const char* kAddACurve =
+    "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or \"fill\"";
+
 LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs) {
   LayoutInput in;
   in.width = scene.canvas.width;
@@ -233,11 +236,11 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional
   if (style) return style->motifs;
   std::string known;
   for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
-  warnings.push_back(
-      "style \"" + scene.style + "\" not found (no " + builtin_style_file(scene.style).string() +
-      "): laying out with one motif covering radius " + detail::format_number(scene.min_radius) +
-      "\u2013" + detail::format_number(scene.max_radius) +
-      (known.empty() ? "" : " (the built-in styles are " + known + ")"));
+  warnings.push_back("style \"" + scene.style + "\" not found (no " +
+                     builtin_style_file(scene.style).string() +
+                     "): laying out with one motif covering radius " +
+                     format_number(scene.min_radius) + "\u2013" + format_number(scene.max_radius) +
+                     (known.empty() ? "" : " (the built-in styles are " + known + ")"));
   return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
 }
 
@@ -280,6 +283,7 @@ LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
                      "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
                      "scene out with flourish::lay_out_input (project.hpp)");
   }
+  check_scene(scene, scene_name, kAddACurve);
   check_imports_drawn(scene, scene_name, std::nullopt);
   SceneLayout r;
   resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
@@ -291,6 +295,7 @@ SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& 
   SceneLayout result;
   result.name = name;
   std::vector<std::string> warnings;
+  check_scene(scene, name, kAddACurve);
   check_imports_drawn(scene, name, options.artwork);
   if (scene.balance == SceneBalance::ink && !options.ink) {
     throw InputError(name, "/balance",
@@ -317,94 +322,139 @@ SceneLayout lay_out_scene_file(const std::optional<fs::path>& path) {
   return lay_out_scene(load_scene(*path), path->string(), path->parent_path());
 }
 
-double detail::control_polygon_length(const SceneCurve& c) {
-  double length = 0.0;
-  if (!c.beziers.empty()) {
-    for (const Bezier& b : c.beziers) {
-      length += glm::length(b[1] - b[0]) + glm::length(b[2] - b[1]) + glm::length(b[3] - b[2]);
-    }
-    return length;
-  }
-  for (std::size_t k = 1; k < c.points.size(); ++k)
-    length += glm::length(c.points[k] - c.points[k - 1]);
-  if (c.closed && c.points.size() > 1) length += glm::length(c.points.front() - c.points.back());
-  return length;
+namespace {
+
+bool is_colour(const std::string& c) {
+  if (c.size() != 7 || c[0] != '#') return false;
+  return std::all_of(c.begin() + 1, c.end(), [](char h) {
+    return (h >= '0' && h <= '9') || (h >= 'a' && h <= 'f') || (h >= 'A' && h <= 'F');
+  });
 }
 
-void detail::check_budgets(
-    const Scene& s, double curve_length,
-    const std::function<void(const std::string&, const std::string&)>& fail) {
-  const SeedingOptions& o = s.seeding;
-  const double samples = curve_length / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
-  if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
-    fail("/seeding/sample_distance",
-         "the curves would need about " + format_number(std::round(samples)) +
-             " samples at sample distance " + format_number(o.sample_distance) + "; at most " +
-             format_number(kMaxSamples) +
-             " are allowed (raise the sample distance or shorten the curves)");
+using Problem = std::optional<InputProblem>;
+
+Problem range_problem(const Range& range, double value, const std::string& pointer) {
+  if (range.holds(value)) return std::nullopt;
+  return InputProblem{pointer, "expected " + expectation(range) + ", got " + format_number(value)};
+}
+
+Problem colour_problem(const std::optional<std::string>& colour, const std::string& pointer) {
+  if (!colour || is_colour(*colour)) return std::nullopt;
+  return InputProblem{pointer, "expected a colour \"#rrggbb\", got \"" + *colour + "\""};
+}
+
+Problem point_problem(Vec2 v, const std::string& pointer) {
+  if (auto e = range_problem(limits::kCoordinate, v.x, pointer + "/0")) return e;
+  return range_problem(limits::kCoordinate, v.y, pointer + "/1");
+}
+
+// What the scene has beyond the layout's values: units, colours, displays, the style's name,
+// the motif list, imports.
+Problem scene_only_problem(const Scene& s) {
+  if (static_cast<unsigned>(s.canvas.unit) > static_cast<unsigned>(CanvasUnit::pt)) {
+    return InputProblem{"/canvas/unit", "not a canvas unit"};
   }
-  const double trials = double(o.scatter_count) * double(o.candidates);
-  if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
-    fail("/seeding/candidates", "blue-noise seeding would try " + format_number(trials) +
-                                    " candidates (scatter_count x candidates); at most " +
-                                    format_number(kMaxCandidateTrials) + " are allowed");
+  if (auto e = range_problem(limits::kDpi, s.canvas.dpi, "/canvas/dpi")) return e;
+  if (auto e = colour_problem(s.canvas.background, "/canvas/background")) return e;
+  for (std::size_t i = 0; i < s.curves.size() && i < kMaxCurves; ++i) {
+    const SceneCurve& c = s.curves[i];
+    const std::string p = "/curves/" + std::to_string(i);
+    if (static_cast<unsigned>(c.parameterization) >
+        static_cast<unsigned>(Parameterization::centripetal)) {
+      return InputProblem{p + "/parameterization", "not a parameterization"};
+    }
+    if (static_cast<unsigned>(c.display) > static_cast<unsigned>(CurveDisplay::hidden)) {
+      return InputProblem{p + "/display", "not a curve display"};
+    }
+    if (auto e = range_problem(limits::kStroke, c.width, p + "/width")) return e;
+    if (auto e = colour_problem(c.color, p + "/color")) return e;
+    if (auto e = range_problem(limits::kStroke, c.outline.width, p + "/outline/width")) return e;
+    if (auto e = colour_problem(c.outline.color, p + "/outline/color")) return e;
   }
+  if (static_cast<unsigned>(s.balance) > static_cast<unsigned>(SceneBalance::ink)) {
+    return InputProblem{"/balance", "not a balance"};
+  }
+  if (static_cast<unsigned>(s.fit) > static_cast<unsigned>(Fit::square)) {
+    return InputProblem{"/elements/fit", "not a fit"};
+  }
+  if (!detail::is_style_name(s.style) && !(s.style.size() > 5 && s.style.ends_with(".json"))) {
+    return InputProblem{"/style",
+                        "expected a built-in style name (letters, digits, '-', '_') or a path "
+                        "ending .json, got \"" +
+                            s.style.substr(0, 40) + (s.style.size() > 40 ? "...\"" : "\"")};
+  }
+  if (s.motifs) {
+    if (auto e = detail::motif_list_problem(*s.motifs, "/motifs/list")) return e;
+  }
+  if (s.imports.size() > kMaxImports) {
+    return InputProblem{"/imports", "expected an array of at most " + std::to_string(kMaxImports) +
+                                        " imports, got " + std::to_string(s.imports.size())};
+  }
+  for (std::size_t i = 0; i < s.imports.size(); ++i) {
+    const Import& im = s.imports[i];
+    const std::string p = "/imports/" + std::to_string(i);
+    if (im.file.empty()) return InputProblem{p + "/file", "expected a non-empty string, got \"\""};
+    if (auto e = point_problem(im.at, p + "/at")) return e;
+    if (auto e = range_problem(limits::kImportScale, im.scale, p + "/scale")) return e;
+    if (auto e = range_problem(limits::kRotation, im.rotate, p + "/rotate")) return e;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<InputProblem> detail::motif_list_problem(const std::vector<MotifEntry>& list,
+                                                       const std::string& p) {
+  if (list.empty()) return InputProblem{p, "expected at least one motif, got an empty array"};
+  if (list.size() > kMaxMotifs) {
+    return InputProblem{p, "expected an array of at most " + std::to_string(kMaxMotifs) +
+                               " motifs, got " + std::to_string(list.size())};
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const MotifEntry& m = list[i];
+    const std::string mp = p + "/" + std::to_string(i);
+    if (m.file.empty()) return InputProblem{mp + "/file", "expected a non-empty string, got \"\""};
+    if (auto e = range_problem(limits::kMotifRadius, m.min, mp + "/min")) return e;
+    if (auto e = range_problem(limits::kMotifRadius, m.max, mp + "/max")) return e;
+    if (m.min > m.max) {
+      return InputProblem{mp, "expected min \u2264 max, got min " + format_number(m.min) +
+                                  " and max " + format_number(m.max)};
+    }
+    if (m.anchor) {
+      if (auto e = range_problem(limits::kFraction, m.anchor->x, mp + "/anchor/0")) return e;
+      if (auto e = range_problem(limits::kFraction, m.anchor->y, mp + "/anchor/1")) return e;
+    }
+    if (m.up) {
+      if (auto e = range_problem(limits::kDirection, m.up->x, mp + "/up/0")) return e;
+      if (auto e = range_problem(limits::kDirection, m.up->y, mp + "/up/1")) return e;
+      if (m.up->x == 0.0 && m.up->y == 0.0) {
+        return InputProblem{mp + "/up", "expected a direction, got [0, 0]"};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& check) {
+  if (auto e = scene_only_problem(s)) return e;
+  if (!check.settings_only && s.seeding.mode == SeedingMode::curve && s.curves.empty()) {
+    return InputProblem{
+        "/curves", "seeding mode \"curve\" needs at least one curve" +
+                       (check.no_curve_hint.empty() ? std::string() : ": " + check.no_curve_hint)};
+  }
+  // Every value the layout takes, by the core's own check (limits.hpp).
+  LayoutInput input = make_input(s, s.motifs.value_or(std::vector<MotifEntry>{}));
+  if (check.settings_only && input.seeding.mode == SeedingMode::curve) {
+    // A guide's settings bring no curves: the samples budget waits for the guide's.
+    input.seeding.mode = SeedingMode::fill;
+  }
+  return check_layout_input(input);
 }
 
 void check_scene(const Scene& s, const std::string& name, const std::string& no_curve_hint) {
-  auto fail = [&](const std::string& where, const std::string& reason) {
-    throw InputError(name, where, reason);
-  };
-  auto coordinate = [&](Vec2 p, const std::string& where) {
-    if (!(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate)) {
-      fail(where, "a coordinate beyond " + detail::format_number(kMaxCoordinate) +
-                      " canvas units from the origin");
-    }
-  };
-  for (double side : {s.canvas.width, s.canvas.height}) {
-    if (!(side > 0.0 && side <= kMaxCanvasSize)) {
-      fail("/canvas", "the canvas is " + detail::format_number(s.canvas.width) + " x " +
-                          detail::format_number(s.canvas.height) +
-                          "; each side must be above 0 and at most " +
-                          detail::format_number(kMaxCanvasSize));
-    }
+  if (auto e = scene_problem(s, {.no_curve_hint = no_curve_hint})) {
+    throw InputError(name, e->pointer, e->reason);
   }
-  if (s.curves.size() > kMaxCurves)
-    fail("/curves", "more than " + std::to_string(kMaxCurves) + " curves");
-  double length = 0.0;
-  for (std::size_t i = 0; i < s.curves.size(); ++i) {
-    const SceneCurve& c = s.curves[i];
-    const std::string where = "/curves/" + std::to_string(i);
-    for (Vec2 p : c.points) coordinate(p, where);
-    for (const Bezier& b : c.beziers) {
-      for (Vec2 p : b) coordinate(p, where);
-    }
-    length += detail::control_polygon_length(c);
-    if (length > kMaxCurveLength) {
-      fail(where, "the curves' control polygons are longer than " +
-                      detail::format_number(kMaxCurveLength) + " canvas units in all");
-    }
-  }
-  if (s.no_draw.size() > kMaxPolygons) {
-    fail("/no_draw", "more than " + std::to_string(kMaxPolygons) + " no-draw polygons");
-  }
-  for (std::size_t i = 0; i < s.no_draw.size(); ++i) {
-    const std::string where = "/no_draw/" + std::to_string(i);
-    if (s.no_draw[i].size() > kMaxPolygonPoints) {
-      fail(where,
-           "a no-draw polygon of more than " + std::to_string(kMaxPolygonPoints) + " points");
-    }
-    for (Vec2 p : s.no_draw[i]) coordinate(p, where);
-  }
-  const double diagonal = std::hypot(s.canvas.width, s.canvas.height);
-  if (s.max_radius > diagonal) {
-    fail("/radius/max", "the largest radius " + detail::format_number(s.max_radius) +
-                            " is beyond the canvas diagonal " + detail::format_number(diagonal));
-  }
-  if (s.seeding.mode == SeedingMode::curve && s.curves.empty()) {
-    fail("/curves", "seeding mode \"curve\" needs at least one curve: " + no_curve_hint);
-  }
-  detail::check_budgets(s, length, fail);
 }
 
 std::string layout_summary(const SceneLayout& r) {
@@ -428,9 +478,8 @@ std::string layout_summary(const SceneLayout& r) {
     sides += (sides.empty() ? "" : ", ") + std::to_string(scattered) + " scattered";
   std::string s = r.name + ": " + count(l.proxies.size(), "proxy", "proxies") +
                   (sides.empty() ? "" : " (" + sides + ")") + " on a " +
-                  detail::format_number(r.input.width) + " x " +
-                  detail::format_number(r.input.height) + " canvas with " +
-                  count(r.input.curves.size(), "curve", "curves") + "\n";
+                  format_number(r.input.width) + " x " + format_number(r.input.height) +
+                  " canvas with " + count(r.input.curves.size(), "curve", "curves") + "\n";
 
   const Totals& t = l.totals;
   if (t.by == Balance::none) {

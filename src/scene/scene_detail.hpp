@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,16 +21,8 @@ std::string read_text_file(const std::filesystem::path& path, const std::string&
 // never reach outside the styles folder.
 bool is_style_name(std::string_view style);
 
-// The work budgets of docs/scene.md for a scene whose curves' control polygons are
-// `curve_length` long: samples for curve seeding, candidates for blue noise. Calls
-// fail(pointer, reason), which must throw, on the first one exceeded.
-void check_budgets(const Scene& scene, double curve_length,
-                   const std::function<void(const std::string&, const std::string&)>& fail);
-
-// The length of a curve's control polygon (of its Bezier controls for a guide's curve).
-double control_polygon_length(const SceneCurve& curve);
-
-// The shortest text that reads back as `value` ("5", "0.1", "1131.3708498984761").
-std::string format_number(double value);
+// The first problem of a motif list (a scene's /motifs/list or a style's /motifs), or none.
+std::optional<InputProblem> motif_list_problem(const std::vector<MotifEntry>& list,
+                                               const std::string& pointer);
 
 }  // namespace flourish::detail

@@ -18,7 +18,6 @@ namespace {
 using detail::Json;
 using detail::JsonReader;
 using detail::pointer_to;
-using detail::Range;
 
 constexpr std::pair<std::string_view, Parameterization> kParameterizations[] = {
     {"uniform", Parameterization::uniform}, {"centripetal", Parameterization::centripetal}};
@@ -55,15 +54,11 @@ E read_choice(const JsonReader& reader, const Json& value, const std::string& po
   return reader.choice(value, pointer, std::span<const std::pair<std::string_view, E>>(table));
 }
 
-bool ends_with_json(std::string_view s) { return s.size() > 5 && s.ends_with(".json"); }
-
 // A motif list, in a scene (motifs.list) or a style file (motifs).
 std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, const std::string& p) {
-  constexpr std::size_t kMaxMotifs = 1000;
   r.array(v, p, kMaxMotifs, "motifs");
-  if (v.empty()) r.fail(p, "expected at least one motif, got an empty array");
   std::vector<MotifEntry> list;
-  Range radius{.lo = 0, .hi = kMaxCoordinate};
+  const Range& radius = limits::kMotifRadius;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string mp = pointer_to(p, i);
     r.object(v[i], mp, {"file", "min", "max", "enabled", "anchor", "up"});
@@ -73,10 +68,6 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
                      radius);
     m.max = r.number(r.required(v[i], mp, "max", "the largest radius it is used for"), mp + "/max",
                      radius);
-    if (m.min > m.max) {
-      r.fail(mp, "expected min \u2264 max, got min " + detail::format_number(m.min) + " and max " +
-                     detail::format_number(m.max));
-    }
     if (auto e = JsonReader::member(v[i], "enabled")) m.enabled = r.boolean(*e, mp + "/enabled");
     if (auto a = JsonReader::member(v[i], "anchor")) {
       const std::string ap = mp + "/anchor";
@@ -84,7 +75,7 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
         r.fail(ap, "expected [x, y] as fractions of the motif's box (0 to 1), got " +
                        detail::describe(*a));
       }
-      const Range unit{.lo = 0, .hi = 1};
+      const Range& unit = limits::kFraction;
       m.anchor = Vec2{r.number((*a)[0], pointer_to(ap, 0), unit),
                       r.number((*a)[1], pointer_to(ap, 1), unit)};
     }
@@ -94,11 +85,9 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
         r.fail(up, "expected a direction [x, y] in the motif's box (y down), got " +
                        detail::describe(*u));
       }
-      const Range any{.lo = -1e6, .hi = 1e6};
-      const Vec2 dir{r.number((*u)[0], pointer_to(up, 0), any),
-                     r.number((*u)[1], pointer_to(up, 1), any)};
-      if (dir.x == 0.0 && dir.y == 0.0) r.fail(up, "expected a direction, got [0, 0]");
-      m.up = dir;
+      const Range& any = limits::kDirection;
+      m.up = Vec2{r.number((*u)[0], pointer_to(up, 0), any),
+                  r.number((*u)[1], pointer_to(up, 1), any)};
     }
     list.push_back(std::move(m));
   }
@@ -143,34 +132,25 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "invert")) s_.invert = r_.boolean(*v, "/invert");
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
 
-    if (!options_.settings_only) {
-      if (s_.seeding.mode == SeedingMode::curve && s_.curves.empty()) {
-        r_.fail("/curves",
-                "seeding mode \"curve\" needs at least one curve (or set /seeding/mode to "
-                "\"scatter\", \"blue_noise\" or \"fill\")");
-      }
-      limit_work();
+    // The ranges, for this scene as for any other (one validator: scene_problem).
+    if (auto e =
+            scene_problem(s_, {.settings_only = options_.settings_only,
+                               .no_curve_hint = "add one under /curves, or set /seeding/mode "
+                                                "to \"scatter\", \"blue_noise\" or \"fill\""})) {
+      r_.fail(e->pointer, e->reason);
     }
     return std::move(s_);
   }
 
  private:
-  double diagonal() const { return std::hypot(s_.canvas.width, s_.canvas.height); }
   Range up_to_diagonal(double lo, bool lo_open) const {
-    return {.lo = lo, .hi = diagonal(), .lo_open = lo_open, .note = " (the canvas diagonal)"};
-  }
-
-  // The budgets of docs/scene.md: work that grows with these products, not one value.
-  void limit_work() const {
-    detail::check_budgets(
-        s_, total_length_,
-        [&](const std::string& pointer, const std::string& reason) { r_.fail(pointer, reason); });
+    return limits::up_to_diagonal(s_.canvas.width, s_.canvas.height, lo, lo_open);
   }
 
   void canvas(const Json& v) {
     const std::string p = "/canvas";
     r_.object(v, p, {"width", "height", "unit", "dpi", "background"});
-    Range size{.lo = 0, .hi = kMaxCanvasSize, .lo_open = true};
+    const Range& size = limits::kCanvasSide;
     if (auto w = JsonReader::member(v, "width"))
       s_.canvas.width = r_.number(*w, p + "/width", size);
     if (auto h = JsonReader::member(v, "height")) {
@@ -179,7 +159,7 @@ class SceneParser {
     if (auto u = JsonReader::member(v, "unit"))
       s_.canvas.unit = read_choice(r_, *u, p + "/unit", kUnits);
     if (auto d = JsonReader::member(v, "dpi")) {
-      s_.canvas.dpi = r_.number(*d, p + "/dpi", {.lo = 0, .hi = 100000, .lo_open = true});
+      s_.canvas.dpi = r_.number(*d, p + "/dpi", limits::kDpi);
     }
     if (auto b = JsonReader::member(v, "background")) {
       s_.canvas.background = r_.colour(*b, p + "/background");
@@ -190,12 +170,6 @@ class SceneParser {
     r_.array(v, "/curves", kMaxCurves, "curves");
     for (std::size_t i = 0; i < v.size(); ++i) {
       s_.curves.push_back(curve(v[i], pointer_to("/curves", i)));
-      total_length_ += detail::control_polygon_length(s_.curves.back());
-      if (total_length_ > kMaxCurveLength) {
-        r_.fail(pointer_to("/curves", i), "the curves' control polygons are longer than " +
-                                              detail::format_number(kMaxCurveLength) +
-                                              " canvas units in all");
-      }
     }
   }
 
@@ -207,7 +181,7 @@ class SceneParser {
     c.points = r_.points(r_.required(v, p, "points", "a curve needs 2 or more control points"),
                          p + "/points", 2, kMaxCurvePoints, "control points");
     if (auto t = JsonReader::member(v, "tension")) {
-      c.tension = r_.number(*t, p + "/tension", {.lo = 0, .hi = 1});
+      c.tension = r_.number(*t, p + "/tension", limits::kTension);
     }
     if (auto m = JsonReader::member(v, "parameterization")) {
       c.parameterization = read_choice(r_, *m, p + "/parameterization", kParameterizations);
@@ -215,7 +189,7 @@ class SceneParser {
     if (auto b = JsonReader::member(v, "closed")) c.closed = r_.boolean(*b, p + "/closed");
     if (auto d = JsonReader::member(v, "display"))
       c.display = read_choice(r_, *d, p + "/display", kDisplays);
-    Range stroke{.lo = 0, .hi = kMaxStrokeWidth};
+    const Range& stroke = limits::kStroke;
     if (auto w = JsonReader::member(v, "width")) c.width = r_.number(*w, p + "/width", stroke);
     if (auto col = JsonReader::member(v, "color")) c.color = r_.colour(*col, p + "/color");
     if (auto o = JsonReader::member(v, "outline")) {
@@ -226,16 +200,6 @@ class SceneParser {
         c.outline.width = r_.number(*w, op + "/width", stroke);
       if (auto col = JsonReader::member(*o, "color"))
         c.outline.color = r_.colour(*col, op + "/color");
-    }
-    // The points a curve is actually built from (near-coincident neighbours merged).
-    const std::size_t distinct = usable_points(c.points, c.closed).size();
-    if (distinct < 2) {
-      r_.fail(p + "/points",
-              "all control points are the same point (or nearly), so the curve has no length");
-    }
-    if (c.closed && distinct < 3) {
-      r_.fail(p + "/points", "a closed curve needs at least 3 distinct control points, got " +
-                                 std::to_string(distinct));
     }
     return c;
   }
@@ -258,7 +222,7 @@ class SceneParser {
                "gap", "scatter_count", "candidates"});
     if (auto m = JsonReader::member(v, "mode")) o.mode = read_choice(r_, *m, p + "/mode", kModes);
     if (auto d = JsonReader::member(v, "sample_distance")) {
-      o.sample_distance = r_.number(*d, p + "/sample_distance", {.lo = 1, .hi = 100});
+      o.sample_distance = r_.number(*d, p + "/sample_distance", limits::kSampleDistance);
     }
     if (auto b = JsonReader::member(v, "interpolate"))
       o.interpolate = r_.boolean(*b, p + "/interpolate");
@@ -267,10 +231,8 @@ class SceneParser {
       if (!g->is_array() || g->size() != 2) {
         r_.fail(gp, "expected [left, right] group sizes, got " + detail::describe(*g));
       }
-      o.group_sizes = {r_.whole((*g)[0], gp + "/0", 0, 100), r_.whole((*g)[1], gp + "/1", 0, 100)};
-      if (o.group_sizes[0] == 0 && o.group_sizes[1] == 0) {
-        r_.fail(gp, "expected at least one side's group size above 0, got [0, 0]");
-      }
+      o.group_sizes = {r_.whole((*g)[0], gp + "/0", limits::kGroupSize),
+                       r_.whole((*g)[1], gp + "/1", limits::kGroupSize)};
     }
     if (auto b = JsonReader::member(v, "swap_sides"))
       o.swap_sides = r_.boolean(*b, p + "/swap_sides");
@@ -278,10 +240,10 @@ class SceneParser {
     if (auto g = JsonReader::member(v, "gap"))
       o.gap = r_.number(*g, p + "/gap", up_to_diagonal(0, false));
     if (auto n = JsonReader::member(v, "scatter_count")) {
-      o.scatter_count = r_.whole(*n, p + "/scatter_count", 1, 1000000);
+      o.scatter_count = r_.whole(*n, p + "/scatter_count", limits::kScatterCount);
     }
     if (auto n = JsonReader::member(v, "candidates"))
-      o.candidates = r_.whole(*n, p + "/candidates", 1, 1000);
+      o.candidates = r_.whole(*n, p + "/candidates", limits::kCandidates);
   }
 
   void radius(const Json& v) {
@@ -291,10 +253,6 @@ class SceneParser {
       s_.min_radius = r_.number(*m, p + "/min", up_to_diagonal(0, true));
     if (auto m = JsonReader::member(v, "max"))
       s_.max_radius = r_.number(*m, p + "/max", up_to_diagonal(0, true));
-    if (s_.min_radius > s_.max_radius) {
-      r_.fail(p, "expected min \u2264 max, got min " + detail::format_number(s_.min_radius) +
-                     " and max " + detail::format_number(s_.max_radius));
-    }
   }
 
   void elements(const Json& v) {
@@ -304,16 +262,7 @@ class SceneParser {
     if (auto f = JsonReader::member(v, "fit")) s_.fit = read_choice(r_, *f, p + "/fit", kFits);
   }
 
-  void style(const Json& v) {
-    std::string name = r_.string(v, "/style", false);
-    if (!detail::is_style_name(name) && !ends_with_json(name)) {
-      r_.fail("/style",
-              "expected a built-in style name (letters, digits, '-', '_') or a path ending "
-              ".json, got " +
-                  detail::describe(v));
-    }
-    s_.style = std::move(name);
-  }
+  void style(const Json& v) { s_.style = r_.string(v, "/style", false); }
 
   void motifs(const Json& v) {
     const std::string p = "/motifs";
@@ -347,10 +296,10 @@ class SceneParser {
       im.file = r_.string(r_.required(v[i], p, "file", "the artwork's file"), p + "/file", false);
       if (auto a = JsonReader::member(v[i], "at")) im.at = r_.point(*a, p + "/at");
       if (auto s = JsonReader::member(v[i], "scale")) {
-        im.scale = r_.number(*s, p + "/scale", {.lo = 0, .hi = 1000, .lo_open = true});
+        im.scale = r_.number(*s, p + "/scale", limits::kImportScale);
       }
       if (auto a = JsonReader::member(v[i], "rotate")) {
-        im.rotate = r_.number(*a, p + "/rotate", {.lo = -360, .hi = 360});
+        im.rotate = r_.number(*a, p + "/rotate", limits::kRotation);
       }
       s_.imports.push_back(std::move(im));
     }
@@ -360,7 +309,6 @@ class SceneParser {
   const JsonReader& r_;
   SceneReadOptions options_;
   Scene s_;
-  double total_length_ = 0.0;  // of the curves' control polygons
 };
 
 // Whole doubles are written as integers ("800", not "800.0"): scene files are read by people.
@@ -436,6 +384,7 @@ Style parse_style(std::string_view text, const std::string& name) {
   style.motifs = read_motif_list(
       r, r.required(root, "", "motifs", "a style is a list of motifs with radius ranges"),
       "/motifs");
+  if (auto e = detail::motif_list_problem(style.motifs, "/motifs")) r.fail(e->pointer, e->reason);
   return style;
 }
 

@@ -1,0 +1,247 @@
+// The core's own check of a LayoutInput against limits.hpp, so that a layout given any values
+// through the C++ API either runs in bounded time and memory or is refused, never asserts,
+// hangs or crashes. The number formatter of every message lives here too.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+
+#include "flourish/layout.hpp"
+#include "flourish/limits.hpp"
+
+namespace flourish {
+
+std::string format_number(double value) {
+  // Fixed notation where people expect it ("1000000", not "1e+06"), shortest round trip.
+  char buffer[64];
+  const double magnitude = std::abs(value);
+  const bool fixed = magnitude == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
+  auto result = fixed
+                    ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+                    : std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string expectation(const Range& r) {
+  // Bounds to six significant digits: a computed bound (the canvas diagonal) reads 1131.37.
+  auto bound = [](double v) {
+    if (v == std::floor(v) && std::abs(v) < 1e15) return format_number(v);
+    char buffer[32];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6);
+    return std::string(buffer, result.ptr);
+  };
+  std::string s = r.whole ? "a whole number" : "a number";
+  const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
+  if (has_lo && has_hi && !r.lo_open) {
+    return s + " from " + bound(r.lo) + " to " + bound(r.hi) + r.note;
+  }
+  if (has_lo) s += (r.lo_open ? " > " : " \u2265 ") + bound(r.lo);
+  if (has_hi) s += (has_lo ? ", at most " : " at most ") + bound(r.hi) + r.note;
+  return s;
+}
+
+Range limits::up_to_diagonal(double width, double height, double lo, bool lo_open) {
+  return {.lo = lo,
+          .hi = std::hypot(width, height),
+          .lo_open = lo_open,
+          .note = " (the canvas diagonal)"};
+}
+
+namespace {
+
+using Problem = std::optional<InputProblem>;
+
+Problem out_of(const Range& range, double value, std::string pointer) {
+  if (range.holds(value)) return std::nullopt;
+  return InputProblem{std::move(pointer),
+                      "expected " + expectation(range) + ", got " + format_number(value)};
+}
+
+std::string at(const std::string& pointer, std::size_t i) {
+  return pointer + "/" + std::to_string(i);
+}
+
+Problem count(std::size_t n, std::size_t lo, std::size_t hi, const std::string& pointer,
+              const std::string& what) {
+  if (n >= lo && n <= hi) return std::nullopt;
+  return InputProblem{pointer, "expected an array of " +
+                                   (lo == 0 ? "at most " + std::to_string(hi)
+                                            : std::to_string(lo) + " to " + std::to_string(hi)) +
+                                   " " + what + ", got " + std::to_string(n)};
+}
+
+Problem points(const std::vector<Vec2>& pts, const std::string& pointer) {
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (auto p = out_of(limits::kCoordinate, pts[k].x, at(at(pointer, k), 0))) return p;
+    if (auto p = out_of(limits::kCoordinate, pts[k].y, at(at(pointer, k), 1))) return p;
+  }
+  return std::nullopt;
+}
+
+double control_length(const CurveShape& c) {
+  double length = 0.0;
+  if (!c.beziers.empty()) {
+    for (const Bezier& b : c.beziers) {
+      length += glm::length(b[1] - b[0]) + glm::length(b[2] - b[1]) + glm::length(b[3] - b[2]);
+    }
+    return length;
+  }
+  for (std::size_t k = 1; k < c.points.size(); ++k) {
+    length += glm::length(c.points[k] - c.points[k - 1]);
+  }
+  if (c.closed && c.points.size() > 1) length += glm::length(c.points.front() - c.points.back());
+  return length;
+}
+
+Problem curve(const LayoutCurve& lc, const std::string& p) {
+  const CurveShape& c = lc.shape;
+  if (c.beziers.empty()) {
+    if (auto e = count(c.points.size(), 2, kMaxCurvePoints, p + "/points", "control points [x, y]"))
+      return e;
+  } else if (c.beziers.size() > kMaxCurvePoints * 100) {
+    return InputProblem{p, "more than " + std::to_string(kMaxCurvePoints * 100) + " segments"};
+  }
+  if (auto e = points(c.points, p + "/points")) return e;
+  for (const Bezier& b : c.beziers) {
+    for (Vec2 v : b) {
+      if (!(limits::kCoordinate.holds(v.x) && limits::kCoordinate.holds(v.y))) {
+        return InputProblem{p, "a coordinate beyond " + format_number(kMaxCoordinate) +
+                                   " canvas units from the origin"};
+      }
+    }
+  }
+  if (auto e = out_of(limits::kTension, c.tension, p + "/tension")) return e;
+  if (!(lc.half_width >= 0.0 && lc.half_width <= 1.5 * kMaxStrokeWidth)) {
+    return InputProblem{p + "/width", "expected an obstacle half-width from 0 to " +
+                                          format_number(1.5 * kMaxStrokeWidth) + ", got " +
+                                          format_number(lc.half_width)};
+  }
+  if (!c.beziers.empty()) {
+    if (usable_beziers(c.beziers).empty()) {
+      return InputProblem{p, "the curve's segments have no length"};
+    }
+    return std::nullopt;
+  }
+  const std::size_t distinct = usable_points(c.points, c.closed).size();
+  if (distinct < 2) {
+    return InputProblem{p + "/points",
+                        "all control points are the same point (or nearly), so the curve has "
+                        "no length"};
+  }
+  if (c.closed && distinct < 3) {
+    return InputProblem{
+        p + "/points",
+        "a closed curve needs at least 3 distinct control points, got " + std::to_string(distinct)};
+  }
+  return std::nullopt;
+}
+
+Problem seeding(const SeedingOptions& o, double width, double height) {
+  const std::string p = "/seeding";
+  if (static_cast<int>(o.mode) < 0 || static_cast<int>(o.mode) > 3) {
+    return InputProblem{p + "/mode", "not a seeding mode"};
+  }
+  if (auto e = out_of(limits::kSampleDistance, o.sample_distance, p + "/sample_distance")) return e;
+  for (std::size_t side = 0; side < 2; ++side) {
+    if (auto e = out_of(limits::kGroupSize, o.group_sizes[side], at(p + "/group_sizes", side)))
+      return e;
+  }
+  if (o.group_sizes[0] == 0 && o.group_sizes[1] == 0) {
+    return InputProblem{p + "/group_sizes",
+                        "expected at least one side's group size above 0, got [0, 0]"};
+  }
+  if (auto e = out_of(limits::up_to_diagonal(width, height, 0, false), o.gap, p + "/gap")) return e;
+  if (auto e = out_of(limits::kScatterCount, o.scatter_count, p + "/scatter_count")) return e;
+  if (auto e = out_of(limits::kCandidates, o.candidates, p + "/candidates")) return e;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_length) {
+  const double samples = curve_length / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
+  if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
+    return InputProblem{"/seeding/sample_distance",
+                        "the curves would need about " + format_number(std::round(samples)) +
+                            " samples at sample distance " + format_number(o.sample_distance) +
+                            "; at most " + format_number(kMaxSamples) +
+                            " are allowed (raise the sample distance or shorten the curves)"};
+  }
+  const double trials = double(o.scatter_count) * double(o.candidates);
+  if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
+    return InputProblem{"/seeding/candidates",
+                        "blue-noise seeding would try " + format_number(trials) +
+                            " candidates (scatter_count x candidates); at most " +
+                            format_number(kMaxCandidateTrials) + " are allowed"};
+  }
+  return std::nullopt;
+}
+
+double control_polygon_length(const CurveShape& shape) { return control_length(shape); }
+
+std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
+  if (auto e = out_of(limits::kCanvasSide, in.width, "/canvas/width")) return e;
+  if (auto e = out_of(limits::kCanvasSide, in.height, "/canvas/height")) return e;
+  if (auto e = count(in.curves.size(), 0, kMaxCurves, "/curves", "curves")) return e;
+  double length = 0.0;
+  for (std::size_t i = 0; i < in.curves.size(); ++i) {
+    const std::string p = at("/curves", i);
+    if (auto e = curve(in.curves[i], p)) return e;
+    length += control_length(in.curves[i].shape);
+    if (!(length <= kMaxCurveLength)) {
+      return InputProblem{p, "the curves' control polygons are longer than " +
+                                 format_number(kMaxCurveLength) + " canvas units in all"};
+    }
+  }
+  if (in.seeding.mode == SeedingMode::curve && in.curves.empty()) {
+    return InputProblem{"/curves", "seeding mode \"curve\" needs at least one curve"};
+  }
+  if (auto e = count(in.no_draw.size(), 0, kMaxPolygons, "/no_draw", "no-draw regions")) return e;
+  for (std::size_t i = 0; i < in.no_draw.size(); ++i) {
+    const std::string p = at("/no_draw", i) + "/polygon";
+    if (auto e = count(in.no_draw[i].size(), 3, kMaxPolygonPoints, p, "points [x, y]")) return e;
+    if (auto e = points(in.no_draw[i], p)) return e;
+  }
+  if (in.raster) {
+    const CoverageMask& m = *in.raster;
+    const double cells = double(m.width) * double(m.height);
+    if (m.width < 0 || m.height < 0 || !(m.cell > 0.0 && std::isfinite(m.cell)) ||
+        cells > kMaxRasterCells || m.coverage.size() != static_cast<std::size_t>(cells) ||
+        !(limits::kCoordinate.holds(m.origin.x) && limits::kCoordinate.holds(m.origin.y))) {
+      return InputProblem{"/imports",
+                          "the artwork raster is malformed (its size, cell, origin or coverage "
+                          "do not agree, or it has more than " +
+                              format_number(kMaxRasterCells) + " cells)"};
+    }
+  }
+  if (auto e = seeding(in.seeding, in.width, in.height)) return e;
+  const Range radius = limits::up_to_diagonal(in.width, in.height, 0, true);
+  if (auto e = out_of(radius, in.min_radius, "/radius/min")) return e;
+  if (auto e = out_of(radius, in.max_radius, "/radius/max")) return e;
+  if (in.min_radius > in.max_radius) {
+    return InputProblem{"/radius", "expected min \u2264 max, got min " +
+                                       format_number(in.min_radius) + " and max " +
+                                       format_number(in.max_radius)};
+  }
+  if (static_cast<int>(in.balance) < 0 || static_cast<int>(in.balance) > 3) {
+    return InputProblem{"/balance", "not a balance"};
+  }
+  if (auto e = count(in.motifs.size(), 0, kMaxMotifs, "/motifs/list", "motifs")) return e;
+  for (std::size_t i = 0; i < in.motifs.size(); ++i) {
+    const MotifRange& m = in.motifs[i];
+    const std::string p = at("/motifs/list", i);
+    if (auto e = out_of(limits::kMotifRadius, m.min, p + "/min")) return e;
+    if (auto e = out_of(limits::kMotifRadius, m.max, p + "/max")) return e;
+    if (m.min > m.max) {
+      return InputProblem{p, "expected min \u2264 max, got min " + format_number(m.min) +
+                                 " and max " + format_number(m.max)};
+    }
+    if (!(m.ink >= 0.0 && m.ink <= 1e6)) {
+      return InputProblem{
+          p, "expected an ink coverage from 0 to 1000000, got " + format_number(m.ink)};
+    }
+  }
+  return check_work(in.seeding, length);
+}
+
+}  // namespace flourish
