@@ -4,6 +4,7 @@
 // type appears here.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -55,10 +56,23 @@ inline constexpr double kStandTolerance = 0.02;
 bool anchor_near_ink(const Motif& motif);
 
 // Measures the SVG at `file`; `base_dir` for its images is its folder. Throws InputError for
-// a file that is missing, not SVG, or has no size.
+// a file that is missing, not SVG, or has no size. Each distinct motif (its bytes, base_dir,
+// anchor and up) is measured once in a process: asked again, from any thread, the
+// measurement is reused (the file is still read, so an edited file is measured anew).
 Motif load_motif(const std::filesystem::path& file, const MotifOptions& options = {});
 // The same for a document in memory, named `name` in messages.
 Motif read_motif(std::string_view text, const std::string& name,
                  const std::filesystem::path& base_dir, const MotifOptions& options = {});
+
+// What the process's motif measurements cost so far: motifs measured (librsvg drawing them),
+// measurements reused, and distinct motifs held.
+struct MotifCacheStats {
+  std::size_t measured = 0;
+  std::size_t reused = 0;
+  std::size_t entries = 0;
+};
+MotifCacheStats motif_cache_stats();
+// Forgets every measurement (and the counts).
+void clear_motif_cache();
 
 }  // namespace flourish

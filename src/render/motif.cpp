@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <glm/geometric.hpp>
+#include <mutex>
+#include <unordered_map>
 #include <vector>
 
 #include "flourish/artwork.hpp"
@@ -17,10 +20,89 @@ namespace {
 
 constexpr double kMeasureCells = 512.0;  // cells along the box's longer side
 
+// The process's measured motifs, by what decides a measurement: the document's bytes, the
+// folder its own images resolve in, the anchor and the up. Bounded: past kCacheBytes of
+// documents it starts again (an editor swapping motifs all day must not grow for ever).
+class MotifCache {
+ public:
+  static MotifCache& instance() {
+    static MotifCache cache;
+    return cache;
+  }
+  static std::string key(std::string_view text, const std::filesystem::path& base_dir,
+                         const MotifOptions& options) {
+    std::string k;
+    const std::string dir = base_dir.string();
+    k.reserve(text.size() + dir.size() + 64);
+    const double numbers[] = {options.anchor ? 1.0 : 0.0, options.anchor.value_or(Vec2{}).x,
+                              options.anchor.value_or(Vec2{}).y, options.up.x, options.up.y};
+    k.append(reinterpret_cast<const char*>(numbers), sizeof numbers);
+    k.append(dir).push_back('\0');
+    k.append(text);
+    return k;
+  }
+  std::optional<Motif> find(const std::string& k) {
+    std::lock_guard lock(mutex_);
+    auto it = motifs_.find(k);
+    if (it == motifs_.end()) return std::nullopt;
+    ++stats_.reused;
+    return it->second;
+  }
+  void store(std::string k, const Motif& m) {
+    std::lock_guard lock(mutex_);
+    ++stats_.measured;
+    bytes_ += k.size() + m.svg.size();
+    if (bytes_ > kCacheBytes) {
+      motifs_.clear();
+      bytes_ = k.size() + m.svg.size();
+    }
+    motifs_.insert_or_assign(std::move(k), m);
+    stats_.entries = motifs_.size();
+  }
+  MotifCacheStats stats() {
+    std::lock_guard lock(mutex_);
+    return stats_;
+  }
+  void clear() {
+    std::lock_guard lock(mutex_);
+    motifs_.clear();
+    bytes_ = 0;
+    stats_ = {};
+  }
+
+ private:
+  static constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
+  std::mutex mutex_;
+  std::unordered_map<std::string, Motif> motifs_;
+  std::size_t bytes_ = 0;
+  MotifCacheStats stats_;
+};
+
+Motif measure_motif(std::string_view text, const std::string& name,
+                    const std::filesystem::path& base_dir, const MotifOptions& options);
+
 }  // namespace
+
+MotifCacheStats motif_cache_stats() { return MotifCache::instance().stats(); }
+void clear_motif_cache() { MotifCache::instance().clear(); }
 
 Motif read_motif(std::string_view text, const std::string& name,
                  const std::filesystem::path& base_dir, const MotifOptions& options) {
+  MotifCache& cache = MotifCache::instance();
+  std::string k = MotifCache::key(text, base_dir, options);
+  if (std::optional<Motif> m = cache.find(k)) {
+    m->name = name;
+    return std::move(*m);
+  }
+  Motif m = measure_motif(text, name, base_dir, options);
+  cache.store(std::move(k), m);
+  return m;
+}
+
+namespace {
+
+Motif measure_motif(std::string_view text, const std::string& name,
+                    const std::filesystem::path& base_dir, const MotifOptions& options) {
   const svg::Document doc = svg::read_svg(text, name);
   if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
     throw InputError(name, "",
@@ -104,6 +186,8 @@ Motif read_motif(std::string_view text, const std::string& name,
   m.coverage = ink * mask.cell * mask.cell / (m.width * m.height);
   return m;
 }
+
+}  // namespace
 
 bool anchor_near_ink(const Motif& m) {
   const double slack = 0.06 * std::max(m.width, m.height);

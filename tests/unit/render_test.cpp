@@ -405,3 +405,43 @@ TEST(Render, MissingMotifFileIsAnInputError) {
 
 }  // namespace
 }  // namespace flourish
+
+namespace flourish {
+namespace {
+
+// The engine measures a motif once per process: ink balance and drawing share the
+// measurement, and a second render of the same scene measures nothing.
+TEST(Render, TwoRendersInOneProcessMeasureEachMotifOnce) {
+  TempDir dir;
+  dir.write("bud.svg", kBud);
+  dir.write("thin.svg",
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+            "<rect x='48' y='4' width='4' height='92'/></svg>");
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "balance": "ink",
+    "curves": [{"points": [[40, 400], [300, 200], [500, 500], [760, 300]]}],
+    "radius": {"min": 4, "max": 30},
+    "motifs": {"list": [{"file": "bud.svg", "min": 4, "max": 12},
+                        {"file": "thin.svg", "min": 12, "max": 30}]}})");
+  clear_motif_cache();
+  std::string first;
+  for (int run = 0; run < 2; ++run) {
+    Rendered r = prepare(scene);
+    const std::string pdf = render(r.drawing, RenderFormat::pdf, {});
+    if (run == 0) {
+      first = pdf;
+      EXPECT_EQ(motif_cache_stats().measured, 2u);
+    }
+    EXPECT_EQ(pdf, first);  // the reused measurement draws the same bytes
+  }
+  EXPECT_EQ(motif_cache_stats().measured, 2u);
+  EXPECT_EQ(motif_cache_stats().entries, 2u);
+  EXPECT_GE(motif_cache_stats().reused, 4u);  // ink and drawing, twice over
+  // An edited file is a new motif: measured anew.
+  dir.write("bud.svg",
+            std::string(kBud).replace(std::string(kBud).find("r=\"44\""), 6, "r=\"40\""));
+  (void)prepare(scene);
+  EXPECT_EQ(motif_cache_stats().measured, 3u);
+}
+
+}  // namespace
+}  // namespace flourish
