@@ -19,6 +19,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -64,7 +65,7 @@ add_library(flourish_svg
   src/svg/svg_xml.cpp
   src/svg/colours.cpp)
 add_library(flourish::svg ALIAS flourish_svg)
-target_link_libraries(flourish_svg PUBLIC flourish_core PRIVATE pugixml::pugixml)
+target_link_libraries(flourish_svg PUBLIC flourish_core PRIVATE pugixml::pugixml ZLIB::ZLIB)
 set_target_properties(flourish_svg PROPERTIES EXPORT_NAME svg OUTPUT_NAME flourish_svg)
 
 # --- render: librsvg and Cairo (private) -------------------------------------------------

@@ -31,6 +31,10 @@ foreach(source ${FLOURISH_UNIT_TESTS})
   # Every test has a time limit: a hang is a failure, not a stalled run.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
+# The compressed-SVG test writes gzip data with zlib, as Inkscape does.
+if(TARGET svgz_test)
+  target_link_libraries(svgz_test PRIVATE ZLIB::ZLIB)
+endif()
 # The render test reads its outputs back with Cairo and librsvg, as a viewer would.
 foreach(reader render_test golden_test)
   if(TARGET ${reader})

@@ -134,12 +134,22 @@ inline constexpr std::size_t kMaxSvgBytes = 64u << 20;
 inline constexpr int kMaxSvgDepth = 256;
 inline constexpr std::size_t kMaxPathSegments = 5000000;
 
-// Reads an SVG document's geometry. `name` is the file as messages name it.
+// Reads an SVG document's geometry (gzip data is decompressed first). `name` is the file as
+// messages name it.
 Document read_svg(std::string_view text, const std::string& name, const ReadOptions& options = {});
 // Reads a file (at most kMaxSvgBytes); a missing or unreadable file is an InputError.
+// Every function here that reads a file reads a gzip-compressed one (.svgz, Inkscape's
+// "Compressed SVG") as well, told by its first two bytes; decompressed, it is held to the
+// same kMaxSvgBytes.
 Document load_svg(const std::filesystem::path& path, const ReadOptions& options = {});
-// The text of an SVG file, read under the same limits.
+// The text of an SVG file, read under the same limits (decompressed when it is gzip).
 std::string read_svg_text(const std::filesystem::path& path);
+// Whether bytes are gzip data (they start 1f 8b).
+bool is_gzip(std::string_view bytes);
+// The SVG text of bytes in memory: themselves, or decompressed when they are gzip. Throws
+// InputError naming `name` for corrupt or truncated data, or data that inflates past
+// kMaxSvgBytes (a gzip bomb).
+std::string svg_text(std::string bytes, const std::string& name);
 
 // One layer of a composed drawing: an SVG document (as Cairo writes them) to become a layer.
 struct LayerDocument {

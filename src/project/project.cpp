@@ -115,10 +115,12 @@ Style style_option(const std::string& style) {
 
 namespace {
 
-// The first non-blank byte of a file, to tell an SVG from JSON by content.
+// The first non-blank byte of a file, to tell an SVG from JSON by content ('<' for gzip
+// data, a compressed SVG).
 char first_char(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   char c = 0;
+  if (in.peek() == 0x1f) return '<';
   while (in.get(c)) {
     if (c != ' ' && c != '\t' && c != '\r' && c != '\n' && c != '\xef' && c != '\xbb' &&
         c != '\xbf') {
@@ -132,7 +134,7 @@ bool is_guide_file(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".svg") return true;
+  if (ext == ".svg" || ext == ".svgz") return true;
   if (ext == ".json") return false;
   return first_char(path) == '<';
 }

@@ -88,6 +88,9 @@ void clear_motif_cache() { MotifCache::instance().clear(); }
 
 Motif read_motif(std::string_view text, const std::string& name,
                  const std::filesystem::path& base_dir, const MotifOptions& options) {
+  if (svg::is_gzip(text)) {
+    return read_motif(svg::svg_text(std::string(text), name), name, base_dir, options);
+  }
   MotifCache& cache = MotifCache::instance();
   std::string k = MotifCache::key(text, base_dir, options);
   if (std::optional<Motif> m = cache.find(k)) {

@@ -76,6 +76,7 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
 }  // namespace
 
 Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options) {
+  if (is_gzip(text)) return read_guide(svg_text(std::string(text), name), name, options);
   Guide g;
   g.document = read_svg(text, name, options);
   const Document& doc = g.document;

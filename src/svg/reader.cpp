@@ -896,6 +896,7 @@ class Reader {
 }  // namespace
 
 Document read_svg(std::string_view text, const std::string& name, const ReadOptions& options) {
+  if (is_gzip(text)) return read_svg(svg_text(std::string(text), name), name, options);
   return Reader(text, name, options).read();
 }
 

@@ -1,5 +1,7 @@
 #include "svg_xml.hpp"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iterator>
@@ -115,14 +117,68 @@ std::string read_file(const std::filesystem::path& path, const std::string& name
     if (text.size() > kMaxSvgBytes) throw InputError(name, "", "the file is larger than 64 MB");
   }
   if (in.bad()) throw InputError(name, "", "cannot read the file");
-  return text;
+  return svg_text(std::move(text), name);
 }
 
 }  // namespace flourish::svg::xml
 
 namespace flourish::svg {
 
+bool is_gzip(std::string_view bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+std::string svg_text(std::string bytes, const std::string& name) {
+  if (!is_gzip(bytes)) return bytes;
+  // zlib's inflate with gzip framing (windowBits 15 + 16), output bounded as a plain file's
+  // size is: a small file that inflates past the limit (a gzip bomb) stops at the limit.
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 16) != Z_OK) {
+    throw InputError(name, "", "cannot decompress: zlib could not start");
+  }
+  std::string out;
+  std::string chunk(std::size_t{1} << 16, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(bytes.data());
+  z.avail_in = static_cast<uInt>(bytes.size());
+  int status = Z_OK;
+  while (status != Z_STREAM_END) {
+    z.next_out = reinterpret_cast<Bytef*>(chunk.data());
+    z.avail_out = static_cast<uInt>(chunk.size());
+    status = inflate(&z, Z_NO_FLUSH);
+    if (status != Z_OK && status != Z_STREAM_END) {
+      const std::string why = status == Z_BUF_ERROR ? "it ends early (a truncated file?)"
+                              : z.msg != nullptr    ? z.msg
+                                                    : "corrupt data";
+      const std::string at = std::to_string(z.total_in);
+      inflateEnd(&z);
+      throw InputError(name, "byte " + at, "cannot decompress the gzip data: " + why);
+    }
+    out.append(chunk.data(), chunk.size() - z.avail_out);
+    if (out.size() > kMaxSvgBytes) {
+      inflateEnd(&z);
+      throw InputError(name, "",
+                       "the compressed file inflates to more than 64 MB, the limit of an SVG "
+                       "file (a gzip bomb?)");
+    }
+    if (status == Z_OK && z.avail_in == 0 && z.avail_out != 0) {
+      inflateEnd(&z);
+      throw InputError(name, "byte " + std::to_string(z.total_in),
+                       "cannot decompress the gzip data: it ends early (a truncated file?)");
+    }
+  }
+  inflateEnd(&z);
+  return out;
+}
+
+}  // namespace flourish::svg
+
+namespace flourish::svg::xml {}  // namespace flourish::svg::xml
+
+namespace flourish::svg {
+
 std::string normalized_svg(std::string_view text, const std::string& name) {
+  if (is_gzip(text)) return normalized_svg(svg_text(std::string(text), name), name);
   return xml::serialize(xml::parse(text, name).doc);
 }
 
