@@ -19,7 +19,8 @@ struct MotifOptions {
   // ([0.5, 1] is the middle of the bottom edge): the base of a leaf's stem, say. Default: the
   // box's centre.
   std::optional<Vec2> anchor{};
-  Vec2 up{0.0, -1.0};  // the motif's up direction in its box (unit); default: up the page
+  Vec2 up{0.0, -1.0};           // the motif's up direction in its box (unit); default: up the page
+  std::string language = "en";  // for its <switch> elements (svg::ReadOptions::language)
 };
 
 struct Motif {

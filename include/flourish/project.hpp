@@ -26,6 +26,9 @@ struct OpenOptions {
   // Draw with this style instead of the scene's (and instead of its own motifs.list): a
   // built-in style name, or a style file's path (read where it is: the person named it).
   std::optional<std::string> style{};
+  // The user's languages, by which SVG <switch> elements choose (svg::ReadOptions::language):
+  // the reader never looks at the process's locale.
+  std::string language = "en";
 };
 
 enum class InputKind { default_scene, scene, guide };
@@ -45,6 +48,7 @@ struct Project {
   double width_px = 0.0;          // an SVG's physical size in CSS px
   double height_px = 0.0;
   std::vector<std::string> warnings;
+  std::string language = "en";  // OpenOptions::language, for the motifs it draws
 };
 
 // Guides are told from scenes by their extension (.svg, .json), else by their first

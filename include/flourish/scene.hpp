@@ -162,11 +162,19 @@ std::filesystem::path find_scene_file(const std::string& file,
 Scene default_scene();
 
 // The folder of the built-in motif library (motifs/<style>/*.svg, motifs/styles/*.json):
-// $FLOURISH_MOTIFS when set; else, for a program installed with flourish, the library
-// installed beside it (<prefix>/share/flourish/motifs for <prefix>/bin/flourish, wherever
-// the prefix now is); else the source tree's motifs/ when it exists; else the install
-// prefix's. The folder need not exist.
+// the one the program set with set_motif_library_dir, else default_motif_library_dir().
+// The library reads no environment variable: the flourish command decides
+// ($FLOURISH_MOTIFS, else the library installed beside it) and sets it. The folder need not
+// exist. Safe from any thread.
 std::filesystem::path motif_library_dir();
+// Sets it for the whole process (a program does so once, at start-up).
+void set_motif_library_dir(const std::filesystem::path& dir);
+// The source tree's motifs/ when it exists (a build-tree program), else the install
+// prefix's <prefix>/share/flourish/motifs.
+std::filesystem::path default_motif_library_dir();
+// Where a program installed with flourish finds the library installed beside it:
+// <prefix>/share/flourish/motifs for <prefix>/bin/flourish, wherever the prefix now is.
+std::filesystem::path motif_library_beside(const std::filesystem::path& program);
 
 // A style (thesis 5.2.4, 6.4): a set of motifs with their radius ranges, colour inversion,
 // curve and outline colour and a page colour. The built-in ones are

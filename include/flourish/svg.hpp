@@ -127,6 +127,10 @@ struct Document {
 
 struct ReadOptions {
   bool strict = false;  // warnings are errors
+  // The user's languages, by which a <switch> chooses among children with systemLanguage:
+  // tags as systemLanguage writes them ("fr", "fr-CA, en"). Never the process's locale, so
+  // that a file reads the same wherever it is read.
+  std::string language = "en";
 };
 
 // Limits beyond which a file is refused (so no file can hang or exhaust the reader).
@@ -165,9 +169,11 @@ struct LayerDocument {
 std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title);
 
 // The document as pugixml writes it back: well-formed, without its DOCTYPE (so that no
-// entity is ever declared, let alone expanded, when librsvg reads it). Throws InputError
-// for malformed XML.
-std::string normalized_svg(std::string_view text, const std::string& name);
+// entity is ever declared, let alone expanded, when librsvg reads it), every <switch>
+// reduced to the child options.language chooses (so that librsvg, which would choose by the
+// process's locale, draws what the reader read). Throws InputError for malformed XML.
+std::string normalized_svg(std::string_view text, const std::string& name,
+                           const ReadOptions& options = {});
 
 // The document with every paint colour inverted (255 - each channel, alpha kept): in
 // presentation attributes (fill, stroke, stop-color, flood-color, lighting-color, color),

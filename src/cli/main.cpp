@@ -7,9 +7,11 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -188,6 +190,7 @@ struct InputOptions {
   std::optional<std::uint64_t> seed;
   std::string style;
   double artwork_cell = 1.0;
+  std::string language = "en";
 
   flourish::OpenOptions open() const {
     flourish::OpenOptions o;
@@ -196,6 +199,7 @@ struct InputOptions {
     o.seed = seed;
     if (!style.empty()) o.style = style;
     o.artwork_cell = artwork_cell;
+    o.language = language;
     return o;
   }
   std::optional<fs::path> path() const {
@@ -232,6 +236,22 @@ void add_dpi_option(CLI::App* sub, double& dpi) {
       ->check(CLI::Range(1.0, 10000.0));
 }
 
+// --language: the languages SVG <switch> elements choose by; never the process's locale.
+void add_language_option(CLI::App* sub, InputOptions& o) {
+  sub->add_option("--language", o.language,
+                  "Languages by which SVG <switch> elements choose (systemLanguage), e.g. fr or "
+                  "\"de, en\"; default en, whatever the locale")
+      ->type_name("LANG")
+      ->check([](const std::string& v) -> std::string {
+        const bool ok =
+            !v.empty() && v.size() <= 200 && std::all_of(v.begin(), v.end(), [](char c) {
+              return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                     c == ',' || c == ' ';
+            });
+        return ok ? "" : "expected language tags such as en or \"fr-CA, en\", got \"" + v + "\"";
+      });
+}
+
 void add_input_options(CLI::App* sub, InputOptions& o) {
   sub->add_option("--scene", o.settings,
                   "Settings for a guide drawing: a scene file whose canvas, curves and no-draw "
@@ -250,6 +270,7 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
       ->check(CLI::PositiveNumber);
   sub->add_flag("--strict", o.strict,
                 "Treat warnings about the SVG input (unsupported elements skipped) as errors");
+  add_language_option(sub, o);
 }
 
 // flourish layout [INPUT] [--scene FILE] [--seed N] [--json] [-o FILE] ...
@@ -304,6 +325,7 @@ Command add_check(CLI::App& app) {
   sub->add_option("FILE", o->input, "Scene (JSON) or SVG file")->required();
   sub->add_option("--scene", o->settings, "Settings scene for a guide drawing")->type_name("FILE");
   sub->add_flag("--strict", o->strict, "Treat warnings about the SVG input as errors");
+  add_language_option(sub, *o);
   return {sub, [o] {
             print(flourish::describe_input(o->input, o->open()));
             return kExitOk;
@@ -504,7 +526,25 @@ int run(const Command& command) {
 
 }  // namespace
 
+// The motif library: $FLOURISH_MOTIFS when set; else, for a program installed with flourish,
+// the library installed beside it (wherever the prefix was moved); else the library's own
+// default (the source tree's for a build-tree program). The library itself reads no
+// environment: the program decides here and tells it.
+void choose_motif_library() {
+  if (const char* env = std::getenv("FLOURISH_MOTIFS"); env != nullptr && *env != '\0') {
+    flourish::set_motif_library_dir(env);
+    return;
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = flourish::motif_library_beside(exe);
+    if (fs::is_directory(beside, ec)) flourish::set_motif_library_dir(beside);
+  }
+}
+
 int main(int argc, char** argv) {
+  choose_motif_library();
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
   app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
   app.require_subcommand(1);

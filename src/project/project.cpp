@@ -47,21 +47,24 @@ constexpr const char* kOutline = "#ff8800";
 // guide's settings, the style file), then in the motif library. None for an entry with no
 // file (no style file: nothing to draw).
 std::optional<Motif> listed_motif(const MotifEntry& m, const fs::path& dir, const fs::path& root,
-                                  const std::string& source, const std::string& where) {
+                                  const std::string& source, const std::string& where,
+                                  const std::string& language = "en") {
   if (m.file.empty()) return std::nullopt;
   const fs::path file =
       find_scene_file(m.file, dir, source, where, "motif file \"" + m.file + "\"", root);
   try {
-    return load_motif(file, {.anchor = m.anchor, .up = m.up.value_or(Vec2{0.0, -1.0})});
+    return load_motif(
+        file, {.anchor = m.anchor, .up = m.up.value_or(Vec2{0.0, -1.0}), .language = language});
   } catch (const InputError& e) {
     // Name who asked for it, then what is wrong with the file.
     throw InputError(source, where, std::string("motif ") + e.what());
   }
 }
 
-std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i) {
+std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i,
+                                 const std::string& language = "en") {
   return listed_motif(r.motifs[i], r.motif_dir, r.motif_root, r.motif_source,
-                      r.motif_pointer + "/" + std::to_string(i) + "/file");
+                      r.motif_pointer + "/" + std::to_string(i) + "/file", language);
 }
 
 }  // namespace
@@ -192,7 +195,8 @@ void add_imports(Project& project, const OpenOptions& options) {
       throw InputError(scene_name, where, "no such file: " + file.string());
     }
     const std::string text = svg::read_svg_text(file);
-    const svg::Document doc = svg::read_svg(text, file.string(), {.strict = options.strict});
+    const svg::ReadOptions read{.strict = options.strict, .language = options.language};
+    const svg::Document doc = svg::read_svg(text, file.string(), read);
     if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
       throw InputError(file.string(), "",
                        "the artwork has no size: give its root a viewBox, or a width and height");
@@ -200,7 +204,7 @@ void add_imports(Project& project, const OpenOptions& options) {
     for (const std::string& w : doc.warnings) project.warnings.push_back(w);
     Artwork art;
     art.name = file.string();
-    art.svg = svg::normalized_svg(text, art.name);
+    art.svg = svg::normalized_svg(text, art.name, read);
     art.base_dir = file.parent_path();
     art.width = doc.width_px;
     art.height = doc.height_px;
@@ -218,7 +222,8 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   p.kind = InputKind::guide;
   p.name = path.string();
   p.dir = path.parent_path();
-  const svg::Guide guide = svg::load_guide(path, {.strict = options.strict});
+  const svg::Guide guide =
+      svg::load_guide(path, {.strict = options.strict, .language = options.language});
   const svg::Document& doc = guide.document;
   if (!(doc.width > 0.0 && doc.height > 0.0)) {
     throw InputError(p.name, "line 1",
@@ -302,7 +307,9 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
 
 }  // namespace
 
-Project open_input(const std::optional<fs::path>& input, const OpenOptions& options) {
+namespace {
+
+Project open_project(const std::optional<fs::path>& input, const OpenOptions& options) {
   if (!(options.artwork_cell > 0.0 && std::isfinite(options.artwork_cell))) {
     throw InputError("", "", "the artwork cell size must be above zero");
   }
@@ -323,6 +330,14 @@ Project open_input(const std::optional<fs::path>& input, const OpenOptions& opti
   }
   if (options.seed) p.scene.seed = *options.seed;
   add_imports(p, options);
+  return p;
+}
+
+}  // namespace
+
+Project open_input(const std::optional<fs::path>& input, const OpenOptions& options) {
+  Project p = open_project(input, options);
+  p.language = options.language;
   return p;
 }
 
@@ -362,10 +377,10 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
   scene_options.artwork = std::move(mask);
   if (options.style) scene_options.style = style_option(*options.style);
   const Drawing::Fit fit = drawing_fit(project.scene.fit);
-  scene_options.ink = [fit](const SceneLayout& r) {
+  scene_options.ink = [fit, &options](const SceneLayout& r) {
     std::vector<double> ink;
     for (std::size_t i = 0; i < r.motifs.size(); ++i) {
-      const std::optional<Motif> m = scene_motif(r, i);
+      const std::optional<Motif> m = scene_motif(r, i, options.language);
       ink.push_back(m ? element_ink(*m, fit) : 0.0);
     }
     return ink;
@@ -444,7 +459,9 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
     look.control_points = c.points;
     d.curves.push_back(std::move(look));
   }
-  for (std::size_t i = 0; i < result.motifs.size(); ++i) d.motifs.push_back(scene_motif(result, i));
+  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
+    d.motifs.push_back(scene_motif(result, i, project.language));
+  }
   return d;
 }
 

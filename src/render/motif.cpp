@@ -38,6 +38,7 @@ class MotifCache {
                               options.anchor.value_or(Vec2{}).y, options.up.x, options.up.y};
     k.append(reinterpret_cast<const char*>(numbers), sizeof numbers);
     k.append(dir).push_back('\0');
+    k.append(options.language).push_back('\0');
     k.append(text);
     return k;
   }
@@ -106,14 +107,15 @@ namespace {
 
 Motif measure_motif(std::string_view text, const std::string& name,
                     const std::filesystem::path& base_dir, const MotifOptions& options) {
-  const svg::Document doc = svg::read_svg(text, name);
+  const svg::ReadOptions read{.language = options.language};
+  const svg::Document doc = svg::read_svg(text, name, read);
   if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
     throw InputError(name, "",
                      "the motif has no size: give its root a viewBox, or a width and height");
   }
   Motif m;
   m.name = name;
-  m.svg = svg::normalized_svg(text, name);
+  m.svg = svg::normalized_svg(text, name, read);
   m.base_dir = base_dir;
   m.width = doc.width_px;
   m.height = doc.height_px;

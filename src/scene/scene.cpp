@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <glm/geometric.hpp>
+#include <mutex>
 #include <system_error>
 
 #include "flourish/error.hpp"
@@ -151,21 +152,35 @@ fs::path find_scene_file(const std::string& file, const fs::path& scene_dir,
   throw InputError(scene_name, where, what + " not found (looked for " + looked + ")");
 }
 
-fs::path motif_library_dir() {
-  if (const char* env = std::getenv("FLOURISH_MOTIFS"); env != nullptr && *env != '\0') {
-    return fs::path(env);
-  }
+namespace {
+
+std::mutex library_mutex;
+std::optional<fs::path> library_dir;  // set by the program; else the built-in default
+
+}  // namespace
+
+fs::path default_motif_library_dir() {
   std::error_code ec;
-  // An installed program finds the library installed beside it, wherever the prefix was
-  // moved; a program in the build tree finds the source tree's.
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = (exe.parent_path() / FLOURISH_MOTIFS_BESIDE_BINARY).lexically_normal();
-    if (fs::is_directory(beside, ec)) return beside;
-  }
   fs::path build = FLOURISH_MOTIFS_BUILD_DIR;
   if (fs::is_directory(build, ec)) return build;
   return fs::path(FLOURISH_MOTIFS_INSTALL_DIR);
+}
+
+fs::path motif_library_beside(const fs::path& program) {
+  return (program.parent_path() / FLOURISH_MOTIFS_BESIDE_BINARY).lexically_normal();
+}
+
+void set_motif_library_dir(const fs::path& dir) {
+  std::lock_guard lock(library_mutex);
+  library_dir = dir;
+}
+
+fs::path motif_library_dir() {
+  {
+    std::lock_guard lock(library_mutex);
+    if (library_dir) return *library_dir;
+  }
+  return default_motif_library_dir();
 }
 
 std::string detail::read_text_file(const fs::path& path, const std::string& name) {

@@ -172,6 +172,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     xml::Parsed parsed = xml::parse(text, name);
     pugi::xml_node root = parsed.doc.document_element();
     hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
+    xml::resolve_switches(root, xml::languages(options.language));
     g.artwork_svg = xml::serialize(parsed.doc);
   }
   return g;

@@ -154,7 +154,11 @@ void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
 class Reader {
  public:
   Reader(std::string_view text, const std::string& name, const ReadOptions& options)
-      : text_(text), name_(name), options_(options), lines_(text) {}
+      : text_(text),
+        name_(name),
+        options_(options),
+        languages_(xml::languages(options.language)),
+        lines_(text) {}
 
   Document read() {
     if (text_.size() > kMaxSvgBytes) {
@@ -481,53 +485,6 @@ class Reader {
     if (work_ > kMaxWork) fail(node, "the file takes too long to read (a <use> fan-out?)");
   }
 
-  // The user's languages as librsvg reads them from the locale (LANGUAGE, LC_ALL,
-  // LC_MESSAGES, LANG), lower case without region: "en" when none is set.
-  static const std::vector<std::string>& user_languages() {
-    static const std::vector<std::string> langs = [] {
-      std::vector<std::string> out;
-      auto add = [&](std::string l) {
-        l = lower(l.substr(0, l.find_first_of("_.@")));
-        if (!l.empty() && l != "c" && l != "posix") out.push_back(l);
-      };
-      if (const char* v = std::getenv("LANGUAGE"); v && *v) {
-        std::stringstream list(v);
-        for (std::string l; std::getline(list, l, ':');) add(l);
-      }
-      for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANG"}) {
-        if (const char* v = std::getenv(name); v && *v) {
-          add(v);
-          break;
-        }
-      }
-      if (out.empty()) out.push_back("en");
-      return out;
-    }();
-    return langs;
-  }
-
-  // The first child of a switch whose conditions hold, as librsvg chooses, or none.
-  static pugi::xml_node switch_choice(const pugi::xml_node& node) {
-    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
-      if (child.type() != pugi::node_element) continue;
-      if (!trim(child.attribute("requiredExtensions").value()).empty()) continue;
-      if (!trim(child.attribute("requiredFeatures").value()).empty()) continue;
-      if (const pugi::xml_attribute lang = child.attribute("systemLanguage")) {
-        bool ok = false;
-        std::stringstream langs(lang.value());
-        for (std::string l; std::getline(langs, l, ',');) {
-          l = lower(trim(l));
-          for (const std::string& user : user_languages()) {
-            ok = ok || l == user || l.rfind(user + "-", 0) == 0;
-          }
-        }
-        if (!ok) continue;
-      }
-      return child;
-    }
-    return {};
-  }
-
   void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
             std::size_t parent_group, int depth) {
     if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
@@ -592,7 +549,7 @@ class Reader {
       return;
     }
     if (tag == "switch") {
-      if (const pugi::xml_node choice = switch_choice(node))
+      if (const pugi::xml_node choice = xml::switch_choice(node, languages_))
         walk(choice, m, style, group, depth + 1);
       return;
     }
@@ -873,6 +830,7 @@ class Reader {
   std::string_view text_;
   std::string name_;
   ReadOptions options_;
+  std::vector<std::string> languages_;
   pugi::xml_document doc_;
   std::string inkscape_, xlink_;
   std::unordered_map<std::string, pugi::xml_node> ids_;

@@ -98,6 +98,93 @@ std::string prefix_for(const pugi::xml_node& root, const char* uri, const char* 
   return fallback;
 }
 
+namespace {
+
+std::string lower_trimmed(std::string_view s) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+std::vector<std::string> split(std::string_view list, char by) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t end = std::min(list.find(by, start), list.size());
+    out.push_back(lower_trimmed(list.substr(start, end - start)));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> languages(std::string_view list) {
+  std::vector<std::string> out;
+  for (std::string l : split(list, ',')) {
+    l = l.substr(0, l.find_first_of("_.@"));
+    if (!l.empty() && std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+  }
+  if (out.empty()) out.push_back("en");
+  return out;
+}
+
+pugi::xml_node switch_choice(const pugi::xml_node& node, const std::vector<std::string>& langs) {
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    if (!lower_trimmed(child.attribute("requiredExtensions").value()).empty()) continue;
+    if (!lower_trimmed(child.attribute("requiredFeatures").value()).empty()) continue;
+    if (const pugi::xml_attribute lang = child.attribute("systemLanguage")) {
+      bool ok = false;
+      for (const std::string& l : split(lang.value(), ',')) {
+        for (const std::string& user : langs) {
+          ok = ok || l == user || l.rfind(user + "-", 0) == 0;
+        }
+      }
+      if (!ok) continue;
+    }
+    return child;
+  }
+  return {};
+}
+
+void resolve_switches(pugi::xml_node root, const std::vector<std::string>& langs) {
+  std::vector<pugi::xml_node> switches;
+  for (pugi::xml_node n = root; n;) {
+    if (n.type() == pugi::node_element && local_name(n) == "switch" && in_svg_namespace(n)) {
+      switches.push_back(n);
+    }
+    // Depth first, in document order, without recursion (nesting is bounded by the reader,
+    // not here).
+    if (pugi::xml_node c = n.first_child()) {
+      n = c;
+      continue;
+    }
+    while (n && n != root && !n.next_sibling()) n = n.parent();
+    if (!n || n == root) break;
+    n = n.next_sibling();
+  }
+  // Outer switches first: a child removed takes its own switches with it, which are then
+  // resolved in a node no longer in the document (harmless).
+  for (pugi::xml_node sw : switches) {
+    pugi::xml_node choice = switch_choice(sw, langs);
+    for (pugi::xml_node c = sw.first_child(); c;) {
+      const pugi::xml_node next = c.next_sibling();
+      if (c.type() == pugi::node_element && c != choice) sw.remove_child(c);
+      c = next;
+    }
+    if (choice) {
+      for (const char* a : {"systemLanguage", "requiredExtensions", "requiredFeatures"}) {
+        choice.remove_attribute(a);
+      }
+    }
+  }
+}
+
 std::string serialize(const pugi::xml_document& doc) {
   std::ostringstream out;
   doc.save(out, "", pugi::format_raw | pugi::format_no_declaration);
@@ -177,9 +264,12 @@ namespace flourish::svg::xml {}  // namespace flourish::svg::xml
 
 namespace flourish::svg {
 
-std::string normalized_svg(std::string_view text, const std::string& name) {
-  if (is_gzip(text)) return normalized_svg(svg_text(std::string(text), name), name);
-  return xml::serialize(xml::parse(text, name).doc);
+std::string normalized_svg(std::string_view text, const std::string& name,
+                           const ReadOptions& options) {
+  if (is_gzip(text)) return normalized_svg(svg_text(std::string(text), name), name, options);
+  xml::Parsed parsed = xml::parse(text, name);
+  xml::resolve_switches(parsed.doc.document_element(), xml::languages(options.language));
+  return xml::serialize(parsed.doc);
 }
 
 }  // namespace flourish::svg

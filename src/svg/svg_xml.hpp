@@ -45,6 +45,17 @@ bool in_svg_namespace(const pugi::xml_node& node);
 // The prefix the root binds to namespace `uri`, or `fallback` when it binds none.
 std::string prefix_for(const pugi::xml_node& root, const char* uri, const char* fallback);
 
+// The user's languages from a ReadOptions::language list ("fr-CA, en"): lower case, without
+// region ("fr", "en"); "en" when the list names none.
+std::vector<std::string> languages(std::string_view list);
+// The first element child of a switch whose conditions hold for `languages`, as librsvg
+// chooses (requiredExtensions and requiredFeatures never hold; systemLanguage holds when one
+// of its tags is a user language or starts with one and '-'), or none.
+pugi::xml_node switch_choice(const pugi::xml_node& node, const std::vector<std::string>& languages);
+// Every switch under `root` reduced to its choice, whose conditions are dropped, so that
+// librsvg draws what the reader chose whatever the process's locale.
+void resolve_switches(pugi::xml_node root, const std::vector<std::string>& languages);
+
 // The document as text: no XML declaration, no DOCTYPE, no indentation added.
 std::string serialize(const pugi::xml_document& doc);
 

@@ -490,3 +490,50 @@ TEST_F(Cli, RenderWritesEachOutputOrNone) {
 }
 
 }  // namespace
+
+namespace {
+
+// A guide whose curve and artwork each hold a <switch> with a French and a default child.
+const char* kSwitchGuide = R"(<svg xmlns="http://www.w3.org/2000/svg"
+     xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="400" height="400">
+  <g inkscape:groupmode="layer" inkscape:label="curves">
+    <switch>
+      <path systemLanguage="fr" d="M 20 20 C 150 60 250 340 380 380" stroke="#000" fill="none"/>
+      <path d="M 20 380 C 150 340 250 60 380 20" stroke="#000" fill="none"/>
+    </switch>
+  </g>
+  <switch>
+    <rect systemLanguage="fr" x="40" y="160" width="60" height="80"/>
+    <circle cx="300" cy="200" r="40"/>
+  </switch>
+</svg>)";
+
+// The same guide under two locales gives the same bytes: the library never reads the
+// process's locale; --language chooses the switch's child.
+TEST_F(Cli, TheLocaleChangesNothingAndLanguageChoosesTheSwitch) {
+  const fs::path guide = write("switch.svg", kSwitchGuide);
+  const std::string args = "layout " + quote(guide.string()) + " --json";
+  auto run_under = [&](const std::string& env, const std::string& extra) {
+    fs::path out = dir_ / "out.txt";
+    const fs::path svg = dir_ / "out.svg";
+    std::string command = env + " FLOURISH_MOTIFS=" + quote((dir_ / "no-motifs").string()) + " " +
+                          quote(FLOURISH_BINARY) + " " + args + extra + " >" + quote(out.string()) +
+                          " 2>/dev/null && " + env + " " + quote(FLOURISH_BINARY) + " render " +
+                          quote(guide.string()) + extra + " -o " + quote(svg.string());
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    return read(out) + "\n---\n" + read(svg);
+  };
+  const std::string c = run_under("LANG=C LC_ALL=C LANGUAGE=", "");
+  const std::string fr = run_under("LANG=fr_FR.UTF-8 LC_ALL=fr_FR.UTF-8 LANGUAGE=fr", "");
+  EXPECT_GT(c.size(), 1000u);
+  EXPECT_EQ(c, fr);
+  // The default curve rises to the right: its first polyline point is bottom left.
+  EXPECT_NE(c.find("\"polyline\":[[20.0,380.0]"), std::string::npos) << c.substr(0, 400);
+  const std::string french = run_under("LANG=C", " --language fr");
+  EXPECT_NE(french.find("\"polyline\":[[20.0,20.0]"), std::string::npos) << french.substr(0, 400);
+  EXPECT_NE(french, c);
+  // The artwork drawn is the chosen child too: librsvg is told, not left to the locale.
+  EXPECT_EQ(run_under("LANG=C LANGUAGE=fr", " --language fr"), french);
+}
+
+}  // namespace

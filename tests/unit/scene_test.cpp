@@ -27,8 +27,8 @@ using testing::TempDir;
 // Points the motif library at `dir` for the lifetime of the object.
 class MotifLibrary {
  public:
-  explicit MotifLibrary(const fs::path& dir) { ::setenv("FLOURISH_MOTIFS", dir.c_str(), 1); }
-  ~MotifLibrary() { ::unsetenv("FLOURISH_MOTIFS"); }
+  explicit MotifLibrary(const fs::path& dir) { set_motif_library_dir(dir); }
+  ~MotifLibrary() { set_motif_library_dir(default_motif_library_dir()); }
 };
 
 // A valid scene body with one curve; `extra` is spliced in as further top-level keys.
