@@ -2,7 +2,11 @@
 // lay out, and keep its promise.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "flourish/project.hpp"
 
@@ -75,12 +79,47 @@ TEST(Examples, PamFollowsAHiddenCurveOnOneSide) {
   const SceneLayout r = guide("pam");
   ASSERT_EQ(r.input.curves.size(), 1u);
   EXPECT_FALSE(r.input.curves[0].obstacle);
+  ASSERT_GT(r.layout.proxies.size(), 40u);  // a flurry, not an empty page
   for (const Proxy& p : r.layout.proxies) EXPECT_EQ(p.side, Side::right);
 }
 
 TEST(Examples, SpiralIsLeftOnly) {
   const SceneLayout r = example("spiral-left.json");
+  ASSERT_GT(r.layout.proxies.size(), 50u);
   for (const Proxy& p : r.layout.proxies) EXPECT_EQ(p.side, Side::left);
+}
+
+// The layout JSON of every example, committed in tests/golden/layouts/, is what this process
+// computes, byte for byte: a drift of platform, compiler flags or locale fails here.
+// FLOURISH_UPDATE_GOLDENS=1 writes them anew, for review in git diff.
+TEST(Examples, LayoutJsonOfEveryExampleIsTheCommittedOne) {
+  const std::filesystem::path stored = std::filesystem::path(FLOURISH_GOLDEN_DIR) / "layouts";
+  const char* update = std::getenv("FLOURISH_UPDATE_GOLDENS");
+  const bool rewrite = update != nullptr && std::string(update) == "1";
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
+    const std::filesystem::path& p = entry.path();
+    std::optional<SceneLayout> r;
+    if (p.extension() == ".json" && !is_settings(p)) r = lay_out_scene_file(p);
+    if (p.extension() == ".svg") r = guide(p.stem().string());
+    if (!r) continue;
+    SCOPED_TRACE(p.filename().string());
+    const std::string json = layout_to_json(r->layout, r->input);
+    const std::filesystem::path file = stored / (p.stem().string() + ".json");
+    if (rewrite) {
+      std::filesystem::create_directories(stored);
+      std::ofstream(file, std::ios::binary) << json;
+    }
+    std::ifstream in(file, std::ios::binary);
+    ASSERT_TRUE(in) << "no stored layout " << file << " (FLOURISH_UPDATE_GOLDENS=1 writes it)";
+    std::stringstream committed;
+    committed << in.rdbuf();
+    EXPECT_TRUE(committed.str() == json)
+        << file << " differs from this layout (" << committed.str().size() << " against "
+        << json.size() << " bytes); FLOURISH_UPDATE_GOLDENS=1 rewrites it if the change is meant";
+    ++compared;
+  }
+  EXPECT_GE(compared, 14);
 }
 
 TEST(Examples, BorderIsBalancedByArea) {
