@@ -32,6 +32,6 @@ inline constexpr double kMaxArtworkCells = 4.0 * 1024 * 1024;
 // cell (made coarser, with a warning, to stay within kMaxArtworkCells). Throws InputError
 // when librsvg cannot read a document.
 CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double width, double height,
-                               double cell, std::vector<std::string>& warnings);
+                               double cell, Warnings& warnings);
 
 }  // namespace flourish

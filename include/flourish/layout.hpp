@@ -16,6 +16,7 @@
 #include "flourish/geometry.hpp"
 #include "flourish/limits.hpp"
 #include "flourish/occupancy.hpp"
+#include "flourish/warning.hpp"
 
 namespace flourish {
 
@@ -95,7 +96,7 @@ struct Layout {
   std::vector<Proxy> proxies;
   std::vector<SampledCurve> sampled;  // per curve: samples (with sides), obstacle polyline
   Totals totals;
-  std::vector<std::string> warnings;
+  Warnings warnings;
 };
 
 // A value of a LayoutInput outside its range: the JSON pointer of the scene key it comes from
@@ -157,7 +158,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
                        OccupancyGrid& grid, std::vector<Proxy>& out);
 // Seeds without the curve (scatter, blue_noise or fill), sharing `grid` as above.
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
-                           OccupancyGrid& grid, std::vector<std::string>& warnings);
+                           OccupancyGrid& grid, Warnings& warnings);
 
 // Balances left against right in place (thesis 5.2.5). Returns the totals. For ink, `ranges`
 // are the effective motif ranges (effective_ranges) with their ink: a proxy weighs what the
@@ -165,7 +166,7 @@ std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCu
 // heavier side shrinks in turn as for area, and the last proxy takes a radius that makes the
 // totals equal where one exists.
 Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
-                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings,
+                       const std::vector<LayoutCurve>& curves, Warnings& warnings,
                        const std::vector<MotifRange>& ranges = {});
 
 // The effective ranges after smart ranges (thesis 6.2), one per motif, in list order.
@@ -173,7 +174,6 @@ std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, 
                                          double min_radius, double max_radius);
 // Sets Proxy::motif for every proxy; counts the unmapped in a warning.
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
-                bool smart_ranges, double min_radius, double max_radius,
-                std::vector<std::string>& warnings);
+                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings);
 
 }  // namespace flourish

@@ -47,7 +47,7 @@ struct Project {
   std::size_t elements = 0;       // an SVG's visible elements, all told
   double width_px = 0.0;          // an SVG's physical size in CSS px
   double height_px = 0.0;
-  std::vector<std::string> warnings;
+  Warnings warnings;
   std::string language = "en";  // OpenOptions::language, for the motifs it draws
 };
 

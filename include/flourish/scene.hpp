@@ -215,7 +215,7 @@ std::optional<Style> scene_style(const Scene& scene, const std::string& scene_na
 // else (no style file) one motif with no file covering [radius.min, radius.max], with a
 // warning.
 std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,
-                                         std::vector<std::string>& warnings);
+                                         Warnings& warnings);
 
 // What a layout needs from a scene, its motif ranges from effective_motifs() (so that a
 // proxy's motif indexes that list). `scene_dir` is where relative paths resolve.
@@ -223,8 +223,7 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional
 // need their files drawn: lay_out_input in project.hpp does). Warnings (for example, no
 // style file found) are appended to `warnings`.
 LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
-                            const std::filesystem::path& scene_dir,
-                            std::vector<std::string>& warnings);
+                            const std::filesystem::path& scene_dir, Warnings& warnings);
 
 // The layout output of SCENE.md as JSON text: one key per line at the top level, one array
 // element (curve, polygon, proxy, warning) per line, numbers as they round-trip. Uses

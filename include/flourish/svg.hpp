@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "flourish/geometry.hpp"
+#include "flourish/warning.hpp"
 
 namespace flourish::svg {
 
@@ -117,9 +118,9 @@ struct Document {
   double height = 0;
   double width_px = 0;  // the physical size in CSS px (96 per inch)
   double height_px = 0;
-  std::vector<Item> items;            // visible elements in document order
-  std::vector<Group> groups;          // the named groups holding them
-  std::vector<std::string> warnings;  // e.g. unsupported elements skipped
+  std::vector<Item> items;    // visible elements in document order
+  std::vector<Group> groups;  // the named groups holding them
+  Warnings warnings;          // e.g. unsupported elements skipped (codes svg-*, guide-*)
 
   // The label of the innermost layer holding `item`, or empty.
   std::string layer_of(const Item& item) const;

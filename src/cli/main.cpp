@@ -287,7 +287,9 @@ int run_layout(const LayoutOptions& o) {
   const flourish::Project project = flourish::open_input(input, open);
   flourish::SceneLayout result = flourish::lay_out_project(project, open);
   if (!o.output.empty()) refuse_read_files(flourish::files_read(project, result), o.output);
-  for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
+  for (const flourish::Warning& w : result.layout.warnings) {
+    std::cerr << "warning: " << w.message << '\n';
+  }
   std::string json;
   if (o.json || !o.output.empty()) json = flourish::layout_to_json(result.layout, result.input);
   if (!o.output.empty()) write_file_atomically(o.output, json);
@@ -405,7 +407,9 @@ int run_render(const RenderCommandOptions& o) {
   const flourish::SceneLayout result = flourish::lay_out_project(project, open);
   const std::vector<fs::path> read = flourish::files_read(project, result);
   for (const std::string& out : o.outputs) refuse_read_files(read, out);
-  for (const std::string& w : result.layout.warnings) std::cerr << "warning: " << w << '\n';
+  for (const flourish::Warning& w : result.layout.warnings) {
+    std::cerr << "warning: " << w.message << '\n';
+  }
   flourish::Drawing drawing = flourish::drawing_for(project, result);
   apply_show(o.show, drawing.show);
   // Everything is drawn before anything is written.

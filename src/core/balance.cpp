@@ -134,7 +134,7 @@ const char* balance_name(Balance by) {
 }
 
 Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
-                       const std::vector<LayoutCurve>& curves, std::vector<std::string>& warnings,
+                       const std::vector<LayoutCurve>& curves, Warnings& warnings,
                        const std::vector<MotifRange>& ranges) {
   const Weigher weight(by, ranges);
   Totals totals{.by = by};
@@ -151,7 +151,8 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
     return totals;
   }
   if (any_scattered) {
-    warnings.push_back("scattered proxies have no side of the curve and are not balanced");
+    warnings.push_back(
+        {"balance-scattered", "scattered proxies have no side of the curve and are not balanced"});
     totals.balanced = false;
     return totals;
   }
@@ -195,8 +196,9 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
       if (p.radius > min_radius) resize(p, weight.lightest(min_radius, p.radius));
     }
     heavy = total();
-    warnings.push_back("cannot be fully balanced (balanced as much as possible): " +
-                       totals_text(heavy));
+    warnings.push_back(
+        Warning{"balance-partial",
+                "cannot be fully balanced (balanced as much as possible): " + totals_text(heavy)});
     warned = true;
   } else if (heavy > light) {
     bool done = false;
@@ -243,8 +245,9 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   totals.balanced = std::abs(totals.left - totals.right) <=
                     1e-9 * std::max({1.0, std::abs(totals.left), std::abs(totals.right)});
   if (!totals.balanced && !warned) {
-    warnings.push_back("cannot be fully balanced (balanced as much as possible): " +
-                       totals_text(heavy));
+    warnings.push_back(
+        Warning{"balance-partial",
+                "cannot be fully balanced (balanced as much as possible): " + totals_text(heavy)});
   }
   return totals;
 }

@@ -27,8 +27,7 @@ std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, 
 }
 
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
-                bool smart_ranges, double min_radius, double max_radius,
-                std::vector<std::string>& warnings) {
+                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings) {
   const std::vector<MotifRange> ranges =
       effective_ranges(motifs, smart_ranges, min_radius, max_radius);
   std::size_t unmapped = 0;
@@ -43,9 +42,11 @@ void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& moti
     if (!p.motif) ++unmapped;
   }
   if (unmapped > 0) {
-    warnings.push_back(std::to_string(unmapped) + (unmapped == 1 ? " proxy has" : " proxies have") +
-                       " no motif: no enabled motif's range holds " +
-                       (unmapped == 1 ? "its radius" : "their radii"));
+    warnings.push_back(
+        Warning{"motif-unmapped", std::to_string(unmapped) +
+                                      (unmapped == 1 ? " proxy has" : " proxies have") +
+                                      " no motif: no enabled motif's range holds " +
+                                      (unmapped == 1 ? "its radius" : "their radii")});
   }
 }
 

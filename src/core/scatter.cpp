@@ -163,7 +163,7 @@ class MaxPyramid {
 // placed circle lowers the values around it directly, so a query is needed only when a
 // candidate reaches the top for the first time.
 std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& sampled,
-                        OccupancyGrid& grid, std::vector<std::string>& warnings) {
+                        OccupancyGrid& grid, Warnings& warnings) {
   const double gap = in.seeding.gap;
   const double cap = in.max_radius + gap;
   const double need = in.min_radius + gap;
@@ -176,9 +176,11 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   };
   if (lattice(h) > static_cast<double>(kMaxLattice)) {
     while (lattice(h) > static_cast<double>(kMaxLattice)) h *= 1.25;
-    warnings.push_back("fill: the canvas is large for radius " + std::to_string(in.min_radius) +
-                       ": candidates are " + std::to_string(h) + " apart instead of " +
-                       std::to_string(in.min_radius / 2.0));
+    warnings.push_back(Warning{"fill-lattice-coarse", "fill: the canvas is large for radius " +
+                                                          std::to_string(in.min_radius) +
+                                                          ": candidates are " + std::to_string(h) +
+                                                          " apart instead of " +
+                                                          std::to_string(in.min_radius / 2.0)});
   }
   const auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(in.width / h)));
   const auto ny = static_cast<std::size_t>(std::max(1.0, std::floor(in.height / h)));
@@ -426,7 +428,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
 }  // namespace
 
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
-                           OccupancyGrid& grid, std::vector<std::string>& warnings) {
+                           OccupancyGrid& grid, Warnings& warnings) {
   detail::Random rng(input.seed ^ detail::kScatterStream);
   switch (input.seeding.mode) {
     case SeedingMode::scatter:

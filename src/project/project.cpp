@@ -201,7 +201,7 @@ void add_imports(Project& project, const OpenOptions& options) {
       throw InputError(file.string(), "",
                        "the artwork has no size: give its root a viewBox, or a width and height");
     }
-    for (const std::string& w : doc.warnings) project.warnings.push_back(w);
+    for (const Warning& w : doc.warnings) project.warnings.push_back(w);
     Artwork art;
     art.name = file.string();
     art.svg = svg::normalized_svg(text, art.name, read);
@@ -236,8 +236,9 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
     p.settings_dir = options.settings->parent_path();
     p.scene = load_scene(*options.settings, {.settings_only = true});
     if (!p.scene.curves.empty() || !p.scene.no_draw.empty()) {
-      p.warnings.push_back(options.settings->string() +
-                           ": its curves and no_draw polygons are replaced by the guide's");
+      p.warnings.push_back({"settings-geometry-replaced",
+                            options.settings->string() +
+                                ": its curves and no_draw polygons are replaced by the guide's"});
     }
     add_imports(p, options);  // against the settings file's folder
   }
@@ -366,7 +367,7 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
       throw;
     }
   }
-  std::vector<std::string> warnings = project.warnings;
+  Warnings warnings = project.warnings;
   std::optional<CoverageMask> mask;
   if (!project.artworks.empty()) {
     mask = rasterize_artwork(project.artworks, project.scene.canvas.width,
@@ -584,7 +585,7 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
     line("  seeding " + std::string(kModes[static_cast<int>(s.seeding.mode)]) + ", radius " +
          number(s.min_radius) + " to " + number(s.max_radius) + ", style " + s.style);
   }
-  for (const std::string& w : p.warnings) line("  warning: " + w);
+  for (const Warning& w : p.warnings) line("  warning: " + w.message);
   return out;
 }
 

@@ -67,7 +67,7 @@ void detail::draw_svg(const Artwork& art, cairo_t* cr) {
 }
 
 CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double width, double height,
-                               double cell, std::vector<std::string>& warnings) {
+                               double cell, Warnings& warnings) {
   CoverageMask mask;
   if (artworks.empty()) return mask;
   // Cairo's image surfaces are at most 32767 pixels a side.
@@ -82,9 +82,10 @@ CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double widt
     cell *= 1.001;
   }
   if (cell != asked) {
-    warnings.push_back("artwork mask coarsened from " + format_cell(asked) + " to " +
-                       format_cell(cell) + " canvas units a cell (at most " +
-                       format_cell(kMaxArtworkCells) + " cells, 32767 a side)");
+    warnings.push_back(
+        {"artwork-mask-coarse", "artwork mask coarsened from " + format_cell(asked) + " to " +
+                                    format_cell(cell) + " canvas units a cell (at most " +
+                                    format_cell(kMaxArtworkCells) + " cells, 32767 a side)"});
   }
   mask.cell = cell;
   mask.width = static_cast<int>(std::ceil(width / cell));

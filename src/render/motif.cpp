@@ -133,7 +133,7 @@ Motif measure_motif(std::string_view text, const std::string& name,
   art.base_dir = base_dir;
   art.width = m.width;
   art.height = m.height;
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const CoverageMask mask = rasterize_artwork({art}, m.width, m.height, cell, warnings);
   double ink = 0.0, far2 = 0.0, centre2 = 0.0;
   bool any = false;

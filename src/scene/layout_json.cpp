@@ -114,7 +114,11 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
   totals["before"] = {{"left", t.before_left}, {"right", t.before_right}};
   totals["balanced"] = t.balanced;
 
-  std::vector<Json> warnings(layout.warnings.begin(), layout.warnings.end());
+  std::vector<Json> warnings, codes;
+  for (const Warning& w : layout.warnings) {
+    warnings.emplace_back(w.message);
+    codes.emplace_back(w.code);
+  }
 
   Json canvas;
   canvas["width"] = input.width;
@@ -127,7 +131,8 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
   s += "  \"no_draw\": " + lines(no_draw) + ",\n";
   s += "  \"proxies\": " + proxies + ",\n";
   s += "  \"totals\": " + dump(totals) + ",\n";
-  s += "  \"warnings\": " + lines(warnings) + "\n";
+  s += "  \"warnings\": " + lines(warnings) + ",\n";
+  s += "  \"warning_codes\": " + lines(codes) + "\n";
   s += "}\n";
   return s;
 }

@@ -246,16 +246,17 @@ std::optional<Style> scene_style(const Scene& scene, const std::string& scene_na
 }
 
 std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,
-                                         std::vector<std::string>& warnings) {
+                                         Warnings& warnings) {
   if (scene.motifs) return *scene.motifs;
   if (style) return style->motifs;
   std::string known;
   for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
-  warnings.push_back("style \"" + scene.style + "\" not found (no " +
-                     builtin_style_file(scene.style).string() +
-                     "): laying out with one motif covering radius " +
-                     format_number(scene.min_radius) + "\u2013" + format_number(scene.max_radius) +
-                     (known.empty() ? "" : " (the built-in styles are " + known + ")"));
+  warnings.push_back(Warning{
+      "style-not-found",
+      "style \"" + scene.style + "\" not found (no " + builtin_style_file(scene.style).string() +
+          "): laying out with one motif covering radius " + format_number(scene.min_radius) +
+          "\u2013" + format_number(scene.max_radius) +
+          (known.empty() ? "" : " (the built-in styles are " + known + ")")});
   return {{.file = "", .min = scene.min_radius, .max = scene.max_radius, .enabled = true}};
 }
 
@@ -263,8 +264,7 @@ namespace {
 
 // The motif list of `scene` and where its files are, into `result`.
 void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
-                    std::optional<Style> override_style, SceneLayout& result,
-                    std::vector<std::string>& warnings) {
+                    std::optional<Style> override_style, SceneLayout& result, Warnings& warnings) {
   // An override style replaces the scene's own list too.
   const bool override = override_style.has_value();
   result.style = override ? std::move(override_style) : scene_style(scene, scene_name, scene_dir);
@@ -292,7 +292,7 @@ void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs:
 }  // namespace
 
 LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
-                            const fs::path& scene_dir, std::vector<std::string>& warnings) {
+                            const fs::path& scene_dir, Warnings& warnings) {
   if (scene.balance == SceneBalance::ink) {
     throw InputError(scene_name, "/balance",
                      "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
@@ -309,7 +309,7 @@ SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& 
                           SceneLayoutOptions options) {
   SceneLayout result;
   result.name = name;
-  std::vector<std::string> warnings;
+  Warnings warnings;
   check_scene(scene, name, kAddACurve);
   check_imports_drawn(scene, name, options.artwork);
   if (scene.balance == SceneBalance::ink && !options.ink) {

@@ -86,7 +86,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
       throw InputError(name, "line " + std::to_string(item.line),
                        msg + " (--strict makes this an error)");
     }
-    g.document.warnings.push_back(name + ": " + msg);
+    g.document.warnings.push_back({"guide-element-skipped", name + ": " + msg});
   };
   // What each group marks, itself or through the groups holding it (a group comes after
   // the group holding it).

@@ -250,14 +250,14 @@ class Reader {
     return s + ">";
   }
 
-  void warn(const pugi::xml_node& node, const std::string& message) {
+  void warn(const pugi::xml_node& node, const char* code, const std::string& message) {
     const std::string text =
         name_ + ": " + lines_.where(node) + element_label(node) + ": " + message;
     if (options_.strict) {
       throw InputError(name_, lines_.where(node) + element_label(node),
                        message + " (--strict makes this an error)");
     }
-    doc_out_->warnings.push_back(text);
+    doc_out_->warnings.push_back({code, text});
   }
 
   // A length in user units: a number and an optional unit.
@@ -587,7 +587,7 @@ class Reader {
     }
     const Path* shape = geometry(node, tag);
     if (!shape) {
-      warn(node, "<" + tag + "> is not supported here and is skipped");
+      warn(node, "svg-unsupported-element", "<" + tag + "> is not supported here and is skipped");
       return;
     }
     if (shape->empty() || !style.visible) return;  // a shape of zero size draws nothing
@@ -624,13 +624,15 @@ class Reader {
     const std::string ref = trim(href.value());
     if (ref.empty()) return;
     if (ref[0] != '#') {
-      warn(node, "refers to another file (\"" + ref +
-                     "\"): not read as geometry (librsvg draws it with the artwork)");
+      warn(node, "svg-external-reference",
+           "refers to another file (\"" + ref +
+               "\"): not read as geometry (librsvg draws it with the artwork)");
       return;
     }
     const auto it = ids_.find(ref.substr(1));
     if (it == ids_.end()) {
-      warn(node, "refers to \"" + ref + "\", which is not in this file; skipped");
+      warn(node, "svg-missing-reference",
+           "refers to \"" + ref + "\", which is not in this file; skipped");
       return;
     }
     const pugi::xml_node target = it->second;

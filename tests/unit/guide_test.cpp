@@ -80,7 +80,7 @@ TEST(Guide, InkscapeDrawingWithANameLaysOutAroundTheText) {
   ASSERT_TRUE(result.input.raster.has_value());
 
   // The text alone, drawn afresh: only the artwork layer is in the project's artwork.
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const CoverageMask ink = rasterize_artwork(project.artworks, 200, 120, 1.0, warnings);
   expect_clear_of_ink(result, ink);
   // The ink is where the text is (x from 76, baseline 106, 22 units tall), and nowhere else.
@@ -199,7 +199,8 @@ TEST(Guide, HiddenElementsAndStyleSheets) {
   ASSERT_EQ(p.scene.no_draw.size(), 1u);  // the layer label's case does not matter
   EXPECT_EQ(p.scene.no_draw[0].size(), 4u);
   ASSERT_EQ(p.warnings.size(), 1u);  // the unfilled rect
-  EXPECT_NE(p.warnings[0].find("has no fill"), std::string::npos);
+  EXPECT_EQ(p.warnings[0].code, "guide-element-skipped");
+  EXPECT_NE(p.warnings[0].message.find("has no fill"), std::string::npos);
   EXPECT_THROW(open_input(kGuides / "hidden-and-styles.svg", {.strict = true}), InputError);
 }
 
@@ -230,7 +231,7 @@ TEST(Guide, CurvesAndNoDrawAreNeverArtworkAndArtworkIsAlwaysDrawn) {
   EXPECT_EQ(p.scene.curves.size(), 2u);  // any case, a group's id or a layer's label
   EXPECT_EQ(p.artwork_items, 1u);        // the circle: its layer is named by its label, "Art"
   ASSERT_EQ(p.artworks.size(), 1u);
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const CoverageMask m = rasterize_artwork(p.artworks, 400, 300, 1.0, warnings);
   EXPECT_GT(m.coverage[60 * 400 + 60], 0);    // the circle is drawn
   EXPECT_EQ(m.coverage[150 * 400 + 20], 0);   // the 30-wide curve stroke is not
@@ -253,7 +254,7 @@ TEST(Guide, ClonesOfGeometryAreClassifiedAndDrawnAlike) {
   const Project p = open_input(file, {});
   EXPECT_EQ(p.scene.curves.size(), 3u);  // p, curve-b and its clone
   EXPECT_EQ(p.artwork_items, 1u);        // the clone of p, below the layer
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const CoverageMask m = rasterize_artwork(p.artworks, 400, 300, 1.0, warnings);
   EXPECT_GT(m.coverage[250 * 400 + 200], 0);  // the clone of p, at y 250
   EXPECT_EQ(m.coverage[150 * 400 + 200], 0);  // p itself
@@ -274,8 +275,7 @@ TEST(Guide, AWideDrawingsArtworkIsCoarsenedToFitCairo) {
   ASSERT_TRUE(r.input.raster.has_value());
   EXPECT_LE(r.input.raster->width, 32767);
   bool said = false;
-  for (const std::string& w : r.layout.warnings)
-    said = said || w.find("coarsened") != std::string::npos;
+  for (const Warning& w : r.layout.warnings) said = said || w.code == "artwork-mask-coarse";
   EXPECT_TRUE(said);
 }
 
@@ -342,8 +342,8 @@ TEST(Guide, SettingsGiveTheRestAndTheSeedOverrides) {
   EXPECT_EQ(a.scene.seed, 5u);
   EXPECT_EQ(a.scene.curves.size(), 2u);  // the guide's, not the settings'
   bool replaced = false;
-  for (const std::string& w : a.layout.warnings)
-    replaced = replaced || w.find("replaced") != std::string::npos;
+  for (const Warning& w : a.layout.warnings)
+    replaced = replaced || w.code == "settings-geometry-replaced";
   EXPECT_TRUE(replaced);
   for (const Proxy& p : a.layout.proxies) {
     EXPECT_EQ(p.side, Side::left);

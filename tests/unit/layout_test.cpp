@@ -197,7 +197,7 @@ TEST(Balance, ThesisImpossibilityExampleWarnsAndBalancesAsFarAsPossible) {
   // 5.2.5: max 55, min 5, 1 left against 12 right.
   std::vector<Proxy> ps{sided(Side::left, 55)};
   for (int i = 0; i < 12; ++i) ps.push_back(sided(Side::right, 30));
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::radius, 5, 0, {}, warnings);
   EXPECT_FALSE(t.balanced);
   EXPECT_DOUBLE_EQ(t.before_left, 55.0);
@@ -205,16 +205,17 @@ TEST(Balance, ThesisImpossibilityExampleWarnsAndBalancesAsFarAsPossible) {
   EXPECT_DOUBLE_EQ(t.left, 55.0);
   EXPECT_DOUBLE_EQ(t.right, 60.0);  // every right proxy at the minimum
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("cannot be fully balanced (balanced as much as possible)"),
+  EXPECT_EQ(warnings[0].code, "balance-partial");
+  EXPECT_NE(warnings[0].message.find("cannot be fully balanced (balanced as much as possible)"),
             std::string::npos);
-  EXPECT_NE(warnings[0].find("left 55"), std::string::npos);
-  EXPECT_NE(warnings[0].find("right 60"), std::string::npos);
+  EXPECT_NE(warnings[0].message.find("left 55"), std::string::npos);
+  EXPECT_NE(warnings[0].message.find("right 60"), std::string::npos);
 }
 
 TEST(Balance, ByRadiusShrinksTheHeavierSideInTurnAndFinishesExactly) {
   std::vector<Proxy> ps{sided(Side::left, 10), sided(Side::left, 10), sided(Side::right, 16),
                         sided(Side::right, 12)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::radius, 5, 0, {}, warnings);
   EXPECT_TRUE(warnings.empty());
   EXPECT_TRUE(t.balanced);
@@ -234,9 +235,9 @@ TEST(Balance, ByInkWeighsTheMotifEachRadiusMapsTo) {
   // Left is heavier: 20 -> 19 (180.5) -> 18 (162) -> 17 (144.5) -> 16 would be 128 < 144, so
   // it takes sqrt(144 / 0.5) = 16.97, within motif 1's range.
   std::vector<Proxy> ps{sided(Side::left, 20), sided(Side::right, 12), sided(Side::right, 12)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::ink, 2, 0, {}, warnings, ranges);
-  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  EXPECT_TRUE(warnings.empty()) << warnings[0].message;
   EXPECT_TRUE(t.balanced);
   EXPECT_DOUBLE_EQ(t.before_left, 200.0);
   EXPECT_DOUBLE_EQ(t.before_right, 144.0);
@@ -254,7 +255,7 @@ TEST(Balance, ByInkCrossesIntoADenserMotifAndStillFinishesExactly) {
   const std::vector<MotifRange> ranges{{.min = 2, .max = 10, .enabled = true, .ink = 2.0},
                                        {.min = 10, .max = 40, .enabled = true, .ink = 0.5}};
   std::vector<Proxy> ps{sided(Side::left, 11), sided(Side::right, 11), sided(Side::right, 3)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::ink, 2, 0, {}, warnings, ranges);
   EXPECT_TRUE(warnings.empty());
   EXPECT_TRUE(t.balanced);
@@ -273,9 +274,9 @@ TEST(Balance, ByInkFindsTheSparserMotifPastABoundary) {
   const std::vector<MotifRange> ranges{{.min = 5, .max = 10, .enabled = true, .ink = 1.0},
                                        {.min = 10, .max = 40, .enabled = true, .ink = 0.1}};
   std::vector<Proxy> ps{sided(Side::left, 40), sided(Side::right, std::sqrt(120.0))};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::ink, 5, 0, {}, warnings, ranges);
-  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  EXPECT_TRUE(warnings.empty()) << warnings[0].message;
   EXPECT_TRUE(t.balanced);
   EXPECT_NEAR(ps[0].radius, std::sqrt(120.0), 1e-9);
   EXPECT_NEAR(t.left, 12.0, 1e-9);
@@ -299,14 +300,15 @@ TEST(Balance, ByInkImpossibleWarnsWithBothTotals) {
   const std::vector<MotifRange> ranges{{.min = 5, .max = 40, .enabled = true, .ink = 1.0}};
   std::vector<Proxy> ps{sided(Side::left, 5)};
   for (int i = 0; i < 4; ++i) ps.push_back(sided(Side::right, 20));
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::ink, 5, 0, {}, warnings, ranges);
   EXPECT_FALSE(t.balanced);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("cannot be fully balanced (balanced as much as possible): left 25, "
-                             "right 100 by ink"),
-            std::string::npos)
-      << warnings[0];
+  EXPECT_NE(
+      warnings[0].message.find("cannot be fully balanced (balanced as much as possible): left 25, "
+                               "right 100 by ink"),
+      std::string::npos)
+      << warnings[0].message;
   for (std::size_t i = 1; i < ps.size(); ++i) EXPECT_DOUBLE_EQ(ps[i].radius, 5.0);
 }
 
@@ -314,7 +316,7 @@ TEST(Balance, ByAreaGivesTheLastProxyTheExactRadius) {
   // left: one of 10 (area 100 pi); right: two of 8 (128 pi). Right shrinks 8 -> 7 (113 pi),
   // then the second would go to 7 (98 pi < 100 pi): it gets sqrt(100 - 49) instead.
   std::vector<Proxy> ps{sided(Side::left, 10), sided(Side::right, 8), sided(Side::right, 8)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   const Totals t = balance_proxies(ps, Balance::area, 2, 0, {}, warnings);
   EXPECT_TRUE(t.balanced);
   EXPECT_NEAR(ps[1].radius, 7.0, 1e-12);
@@ -343,7 +345,7 @@ TEST(Balance, ScatteredProxiesAreNotBalancedAndSaySo) {
   in.balance = Balance::area;
   const Layout l = layout(in);
   ASSERT_FALSE(l.warnings.empty());
-  EXPECT_NE(l.warnings[0].find("not balanced"), std::string::npos);
+  EXPECT_NE(l.warnings[0].message.find("not balanced"), std::string::npos);
 }
 
 TEST(Mapping, SmartRangesCoverTheWholeSpanAndDisablingWidensTheNext) {
@@ -355,7 +357,7 @@ TEST(Mapping, SmartRangesCoverTheWholeSpanAndDisablingWidensTheNext) {
   EXPECT_DOUBLE_EQ(r[2].max, 40);
   std::vector<Proxy> ps{sided(Side::left, 5), sided(Side::left, 11.9), sided(Side::left, 18),
                         sided(Side::left, 40)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   map_motifs(ps, motifs, true, 5, 40, warnings);
   EXPECT_EQ(ps[0].motif, 0u);
   EXPECT_EQ(ps[1].motif, 0u);
@@ -368,7 +370,7 @@ TEST(Mapping, WithoutSmartRangesTheLowestIndexWinsAndGapsAreCounted) {
   const std::vector<MotifRange> motifs{{5, 20}, {10, 30}, {35, 40}};
   std::vector<Proxy> ps{sided(Side::left, 15), sided(Side::left, 25), sided(Side::left, 32),
                         sided(Side::left, 33), sided(Side::left, 36)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   map_motifs(ps, motifs, false, 5, 40, warnings);
   EXPECT_EQ(ps[0].motif, 0u);
   EXPECT_EQ(ps[1].motif, 1u);
@@ -376,14 +378,15 @@ TEST(Mapping, WithoutSmartRangesTheLowestIndexWinsAndGapsAreCounted) {
   EXPECT_FALSE(ps[3].motif);
   EXPECT_EQ(ps[4].motif, 2u);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("2 proxies have no motif"), std::string::npos);
+  EXPECT_EQ(warnings[0].code, "motif-unmapped");
+  EXPECT_NE(warnings[0].message.find("2 proxies have no motif"), std::string::npos);
 }
 
 TEST(Mapping, ManyMotifsHaveNoCap) {
   std::vector<MotifRange> motifs;
   for (int i = 0; i < 40; ++i) motifs.push_back({1.0 + i, 2.0 + i});
   std::vector<Proxy> ps{sided(Side::left, 39.5)};
-  std::vector<std::string> warnings;
+  Warnings warnings;
   map_motifs(ps, motifs, true, 1, 41, warnings);
   EXPECT_EQ(ps[0].motif, 38u);
 }

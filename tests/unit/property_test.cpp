@@ -145,8 +145,7 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
     // Balanced whenever the check said it was possible.
     if (in.balance != Balance::none && in.seeding.mode == SeedingMode::curve) {
       bool impossible = false;
-      for (const auto& w : l.warnings)
-        impossible = impossible || w.find("cannot be fully balanced") != std::string::npos;
+      for (const Warning& w : l.warnings) impossible = impossible || w.code == "balance-partial";
       if (!impossible) {
         ASSERT_TRUE(l.totals.balanced)
             << l.totals.left << " vs " << l.totals.right << " before " << l.totals.before_left

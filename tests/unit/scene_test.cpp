@@ -550,7 +550,7 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
   s.imports.clear();
   // The scene's own motif list is laid out; its style file still brings its colours.
   dir.write("styles/mine.json", R"({"motifs": [{"file": "x.svg", "min": 1, "max": 2}]})");
-  std::vector<std::string> warnings;
+  Warnings warnings;
   LayoutInput in = to_layout_input(s, "all.json", dir.path(), warnings);
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(in.width, 1200.5);
@@ -587,7 +587,7 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
 // scene with imports or ink balance is refused there, never laid out as if they were not.
 TEST(LayoutInputMapping, InkBalanceAndUndrawnImportsNeedTheProject) {
   TempDir dir;
-  std::vector<std::string> warnings;
+  Warnings warnings;
   Scene s = parse_scene(scene_with(R"("balance": "ink")"), "ink.json");
   try {
     to_layout_input(s, "ink.json", dir.path(), warnings);
@@ -611,15 +611,16 @@ TEST(Styles, MissingBuiltInStyleGivesOneMotifAndAWarning) {
   TempDir dir;
   MotifLibrary library(dir.path() / "empty");
   Scene s = parse_scene(scene_with(R"("radius": {"min": 5, "max": 40})"), "s.json");
-  std::vector<std::string> warnings;
+  Warnings warnings;
   LayoutInput in = to_layout_input(s, "s.json", dir.path(), warnings);
   ASSERT_EQ(in.motifs.size(), 1u);
   EXPECT_EQ(in.motifs[0].min, 5.0);
   EXPECT_EQ(in.motifs[0].max, 40.0);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(warnings[0], "style \"floral\" not found (no " +
-                             (dir.path() / "empty" / "styles" / "floral.json").string() +
-                             "): laying out with one motif covering radius 5\u201340");
+  EXPECT_EQ(warnings[0].code, "style-not-found");
+  EXPECT_EQ(warnings[0].message, "style \"floral\" not found (no " +
+                                     (dir.path() / "empty" / "styles" / "floral.json").string() +
+                                     "): laying out with one motif covering radius 5\u201340");
 }
 
 TEST(Styles, BuiltInAndSceneRelativeStyleFilesAreRead) {
@@ -632,7 +633,7 @@ TEST(Styles, BuiltInAndSceneRelativeStyleFilesAreRead) {
   dir.write("scenes/mine.json", R"({"motifs": [{"file": "dot.svg", "min": 1, "max": 2}]})");
 
   Scene s = parse_scene(scene_with(R"("style": "waves")"), "s.json");
-  std::vector<std::string> warnings;
+  Warnings warnings;
   std::vector<MotifEntry> motifs =
       effective_motifs(s, scene_style(s, "s.json", dir.path() / "scenes"), warnings);
   EXPECT_TRUE(warnings.empty());
@@ -708,7 +709,7 @@ TEST(Styles, BadOrMissingStyleFilesAreInputErrors) {
   fs::path bad = dir.write("library/styles/bad.json",
                            R"({"motifs": [{"file": "a.svg", "min": 1, "max": -3}]})");
   dir.write("library/styles/typo.json", R"({"motif": []})");
-  std::vector<std::string> warnings;
+  Warnings warnings;
   auto message_of = [&](const std::string& style) -> std::string {
     Scene s = parse_scene(scene_with("\"style\": \"" + style + "\""), "s.json");
     try {
@@ -745,7 +746,7 @@ TEST(LayOutScene, DefaultSceneLaysOutWithinItsRanges) {
   }
   // The style warning comes first, before the layout's own.
   ASSERT_FALSE(r.layout.warnings.empty());
-  EXPECT_EQ(r.layout.warnings[0].rfind("style \"floral\" not found", 0), 0u);
+  EXPECT_EQ(r.layout.warnings[0].code, "style-not-found");
   std::string summary = layout_summary(r);
   EXPECT_NE(summary.find("default scene: " + std::to_string(r.layout.proxies.size()) + " proxies"),
             std::string::npos)

@@ -390,7 +390,8 @@ TEST(SvgReader, UnsupportedElementsWarnOrFailWhenStrict) {
   const Document d = read(body);
   EXPECT_EQ(d.items.size(), 1u);
   ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_NE(d.warnings[0].find("foreignObject"), std::string::npos);
+  EXPECT_EQ(d.warnings[0].code, "svg-unsupported-element");
+  EXPECT_NE(d.warnings[0].message.find("foreignObject"), std::string::npos);
   EXPECT_THROW(read_svg("<svg viewBox='0 0 1 1'>" + body + "</svg>", "x.svg", {.strict = true}),
                InputError);
 }

@@ -235,7 +235,7 @@ TEST(Validate, EveryOutOfRangeValueOfACodeSceneIsRefusedWithItsPointer) {
       EXPECT_EQ(e.file(), "code.json");
       EXPECT_EQ(e.where(), c.pointer) << e.what();
     }
-    std::vector<std::string> warnings;
+    Warnings warnings;
     EXPECT_THROW((void)to_layout_input(scene, "code.json", ".", warnings), InputError);
   }
 }
