@@ -81,7 +81,7 @@ target_link_libraries(flourish_render PUBLIC flourish_svg PRIVATE PkgConfig::RSV
 set_target_properties(flourish_render PROPERTIES EXPORT_NAME render OUTPUT_NAME flourish_render)
 
 # --- project: opening scenes and guides, drawing their artwork ---------------------------
-add_library(flourish_project src/project/project.cpp)
+add_library(flourish_project src/project/project.cpp src/project/plan.cpp)
 add_library(flourish::project ALIAS flourish_project)
 target_link_libraries(flourish_project PUBLIC flourish_scene flourish_render)
 set_target_properties(flourish_project PROPERTIES EXPORT_NAME project OUTPUT_NAME flourish_project)

@@ -29,6 +29,9 @@ struct OpenOptions {
   // The user's languages, by which SVG <switch> elements choose (svg::ReadOptions::language):
   // the reader never looks at the process's locale.
   std::string language = "en";
+  // Load and measure every motif when a Plan is made (so that drawing it cannot fail); off,
+  // they are measured when first drawn (ink balance measures them regardless).
+  bool measure_motifs = true;
 };
 
 enum class InputKind { default_scene, scene, guide };
@@ -55,8 +58,15 @@ struct Project {
 // character ('<' or '{'). Throws InputError for every bad input, naming the file and place.
 Project open_input(const std::optional<std::filesystem::path>& input, const OpenOptions& options);
 
+// A scene made in code as open_input opens a scene file: named `name` in messages, its
+// relative paths resolving against `dir`, its imports read.
+Project open_scene(Scene scene, const std::string& name, const std::filesystem::path& dir,
+                   const OpenOptions& options);
+
 // Draws the artwork, checks the scene and lays it out. Throws InputError as above.
 SceneLayout lay_out_project(const Project& project, const OpenOptions& options);
+// All of it but the layout (prepare_scene for a project): what Plan holds.
+SceneLayout prepare_project(const Project& project, const OpenOptions& options);
 
 // open_input, then lay_out_project: what `flourish layout` does.
 SceneLayout lay_out_input(const std::optional<std::filesystem::path>& input,
@@ -72,6 +82,12 @@ std::vector<std::filesystem::path> files_read(const Project& project, const Scen
 // no file draws no element), the curves as the scene shows them, its layers. Throws
 // InputError for a motif file that is missing or bad.
 Drawing drawing_for(const Project& project, const SceneLayout& result);
+// The same with the motifs given (measure_motifs), so nothing is read or measured.
+Drawing drawing_for(const Project& project, const SceneLayout& result,
+                    std::vector<std::optional<Motif>> motifs);
+// Each effective motif of a laid-out (or prepared) project loaded and measured, in list order;
+// none for an entry with no file. Throws InputError as drawing_for.
+std::vector<std::optional<Motif>> measure_motifs(const Project& project, const SceneLayout& result);
 
 // The style --style (OpenOptions::style) names: a built-in name (motif_library_dir()/styles),
 // or a style file's path, read where it is. Throws InputError naming it.

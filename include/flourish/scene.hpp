@@ -263,9 +263,19 @@ struct SceneLayoutOptions {
   std::function<std::vector<double>(const SceneLayout&)> ink{};
 };
 
-// Lays out a scene already in memory; relative paths resolve against `scene_dir`.
+// Lays out a scene already in memory; relative paths resolve against `scene_dir`:
+// prepare_scene, then lay_out_prepared.
 SceneLayout lay_out_scene(Scene scene, const std::string& name,
                           const std::filesystem::path& scene_dir, SceneLayoutOptions options = {});
+// All of lay_out_scene but the layout: the scene validated, its style and motif list
+// resolved, the LayoutInput complete and accepted (check_layout_input finds nothing in it),
+// so that laying it out cannot fail. `layout` is empty but for its warnings: what resolving
+// said (a style not found).
+SceneLayout prepare_scene(Scene scene, const std::string& name,
+                          const std::filesystem::path& scene_dir, SceneLayoutOptions options = {});
+// Lays a prepared scene out (into its `layout`, after the warnings resolving gave). Never
+// throws but for memory.
+void lay_out_prepared(SceneLayout& prepared);
 
 // A few lines for people: proxies per side and curve, totals, proxies per motif.
 std::string layout_summary(const SceneLayout& result);

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "flourish/error.hpp"
-#include "flourish/project.hpp"
+#include "flourish/plan.hpp"
 
 namespace {
 
@@ -283,10 +283,11 @@ struct LayoutOptions {
 int run_layout(const LayoutOptions& o) {
   const std::optional<fs::path> input = o.in.path();
   if (!o.output.empty()) refuse_input_as_output(o.in, o.output);
-  const flourish::OpenOptions open = o.in.open();
-  const flourish::Project project = flourish::open_input(input, open);
-  flourish::SceneLayout result = flourish::lay_out_project(project, open);
-  if (!o.output.empty()) refuse_read_files(flourish::files_read(project, result), o.output);
+  flourish::OpenOptions open = o.in.open();
+  open.measure_motifs = false;  // a layout draws nothing (ink balance measures regardless)
+  const flourish::Plan plan = flourish::Plan::open(input, open);
+  const flourish::SceneLayout result = plan.lay_out();
+  if (!o.output.empty()) refuse_read_files(plan.files_read(), o.output);
   for (const flourish::Warning& w : result.layout.warnings) {
     std::cerr << "warning: " << w.message << '\n';
   }
@@ -402,15 +403,14 @@ int run_render(const RenderCommandOptions& o) {
     format_of(out);  // an unknown extension is said before any work
     refuse_input_as_output(o.in, out);
   }
-  const flourish::OpenOptions open = o.in.open();
-  const flourish::Project project = flourish::open_input(o.in.path(), open);
-  const flourish::SceneLayout result = flourish::lay_out_project(project, open);
-  const std::vector<fs::path> read = flourish::files_read(project, result);
+  const flourish::Plan plan = flourish::Plan::open(o.in.path(), o.in.open());
+  const flourish::SceneLayout result = plan.lay_out();
+  const std::vector<fs::path> read = plan.files_read();
   for (const std::string& out : o.outputs) refuse_read_files(read, out);
   for (const flourish::Warning& w : result.layout.warnings) {
     std::cerr << "warning: " << w.message << '\n';
   }
-  flourish::Drawing drawing = flourish::drawing_for(project, result);
+  flourish::Drawing drawing = plan.drawing(result);
   apply_show(o.show, drawing.show);
   // Everything is drawn before anything is written.
   const std::string wrote = write_drawings(drawing, o.outputs, o.dpi);

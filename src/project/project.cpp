@@ -342,7 +342,32 @@ Project open_input(const std::optional<fs::path>& input, const OpenOptions& opti
   return p;
 }
 
+Project open_scene(Scene scene, const std::string& name, const fs::path& dir,
+                   const OpenOptions& options) {
+  if (!(options.artwork_cell > 0.0 && std::isfinite(options.artwork_cell))) {
+    throw InputError("", "", "the artwork cell size must be above zero");
+  }
+  Project p;
+  p.kind = InputKind::scene;
+  p.name = name;
+  p.dir = dir;
+  p.scene = std::move(scene);
+  p.language = options.language;
+  if (options.seed) p.scene.seed = *options.seed;
+  check_scene(
+      p.scene, p.name,
+      "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or \"fill\"");
+  add_imports(p, options);
+  return p;
+}
+
 SceneLayout lay_out_project(const Project& project, const OpenOptions& options) {
+  SceneLayout result = prepare_project(project, options);
+  lay_out_prepared(result);
+  return result;
+}
+
+SceneLayout prepare_project(const Project& project, const OpenOptions& options) {
   if (project.kind == InputKind::guide && project.scene.curves.empty() &&
       project.scene.seeding.mode == SeedingMode::curve) {
     throw InputError(project.name, "",
@@ -386,7 +411,7 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
     }
     return ink;
   };
-  SceneLayout result = lay_out_scene(
+  SceneLayout result = prepare_scene(
       project.scene, project.settings_name.empty() ? project.name : project.settings_name,
       project.settings_name.empty() ? project.dir : project.settings_dir, std::move(scene_options));
   result.name = project.name;
@@ -416,7 +441,21 @@ std::vector<fs::path> files_read(const Project& project, const SceneLayout& resu
   return files;
 }
 
+std::vector<std::optional<Motif>> measure_motifs(const Project& project,
+                                                 const SceneLayout& result) {
+  std::vector<std::optional<Motif>> motifs;
+  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
+    motifs.push_back(scene_motif(result, i, project.language));
+  }
+  return motifs;
+}
+
 Drawing drawing_for(const Project& project, const SceneLayout& result) {
+  return drawing_for(project, result, measure_motifs(project, result));
+}
+
+Drawing drawing_for(const Project& project, const SceneLayout& result,
+                    std::vector<std::optional<Motif>> motifs) {
   const Scene& s = project.scene;
   const std::optional<Style>& style = result.style;
   Drawing d;
@@ -460,9 +499,7 @@ Drawing drawing_for(const Project& project, const SceneLayout& result) {
     look.control_points = c.points;
     d.curves.push_back(std::move(look));
   }
-  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
-    d.motifs.push_back(scene_motif(result, i, project.language));
-  }
+  d.motifs = std::move(motifs);
   return d;
 }
 

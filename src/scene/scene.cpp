@@ -307,6 +307,20 @@ LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
 
 SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& scene_dir,
                           SceneLayoutOptions options) {
+  SceneLayout result = prepare_scene(std::move(scene), name, scene_dir, std::move(options));
+  lay_out_prepared(result);
+  return result;
+}
+
+void lay_out_prepared(SceneLayout& prepared) {
+  Warnings resolving = std::move(prepared.layout.warnings);
+  prepared.layout = layout(prepared.input);
+  prepared.layout.warnings.insert(prepared.layout.warnings.begin(), resolving.begin(),
+                                  resolving.end());
+}
+
+SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& scene_dir,
+                          SceneLayoutOptions options) {
   SceneLayout result;
   result.name = name;
   Warnings warnings;
@@ -326,8 +340,11 @@ SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& 
     }
   }
   result.input.raster = std::move(options.artwork);
-  result.layout = layout(result.input);
-  result.layout.warnings.insert(result.layout.warnings.begin(), warnings.begin(), warnings.end());
+  // Accepted: layout() of this input cannot refuse it.
+  if (auto problem = check_layout_input(result.input)) {
+    throw InputError(name, problem->pointer, problem->reason);
+  }
+  result.layout.warnings = std::move(warnings);
   result.scene = std::move(scene);
   return result;
 }
