@@ -172,6 +172,9 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
 // The effective ranges after smart ranges (thesis 6.2), one per motif, in list order.
 std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, bool smart_ranges,
                                          double min_radius, double max_radius);
+// The one radius-to-motif rule (thesis 6.2): the first enabled range of `ranges` (effective
+// ranges) that holds radius r, or none. Mapping and ink balancing both ask it.
+std::optional<std::size_t> motif_for_radius(const std::vector<MotifRange>& ranges, double r);
 // Sets Proxy::motif for every proxy; counts the unmapped in a warning.
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
                 bool smart_ranges, double min_radius, double max_radius, Warnings& warnings);

@@ -35,6 +35,10 @@ std::string expectation(const Range& range);
 // ("5", "0.1", "1000000", "1131.3708498984761"; "1e-07" for tiny magnitudes). Independent of
 // the locale.
 std::string format_number(double value);
+// The same rounded to `significant` digits first, for people ("1234.57", "0.333", "1000000").
+std::string format_number(double value, int significant);
+// With exactly `decimals` digits after the point ("812.5" at 1), for totals in summaries.
+std::string format_fixed(double value, int decimals);
 
 // Hard limits. A scene file holds at most kMaxSceneBytes; every coordinate lies within
 // kMaxCoordinate of the origin; the curves' control polygons together are at most

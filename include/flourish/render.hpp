@@ -15,6 +15,7 @@
 
 #include "flourish/artwork.hpp"
 #include "flourish/layout.hpp"
+#include "flourish/look.hpp"
 #include "flourish/motif.hpp"
 
 namespace flourish {
@@ -23,23 +24,13 @@ enum class RenderFormat { svg, pdf, png };
 
 // How a curve is drawn: SCENE.md's display, width, colour and outline.
 struct CurveLook {
-  enum class Display { solid, points, hidden } display = Display::solid;
+  CurveDisplay display = CurveDisplay::solid;
   double width = 3.0;
   std::string color = "#000000";
   bool outline = false;
   double outline_width = 2.0;
   std::string outline_color = "#ff8800";
   std::vector<Vec2> control_points;
-};
-
-struct LayerSwitches {
-  bool elements = true;
-  bool curve = true;
-  bool no_draw = false;
-  bool proxies = false;
-  bool normals = false;
-  bool control_points = false;
-  bool grid = false;
 };
 
 // Everything a render needs, in canvas units.
@@ -49,17 +40,17 @@ struct Drawing {
   double width_pt = 0.0;  // its physical size in points (1/72 in)
   double height_pt = 0.0;
   // The unit of the SVG's width and height (the canvas's own; the size is width_pt either way).
-  enum class Unit { px, mm, in, pt } unit = Unit::pt;
+  CanvasUnit unit = CanvasUnit::pt;
   std::string background = "#ffffff";
   std::vector<Artwork> artworks;
   // Motif i is what Proxy::motif == i shows; none: the element is not drawn.
   std::vector<std::optional<Motif>> motifs;
-  enum class Fit { contain, square } fit = Fit::contain;
+  Fit fit = Fit::contain;
   bool invert = false;  // the elements' colours inverted (svg::invert_colours)
   const Layout* layout = nullptr;
   std::vector<CurveLook> curves;           // one per layout curve
   std::vector<std::vector<Vec2>> no_draw;  // the scene's no-draw polygons
-  LayerSwitches show;
+  Show show;
   std::string title;  // the PDF's title
 };
 
@@ -89,7 +80,7 @@ struct ElementFit {
 ElementFit contain_fit(const Motif& motif, double r);
 // The ink an element of `motif` covers on a proxy of radius 1 (it grows as r^2), as drawn with
 // `fit`: MotifRange::ink for ink balance.
-double element_ink(const Motif& motif, Drawing::Fit fit);
+double element_ink(const Motif& motif, Fit fit);
 
 // PNG pixels for a drawing at `dpi`: its physical size times the dpi, at least 1 a side.
 std::pair<int, int> png_size(const Drawing& drawing, double dpi);

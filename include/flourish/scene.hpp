@@ -14,12 +14,9 @@
 
 #include "flourish/curve.hpp"
 #include "flourish/layout.hpp"
+#include "flourish/look.hpp"
 
 namespace flourish {
-
-enum class CanvasUnit { px, mm, in, pt };
-enum class CurveDisplay { solid, points, hidden };
-enum class Fit { contain, square };
 
 struct Canvas {
   double width = 800.0;
@@ -67,17 +64,6 @@ struct MotifEntry {
   bool operator==(const MotifEntry&) const = default;
 };
 
-struct Show {
-  bool elements = true;
-  bool curve = true;
-  bool control_points = false;
-  bool proxies = false;
-  bool normals = false;
-  bool grid = false;
-  bool no_draw = false;
-  bool operator==(const Show&) const = default;
-};
-
 struct Import {
   std::string file;
   Vec2 at{};
@@ -85,8 +71,6 @@ struct Import {
   double rotate = 0.0;  // degrees clockwise
   bool operator==(const Import&) const = default;
 };
-
-enum class SceneBalance { none, radius, area, ink };
 
 struct Scene {
   std::uint64_t seed = 1;
@@ -97,7 +81,7 @@ struct Scene {
   SeedingOptions seeding;
   double min_radius = 5.0;
   double max_radius = 40.0;
-  SceneBalance balance = SceneBalance::none;
+  Balance balance = Balance::none;
   bool orient = true;
   Fit fit = Fit::contain;
   std::string style = "floral";

@@ -344,26 +344,27 @@ struct RenderCommandOptions {
 };
 
 // --show names layers to show, and with a leading '-' to hide, over the scene's own choice.
-void apply_show(const std::vector<std::string>& names, flourish::LayerSwitches& show) {
+void apply_show(const std::vector<std::string>& names, flourish::Show& show) {
+  std::string known;
+  for (const flourish::LayerInfo& layer : flourish::kLayers) {
+    if (layer.flag == nullptr) continue;
+    std::string key(layer.key);
+    std::replace(key.begin(), key.end(), '_', '-');
+    known += (known.empty() ? "" : ", ") + key;
+  }
   for (std::string name : names) {
     const bool on = name.empty() || name[0] != '-';
     if (!on) name.erase(0, 1);
-    std::replace(name.begin(), name.end(), '_', '-');
-    bool* layer = name == "elements"         ? &show.elements
-                  : name == "curve"          ? &show.curve
-                  : name == "no-draw"        ? &show.no_draw
-                  : name == "proxies"        ? &show.proxies
-                  : name == "normals"        ? &show.normals
-                  : name == "control-points" ? &show.control_points
-                  : name == "grid"           ? &show.grid
-                                             : nullptr;
-    if (!layer) {
-      throw flourish::InputError("--show", "",
-                                 "unknown layer \"" + name +
-                                     "\" (elements, curve, no-draw, proxies, "
-                                     "normals, control-points, grid)");
+    std::replace(name.begin(), name.end(), '-', '_');
+    bool flourish::Show::*flag = nullptr;
+    for (const flourish::LayerInfo& layer : flourish::kLayers) {
+      if (layer.flag != nullptr && layer.key == name) flag = layer.flag;
     }
-    *layer = on;
+    if (flag == nullptr) {
+      std::replace(name.begin(), name.end(), '_', '-');
+      throw flourish::InputError("--show", "", "unknown layer \"" + name + "\" (" + known + ")");
+    }
+    show.*flag = on;
   }
 }
 

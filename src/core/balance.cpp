@@ -106,12 +106,10 @@ class Weigher {
     }
   }
 
-  // The first enabled range that holds r, as the mapping chooses.
+  // The range radius r maps to (motif_for_radius, the mapping's own rule).
   const MotifRange* motif_of(double r) const {
-    for (const MotifRange& m : ranges_) {
-      if (m.enabled && r >= m.min && r <= m.max) return &m;
-    }
-    return nullptr;
+    const std::optional<std::size_t> i = motif_for_radius(ranges_, r);
+    return i ? &ranges_[*i] : nullptr;
   }
 
   Balance by_;

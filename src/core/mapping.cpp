@@ -26,19 +26,20 @@ std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, 
   return out;
 }
 
+std::optional<std::size_t> motif_for_radius(const std::vector<MotifRange>& ranges, double r) {
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    if (ranges[i].enabled && r >= ranges[i].min && r <= ranges[i].max) return i;
+  }
+  return std::nullopt;
+}
+
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
                 bool smart_ranges, double min_radius, double max_radius, Warnings& warnings) {
   const std::vector<MotifRange> ranges =
       effective_ranges(motifs, smart_ranges, min_radius, max_radius);
   std::size_t unmapped = 0;
   for (Proxy& p : proxies) {
-    p.motif.reset();
-    for (std::size_t i = 0; i < ranges.size(); ++i) {
-      if (ranges[i].enabled && p.radius >= ranges[i].min && p.radius <= ranges[i].max) {
-        p.motif = i;
-        break;
-      }
-    }
+    p.motif = motif_for_radius(ranges, p.radius);
     if (!p.motif) ++unmapped;
   }
   if (unmapped > 0) {

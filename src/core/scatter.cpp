@@ -176,11 +176,11 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   };
   if (lattice(h) > static_cast<double>(kMaxLattice)) {
     while (lattice(h) > static_cast<double>(kMaxLattice)) h *= 1.25;
-    warnings.push_back(Warning{"fill-lattice-coarse", "fill: the canvas is large for radius " +
-                                                          std::to_string(in.min_radius) +
-                                                          ": candidates are " + std::to_string(h) +
-                                                          " apart instead of " +
-                                                          std::to_string(in.min_radius / 2.0)});
+    warnings.push_back(
+        Warning{"fill-lattice-coarse", "fill: the canvas is large for radius " +
+                                           format_number(in.min_radius, 6) + ": candidates are " +
+                                           format_number(h, 6) + " apart instead of " +
+                                           format_number(in.min_radius / 2.0, 6)});
   }
   const auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(in.width / h)));
   const auto ny = static_cast<std::size_t>(std::max(1.0, std::floor(in.height / h)));

@@ -1,6 +1,7 @@
 // The core's own check of a LayoutInput against limits.hpp, so that a layout given any values
 // through the C++ API either runs in bounded time and memory or is refused, never asserts,
 // hangs or crashes. The number formatter of every message lives here too.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -22,13 +23,28 @@ std::string format_number(double value) {
   return std::string(buffer, result.ptr);
 }
 
+std::string format_number(double value, int significant) {
+  if (!std::isfinite(value)) return format_number(value);
+  char buffer[64];
+  auto rounded = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific,
+                               std::max(0, significant - 1));
+  double r = value;
+  std::from_chars(buffer, rounded.ptr, r);
+  return format_number(r);
+}
+
+std::string format_fixed(double value, int decimals) {
+  char buffer[400];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
+                              std::max(0, decimals));
+  return std::string(buffer, result.ptr);
+}
+
 std::string expectation(const Range& r) {
-  // Bounds to six significant digits: a computed bound (the canvas diagonal) reads 1131.37.
+  // Bounds to six significant digits: a computed bound (the canvas diagonal) reads 1131.37;
+  // a whole bound as it is (1000000).
   auto bound = [](double v) {
-    if (v == std::floor(v) && std::abs(v) < 1e15) return format_number(v);
-    char buffer[32];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6);
-    return std::string(buffer, result.ptr);
+    return v == std::floor(v) && std::abs(v) < 1e15 ? format_number(v) : format_number(v, 6);
   };
   std::string s = r.whole ? "a whole number" : "a number";
   const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);

@@ -17,18 +17,10 @@ namespace flourish {
 namespace fs = std::filesystem;
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string number(double v) { return format_number(v, 6); }
 
 std::string plural(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-Drawing::Fit drawing_fit(Fit fit) {
-  return fit == Fit::square ? Drawing::Fit::square : Drawing::Fit::contain;
 }
 
 // A colour the scene may give and its style may: the scene's, else the style's, else
@@ -402,7 +394,7 @@ SceneLayout prepare_project(const Project& project, const OpenOptions& options) 
   SceneLayoutOptions scene_options;
   scene_options.artwork = std::move(mask);
   if (options.style) scene_options.style = style_option(*options.style);
-  const Drawing::Fit fit = drawing_fit(project.scene.fit);
+  const Fit fit = project.scene.fit;
   scene_options.ink = [fit, &options](const SceneLayout& r) {
     std::vector<double> ink;
     for (std::size_t i = 0; i < r.motifs.size(); ++i) {
@@ -467,30 +459,19 @@ Drawing drawing_for(const Project& project, const SceneLayout& result,
   if (s.canvas.unit == CanvasUnit::pt) points_per_unit = 1.0;
   d.width_pt = d.width * points_per_unit;
   d.height_pt = d.height * points_per_unit;
-  d.unit = s.canvas.unit == CanvasUnit::mm   ? Drawing::Unit::mm
-           : s.canvas.unit == CanvasUnit::in ? Drawing::Unit::in
-           : s.canvas.unit == CanvasUnit::pt ? Drawing::Unit::pt
-                                             : Drawing::Unit::px;
+  d.unit = s.canvas.unit;
   // The scene's colours where it gives them, else its style's, else SCENE.md's defaults.
   d.background = colour_of(s.canvas.background, style, &Style::background, kPage);
   d.invert = s.invert.value_or(style && style->invert);
   d.artworks = project.artworks;
-  d.fit = drawing_fit(s.fit);
+  d.fit = s.fit;
   d.layout = &result.layout;
   d.no_draw = s.no_draw;
   d.title = project.name;
-  d.show = {.elements = s.show.elements,
-            .curve = s.show.curve,
-            .no_draw = s.show.no_draw,
-            .proxies = s.show.proxies,
-            .normals = s.show.normals,
-            .control_points = s.show.control_points,
-            .grid = s.show.grid};
+  d.show = s.show;
   for (const SceneCurve& c : s.curves) {
     CurveLook look;
-    look.display = c.display == CurveDisplay::hidden   ? CurveLook::Display::hidden
-                   : c.display == CurveDisplay::points ? CurveLook::Display::points
-                                                       : CurveLook::Display::solid;
+    look.display = c.display;
     look.width = c.width;
     look.color = colour_of(c.color, style, &Style::curve_color, kCurve);
     look.outline = c.outline.show;

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "flourish/error.hpp"
+#include "flourish/limits.hpp"
 #include "render_detail.hpp"
 
 namespace flourish {
@@ -24,11 +25,7 @@ struct ContextFree {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
 
-std::string format_cell(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string format_cell(double v) { return format_number(v, 3); }
 
 }  // namespace
 

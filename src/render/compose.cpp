@@ -101,26 +101,26 @@ std::vector<Surface> record_motifs(const Drawing& d, Progress& progress) {
 }
 
 // How many of the SVG's document unit make a point.
-double svg_units_per_point(Drawing::Unit unit) {
+double svg_units_per_point(CanvasUnit unit) {
   switch (unit) {
-    case Drawing::Unit::px:
+    case CanvasUnit::px:
       return 96.0 / 72.0;
-    case Drawing::Unit::mm:
+    case CanvasUnit::mm:
       return 25.4 / 72.0;
-    case Drawing::Unit::in:
+    case CanvasUnit::in:
       return 1.0 / 72.0;
     default:
       return 1.0;
   }
 }
 
-cairo_svg_unit_t svg_unit(Drawing::Unit unit) {
+cairo_svg_unit_t svg_unit(CanvasUnit unit) {
   switch (unit) {
-    case Drawing::Unit::px:
+    case CanvasUnit::px:
       return CAIRO_SVG_UNIT_PX;
-    case Drawing::Unit::mm:
+    case CanvasUnit::mm:
       return CAIRO_SVG_UNIT_MM;
-    case Drawing::Unit::in:
+    case CanvasUnit::in:
       return CAIRO_SVG_UNIT_IN;
     default:
       return CAIRO_SVG_UNIT_PT;
@@ -136,15 +136,15 @@ void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& mo
     progress.step();
     if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) continue;
     const Motif& m = *d.motifs[*p.motif];
-    const ElementFit fit = d.fit == Drawing::Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
-    if (d.fit == Drawing::Fit::contain && !(fit.scale > 0.0)) continue;  // no ink to fit
+    const ElementFit fit = d.fit == Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
+    if (d.fit == Fit::contain && !(fit.scale > 0.0)) continue;  // no ink to fit
     cairo_save(cr);
     cairo_translate(cr, p.center.x, p.center.y);
     // The layout's angle turns an upright motif (up the page) to its place; the flip mirrors
     // it about its vertical axis first. A motif whose own up is elsewhere turns upright first.
     cairo_rotate(cr, p.angle * std::numbers::pi / 180.0);
     if (p.flip) cairo_scale(cr, -1.0, 1.0);
-    if (d.fit == Drawing::Fit::square) {
+    if (d.fit == Fit::square) {
       // The thesis's texture quad: the box on the proxy's 2r square, upright.
       cairo_scale(cr, 2.0 * p.radius / m.width, 2.0 * p.radius / m.height);
       cairo_translate(cr, -m.width / 2.0, -m.height / 2.0);
@@ -177,8 +177,8 @@ void draw_curves(const Drawing& d, cairo_t* cr) {
   for (std::size_t i = 0; i < d.curves.size() && i < d.layout->sampled.size(); ++i) {
     const CurveLook& look = d.curves[i];
     const SampledCurve& s = d.layout->sampled[i];
-    if (look.display == CurveLook::Display::hidden) continue;
-    if (look.display == CurveLook::Display::points) {
+    if (look.display == CurveDisplay::hidden) continue;
+    if (look.display == CurveDisplay::points) {
       set_colour(cr, look.color);
       for (Vec2 v : s.points) {
         cairo_new_sub_path(cr);
@@ -262,101 +262,45 @@ void draw_grid(const Drawing& d, cairo_t* cr) {
   cairo_stroke(cr);
 }
 
-// The layers, bottom to top, with their labels in SVG output.
-enum class LayerId {
-  background,
-  artwork,
-  elements,
-  curve,
-  no_draw,
-  proxies,
-  normals,
-  control_points,
-  grid
-};
-constexpr LayerId kLayers[] = {LayerId::background, LayerId::artwork,        LayerId::elements,
-                               LayerId::curve,      LayerId::no_draw,        LayerId::proxies,
-                               LayerId::normals,    LayerId::control_points, LayerId::grid};
-
-const char* label(LayerId id) {
-  switch (id) {
-    case LayerId::background:
-      return "background";
-    case LayerId::artwork:
-      return "artwork";
-    case LayerId::elements:
-      return "elements";
-    case LayerId::curve:
-      return "curve";
-    case LayerId::no_draw:
-      return "no-draw";
-    case LayerId::proxies:
-      return "proxies";
-    case LayerId::normals:
-      return "normals";
-    case LayerId::control_points:
-      return "control points";
-    case LayerId::grid:
-      return "grid";
-  }
-  return "";
-}
-
-bool shown(const Drawing& d, LayerId id) {
-  switch (id) {
-    case LayerId::background:
-    case LayerId::artwork:
-      return true;
-    case LayerId::elements:
-      return d.show.elements;
-    case LayerId::curve:
-      return d.show.curve;
-    case LayerId::no_draw:
-      return d.show.no_draw;
-    case LayerId::proxies:
-      return d.show.proxies;
-    case LayerId::normals:
-      return d.show.normals;
-    case LayerId::control_points:
-      return d.show.control_points;
-    case LayerId::grid:
-      return d.show.grid;
+bool shown(const Drawing& d, Layer id) {
+  for (const LayerInfo& layer : kLayers) {
+    if (layer.layer == id) return flourish::shown(d.show, layer);
   }
   return false;
 }
 
-void draw_layer(const Drawing& d, LayerId id, cairo_t* cr, const std::vector<Surface>& motifs,
+void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surface>& motifs,
                 Progress& progress) {
-  if (id == LayerId::background) {
+  if (id == Layer::background) {
     set_colour(cr, d.background);
     cairo_paint(cr);
     return;
   }
-  if (id == LayerId::artwork) {
+  if (id == Layer::artwork) {
     for (const Artwork& art : d.artworks) detail::draw_svg(art, cr);
     return;
   }
   if (!d.layout) return;
   switch (id) {
-    case LayerId::elements:
+    case Layer::elements:
       draw_elements(d, cr, motifs, progress);
       break;
-    case LayerId::curve:
+    case Layer::curve:
       draw_curves(d, cr);
       break;
-    case LayerId::no_draw:
+    case Layer::no_draw:
       draw_no_draw(d, cr);
       break;
-    case LayerId::proxies:
+    case Layer::proxies:
       draw_proxies(d, cr);
       break;
-    case LayerId::normals:
+    case Layer::normals:
       draw_normals(d, cr);
       break;
-    case LayerId::control_points:
+    case Layer::control_points:
       draw_control_points(d, cr);
       break;
-    case LayerId::grid:
+    case Layer::grid:
       draw_grid(d, cr);
       break;
     default:
@@ -374,11 +318,11 @@ void check(cairo_t* cr) {
 // The visible layers, in order, nothing outside the canvas.
 void draw(const Drawing& d, cairo_t* cr, Progress& progress) {
   const std::vector<Surface> motifs =
-      shown(d, LayerId::elements) ? record_motifs(d, progress) : std::vector<Surface>{};
+      shown(d, Layer::elements) ? record_motifs(d, progress) : std::vector<Surface>{};
   cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
   cairo_clip(cr);
-  for (LayerId id : kLayers) {
-    if (shown(d, id)) draw_layer(d, id, cr, motifs, progress);
+  for (const LayerInfo& layer : kLayers) {
+    if (flourish::shown(d.show, layer)) draw_layer(d, layer.layer, cr, motifs, progress);
   }
   check(cr);
 }
@@ -388,7 +332,8 @@ void draw(const Drawing& d, cairo_t* cr, Progress& progress) {
 std::string render_svg(const Drawing& d, Progress& progress) {
   const std::vector<Surface> motifs = record_motifs(d, progress);
   std::vector<svg::LayerDocument> layers;
-  for (LayerId id : kLayers) {
+  for (const LayerInfo& layer : kLayers) {
+    const Layer id = layer.layer;
     std::string text;
     {
       // Cairo writes the surface's size with the document unit's name as given, so the size
@@ -411,7 +356,7 @@ std::string render_svg(const Drawing& d, Progress& progress) {
                                  cairo_status_to_string(cairo_surface_status(surface.get())));
       }
     }
-    layers.push_back({label(id), shown(d, id), std::move(text)});
+    layers.push_back({std::string(layer.label), flourish::shown(d.show, layer), std::move(text)});
   }
   return svg::merge_layers(layers, d.title);
 }
@@ -485,8 +430,8 @@ ElementFit contain_fit(const Motif& m, double r) {
   return {.scale = on_centre, .standing = false, .origin = Vec2{m.width / 2.0, m.height / 2.0}};
 }
 
-double element_ink(const Motif& m, Drawing::Fit fit) {
-  if (fit == Drawing::Fit::square) return 4.0 * m.coverage;
+double element_ink(const Motif& m, Fit fit) {
+  if (fit == Fit::square) return 4.0 * m.coverage;
   const double s = contain_fit(m, 1.0).scale;
   return m.coverage * m.width * m.height * s * s;
 }

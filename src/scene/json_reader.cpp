@@ -174,7 +174,7 @@ std::size_t JsonReader::edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::string_view nearest_key(std::string_view key, std::initializer_list<std::string_view> known) {
+std::string_view nearest_key(std::string_view key, std::span<const std::string_view> known) {
   std::string_view best;
   std::size_t best_distance = std::string::npos;
   for (std::string_view k : known) {
@@ -193,7 +193,7 @@ bool is_style_name(std::string_view s) {
 }
 
 void JsonReader::object(const Json& value, const std::string& pointer,
-                        std::initializer_list<std::string_view> known) const {
+                        std::span<const std::string_view> known) const {
   if (!value.is_object()) fail(pointer, "expected an object, got " + describe(value));
   for (const auto& [key, member] : value.items()) {
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;

@@ -39,7 +39,7 @@ std::string pointer_to(const std::string& pointer, std::size_t index);
 std::string describe(const Json& value);
 
 // The known key nearest to `key`, when it is close enough to be a likely typo; else empty.
-std::string_view nearest_key(std::string_view key, std::initializer_list<std::string_view> known);
+std::string_view nearest_key(std::string_view key, std::span<const std::string_view> known);
 
 using flourish::Range;
 
@@ -54,7 +54,11 @@ class JsonReader {
 
   // Checks that `value` is an object whose keys are all in `known`.
   void object(const Json& value, const std::string& pointer,
-              std::initializer_list<std::string_view> known) const;
+              std::span<const std::string_view> known) const;
+  void object(const Json& value, const std::string& pointer,
+              std::initializer_list<std::string_view> known) const {
+    object(value, pointer, std::span<const std::string_view>(known.begin(), known.size()));
+  }
   // A member of an object, or nullptr when absent.
   static const Json* member(const Json& object, std::string_view key);
   // A member that must be present; `why` says what it is for.

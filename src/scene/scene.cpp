@@ -27,19 +27,6 @@ bool same_seeding(const SeedingOptions& a, const SeedingOptions& b) {
          a.scatter_count == b.scatter_count && a.candidates == b.candidates;
 }
 
-Balance layout_balance(SceneBalance b) {
-  switch (b) {
-    case SceneBalance::radius:
-      return Balance::radius;
-    case SceneBalance::area:
-      return Balance::area;
-    case SceneBalance::ink:
-      return Balance::ink;
-    default:
-      return Balance::none;
-  }
-}
-
 void check_imports_drawn(const Scene& scene, const std::string& name,
                          const std::optional<CoverageMask>& artwork) {
   if (!scene.imports.empty() && !artwork) {
@@ -70,7 +57,7 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   in.seeding = scene.seeding;
   in.min_radius = scene.min_radius;
   in.max_radius = scene.max_radius;
-  in.balance = layout_balance(scene.balance);
+  in.balance = scene.balance;
   in.orient = scene.orient;
   in.smart_ranges = scene.smart_ranges;
   for (const MotifEntry& m : motifs) {
@@ -80,11 +67,7 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   return in;
 }
 
-std::string fixed(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.1f", v);
-  return buffer;
-}
+std::string fixed(double v) { return format_fixed(v, 1); }
 
 std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -293,7 +276,7 @@ void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs:
 
 LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
                             const fs::path& scene_dir, Warnings& warnings) {
-  if (scene.balance == SceneBalance::ink) {
+  if (scene.balance == Balance::ink) {
     throw InputError(scene_name, "/balance",
                      "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
                      "scene out with flourish::lay_out_input (project.hpp)");
@@ -326,14 +309,14 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
   Warnings warnings;
   check_scene(scene, name, kAddACurve);
   check_imports_drawn(scene, name, options.artwork);
-  if (scene.balance == SceneBalance::ink && !options.ink) {
+  if (scene.balance == Balance::ink && !options.ink) {
     throw InputError(name, "/balance",
                      "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
                      "scene out with flourish::lay_out_input (project.hpp)");
   }
   resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
   result.input = make_input(scene, result.motifs);
-  if (scene.balance == SceneBalance::ink) {
+  if (scene.balance == Balance::ink) {
     const std::vector<double> ink = options.ink(result);
     for (std::size_t i = 0; i < ink.size() && i < result.input.motifs.size(); ++i) {
       result.input.motifs[i].ink = ink[i];
@@ -403,7 +386,7 @@ Problem scene_only_problem(const Scene& s) {
     if (auto e = range_problem(limits::kStroke, c.outline.width, p + "/outline/width")) return e;
     if (auto e = colour_problem(c.outline.color, p + "/outline/color")) return e;
   }
-  if (static_cast<unsigned>(s.balance) > static_cast<unsigned>(SceneBalance::ink)) {
+  if (static_cast<unsigned>(s.balance) > static_cast<unsigned>(Balance::ink)) {
     return InputProblem{"/balance", "not a balance"};
   }
   if (static_cast<unsigned>(s.fit) > static_cast<unsigned>(Fit::square)) {

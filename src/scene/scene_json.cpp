@@ -3,6 +3,7 @@
 // object's keys, then its values, and throws at the first problem; a scene it returns meets
 // every range of SCENE.md and docs/scene.md, so a layout of it cannot fail or run away.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <span>
@@ -32,10 +33,10 @@ constexpr std::pair<std::string_view, SeedingMode> kModes[] = {
     {"scatter", SeedingMode::scatter},
     {"blue_noise", SeedingMode::blue_noise},
     {"fill", SeedingMode::fill}};
-constexpr std::pair<std::string_view, SceneBalance> kBalances[] = {{"none", SceneBalance::none},
-                                                                   {"radius", SceneBalance::radius},
-                                                                   {"area", SceneBalance::area},
-                                                                   {"ink", SceneBalance::ink}};
+constexpr std::pair<std::string_view, Balance> kBalances[] = {{"none", Balance::none},
+                                                              {"radius", Balance::radius},
+                                                              {"area", Balance::area},
+                                                              {"ink", Balance::ink}};
 constexpr std::pair<std::string_view, Fit> kFits[] = {{"contain", Fit::contain},
                                                       {"square", Fit::square}};
 
@@ -92,6 +93,18 @@ std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, cons
     list.push_back(std::move(m));
   }
   return list;
+}
+
+// SCENE.md's `show` keys, in its order (the layers that Show switches).
+std::span<const std::string_view> show_keys() {
+  static const std::array<std::string_view, kShowKeys> keys = [] {
+    std::array<std::string_view, kShowKeys> k{};
+    for (const LayerInfo& layer : kLayers) {
+      if (layer.scene_order >= 0) k[static_cast<std::size_t>(layer.scene_order)] = layer.key;
+    }
+    return k;
+  }();
+  return keys;
 }
 
 // Reads one scene, naming the reader's file in messages.
@@ -275,15 +288,12 @@ class SceneParser {
 
   void show(const Json& v) {
     const std::string p = "/show";
-    r_.object(v, p,
-              {"elements", "curve", "control_points", "proxies", "normals", "grid", "no_draw"});
-    Show& s = s_.show;
-    std::pair<std::string_view, bool*> layers[] = {
-        {"elements", &s.elements}, {"curve", &s.curve},     {"control_points", &s.control_points},
-        {"proxies", &s.proxies},   {"normals", &s.normals}, {"grid", &s.grid},
-        {"no_draw", &s.no_draw}};
-    for (auto [key, flag] : layers) {
-      if (auto b = JsonReader::member(v, key)) *flag = r_.boolean(*b, pointer_to(p, key));
+    r_.object(v, p, show_keys());
+    for (const LayerInfo& layer : kLayers) {
+      if (layer.flag == nullptr) continue;
+      if (auto b = JsonReader::member(v, layer.key)) {
+        s_.show.*(layer.flag) = r_.boolean(*b, pointer_to(p, layer.key));
+      }
     }
   }
 
@@ -454,13 +464,13 @@ std::string scene_to_json(const Scene& s) {
   motifs["smart_ranges"] = s.smart_ranges;
   if (s.motifs) motifs["list"] = motif_list_json(*s.motifs);
   root["motifs"] = std::move(motifs);
-  root["show"] = {{"elements", s.show.elements},
-                  {"curve", s.show.curve},
-                  {"control_points", s.show.control_points},
-                  {"proxies", s.show.proxies},
-                  {"normals", s.show.normals},
-                  {"grid", s.show.grid},
-                  {"no_draw", s.show.no_draw}};
+  Json show = Json::object();
+  for (std::string_view key : show_keys()) {
+    for (const LayerInfo& layer : kLayers) {
+      if (layer.key == key) show[std::string(key)] = s.show.*(layer.flag);
+    }
+  }
+  root["show"] = std::move(show);
   if (s.invert) root["invert"] = *s.invert;
   Json imports = Json::array();
   for (const Import& im : s.imports) {

@@ -79,7 +79,7 @@ Scene every_key_changed() {
                .candidates = 30};
   s.min_radius = 2.5;
   s.max_radius = 60;
-  s.balance = SceneBalance::area;
+  s.balance = Balance::area;
   s.orient = false;
   s.fit = Fit::square;
   s.style = "styles/mine.json";

@@ -159,7 +159,7 @@ std::vector<Case> cases() {
       {"radius max beyond the diagonal", [](Scene& s) { s.max_radius = 1e9; }, "/radius/max"},
       {"radius max infinite", [](Scene& s) { s.max_radius = kInf; }, "/radius/max"},
       {"radius min above max", [](Scene& s) { s.min_radius = 50; }, "/radius"},
-      {"balance", [](Scene& s) { s.balance = static_cast<SceneBalance>(9); }, "/balance"},
+      {"balance", [](Scene& s) { s.balance = static_cast<Balance>(9); }, "/balance"},
       {"fit", [](Scene& s) { s.fit = static_cast<Fit>(5); }, "/elements/fit"},
       {"style reaching out", [](Scene& s) { s.style = "../../etc/passwd"; }, "/style"},
       {"style empty", [](Scene& s) { s.style = ""; }, "/style"},
@@ -341,6 +341,27 @@ TEST(Validate, TheCoreRefusesALayoutInputOutOfRange) {
   // And the good input lays out.
   EXPECT_FALSE(check_layout_input(good_input()).has_value());
   EXPECT_GT(layout(good_input()).proxies.size(), 10u);
+}
+
+}  // namespace
+}  // namespace flourish
+
+namespace flourish {
+namespace {
+
+// The one number formatter of messages and summaries: shortest round trip, or rounded for
+// people, never in the locale's words.
+TEST(Validate, NumbersAreWrittenOneWay) {
+  EXPECT_EQ(format_number(5.0), "5");
+  EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(format_number(1000000.0), "1000000");
+  EXPECT_EQ(format_number(std::hypot(800.0, 800.0), 6), "1131.37");
+  EXPECT_EQ(format_number(1000000.0, 6), "1000000");
+  EXPECT_EQ(format_number(1.0 / 3.0, 3), "0.333");
+  EXPECT_EQ(format_fixed(812.5, 1), "812.5");
+  EXPECT_EQ(format_fixed(2.0 / 3.0, 1), "0.7");
+  EXPECT_EQ(expectation(limits::up_to_diagonal(800, 800, 0, true)),
+            "a number > 0, at most 1131.37 (the canvas diagonal)");
 }
 
 }  // namespace
