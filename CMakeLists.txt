@@ -30,6 +30,7 @@ add_library(flourish_core
   src/core/occupancy.cpp
   src/core/seeding.cpp
   src/core/scatter.cpp
+  src/core/fill.cpp
   src/core/balance.cpp
   src/core/mapping.cpp
   src/core/layout.cpp

@@ -27,6 +27,8 @@
 #include <optional>
 #include <tuple>
 
+#include "distance.hpp"
+
 namespace flourish {
 namespace {
 
@@ -34,13 +36,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kRunLength = 16;
 constexpr std::size_t kMaxBuckets = std::size_t{1} << 22;
 
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  double t = len2 > 0.0 ? glm::dot(p - a, ab) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return glm::length(p - (a + t * ab));
-}
+using detail::segment_distance;
 
 double orient(Vec2 a, Vec2 b, Vec2 c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);

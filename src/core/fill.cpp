@@ -1,0 +1,403 @@
+// Dense fill, in four steps: the candidate lattice (lattice_for); each candidate's value, an
+// upper bound of its clearance, from the canvas edge and the raster (bound_by_canvas) and from
+// the strokes and no-draw polygons (bound_by_chains); then, one circle at a time, the best
+// candidate's spot (best_spot: the top of a max pyramid, refined, or searched around when
+// marginal) and the candidates that circle limits lowered (lower_around). Canvas, raster and
+// placed circles are exact; a stroke or polygon far from a lattice tile is measured when the
+// candidate first comes to the top, so a query is needed only then.
+#include "fill.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <limits>
+#include <numbers>
+#include <span>
+
+#include "distance.hpp"
+#include "tolerance.hpp"
+
+namespace flourish::detail {
+namespace {
+
+constexpr std::size_t kMaxLattice = std::size_t{1} << 24;  // candidates, at most
+constexpr float kNone = -std::numeric_limits<float>::infinity();
+
+// A max pyramid over the candidate lattice (a max-mipmap): level 0 holds the values, each
+// level above the maximum of 2 x 2 cells below. The largest value is found in one descent,
+// and lowering the values of a rectangle costs about 4/3 of its area to repair.
+class MaxPyramid {
+ public:
+  MaxPyramid(std::size_t width, std::size_t height) {
+    std::size_t w = width, h = height;
+    for (;;) {
+      levels_.push_back({w, h, std::vector<float>(w * h, kNone)});
+      if (w == 1 && h == 1) break;
+      w = (w + 1) / 2;
+      h = (h + 1) / 2;
+    }
+  }
+  float& at(std::size_t i, std::size_t j) { return levels_[0].v[j * levels_[0].w + i]; }
+  float at(std::size_t i, std::size_t j) const { return levels_[0].v[j * levels_[0].w + i]; }
+  // Repairs the levels above the rectangle [i0, i1] x [j0, j1] of level 0.
+  void refresh(std::size_t i0, std::size_t j0, std::size_t i1, std::size_t j1) {
+    for (std::size_t l = 1; l < levels_.size(); ++l) {
+      i0 >>= 1, j0 >>= 1, i1 >>= 1, j1 >>= 1;
+      const Level& below = levels_[l - 1];
+      Level& here = levels_[l];
+      for (std::size_t y = j0; y <= j1; ++y) {
+        for (std::size_t x = i0; x <= i1; ++x) here.v[y * here.w + x] = max4(below, x, y);
+      }
+    }
+  }
+  void refresh_all() { refresh(0, 0, levels_[0].w - 1, levels_[0].h - 1); }
+  float top() const { return levels_.back().v[0]; }
+  // Level-0 position of the largest value (the first in scan order among equals).
+  std::pair<std::size_t, std::size_t> argmax() const {
+    std::size_t x = 0, y = 0;
+    for (std::size_t l = levels_.size() - 1; l > 0; --l) {
+      const Level& below = levels_[l - 1];
+      const float want = levels_[l].v[y * levels_[l].w + x];
+      std::size_t bx = 2 * x, by = 2 * y;
+      bool found = false;
+      for (std::size_t dy = 0; dy < 2 && !found; ++dy) {
+        for (std::size_t dx = 0; dx < 2 && !found; ++dx) {
+          const std::size_t cx = 2 * x + dx, cy = 2 * y + dy;
+          if (cx < below.w && cy < below.h && below.v[cy * below.w + cx] == want) {
+            bx = cx, by = cy, found = true;
+          }
+        }
+      }
+      x = bx, y = by;
+    }
+    return {x, y};
+  }
+
+ private:
+  struct Level {
+    std::size_t w, h;
+    std::vector<float> v;
+  };
+  static float max4(const Level& b, std::size_t x, std::size_t y) {
+    float m = kNone;
+    for (std::size_t dy = 0; dy < 2; ++dy) {
+      const std::size_t cy = 2 * y + dy;
+      if (cy >= b.h) break;
+      for (std::size_t dx = 0; dx < 2; ++dx) {
+        const std::size_t cx = 2 * x + dx;
+        if (cx < b.w) m = std::max(m, b.v[cy * b.w + cx]);
+      }
+    }
+    return m;
+  }
+  std::vector<Level> levels_;
+};
+
+// The candidates: lattice points at the middle of nx x ny cells of hx x hy, each with its
+// value (an upper bound of its clearance, up to cap) and whether that value is exact.
+struct Candidates {
+  std::size_t nx = 1, ny = 1;
+  double hx = 1.0, hy = 1.0;
+  MaxPyramid tree{1, 1};
+  std::vector<std::uint8_t> measured;
+
+  Vec2 point(std::size_t i, std::size_t j) const {
+    return Vec2{(static_cast<double>(i) + 0.5) * hx, (static_cast<double>(j) + 0.5) * hy};
+  }
+  double value(std::size_t a, std::size_t b) const { return static_cast<double>(tree.at(a, b)); }
+  void set(std::size_t a, std::size_t b, double v) {
+    tree.at(a, b) = static_cast<float>(v);
+    tree.refresh(a, b, a, b);
+  }
+  double cell() const { return std::max(hx, hy); }
+};
+
+// Step 1: lattice points half the minimum radius apart, coarser (said in a warning) when the
+// canvas would need more than kMaxLattice of them.
+Candidates lattice_for(const LayoutInput& in, Warnings& warnings) {
+  // check_layout_input keeps min_radius above 0; a step that still rounds to nothing would
+  // never grow below, so it starts at a canvas at the least.
+  double h = in.min_radius / 2.0;
+  if (!(h > 0.0)) h = std::max(in.width, in.height);
+  auto lattice = [&](double step) {
+    return std::max(1.0, std::floor(in.width / step)) * std::max(1.0, std::floor(in.height / step));
+  };
+  if (lattice(h) > static_cast<double>(kMaxLattice)) {
+    while (lattice(h) > static_cast<double>(kMaxLattice)) h *= 1.25;
+    warnings.push_back(
+        Warning{"fill-lattice-coarse", "fill: the canvas is large for radius " +
+                                           format_number(in.min_radius, 6) + ": candidates are " +
+                                           format_number(h, 6) + " apart instead of " +
+                                           format_number(in.min_radius / 2.0, 6)});
+  }
+  Candidates c;
+  c.nx = static_cast<std::size_t>(std::max(1.0, std::floor(in.width / h)));
+  c.ny = static_cast<std::size_t>(std::max(1.0, std::floor(in.height / h)));
+  c.hx = in.width / static_cast<double>(c.nx);
+  c.hy = in.height / static_cast<double>(c.ny);
+  c.tree = MaxPyramid(c.nx, c.ny);
+  c.measured.assign(c.nx * c.ny, 0);
+  return c;
+}
+
+// Step 2a: every value from the canvas edge and the raster, which are exact at once.
+void bound_by_canvas(Candidates& c, const OccupancyGrid& grid, double cap) {
+  for (std::size_t j = 0; j < c.ny; ++j) {
+    for (std::size_t i = 0; i < c.nx; ++i) {
+      const double room = grid.clearance_of(kCanvasEdge | kRaster, c.point(i, j), cap);
+      c.tree.at(i, j) = static_cast<float>(std::min(cap, room));
+    }
+  }
+}
+
+// Step 2b: strokes (obstacle curves) and active no-draw polygons. Where the band they can
+// reach is small against the lattice (the usual case: fill circles are small), it is
+// measured now, exactly, sixteen segments at a time, and polygon insides row by row (even-odd);
+// otherwise lattice tiles that no stroke or polygon can reach are marked exact, and the rest
+// are measured when they first come to the top.
+void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<SampledCurve>& sampled,
+                     const OccupancyGrid& grid, double cap) {
+  struct Chain {
+    std::span<const Vec2> points;
+    double half_width;
+  };
+  std::vector<Chain> chains;
+  std::vector<std::vector<Vec2>> rings;
+  for (std::size_t k = 0; k < in.curves.size(); ++k) {
+    if (in.curves[k].obstacle) chains.push_back({sampled[k].polyline, in.curves[k].half_width});
+  }
+  if (in.no_draw_active) {
+    for (const auto& polygon : in.no_draw) {
+      if (polygon.size() < 3) continue;
+      rings.emplace_back(polygon);
+      rings.back().push_back(polygon.front());
+    }
+    for (const auto& ring : rings) chains.push_back({ring, 0.0});
+  }
+  constexpr std::size_t kChunk = 16;
+  // Calls visit(chain, first, last, lo, hi) for runs of kChunk segments with their boxes.
+  auto for_each_chunk = [&](auto&& visit) {
+    for (const Chain& chain : chains) {
+      for (std::size_t s = 0; s + 1 < chain.points.size(); s += kChunk) {
+        const std::size_t e = std::min(chain.points.size() - 1, s + kChunk);
+        Vec2 lo = chain.points[s], hi = lo;
+        for (std::size_t v = s; v <= e; ++v) {
+          lo = glm::min(lo, chain.points[v]);
+          hi = glm::max(hi, chain.points[v]);
+        }
+        visit(chain, s, e, lo, hi);
+      }
+    }
+  };
+  const std::size_t nx = c.nx, ny = c.ny;
+  const double hx = c.hx, hy = c.hy;
+  double band = 0.0;  // candidate-segment distance evaluations an eager pass would take
+  for_each_chunk([&](const Chain& chain, std::size_t s, std::size_t e, Vec2 lo, Vec2 hi) {
+    const double pad = 2.0 * (cap + chain.half_width);
+    band += (hi.x - lo.x + pad) * (hi.y - lo.y + pad) / (hx * hy) * static_cast<double>(e - s);
+  });
+  if (band > 8.0 * static_cast<double>(nx * ny)) {
+    constexpr std::size_t kTile = 8;
+    for (std::size_t tj = 0; tj < ny; tj += kTile) {
+      for (std::size_t ti = 0; ti < nx; ti += kTile) {
+        const std::size_t i1 = std::min(nx, ti + kTile), j1 = std::min(ny, tj + kTile);
+        const Vec2 lo = c.point(ti, tj), hi = c.point(i1 - 1, j1 - 1);
+        const Vec2 mid = 0.5 * (lo + hi);
+        const double reach = cap + 0.5 * std::hypot(hi.x - lo.x, hi.y - lo.y);
+        if (grid.clearance_of(kStrokes | kPolygons, mid, reach) < reach) continue;
+        for (std::size_t j = tj; j < j1; ++j) {
+          std::fill(c.measured.begin() + static_cast<std::ptrdiff_t>(j * nx + ti),
+                    c.measured.begin() + static_cast<std::ptrdiff_t>(j * nx + i1), 1);
+        }
+      }
+    }
+    return;
+  }
+  std::fill(c.measured.begin(), c.measured.end(), 1);
+  for_each_chunk([&](const Chain& chain, std::size_t s, std::size_t e, Vec2 lo, Vec2 hi) {
+    const double pad = cap + chain.half_width;
+    const auto i0 = static_cast<std::size_t>(
+        std::clamp(std::floor((lo.x - pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
+    const auto i1 = static_cast<std::size_t>(
+        std::clamp(std::ceil((hi.x + pad) / hx - 0.5), 0.0, static_cast<double>(nx - 1)));
+    const auto j0 = static_cast<std::size_t>(
+        std::clamp(std::floor((lo.y - pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
+    const auto j1 = static_cast<std::size_t>(
+        std::clamp(std::ceil((hi.y + pad) / hy - 0.5), 0.0, static_cast<double>(ny - 1)));
+    for (std::size_t b = j0; b <= j1; ++b) {
+      for (std::size_t a = i0; a <= i1; ++a) {
+        const Vec2 q = c.point(a, b);
+        double d = std::numeric_limits<double>::infinity();
+        for (std::size_t v = s; v < e; ++v) {
+          d = std::min(d, segment_distance(q, chain.points[v], chain.points[v + 1]));
+        }
+        float& value = c.tree.at(a, b);
+        value = std::min(value, static_cast<float>(d - chain.half_width));
+      }
+    }
+  });
+  std::vector<double> xs;
+  for (const auto& ring : rings) {
+    for (std::size_t b = 0; b < ny; ++b) {
+      const double y = (static_cast<double>(b) + 0.5) * hy;
+      xs.clear();
+      for (std::size_t v = 0; v + 1 < ring.size(); ++v) {
+        const Vec2 p = ring[v], q = ring[v + 1];
+        if (crosses_row(p, q, y)) xs.push_back(p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y));
+      }
+      std::sort(xs.begin(), xs.end());
+      for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const double a0 = std::max(0.0, std::ceil(xs[k] / hx - 0.5));
+        const double a1 = std::min(static_cast<double>(nx) - 1.0, std::floor(xs[k + 1] / hx - 0.5));
+        for (double a = a0; a <= a1; a += 1.0) c.tree.at(static_cast<std::size_t>(a), b) = -1.0f;
+      }
+    }
+  }
+}
+
+// Whether a circle of room `need` could fit anywhere in lattice point (i, j)'s cell, judged
+// by the values around it: each is an upper bound of the clearance at its point and
+// clearance is 1-Lipschitz, so value + distance bounds it anywhere. Sampled on a 5 x 5 grid
+// over the cell, plus what the sampling can miss between samples.
+bool may_fit_near(const Candidates& c, std::size_t i, std::size_t j, double need) {
+  const Vec2 q = c.point(i, j);
+  const double slack = 0.1768 * c.cell();
+  for (int sy = -2; sy <= 2; ++sy) {
+    for (int sx = -2; sx <= 2; ++sx) {
+      const Vec2 x = q + Vec2{sx * 0.25 * c.hx, sy * 0.25 * c.hy};
+      double bound = std::numeric_limits<double>::infinity();
+      for (std::size_t b = j > 0 ? j - 1 : 0; b <= std::min(c.ny - 1, j + 1); ++b) {
+        for (std::size_t a = i > 0 ? i - 1 : 0; a <= std::min(c.nx - 1, i + 1); ++a) {
+          const Vec2 qn = c.point(a, b);
+          const double dx = x.x - qn.x, dy = x.y - qn.y;
+          bound = std::min(bound, c.value(a, b) + std::sqrt(dx * dx + dy * dy));
+        }
+      }
+      if (bound + slack >= need) return true;
+    }
+  }
+  return false;
+}
+
+struct Spot {
+  Vec2 centre{};
+  double room = 0.0;
+};
+
+// Step 3: where the circle of candidate (i, j) goes. With room enough at the lattice point,
+// the vertex of a parabola through its neighbours if that has more; with too little but
+// some possibly near (a marginal candidate), a pattern search around it in sixteen
+// directions (the room is the lower envelope of cones, its ridges at any angle, so a coarse
+// compass stalls on them).
+Spot best_spot(const Candidates& c, const OccupancyGrid& grid, std::size_t i, std::size_t j,
+               double cap, double need) {
+  Spot s{c.point(i, j), 0.0};
+  s.room = grid.clearance(s.centre, cap);
+  auto try_at = [&](Vec2 at) {
+    const double room = grid.clearance(at, cap);
+    if (room <= s.room) return false;
+    s = {at, room};
+    return true;
+  };
+  if (s.room >= need) {
+    Vec2 shift{0.0, 0.0};
+    if (i > 0 && i + 1 < c.nx) {
+      const double l = c.value(i - 1, j), m = c.value(i, j), r = c.value(i + 1, j);
+      const double d = l - 2.0 * m + r;
+      if (d < 0.0) shift.x = std::clamp(0.5 * (l - r) / d, -0.5, 0.5) * c.hx;
+    }
+    if (j > 0 && j + 1 < c.ny) {
+      const double u = c.value(i, j - 1), m = c.value(i, j), b = c.value(i, j + 1);
+      const double d = u - 2.0 * m + b;
+      if (d < 0.0) shift.y = std::clamp(0.5 * (u - b) / d, -0.5, 0.5) * c.hy;
+    }
+    if (shift != Vec2{0.0, 0.0}) try_at(s.centre + shift);
+    return s;
+  }
+  if (!may_fit_near(c, i, j, need)) return s;
+  for (double step = 0.5 * c.cell(); step > 0.01 * c.cell() && s.room < need; step *= 0.5) {
+    for (int moves = 0, moved = 1; moved && s.room < need && moves < 64; ++moves) {
+      moved = 0;
+      for (int d = 0; d < 16 && !moved; ++d) {
+        const double a = d * (std::numbers::pi / 8.0);
+        moved = try_at(s.centre + Vec2{std::cos(a), std::sin(a)} * step) ? 1 : 0;
+      }
+    }
+  }
+  return s;
+}
+
+// Step 4: the candidates a new circle limits, lowered: only those within reach of its edge
+// (their values are at most `room` now, so only those within room of it can fall).
+void lower_around(Candidates& c, const Proxy& placed, double room, double cap, double marginal) {
+  const Vec2 p = placed.center;
+  const double reach = placed.radius + std::min(cap, room);
+  const auto i0 = static_cast<std::size_t>(std::max(0.0, std::floor((p.x - reach) / c.hx)));
+  const auto i1 =
+      std::min(c.nx - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((p.x + reach) / c.hx))));
+  const auto j0 = static_cast<std::size_t>(std::max(0.0, std::floor((p.y - reach) / c.hy)));
+  const auto j1 =
+      std::min(c.ny - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((p.y + reach) / c.hy))));
+  for (std::size_t b = j0; b <= j1; ++b) {
+    const double dy = (static_cast<double>(b) + 0.5) * c.hy - p.y;
+    for (std::size_t a = i0; a <= i1; ++a) {
+      float& v = c.tree.at(a, b);
+      if (static_cast<double>(v) < marginal) continue;
+      const double dx = (static_cast<double>(a) + 0.5) * c.hx - p.x;
+      const double lim = static_cast<double>(v) + placed.radius;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= lim * lim) continue;
+      v = static_cast<float>(std::sqrt(d2) - placed.radius);
+    }
+  }
+  c.tree.refresh(i0, j0, i1, j1);
+}
+
+}  // namespace
+
+std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& sampled,
+                        OccupancyGrid& grid, Warnings& warnings) {
+  const double gap = in.seeding.gap;
+  const double cap = in.max_radius + gap;
+  const double need = in.min_radius + gap;
+  Candidates c = lattice_for(in, warnings);
+  bound_by_canvas(c, grid, cap);
+  bound_by_chains(c, in, sampled, grid, cap);
+  c.tree.refresh_all();
+
+  const double tol = touch_tolerance(std::max({in.width, in.height, in.max_radius}));
+  // A circle of the minimum radius may fit between lattice points: candidates down to this
+  // value are searched around before they are given up. Never below zero: a candidate
+  // inside something is not searched around (that matters only when a huge canvas forced
+  // the lattice coarser than half the minimum radius).
+  const double marginal = std::max(0.0, need - 0.7072 * c.cell());
+  const auto count = static_cast<std::size_t>(in.seeding.scatter_count);
+  std::vector<Proxy> out;
+  // At most one proxy per lattice cell of the minimum circle's area.
+  out.reserve(std::min<std::size_t>(count, c.nx * c.ny / 12 + 1));
+  while (out.size() < count) {
+    if (static_cast<double>(c.tree.top()) < marginal) break;
+    const auto [i, j] = c.tree.argmax();
+    const std::size_t k = j * c.nx + i;
+    if (!c.measured[k]) {
+      c.measured[k] = 1;
+      c.set(i, j, std::min<double>(c.tree.at(i, j), grid.clearance(c.point(i, j), cap)));
+      continue;
+    }
+    const Spot s = best_spot(c, grid, i, j, cap, need);
+    const double r = std::min(in.max_radius, s.room - gap);
+    if (r < in.min_radius - tol) {  // no room here after all: give the candidate up
+      c.set(i, j, -std::numeric_limits<double>::infinity());
+      continue;
+    }
+    Proxy proxy;
+    proxy.center = s.centre;
+    proxy.radius = std::max(r, in.min_radius);
+    grid.add_circle(proxy.center, proxy.radius);
+    out.push_back(proxy);
+    lower_around(c, proxy, s.room, cap, marginal);
+  }
+  return out;
+}
+
+}  // namespace flourish::detail
