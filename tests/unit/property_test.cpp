@@ -1,5 +1,6 @@
 // Invariants over many random scenes: every mode, random curves, random (also
-// self-intersecting) no-draw polygons, random parameters.
+// self-intersecting) no-draw polygons, artwork rasters, every balance (ink too), random
+// parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,20 +74,55 @@ LayoutInput random_input(std::mt19937_64& rng) {
   in.min_radius = 1.5 + 6 * U(rng);
   in.max_radius = in.min_radius + 40 * U(rng);
   const double b = U(rng);
-  in.balance = b < 0.4 ? Balance::none : b < 0.7 ? Balance::radius : Balance::area;
+  in.balance = b < 0.35  ? Balance::none
+               : b < 0.6 ? Balance::radius
+               : b < 0.8 ? Balance::area
+                         : Balance::ink;
   in.orient = U(rng) < 0.7;
   in.smart_ranges = U(rng) < 0.7;
   const int motifs = uniform_int(1, 5);
   for (int m = 0; m < motifs; ++m) {
     const double lo = in.min_radius + (in.max_radius - in.min_radius) * U(rng);
-    in.motifs.push_back({lo, lo + 10 * U(rng), U(rng) < 0.9});
+    MotifRange range{lo, lo + 10 * U(rng), U(rng) < 0.9};
+    range.ink = U(rng) < 0.15 ? 0.0 : 0.2 + 2.5 * U(rng);  // ink per r^2; 0 draws nothing
+    in.motifs.push_back(range);
+  }
+  // Imported artwork now and then: a raster of a few filled blobs.
+  if (U(rng) < 0.25) {
+    CoverageMask m;
+    m.cell = 2.0 + 6.0 * U(rng);
+    m.origin = Vec2{-20.0 * U(rng), -20.0 * U(rng)};
+    m.width = static_cast<int>(std::ceil((in.width + 40.0) / m.cell));
+    m.height = static_cast<int>(std::ceil((in.height + 40.0) / m.cell));
+    m.coverage.assign(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height), 0);
+    for (int blob = uniform_int(1, 4); blob > 0; --blob) {
+      const double cx = U(rng) * m.width, cy = U(rng) * m.height, r = 1.0 + 8.0 * U(rng);
+      for (int j = 0; j < m.height; ++j) {
+        for (int i = 0; i < m.width; ++i) {
+          if (std::hypot(i - cx, j - cy) <= r) {
+            m.coverage[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.width) +
+                       static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(1 + rng() % 255);
+          }
+        }
+      }
+    }
+    in.raster = std::move(m);
   }
   return in;
 }
 
+// The distance from p to the cell (i, j) of a mask, a square taken whole.
+double cell_distance(Vec2 p, const CoverageMask& m, int i, int j) {
+  const double x0 = m.origin.x + i * m.cell, y0 = m.origin.y + j * m.cell;
+  const double dx = std::max({x0 - p.x, 0.0, p.x - (x0 + m.cell)});
+  const double dy = std::max({y0 - p.y, 0.0, p.y - (y0 + m.cell)});
+  return std::hypot(dx, dy);
+}
+
 TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
   std::mt19937_64 rng(20070);
-  int total_proxies = 0, balanced_checked = 0, tangent_checked = 0;
+  int total_proxies = 0, balanced_checked = 0, tangent_checked = 0, raster_checked = 0,
+      ink_checked = 0;
   for (int scene = 0; scene < 1000; ++scene) {
     const LayoutInput in = random_input(rng);
     const Layout l = layout(in);
@@ -124,6 +160,30 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
           ASSERT_GE(polyline_distance(p.center, ring), p.radius + gap - tol);
         }
       }
+      // Clear of every covered cell of the artwork raster.
+      if (in.raster) {
+        const CoverageMask& m = *in.raster;
+        const double reach = p.radius + gap;
+        const int i0 =
+            std::max(0, static_cast<int>((p.center.x - reach - m.origin.x) / m.cell) - 1);
+        const int i1 =
+            std::min(m.width - 1, static_cast<int>((p.center.x + reach - m.origin.x) / m.cell) + 1);
+        const int j0 =
+            std::max(0, static_cast<int>((p.center.y - reach - m.origin.y) / m.cell) - 1);
+        const int j1 = std::min(m.height - 1,
+                                static_cast<int>((p.center.y + reach - m.origin.y) / m.cell) + 1);
+        for (int cj = j0; cj <= j1; ++cj) {
+          for (int ci = i0; ci <= i1; ++ci) {
+            if (m.coverage[static_cast<std::size_t>(cj) * static_cast<std::size_t>(m.width) +
+                           static_cast<std::size_t>(ci)] == 0) {
+              continue;
+            }
+            ASSERT_GE(cell_distance(p.center, m, ci, cj), reach - tol)
+                << "proxy " << i << " overlaps artwork cell " << ci << ", " << cj;
+          }
+        }
+        ++raster_checked;
+      }
       // Tangent along-curve proxies touch their curve at the foot.
       if (in.seeding.mode == SeedingMode::curve) {
         ASSERT_TRUE(p.foot);
@@ -141,6 +201,19 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
       }
       ASSERT_GE(p.angle, 0.0);
       ASSERT_LT(p.angle, 360.0);
+    }
+    // By ink, a side weighs the ink of the elements its proxies map to, as drawn.
+    if (in.balance == Balance::ink && in.seeding.mode == SeedingMode::curve) {
+      const std::vector<MotifRange> ranges =
+          effective_ranges(in.motifs, in.smart_ranges, in.min_radius, in.max_radius);
+      double left = 0.0, right = 0.0;
+      for (const Proxy& p : l.proxies) {
+        const double ink = p.motif ? ranges[*p.motif].ink * p.radius * p.radius : 0.0;
+        (p.side == Side::left ? left : right) += ink;
+      }
+      ASSERT_NEAR(left, l.totals.left, 1e-9 * std::max(1.0, left));
+      ASSERT_NEAR(right, l.totals.right, 1e-9 * std::max(1.0, right));
+      ++ink_checked;
     }
     // Balanced whenever the check said it was possible.
     if (in.balance != Balance::none && in.seeding.mode == SeedingMode::curve) {
@@ -161,6 +234,8 @@ TEST(Property, InvariantsHoldOnAThousandRandomScenes) {
   EXPECT_GT(total_proxies, 20000);
   EXPECT_GT(balanced_checked, 50);
   EXPECT_GT(tangent_checked, 5000);
+  EXPECT_GT(raster_checked, 2000);
+  EXPECT_GT(ink_checked, 50);
 }
 
 void expect_same_layout(const Layout& a, const Layout& b) {
