@@ -43,9 +43,9 @@ std::vector<Vec2> usable_points(const std::vector<Vec2>& points, bool closed);
 std::array<double, 4> catmull_rom_basis(double tension, double u);
 
 // A Catmull-Rom spline (or a chain of Beziers) with its arc length tabulated, so that points
-// can be found by arc length to well under 0.1 % of the length. Precondition:
-// usable_points() gives at least two points (three for a closed curve), or usable_beziers()
-// at least one segment.
+// can be found by arc length to well under 0.1 % of the length. Throws InputError (file
+// "curve") unless usable_points() gives at least two finite points (three for a closed
+// curve) with a tension in [0, 1], or usable_beziers() at least one finite segment.
 class Curve {
  public:
   explicit Curve(const CurveShape& shape);
@@ -147,12 +147,13 @@ struct SampledCurve {
   Sample sample(std::size_t i) const;
 };
 
+// Throws InputError for a spacing that is not above 0 or that would give over 100 million points.
 SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options);
 // The same into `out`, reusing its memory.
 void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCurve& out);
 
 // Assigns sides by group sizes: [2, 1] gives left, left, right, left, left, right, ...;
-// [1, 0] left only. `swap` exchanges the sides. Precondition: not both sizes zero.
+// [1, 0] left only. `swap` exchanges the sides. Throws InputError for a negative size or both 0.
 void assign_sides(SampledCurve& samples, std::array<int, 2> group_sizes, bool swap);
 
 }  // namespace flourish

@@ -39,7 +39,9 @@ enum ObstacleKind : unsigned {
 class OccupancyGrid {
  public:
   // `bucket_size` is the side of one index bucket in canvas units: a size near the typical
-  // query radius is fastest; any positive value gives the same answers.
+  // query radius is fastest; any positive value gives the same answers. Every function that
+  // takes geometry throws InputError (file "occupancy grid") for a size, radius or point that
+  // is not finite and in range, rather than indexing with it.
   OccupancyGrid(double width, double height, double bucket_size);
   ~OccupancyGrid();
   OccupancyGrid(OccupancyGrid&&) noexcept;

@@ -8,6 +8,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "flourish/error.hpp"
+
 namespace flourish {
 namespace {
 
@@ -74,23 +76,43 @@ std::vector<Bezier> usable_beziers(const std::vector<Bezier>& beziers) {
 Curve::Curve(const CurveShape& shape) : closed_(shape.closed) {
   if (!shape.beziers.empty()) {
     // Power basis of each Bezier: p0 + 3(p1 - p0) u + 3(p0 - 2p1 + p2) u^2 + ...
+    for (const Bezier& b : shape.beziers) {
+      for (Vec2 p : b) {
+        if (!(std::isfinite(p.x) && std::isfinite(p.y))) {
+          throw InputError("curve", "/beziers", "a control point is not a finite number");
+        }
+      }
+    }
     for (const Bezier& b : usable_beziers(shape.beziers)) {
       if (points_.empty()) points_.push_back(b[0]);
       points_.push_back(b[3]);
       segments_.push_back({{b[0], 3.0 * (b[1] - b[0]), 3.0 * (b[0] - 2.0 * b[1] + b[2]),
                             -b[0] + 3.0 * b[1] - 3.0 * b[2] + b[3]}});
     }
-    assert(!segments_.empty());
+    if (segments_.empty()) {
+      throw InputError("curve", "/beziers", "the curve's segments have no length");
+    }
   } else {
+    for (Vec2 p : shape.points) {
+      if (!(std::isfinite(p.x) && std::isfinite(p.y))) {
+        throw InputError("curve", "/points", "a control point is not a finite number");
+      }
+    }
     points_ = usable_points(shape.points, shape.closed);
+    if (points_.size() < (closed_ ? 3u : 2u)) {
+      throw InputError("curve", "/points",
+                       closed_ ? "a closed curve needs at least 3 distinct control points"
+                               : "a curve needs at least 2 distinct control points");
+    }
+    if (!(shape.tension >= 0.0 && shape.tension <= 1.0)) {
+      throw InputError("curve", "/tension", "expected a number from 0 to 1");
+    }
     build_catmull_rom(shape);
   }
   build_tables();
 }
 
 void Curve::build_catmull_rom(const CurveShape& shape) {
-  assert(points_.size() >= (closed_ ? 3u : 2u));
-
   const std::size_t n = points_.size();
   const std::size_t count = closed_ ? n : n - 1;
   auto at = [&](std::ptrdiff_t i) -> Vec2 {

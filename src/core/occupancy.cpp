@@ -28,6 +28,8 @@
 #include <tuple>
 
 #include "distance.hpp"
+#include "flourish/error.hpp"
+#include "flourish/limits.hpp"
 
 namespace flourish {
 namespace {
@@ -194,7 +196,12 @@ struct OccupancyGrid::Impl {
   Impl(double w, double h, double bucket_size) { reset(w, h, bucket_size); }
 
   void reset(double w, double h, double bucket_size) {
-    assert(w > 0.0 && h > 0.0 && bucket_size > 0.0);
+    if (!(w > 0.0 && h > 0.0 && bucket_size > 0.0 && std::isfinite(w) && std::isfinite(h) &&
+          std::isfinite(bucket_size) && w <= 1e7 && h <= 1e7)) {
+      throw InputError("occupancy grid", "",
+                       "expected a width and height above 0 and at most 10000000, and a bucket "
+                       "size above 0");
+    }
     width = w;
     height = h;
     bucket = bucket_size;
@@ -217,11 +224,13 @@ struct OccupancyGrid::Impl {
     raster.reset();
   }
 
-  int bucket_x(double x) const {
-    return std::clamp(static_cast<int>(std::floor(x / bucket)), 0, nx - 1);
-  }
-  int bucket_y(double y) const {
-    return std::clamp(static_cast<int>(std::floor(y / bucket)), 0, ny - 1);
+  int bucket_x(double x) const { return clamped_index(std::floor(x / bucket), nx); }
+  int bucket_y(double y) const { return clamped_index(std::floor(y / bucket), ny); }
+  // An index in [0, n) for any double, NaN and infinities too (0 for NaN), never casting one
+  // that an int cannot hold.
+  static int clamped_index(double v, int n) {
+    if (!(v >= 0.0)) return 0;
+    return v < static_cast<double>(n - 1) ? static_cast<int>(v) : n - 1;
   }
 
   // Registers `entry` in every bucket meeting the box, unless the box misses the canvas.
@@ -538,7 +547,14 @@ OccupancyGrid::OccupancyGrid(OccupancyGrid&&) noexcept = default;
 OccupancyGrid& OccupancyGrid::operator=(OccupancyGrid&&) noexcept = default;
 
 void OccupancyGrid::add_polyline(std::span<const Vec2> points, double half_width) {
-  assert(half_width >= 0.0);
+  if (!(half_width >= 0.0 && std::isfinite(half_width))) {
+    throw InputError("occupancy grid", "add_polyline", "expected a finite half-width >= 0");
+  }
+  for (Vec2 p : points) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y))) {
+      throw InputError("occupancy grid", "add_polyline", "a point is not a finite number");
+    }
+  }
   if (points.size() == 1) {
     add_circle(points[0], half_width);
     return;
@@ -547,7 +563,10 @@ void OccupancyGrid::add_polyline(std::span<const Vec2> points, double half_width
 }
 
 void OccupancyGrid::add_circle(Vec2 center, double radius) {
-  assert(radius >= 0.0);
+  if (!(radius >= 0.0 && std::isfinite(radius) && std::isfinite(center.x) &&
+        std::isfinite(center.y))) {
+    throw InputError("occupancy grid", "add_circle", "expected a finite centre and radius >= 0");
+  }
   Impl& m = *impl_;
   const auto id = static_cast<std::uint32_t>(m.circles.size());
   m.circles.push_back({center, radius});
@@ -573,6 +592,11 @@ constexpr double kReferenceOffset[2] = {0.0731, 0.0419};
 }  // namespace
 
 void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
+  for (Vec2 p : points) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y))) {
+      throw InputError("occupancy grid", "add_polygon", "a point is not a finite number");
+    }
+  }
   Impl& m = *impl_;
   if (points.size() < 3) return;
   const auto k = static_cast<std::uint32_t>(m.polygon_count++);
@@ -669,9 +693,14 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
 }
 
 void OccupancyGrid::set_raster(const CoverageMask& mask) {
-  assert(mask.width >= 0 && mask.height >= 0 && mask.cell > 0.0);
-  assert(mask.coverage.size() ==
-         static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height));
+  if (!(mask.width >= 0 && mask.height >= 0 && mask.cell > 0.0 && std::isfinite(mask.cell) &&
+        std::isfinite(mask.origin.x) && std::isfinite(mask.origin.y) &&
+        double(mask.width) * double(mask.height) <= kMaxRasterCells &&
+        mask.coverage.size() ==
+            static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height))) {
+    throw InputError("occupancy grid", "set_raster",
+                     "the mask's size, cell, origin and coverage do not agree");
+  }
   Impl& m = *impl_;
   m.raster.reset();
   if (mask.width == 0 || mask.height == 0) return;

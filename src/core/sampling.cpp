@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "flourish/curve.hpp"
+#include "flourish/error.hpp"
 
 namespace flourish {
 namespace {
@@ -26,7 +27,12 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
 }
 
 void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCurve& out) {
-  assert(options.spacing > 0.0 && options.max_polyline_spacing > 0.0);
+  if (!(options.spacing > 0.0 && options.max_polyline_spacing > 0.0 &&
+        std::isfinite(options.spacing) && std::isfinite(options.max_polyline_spacing) &&
+        curve.length() / std::min(options.spacing, options.max_polyline_spacing) <= 1e8)) {
+    throw InputError("sampling", "",
+                     "expected spacings above 0 that give at most 100000000 points on the curve");
+  }
   out.points.clear();
   out.polyline.clear();
   const double length = curve.length();
@@ -147,7 +153,10 @@ Sample SampledCurve::sample(std::size_t i) const {
 }
 
 void assign_sides(SampledCurve& samples, std::array<int, 2> group_sizes, bool swap) {
-  assert(group_sizes[0] >= 0 && group_sizes[1] >= 0 && group_sizes[0] + group_sizes[1] > 0);
+  if (!(group_sizes[0] >= 0 && group_sizes[1] >= 0 && group_sizes[0] + group_sizes[1] > 0)) {
+    throw InputError("sampling", "/seeding/group_sizes",
+                     "expected group sizes of 0 or more, not both 0");
+  }
   const int period = group_sizes[0] + group_sizes[1];
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const int k = static_cast<int>(i % static_cast<std::size_t>(period));

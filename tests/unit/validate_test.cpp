@@ -366,3 +366,44 @@ TEST(Validate, NumbersAreWrittenOneWay) {
 
 }  // namespace
 }  // namespace flourish
+
+namespace flourish {
+namespace {
+
+// The core's building blocks, called directly, refuse what they cannot work with.
+TEST(Validate, TheCoresBuildingBlocksRefuseBadValues) {
+  EXPECT_THROW(Curve({.points = {{1, 1}}}), InputError);
+  EXPECT_THROW(Curve({.points = {{1, 1}, {1, 1}}}), InputError);
+  EXPECT_THROW(Curve({.points = {{1, 1}, {kNaN, 5}, {9, 9}}}), InputError);
+  EXPECT_THROW(Curve({.points = {{1, 1}, {9, 9}, {5, 1}}, .tension = 7}), InputError);
+  EXPECT_THROW(Curve({.points = {{1, 1}, {9, 9}}, .closed = true}), InputError);
+  EXPECT_THROW(Curve({.points = {{0, 0}, {1, 1}},
+                      .beziers = {Bezier{Vec2{0, 0}, Vec2{kInf, 0}, Vec2{1, 1}, Vec2{1, 1}}}}),
+               InputError);
+  const Curve line({.points = {{0, 0}, {100, 0}}});
+  EXPECT_THROW((void)sample_curve(line, {.spacing = 0}), InputError);
+  EXPECT_THROW((void)sample_curve(line, {.spacing = kNaN}), InputError);
+  EXPECT_THROW((void)sample_curve(line, {.spacing = 1, .max_polyline_spacing = 1e-12}), InputError);
+  SampledCurve s = sample_curve(line, {.spacing = 10});
+  EXPECT_THROW(assign_sides(s, {0, 0}, false), InputError);
+  EXPECT_THROW(assign_sides(s, {-1, 2}, false), InputError);
+
+  EXPECT_THROW(OccupancyGrid(0, 10, 1), InputError);
+  EXPECT_THROW(OccupancyGrid(10, kNaN, 1), InputError);
+  EXPECT_THROW(OccupancyGrid(10, 10, 0), InputError);
+  OccupancyGrid grid(100, 100, 10);
+  EXPECT_THROW(grid.add_circle({kNaN, 5}, 3), InputError);
+  EXPECT_THROW(grid.add_circle({5, 5}, -3), InputError);
+  const std::vector<Vec2> bad{{1, 1}, {kInf, 1}, {5, 5}};
+  EXPECT_THROW(grid.add_polygon(bad), InputError);
+  EXPECT_THROW(grid.add_polyline(bad, 1), InputError);
+  EXPECT_THROW(grid.set_raster(CoverageMask{.width = 4, .height = 4, .coverage = {1}}), InputError);
+  // A query anywhere, even at no number, answers without indexing outside the grid.
+  grid.add_circle({50, 50}, 10);
+  EXPECT_NEAR(grid.clearance({80, 50}, 100), 20.0, 1e-9);
+  (void)grid.clearance({kNaN, kInf}, 100);
+  (void)grid.clearance({-1e300, 1e300}, 100);
+}
+
+}  // namespace
+}  // namespace flourish
