@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "flourish/svg.hpp"
+#include "svg_detail.hpp"
 #include "svg_xml.hpp"
 
 namespace flourish::svg {
@@ -388,34 +389,33 @@ std::string invert_declarations(std::string_view text) {
   return out;
 }
 
-// A style sheet with every block's declarations inverted (selectors and at-rules kept).
-std::string invert_sheet(std::string_view css) {
+// A style sheet (comments out) with every rule's declarations inverted, its blocks split as
+// the reader splits them (css_block_end), so that it declares what it did in every property
+// but colour. An at-rule's block (@media) is inverted inside; its head and anything outside
+// a block are kept.
+std::string invert_sheet_text(std::string_view text) {
   std::string out;
   std::size_t i = 0;
-  while (i < css.size()) {
-    const auto open = css.find('{', i);
+  while (i < text.size()) {
+    const auto open = text.find('{', i);
     if (open == std::string_view::npos) {
-      out += css.substr(i);
+      out += text.substr(i);
       break;
     }
-    const auto close = css.find('}', open);
-    const auto next_open = css.find('{', open + 1);
-    if (close == std::string_view::npos) {
-      out += css.substr(i);
-      break;
-    }
-    if (next_open != std::string_view::npos && next_open < close) {
-      // A nested block (@media ...): keep its head, go on inside it.
-      out += css.substr(i, open + 1 - i);
-      i = open + 1;
-      continue;
-    }
-    out += css.substr(i, open + 1 - i);
-    out += invert_declarations(css.substr(open + 1, close - open - 1));
-    out += '}';
+    const std::size_t close = css_block_end(text, open);
+    const std::string_view head = text.substr(i, open - i);
+    const std::string_view body = text.substr(open + 1, std::min(close, text.size()) - open - 1);
+    out += head;
+    out += '{';
+    out += trim(head).starts_with("@") ? invert_sheet_text(body) : invert_declarations(body);
+    if (close < text.size()) out += '}';
     i = close + 1;
   }
   return out;
+}
+
+std::string invert_sheet(std::string_view css) {
+  return invert_sheet_text(without_css_comments(css));
 }
 
 bool declares(std::string_view style, std::string_view property) {
@@ -460,12 +460,22 @@ void invert_element(pugi::xml_node e) {
     e.append_attribute("lighting-color") = "#000000";
   }
   if (name == "style") {
-    std::string css;
-    for (pugi::xml_node c : e.children()) {
-      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) css += c.value();
+    // The sheet's text children become one CDATA section of the inverted sheet, where the
+    // first of them was; any element inside stays as it was.
+    const std::string inverted = invert_sheet(style_text(e));
+    pugi::xml_node first;
+    for (pugi::xml_node c = e.first_child(); c;) {
+      const pugi::xml_node next = c.next_sibling();
+      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+        if (!first) {
+          first = e.insert_child_before(pugi::node_cdata, c);
+          first.set_value(inverted.c_str());
+        }
+        e.remove_child(c);
+      }
+      c = next;
     }
-    while (e.first_child()) e.remove_child(e.first_child());
-    e.append_child(pugi::node_cdata).set_value(invert_sheet(css).c_str());
+    if (!first) e.append_child(pugi::node_cdata).set_value(inverted.c_str());
     return;
   }
   if (name == "stop" && !sets(e, "stop-color")) e.append_attribute("stop-color") = "#ffffff";

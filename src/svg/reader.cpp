@@ -91,9 +91,18 @@ std::vector<std::pair<std::string, std::string>> parse_declarations(std::string_
 // The rules of <style> sheets that flourish can match: compound selectors of a tag, an id
 // and classes. Selectors with combinators, attributes or pseudo-classes are left out (they
 // say nothing about geometry, only paint). @-rules are skipped whole.
-void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
+}  // namespace
+
+std::string style_text(const pugi::xml_node& style) {
   std::string text;
-  // Comments out.
+  for (pugi::xml_node t = style.first_child(); t; t = t.next_sibling()) {
+    if (t.type() == pugi::node_pcdata || t.type() == pugi::node_cdata) text += t.value();
+  }
+  return text;
+}
+
+std::string without_css_comments(std::string_view css) {
+  std::string text;
   for (std::size_t i = 0; i < css.size();) {
     if (css.compare(i, 2, "/*") == 0) {
       const auto end = css.find("*/", i + 2);
@@ -102,18 +111,30 @@ void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
       text += css[i++];
     }
   }
+  return text;
+}
+
+std::size_t css_block_end(std::string_view text, std::size_t open) {
+  int depth = 0;
+  std::size_t close = open;
+  for (; close < text.size(); ++close) {
+    if (text[close] == '{') ++depth;
+    if (text[close] == '}' && --depth == 0) break;
+  }
+  return close;
+}
+
+namespace {
+
+void parse_stylesheet(std::string_view css, std::vector<CssRule>& rules) {
+  const std::string text = without_css_comments(css);
   std::size_t i = 0;
   while (i < text.size()) {
     const auto open = text.find('{', i);
     if (open == std::string::npos) break;
     const std::string prelude = trim(std::string_view(text).substr(i, open - i));
     // The matching close brace (an @-rule's block may nest).
-    int depth = 0;
-    std::size_t close = open;
-    for (; close < text.size(); ++close) {
-      if (text[close] == '{') ++depth;
-      if (text[close] == '}' && --depth == 0) break;
-    }
+    const std::size_t close = css_block_end(text, open);
     const std::string body = text.substr(open + 1, std::min(close, text.size()) - open - 1);
     i = close + 1;
     if (prelude.empty() || prelude[0] == '@') continue;
@@ -230,12 +251,7 @@ class Reader {
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
       if (const pugi::xml_attribute id = child.attribute("id")) ids_.emplace(id.value(), child);
-      if (xml::local_name(child) == "style") {
-        parse_stylesheet(child.child_value(), rules_);
-        for (pugi::xml_node t = child.first_child(); t; t = t.next_sibling()) {
-          if (t.type() == pugi::node_cdata) parse_stylesheet(t.value(), rules_);
-        }
-      }
+      if (xml::local_name(child) == "style") parse_stylesheet(style_text(child), rules_);
       index(child, depth + 1);
     }
   }

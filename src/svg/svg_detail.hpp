@@ -3,6 +3,8 @@
 
 #include <cstddef>
 #include <optional>
+#include <pugixml.hpp>
+#include <string>
 #include <string_view>
 
 #include "flourish/svg.hpp"
@@ -11,6 +13,16 @@ namespace flourish::svg {
 
 // A straight segment as a cubic (controls at a third and two thirds).
 Segment line_segment(Vec2 from, Vec2 to);
+
+// Style sheets, read one way by the reader (which matches rules) and the colour inverter
+// (which rewrites them), so that an inverted sheet declares what the original did.
+// The text of a <style> element: its direct text and CDATA children, in order.
+std::string style_text(const pugi::xml_node& style);
+// The sheet without its /* comments */.
+std::string without_css_comments(std::string_view css);
+// Where the block opened at `open` (a '{') closes: its matching '}', counting nested
+// blocks, or text.size() for a block that never closes.
+std::size_t css_block_end(std::string_view text, std::size_t open);
 
 // Reads an SVG number at `pos` (sign, digits, fraction, exponent; "1e-3", ".5", "-.5"),
 // moving `pos` past it; none (and `pos` unmoved) when there is none or it is not finite.

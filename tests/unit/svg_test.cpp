@@ -397,6 +397,31 @@ TEST(SvgReader, UnsupportedElementsWarnOrFailWhenStrict) {
 }
 
 // A style's invert: every paint colour becomes its complement, and stays vector.
+// A style sheet is read and inverted as one text (every text and CDATA child, in order),
+// split into blocks the same way, so inverting changes colours and nothing else: here a
+// block left open, a second text child after a comment, and an element inside <style>.
+TEST(InvertColours, AStyleSheetKeepsEverythingButItsColours) {
+  const std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+  <style>.a { stroke-width: 7; stroke: #102030 } /* } */<b/>.b{fill:red;stroke-width:3<![CDATA[
+  ;stroke:blue}]]> .c { stroke-width: 5 </style>
+  <path class="a" d="M0 0L10 10"/><path class="b" d="M0 0L10 20"/><path class="c" d="M5 5L9 9"/>
+</svg>)";
+  const Document before = read_svg(svg, "s.svg");
+  const std::string inverted = invert_colours(svg, "s.svg");
+  const Document after = read_svg(inverted, "inverted.svg");
+  ASSERT_EQ(before.items.size(), 3u);
+  ASSERT_EQ(after.items.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(before.items[i].stroke_width, after.items[i].stroke_width) << i;
+    EXPECT_EQ(before.items[i].path.size(), after.items[i].path.size()) << i;
+  }
+  EXPECT_EQ(before.items[0].stroke_width, 7.0);
+  EXPECT_EQ(before.items[1].stroke_width, 3.0);
+  EXPECT_EQ(before.items[2].stroke_width, 5.0);  // the block never closed
+  EXPECT_EQ(after.items[0].stroke, "#efdfcf");
+  EXPECT_EQ(after.items[1].fill, "#00ffff");
+}
+
 TEST(InvertColours, HslIccMasksFiltersAndWhatIsNotAColour) {
   const std::string out = invert_colours(
       "<svg xmlns='http://www.w3.org/2000/svg'>"
