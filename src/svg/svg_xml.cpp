@@ -253,16 +253,17 @@ std::string svg_text(std::string bytes, const std::string& name) {
       throw InputError(name, "byte " + std::to_string(z.total_in),
                        "cannot decompress the gzip data: it ends early (a truncated file?)");
     }
+    // Members concatenated (as `cat a.gz b.gz` makes) are one file, as gzip -d reads them;
+    // bytes after the last member that are not one are ignored, as gzip -d ignores them.
+    if (status == Z_STREAM_END && z.avail_in >= 2 &&
+        is_gzip(std::string_view(reinterpret_cast<const char*>(z.next_in), z.avail_in))) {
+      if (inflateReset(&z) != Z_OK) break;
+      status = Z_OK;
+    }
   }
   inflateEnd(&z);
   return out;
 }
-
-}  // namespace flourish::svg
-
-namespace flourish::svg::xml {}  // namespace flourish::svg::xml
-
-namespace flourish::svg {
 
 std::string normalized_svg(std::string_view text, const std::string& name,
                            const ReadOptions& options) {

@@ -129,6 +129,17 @@ TEST(Svgz, AGzipBombIsRefused) {
   EXPECT_THROW((void)load_motif(file), InputError);
 }
 
+// gzip -d reads concatenated members as one file (cat a.gz b.gz), and so does flourish.
+TEST(Svgz, ConcatenatedMembersAreOneFile) {
+  TempDir dir;
+  const std::string plain = slurp(kData / "guides/curve-ids.svg");
+  const std::size_t half = plain.size() / 2;
+  const fs::path joined =
+      dir.write("joined.svgz", gzip(plain.substr(0, half)) + gzip(plain.substr(half)));
+  EXPECT_EQ(svg::read_svg_text(joined), plain);
+  EXPECT_EQ(svg::svg_text(gzip(plain) + std::string(16, '\0'), "padded"), plain);
+}
+
 TEST(Svgz, CorruptAndTruncatedDataAreRefused) {
   TempDir dir;
   const std::string good = gzip(slurp(kData / "guides/curve-ids.svg"));
