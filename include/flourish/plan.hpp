@@ -6,10 +6,11 @@
 // What a Plan guarantees once Plan::open or Plan::from_scene has returned (they throw one
 // InputError naming the file and place for every bad input, and read nothing more after):
 // - every value is in range: scene_problem() and check_layout_input() find nothing;
-// - the style and every motif file are resolved and lie where flourish may read them; with
-//   OpenOptions::measure_motifs (the default) each motif is loaded and measured, once in the
-//   process (later plans of the same bytes reuse the measurement), its document
-//   normalized for librsvg (no DOCTYPE, <switch> resolved by OpenOptions::language);
+// - the style is resolved; with OpenOptions::measure_motifs (the default) every motif file is
+//   resolved where flourish may read it, loaded and measured, once in the process (later
+//   plans of the same bytes reuse the measurement), its document normalized for librsvg (no
+//   DOCTYPE, <switch> resolved by OpenOptions::language); without it, that happens when the
+//   plan is first drawn (or at once for ink balance), and drawing() may throw InputError;
 // - a guide's artwork and a scene's imports are drawn into the layout's coverage mask, and
 //   ink balance has each motif's ink.
 // So lay_out() cannot fail (but for memory), and drawing() gives what render() draws
@@ -54,6 +55,7 @@ class Plan {
   // What render() draws for `laid_out` (a result of lay_out(), which must outlive it). A
   // plan opened without measure_motifs measures its motifs here, which may throw InputError.
   Drawing drawing(const SceneLayout& laid_out) const;
+  Drawing drawing(const SceneLayout&& laid_out) const = delete;  // it would dangle
   // Every file the plan read: an output must be none of them.
   std::vector<std::filesystem::path> files_read() const;
 

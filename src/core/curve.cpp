@@ -146,8 +146,8 @@ void Curve::build_tables() {
     const double estimate = glm::length(point(s, 1.0) - point(s, 0.0)) +
                             0.5 * glm::length(derivative(s, 0.0)) +
                             0.5 * glm::length(derivative(s, 1.0));
-    const int intervals =
-        std::clamp(static_cast<int>(std::ceil(estimate / kTableArc)), kTableIntervals, 1 << 16);
+    const int intervals = static_cast<int>(
+        std::clamp(std::ceil(estimate / kTableArc), double(kTableIntervals), double(1 << 16)));
     for (int k = 1; k <= intervals; ++k) {
       const double u = static_cast<double>(k) / intervals;
       t.s.push_back(t.s.back() + segment_length_between(s, t.u.back(), u));

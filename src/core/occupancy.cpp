@@ -254,8 +254,31 @@ struct OccupancyGrid::Impl {
   // passes. A bucket may be visited more than once.
   template <class Visit>
   void for_each_bucket_along(Vec2 a, Vec2 b, double pad, Visit&& visit) const {
+    // Only the part of the segment within reach of the buckets matters: clipped to them
+    // first (Liang-Barsky), so that a segment far longer than the grid costs what its part
+    // over the grid costs, and no step count can overflow.
+    const double reach0 = pad + 0.25 * bucket;
+    const Vec2 box_lo{-reach0, -reach0}, box_hi{nx * bucket + reach0, ny * bucket + reach0};
+    double t0 = 0.0, t1 = 1.0;
+    const Vec2 d = b - a;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double p0 = axis == 0 ? a.x : a.y, dp = axis == 0 ? d.x : d.y;
+      const double lo = axis == 0 ? box_lo.x : box_lo.y, hi = axis == 0 ? box_hi.x : box_hi.y;
+      if (dp == 0.0) {
+        if (p0 < lo || p0 > hi) return;
+        continue;
+      }
+      double ta = (lo - p0) / dp, tb = (hi - p0) / dp;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (!(t0 <= t1)) return;
+    }
+    const Vec2 start = a + d * t0, end = a + d * t1;
+    a = start;
+    b = end;
     const double len = glm::length(b - a);
-    const auto steps = static_cast<std::size_t>(std::ceil(len / (0.5 * bucket)));
+    const auto steps = static_cast<std::size_t>(std::min(1e9, std::ceil(len / (0.5 * bucket))));
     const double reach = pad + 0.25 * bucket;
     for (std::size_t k = 0; k <= steps; ++k) {
       const Vec2 q =
@@ -659,8 +682,10 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
   for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
     const Vec2 a = ring[e], b = ring[e + 1];
     const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-    const int j0 = std::max(0, static_cast<int>(std::ceil(lo / m.bucket - row_offset)) - 1);
-    const int j1 = std::min(m.ny - 1, static_cast<int>(std::floor(hi / m.bucket - row_offset)) + 1);
+    const int j0 =
+        std::max(0, Impl::clamped_index(std::ceil(lo / m.bucket - row_offset), m.ny) - 1);
+    const int j1 =
+        std::min(m.ny - 1, Impl::clamped_index(std::floor(hi / m.bucket - row_offset), m.ny) + 1);
     for (int j = j0; j <= j1; ++j) {
       const double yc = (j + row_offset) * m.bucket;
       if ((a.y > yc) == (b.y > yc)) continue;

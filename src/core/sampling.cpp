@@ -153,7 +153,8 @@ Sample SampledCurve::sample(std::size_t i) const {
 }
 
 void assign_sides(SampledCurve& samples, std::array<int, 2> group_sizes, bool swap) {
-  if (!(group_sizes[0] >= 0 && group_sizes[1] >= 0 && group_sizes[0] + group_sizes[1] > 0)) {
+  if (!(group_sizes[0] >= 0 && group_sizes[1] >= 0 && group_sizes[0] <= 1000000 &&
+        group_sizes[1] <= 1000000 && (group_sizes[0] > 0 || group_sizes[1] > 0))) {
     throw InputError("sampling", "/seeding/group_sizes",
                      "expected group sizes of 0 or more, not both 0");
   }

@@ -243,7 +243,7 @@ std::uint64_t JsonReader::unsigned_whole(const Json& value, const std::string& p
   if (value.is_number_float()) {
     // 2^64 is exact in a double; every whole double below it fits.
     double d = number(value, pointer, r);
-    if (d < 18446744073709551616.0) return static_cast<std::uint64_t>(d);
+    if (d >= 0.0 && d < 18446744073709551616.0) return static_cast<std::uint64_t>(d);
   }
   fail(pointer, "expected " + expectation(r) + ", got " + describe(value));
 }

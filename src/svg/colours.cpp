@@ -393,7 +393,10 @@ std::string invert_declarations(std::string_view text) {
 // the reader splits them (css_block_end), so that it declares what it did in every property
 // but colour. An at-rule's block (@media) is inverted inside; its head and anything outside
 // a block are kept.
-std::string invert_sheet_text(std::string_view text) {
+std::string invert_sheet_text(std::string_view text, int depth = 0) {
+  // Sheets nest at-rules a level or two; one nested deeper than any real sheet is kept as it
+  // is rather than followed (no stack depth grows with the input).
+  if (depth > 16) return std::string(text);
   std::string out;
   std::size_t i = 0;
   while (i < text.size()) {
@@ -407,7 +410,8 @@ std::string invert_sheet_text(std::string_view text) {
     const std::string_view body = text.substr(open + 1, std::min(close, text.size()) - open - 1);
     out += head;
     out += '{';
-    out += trim(head).starts_with("@") ? invert_sheet_text(body) : invert_declarations(body);
+    out += trim(head).starts_with("@") ? invert_sheet_text(body, depth + 1)
+                                       : invert_declarations(body);
     if (close < text.size()) out += '}';
     i = close + 1;
   }

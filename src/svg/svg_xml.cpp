@@ -153,35 +153,35 @@ pugi::xml_node switch_choice(const pugi::xml_node& node, const std::vector<std::
 }
 
 void resolve_switches(pugi::xml_node root, const std::vector<std::string>& langs) {
-  std::vector<pugi::xml_node> switches;
-  for (pugi::xml_node n = root; n;) {
-    if (n.type() == pugi::node_element && local_name(n) == "switch" && in_svg_namespace(n)) {
-      switches.push_back(n);
-    }
-    // Depth first, in document order, without recursion (nesting is bounded by the reader,
-    // not here).
-    if (pugi::xml_node c = n.first_child()) {
-      n = c;
+  // Top down, without recursion: a switch is reduced before anything inside it is looked at,
+  // and the walk goes on only into what stays drawn. The children not chosen move into a
+  // <defs> after the choice, undrawn but still there for a <use> or a paint that names one
+  // of them (as the reader finds them).
+  std::vector<pugi::xml_node> todo{root};
+  while (!todo.empty()) {
+    pugi::xml_node n = todo.back();
+    todo.pop_back();
+    if (n.type() != pugi::node_element) continue;
+    if (local_name(n) == "switch" && in_svg_namespace(n)) {
+      pugi::xml_node choice = switch_choice(n, langs);
+      std::vector<pugi::xml_node> others;
+      for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
+        if (c.type() == pugi::node_element && c != choice) others.push_back(c);
+      }
+      if (!others.empty()) {
+        const std::string prefix(n.name(), n.name() + (std::string_view(n.name()).size() - 6));
+        pugi::xml_node defs = n.append_child((prefix + "defs").c_str());
+        for (pugi::xml_node c : others) defs.append_move(c);
+      }
+      if (choice) {
+        for (const char* a : {"systemLanguage", "requiredExtensions", "requiredFeatures"}) {
+          choice.remove_attribute(a);
+        }
+        todo.push_back(choice);
+      }
       continue;
     }
-    while (n && n != root && !n.next_sibling()) n = n.parent();
-    if (!n || n == root) break;
-    n = n.next_sibling();
-  }
-  // Outer switches first: a child removed takes its own switches with it, which are then
-  // resolved in a node no longer in the document (harmless).
-  for (pugi::xml_node sw : switches) {
-    pugi::xml_node choice = switch_choice(sw, langs);
-    for (pugi::xml_node c = sw.first_child(); c;) {
-      const pugi::xml_node next = c.next_sibling();
-      if (c.type() == pugi::node_element && c != choice) sw.remove_child(c);
-      c = next;
-    }
-    if (choice) {
-      for (const char* a : {"systemLanguage", "requiredExtensions", "requiredFeatures"}) {
-        choice.remove_attribute(a);
-      }
-    }
+    for (pugi::xml_node c = n.last_child(); c; c = c.previous_sibling()) todo.push_back(c);
   }
 }
 
@@ -262,6 +262,11 @@ std::string svg_text(std::string bytes, const std::string& name) {
     }
   }
   inflateEnd(&z);
+  // Once is what Inkscape writes; data still compressed after it would make each layer a new
+  // 64 MB, so it is refused rather than inflated again.
+  if (is_gzip(out)) {
+    throw InputError(name, "", "the file is compressed twice (gzip inside gzip): not an SVG file");
+  }
   return out;
 }
 

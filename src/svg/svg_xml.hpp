@@ -45,8 +45,9 @@ bool in_svg_namespace(const pugi::xml_node& node);
 // The prefix the root binds to namespace `uri`, or `fallback` when it binds none.
 std::string prefix_for(const pugi::xml_node& root, const char* uri, const char* fallback);
 
-// The user's languages from a ReadOptions::language list ("fr-CA, en"): lower case, without
-// region ("fr", "en"); "en" when the list names none.
+// The user's languages from a ReadOptions::language list ("fr-CA, en"): lower case, as given
+// ("fr-ca", "en"; a POSIX "fr_FR.UTF-8" as "fr"); "en" when the list names none. As SVG says,
+// "fr" matches systemLanguage "fr" and "fr-CA", but "fr-CA" matches only "fr-CA".
 std::vector<std::string> languages(std::string_view list);
 // The first element child of a switch whose conditions hold for `languages`, as librsvg
 // chooses (requiredExtensions and requiredFeatures never hold; systemLanguage holds when one

@@ -422,6 +422,31 @@ TEST(InvertColours, AStyleSheetKeepsEverythingButItsColours) {
   EXPECT_EQ(after.items[1].fill, "#00ffff");
 }
 
+// A switch inside a child its outer switch does not choose: the outer one is reduced first,
+// the child not chosen kept undrawn in a <defs> (a <use> may still name what it holds).
+TEST(NormalizedSvg, NestedSwitchesReduceTopDown) {
+  const std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
+  <switch><g systemLanguage="fr" id="fr"><switch><rect id="a" width="1" height="1"/>
+  <circle r="1"/></switch></g><rect id="en" width="2" height="2"/></switch></svg>)";
+  const std::string out = normalized_svg(svg, "s.svg");
+  EXPECT_NE(out.find("<rect id=\"en\""), std::string::npos) << out;
+  EXPECT_NE(out.find("<defs><g systemLanguage=\"fr\" id=\"fr\">"), std::string::npos) << out;
+  const std::string fr = normalized_svg(svg, "s.svg", {.language = "fr"});
+  EXPECT_NE(fr.find("<g id=\"fr\"><switch><rect id=\"a\""), std::string::npos) << fr;
+  EXPECT_NE(fr.find("<defs><circle"), std::string::npos) << fr;
+}
+
+// At-rules nested past any real sheet are kept as they are, not followed (no deep recursion).
+TEST(InvertColours, DeeplyNestedAtRulesAreKept) {
+  std::string sheet;
+  for (int i = 0; i < 100000; ++i) sheet += "@a{";
+  const std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' width='4' height='4'><style>" +
+                          sheet + "</style><rect width='4' height='4' fill='#000000'/></svg>";
+  const std::string inverted = invert_colours(svg, "deep.svg");
+  EXPECT_NE(inverted.find("#ffffff"), std::string::npos);
+  EXPECT_EQ(read_svg(inverted, "deep.svg").items.size(), 1u);
+}
+
 TEST(InvertColours, HslIccMasksFiltersAndWhatIsNotAColour) {
   const std::string out = invert_colours(
       "<svg xmlns='http://www.w3.org/2000/svg'>"

@@ -129,6 +129,18 @@ TEST(Svgz, AGzipBombIsRefused) {
   EXPECT_THROW((void)load_motif(file), InputError);
 }
 
+// Data compressed twice is refused, not inflated layer after layer.
+TEST(Svgz, CompressedTwiceIsRefused) {
+  TempDir dir;
+  const fs::path twice = dir.write("twice.svgz", gzip(gzip(slurp(kData / "guides/curve-ids.svg"))));
+  try {
+    (void)svg::load_svg(twice);
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("compressed twice"), std::string::npos) << e.what();
+  }
+}
+
 // gzip -d reads concatenated members as one file (cat a.gz b.gz), and so does flourish.
 TEST(Svgz, ConcatenatedMembersAreOneFile) {
   TempDir dir;

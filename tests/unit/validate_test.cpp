@@ -398,6 +398,17 @@ TEST(Validate, TheCoresBuildingBlocksRefuseBadValues) {
   EXPECT_THROW(grid.add_polygon(bad), InputError);
   EXPECT_THROW(grid.add_polyline(bad, 1), InputError);
   EXPECT_THROW(grid.set_raster(CoverageMask{.width = 4, .height = 4, .coverage = {1}}), InputError);
+  // Huge but finite geometry costs what its part over the grid costs, and casts nothing
+  // beyond an int.
+  const std::vector<Vec2> far{{-1e12, 5}, {1e12, 5}};
+  grid.add_polyline(far, 1);
+  EXPECT_NEAR(grid.clearance({50, 30}, 100), 24.0, 1e-6);
+  const std::vector<Vec2> farther{{-1e300, 95}, {1e300, 95}};
+  grid.add_polyline(farther, 1);  // at once, not after 1e300 steps
+  EXPECT_GT(Curve({.points = {{0, 0}, {1e12, 0}}}).length(), 9e11);
+  EXPECT_THROW(assign_sides(s, {2147483647, 1}, false), InputError);
+  // A negative seed written as a float is refused, not converted.
+  EXPECT_THROW((void)parse_scene(R"({"flourish": 1, "seed": -1.0})", "s.json"), InputError);
   // A query anywhere, even at no number, answers without indexing outside the grid.
   grid.add_circle({50, 50}, 10);
   EXPECT_NEAR(grid.clearance({80, 50}, 100), 20.0, 1e-9);
