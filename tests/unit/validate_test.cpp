@@ -418,3 +418,26 @@ TEST(Validate, TheCoresBuildingBlocksRefuseBadValues) {
 
 }  // namespace
 }  // namespace flourish
+
+namespace flourish {
+namespace {
+
+// No-draw polygons far larger than the canvas cost what their part over the canvas costs:
+// a thousand of them, each a million units a side, around a one-unit canvas (this ran for
+// minutes when every edge was stepped along its whole length).
+TEST(Validate, HugeNoDrawPolygonsAroundATinyCanvasAreQuick) {
+  Scene s = default_scene();
+  s.canvas.width = s.canvas.height = 1;
+  s.curves.clear();
+  s.seeding.mode = SeedingMode::fill;
+  s.min_radius = 0.1;
+  s.max_radius = 0.2;
+  for (int i = 0; i < 1000; ++i) {
+    s.no_draw.push_back({{-1e6, -1e6}, {1e6, -1e6}, {1e6, 1e6 - i}, {-1e6, 1e6}});
+  }
+  const SceneLayout r = lay_out_scene(s, "tiny.json", ".");
+  EXPECT_TRUE(r.layout.proxies.empty());  // the canvas lies inside every one of them
+}
+
+}  // namespace
+}  // namespace flourish
