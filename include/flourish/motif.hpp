@@ -59,7 +59,9 @@ bool anchor_near_ink(const Motif& motif);
 // Measures the SVG at `file`; `base_dir` for its images is its folder. Throws InputError for
 // a file that is missing, not SVG, or has no size. Each distinct motif (its bytes, base_dir,
 // anchor and up) is measured once in a process: asked again, from any thread, the
-// measurement is reused (the file is still read, so an edited file is measured anew).
+// measurement is reused (the file is still read, so an edited file is measured anew; an
+// image file the motif draws is not part of the key: a program that edits one calls
+// clear_motif_cache()).
 Motif load_motif(const std::filesystem::path& file, const MotifOptions& options = {});
 // The same for a document in memory, named `name` in messages.
 Motif read_motif(std::string_view text, const std::string& name,
