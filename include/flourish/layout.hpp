@@ -109,11 +109,10 @@ struct InputProblem {
 // The first value of `input` outside limits.hpp (ranges, counts, coordinates, curves with no
 // length, the work budgets), or none. Linear in the input's size.
 std::optional<InputProblem> check_layout_input(const LayoutInput& input);
-// The work budgets alone (samples along curves whose control polygons are `curve_length`
-// long; blue-noise candidates).
-std::optional<InputProblem> check_work(const SeedingOptions& seeding, double curve_length);
-// The length of a curve's control polygon (of its Bezier controls when it has them).
-double control_polygon_length(const CurveShape& shape);
+// `value` against `range` at `pointer`: none, or "expected <range>, got <value>" (the one
+// wording of a range problem, for the scene's own checks too).
+std::optional<InputProblem> range_problem(const Range& range, double value,
+                                          const std::string& pointer);
 
 // Runs the whole pipeline: grid, seeding, balancing, mapping, element transforms.
 // Throws InputError (file "layout input", the problem's pointer and reason) when

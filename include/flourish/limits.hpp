@@ -77,7 +77,6 @@ inline const Range kFraction{.lo = 0, .hi = 1};
 inline const Range kDirection{.lo = -1e6, .hi = 1e6};
 inline const Range kImportScale{.lo = 0, .hi = 1000, .lo_open = true};
 inline const Range kRotation{.lo = -360, .hi = 360};
-inline const Range kSeed{.lo = 0, .whole = true};
 // Radii and the gap reach at most the canvas diagonal.
 Range up_to_diagonal(double width, double height, double lo, bool lo_open);
 }  // namespace limits

@@ -67,12 +67,6 @@ namespace {
 
 using Problem = std::optional<InputProblem>;
 
-Problem out_of(const Range& range, double value, std::string pointer) {
-  if (range.holds(value)) return std::nullopt;
-  return InputProblem{std::move(pointer),
-                      "expected " + expectation(range) + ", got " + format_number(value)};
-}
-
 std::string at(const std::string& pointer, std::size_t i) {
   return pointer + "/" + std::to_string(i);
 }
@@ -88,8 +82,8 @@ Problem count(std::size_t n, std::size_t lo, std::size_t hi, const std::string& 
 
 Problem points(const std::vector<Vec2>& pts, const std::string& pointer) {
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    if (auto p = out_of(limits::kCoordinate, pts[k].x, at(at(pointer, k), 0))) return p;
-    if (auto p = out_of(limits::kCoordinate, pts[k].y, at(at(pointer, k), 1))) return p;
+    if (auto p = range_problem(limits::kCoordinate, pts[k].x, at(at(pointer, k), 0))) return p;
+    if (auto p = range_problem(limits::kCoordinate, pts[k].y, at(at(pointer, k), 1))) return p;
   }
   return std::nullopt;
 }
@@ -126,7 +120,7 @@ Problem curve(const LayoutCurve& lc, const std::string& p) {
       }
     }
   }
-  if (auto e = out_of(limits::kTension, c.tension, p + "/tension")) return e;
+  if (auto e = range_problem(limits::kTension, c.tension, p + "/tension")) return e;
   if (!(lc.half_width >= 0.0 && lc.half_width <= 1.5 * kMaxStrokeWidth)) {
     return InputProblem{p + "/width", "expected an obstacle half-width from 0 to " +
                                           format_number(1.5 * kMaxStrokeWidth) + ", got " +
@@ -157,23 +151,27 @@ Problem seeding(const SeedingOptions& o, double width, double height) {
   if (static_cast<int>(o.mode) < 0 || static_cast<int>(o.mode) > 3) {
     return InputProblem{p + "/mode", "not a seeding mode"};
   }
-  if (auto e = out_of(limits::kSampleDistance, o.sample_distance, p + "/sample_distance")) return e;
+  if (auto e = range_problem(limits::kSampleDistance, o.sample_distance, p + "/sample_distance"))
+    return e;
   for (std::size_t side = 0; side < 2; ++side) {
-    if (auto e = out_of(limits::kGroupSize, o.group_sizes[side], at(p + "/group_sizes", side)))
+    if (auto e =
+            range_problem(limits::kGroupSize, o.group_sizes[side], at(p + "/group_sizes", side)))
       return e;
   }
   if (o.group_sizes[0] == 0 && o.group_sizes[1] == 0) {
     return InputProblem{p + "/group_sizes",
                         "expected at least one side's group size above 0, got [0, 0]"};
   }
-  if (auto e = out_of(limits::up_to_diagonal(width, height, 0, false), o.gap, p + "/gap")) return e;
-  if (auto e = out_of(limits::kScatterCount, o.scatter_count, p + "/scatter_count")) return e;
-  if (auto e = out_of(limits::kCandidates, o.candidates, p + "/candidates")) return e;
+  if (auto e = range_problem(limits::up_to_diagonal(width, height, 0, false), o.gap, p + "/gap"))
+    return e;
+  if (auto e = range_problem(limits::kScatterCount, o.scatter_count, p + "/scatter_count"))
+    return e;
+  if (auto e = range_problem(limits::kCandidates, o.candidates, p + "/candidates")) return e;
   return std::nullopt;
 }
 
-}  // namespace
-
+// The work budgets: samples along curves whose control polygons are `curve_length` long,
+// blue-noise candidates.
 std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_length) {
   const double samples = curve_length / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
   if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
@@ -193,11 +191,17 @@ std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_len
   return std::nullopt;
 }
 
-double control_polygon_length(const CurveShape& shape) { return control_length(shape); }
+}  // namespace
+
+std::optional<InputProblem> range_problem(const Range& range, double value,
+                                          const std::string& pointer) {
+  if (range.holds(value)) return std::nullopt;
+  return InputProblem{pointer, "expected " + expectation(range) + ", got " + format_number(value)};
+}
 
 std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
-  if (auto e = out_of(limits::kCanvasSide, in.width, "/canvas/width")) return e;
-  if (auto e = out_of(limits::kCanvasSide, in.height, "/canvas/height")) return e;
+  if (auto e = range_problem(limits::kCanvasSide, in.width, "/canvas/width")) return e;
+  if (auto e = range_problem(limits::kCanvasSide, in.height, "/canvas/height")) return e;
   if (auto e = count(in.curves.size(), 0, kMaxCurves, "/curves", "curves")) return e;
   double length = 0.0;
   for (std::size_t i = 0; i < in.curves.size(); ++i) {
@@ -232,8 +236,8 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
   }
   if (auto e = seeding(in.seeding, in.width, in.height)) return e;
   const Range radius = limits::up_to_diagonal(in.width, in.height, 0, true);
-  if (auto e = out_of(radius, in.min_radius, "/radius/min")) return e;
-  if (auto e = out_of(radius, in.max_radius, "/radius/max")) return e;
+  if (auto e = range_problem(radius, in.min_radius, "/radius/min")) return e;
+  if (auto e = range_problem(radius, in.max_radius, "/radius/max")) return e;
   if (in.min_radius > in.max_radius) {
     return InputProblem{"/radius", "expected min \u2264 max, got min " +
                                        format_number(in.min_radius) + " and max " +
@@ -246,8 +250,8 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
   for (std::size_t i = 0; i < in.motifs.size(); ++i) {
     const MotifRange& m = in.motifs[i];
     const std::string p = at("/motifs/list", i);
-    if (auto e = out_of(limits::kMotifRadius, m.min, p + "/min")) return e;
-    if (auto e = out_of(limits::kMotifRadius, m.max, p + "/max")) return e;
+    if (auto e = range_problem(limits::kMotifRadius, m.min, p + "/min")) return e;
+    if (auto e = range_problem(limits::kMotifRadius, m.max, p + "/max")) return e;
     if (m.min > m.max) {
       return InputProblem{p, "expected min \u2264 max, got min " + format_number(m.min) +
                                  " and max " + format_number(m.max)};

@@ -32,18 +32,12 @@ SceneLayout Plan::lay_out() const {
 }
 
 void Plan::lay_out(Layouter& layouter, SceneLayout& out) const {
-  out.name = prepared_.name;
-  out.scene = prepared_.scene;
-  out.motifs = prepared_.motifs;
-  out.style = prepared_.style;
-  out.motif_dir = prepared_.motif_dir;
-  out.motif_root = prepared_.motif_root;
-  out.motif_source = prepared_.motif_source;
-  out.motif_pointer = prepared_.motif_pointer;
-  out.input = prepared_.input;
-  out.layout = layouter.run(out.input);
-  out.layout.warnings.insert(out.layout.warnings.begin(), prepared_.layout.warnings.begin(),
-                             prepared_.layout.warnings.end());
+  Layout layout = std::move(out.layout);  // its memory, reused by the copy below
+  out = prepared_;
+  layout = layouter.run(out.input);
+  layout.warnings.insert(layout.warnings.begin(), prepared_.layout.warnings.begin(),
+                         prepared_.layout.warnings.end());
+  out.layout = std::move(layout);
 }
 
 Drawing Plan::drawing(const SceneLayout& laid_out) const {

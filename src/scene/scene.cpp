@@ -348,11 +348,6 @@ bool is_colour(const std::string& c) {
 
 using Problem = std::optional<InputProblem>;
 
-Problem range_problem(const Range& range, double value, const std::string& pointer) {
-  if (range.holds(value)) return std::nullopt;
-  return InputProblem{pointer, "expected " + expectation(range) + ", got " + format_number(value)};
-}
-
 Problem colour_problem(const std::optional<std::string>& colour, const std::string& pointer) {
   if (!colour || is_colour(*colour)) return std::nullopt;
   return InputProblem{pointer, "expected a colour \"#rrggbb\", got \"" + *colour + "\""};

@@ -34,6 +34,19 @@ fs::path write_scene(const TempDir& dir, const std::string& canvas, const std::s
                                      extra + "}");
 }
 
+// A scene balanced by ink with two motifs of very different ink (the bud, a thin bar) in `dir`.
+fs::path write_ink_scene(const TempDir& dir) {
+  dir.write("bud.svg", kBud);
+  dir.write("thin.svg",
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+            "<rect x='48' y='4' width='4' height='92'/></svg>");
+  return dir.write("scene.json", R"({"flourish": 1, "balance": "ink",
+    "curves": [{"points": [[40, 400], [300, 200], [500, 500], [760, 300]]}],
+    "seeding": {"group_sizes": [2, 1], "sample_distance": 12}, "radius": {"min": 4, "max": 30},
+    "motifs": {"list": [{"file": "bud.svg", "min": 4, "max": 12},
+                        {"file": "thin.svg", "min": 12, "max": 30}]}})");
+}
+
 struct Rendered {
   Project project;
   SceneLayout result;
@@ -339,15 +352,7 @@ TEST(Render, AStyleBesideTheSceneMayNameMotifsAnywhereInTheScenesFolder) {
 
 TEST(Render, InkBalanceWeighsTheElementsAndSaysSo) {
   TempDir dir;
-  dir.write("bud.svg", kBud);
-  dir.write("thin.svg",
-            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
-            "<rect x='48' y='4' width='4' height='92'/></svg>");
-  const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "balance": "ink",
-    "curves": [{"points": [[40, 400], [300, 200], [500, 500], [760, 300]]}],
-    "seeding": {"group_sizes": [2, 1], "sample_distance": 12}, "radius": {"min": 4, "max": 30},
-    "motifs": {"list": [{"file": "bud.svg", "min": 4, "max": 12},
-                        {"file": "thin.svg", "min": 12, "max": 30}]}})");
+  const fs::path scene = write_ink_scene(dir);
   const Project p = open_input(scene, {});
   const SceneLayout l = lay_out_project(p, {});
   EXPECT_EQ(l.layout.totals.by, Balance::ink);
@@ -413,15 +418,7 @@ namespace {
 // measurement, and a second render of the same scene measures nothing.
 TEST(Render, TwoRendersInOneProcessMeasureEachMotifOnce) {
   TempDir dir;
-  dir.write("bud.svg", kBud);
-  dir.write("thin.svg",
-            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
-            "<rect x='48' y='4' width='4' height='92'/></svg>");
-  const fs::path scene = dir.write("scene.json", R"({"flourish": 1, "balance": "ink",
-    "curves": [{"points": [[40, 400], [300, 200], [500, 500], [760, 300]]}],
-    "radius": {"min": 4, "max": 30},
-    "motifs": {"list": [{"file": "bud.svg", "min": 4, "max": 12},
-                        {"file": "thin.svg", "min": 12, "max": 30}]}})");
+  const fs::path scene = write_ink_scene(dir);
   clear_motif_cache();
   std::string first;
   for (int run = 0; run < 2; ++run) {
