@@ -17,6 +17,7 @@
 // (line:column, element id, character index in path data).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -168,6 +169,31 @@ struct LayerDocument {
 // when not visible); their defs merged, every id given its layer's prefix so none collide.
 // `title` becomes the document's <title>.
 std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title);
+
+// One copy of a motif in a drawing: which motif, and the SVG matrix(a b c d e f) that takes
+// the motif's own coordinates to the drawing's.
+struct Instance {
+  std::size_t motif = 0;
+  std::array<double, 6> matrix{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
+};
+
+// A layer document (for merge_layers) holding each motif once, in its <defs>, as the group
+// of what that motif's document (as Cairo writes it) draws, and a <use> of it for every
+// instance, in order: the file says each motif once however many elements show it. An
+// empty document stands for a motif that no instance uses.
+std::string instances_document(const std::vector<std::string>& motifs,
+                               const std::vector<Instance>& instances);
+
+struct Circle {
+  Vec2 centre{};
+  double radius = 0.0;
+};
+
+// A layer document of circles, each stroked `line_width` wide with a dot of 1.5 line widths
+// at its centre, in `colour` ("rgb(...)") at `opacity`: the proxies as the buffer window
+// shows them, as <circle> elements.
+std::string circles_document(const std::vector<Circle>& circles, double line_width,
+                             const std::string& colour, double opacity);
 
 // The document as pugixml writes it back: well-formed, without its DOCTYPE (so that no
 // entity is ever declared, let alone expanded, when librsvg reads it), every <switch>

@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include "flourish/error.hpp"
@@ -75,6 +77,17 @@ class Progress {
   double total_, done_ = 0.0, told_ = 0.0;
 };
 
+// What a motif is drawn from: its SVG, its colours inverted when the drawing asks.
+Artwork motif_artwork(const Drawing& d, const Motif& m) {
+  Artwork art;
+  art.name = m.name;
+  art.svg = d.invert ? svg::invert_colours(m.svg, m.name) : m.svg;
+  art.base_dir = m.base_dir;
+  art.width = m.width;
+  art.height = m.height;
+  return art;
+}
+
 // One recording per motif, bounded by its box, so that every element showing it paints the
 // same surface (PDF then holds it once, as a form).
 std::vector<Surface> record_motifs(const Drawing& d, Progress& progress) {
@@ -87,13 +100,7 @@ std::vector<Surface> record_motifs(const Drawing& d, Progress& progress) {
     const cairo_rectangle_t box{0.0, 0.0, m->width, m->height};
     Surface rec(cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &box));
     Context cr(cairo_create(rec.get()));
-    Artwork art;
-    art.name = m->name;
-    art.svg = d.invert ? svg::invert_colours(m->svg, m->name) : m->svg;
-    art.base_dir = m->base_dir;
-    art.width = m->width;
-    art.height = m->height;
-    detail::draw_svg(art, cr.get());
+    detail::draw_svg(motif_artwork(d, *m), cr.get());
     out.push_back(std::move(rec));
     progress.step();
   }
@@ -130,34 +137,92 @@ cairo_svg_unit_t svg_unit(CanvasUnit unit) {
 // Hairlines for the overlays: a thousandth of the canvas diagonal.
 double hairline(const Drawing& d) { return std::hypot(d.width, d.height) / 1000.0; }
 
+// Where a placed element's motif goes: the transform from the motif's own box to the
+// canvas, or nothing when the element has no motif or no ink to fit.
+std::optional<cairo_matrix_t> element_matrix(const Drawing& d, const Proxy& p) {
+  if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) return std::nullopt;
+  const Motif& m = *d.motifs[*p.motif];
+  const ElementFit fit = d.fit == Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
+  if (d.fit == Fit::contain && !(fit.scale > 0.0)) return std::nullopt;  // no ink to fit
+  cairo_matrix_t t;
+  cairo_matrix_init_translate(&t, p.center.x, p.center.y);
+  // The layout's angle turns an upright motif (up the page) to its place; the flip mirrors
+  // it about its vertical axis first. A motif whose own up is elsewhere turns upright first.
+  cairo_matrix_rotate(&t, p.angle * std::numbers::pi / 180.0);
+  if (p.flip) cairo_matrix_scale(&t, -1.0, 1.0);
+  if (d.fit == Fit::square) {
+    // The thesis's texture quad: the box on the proxy's 2r square, upright.
+    cairo_matrix_scale(&t, 2.0 * p.radius / m.width, 2.0 * p.radius / m.height);
+    cairo_matrix_translate(&t, -m.width / 2.0, -m.height / 2.0);
+  } else {
+    // Standing: the base sits on the proxy's edge below its centre (towards the curve).
+    if (fit.standing) cairo_matrix_translate(&t, 0.0, p.radius);
+    cairo_matrix_rotate(&t, -std::atan2(m.up.x, -m.up.y));
+    cairo_matrix_scale(&t, fit.scale, fit.scale);
+    cairo_matrix_translate(&t, -fit.origin.x, -fit.origin.y);
+  }
+  return t;
+}
+
+struct Placed {
+  cairo_surface_t* motif;
+  cairo_matrix_t transform;
+};
+
+void paint_placed(cairo_t* cr, const Placed& e) {
+  cairo_save(cr);
+  cairo_transform(cr, &e.transform);
+  cairo_set_source_surface(cr, e.motif, 0.0, 0.0);
+  cairo_paint(cr);
+  cairo_restore(cr);
+}
+
+// Elements painted in order, in nested groups of at most kFan for a vector surface. Cairo
+// 1.16's PDF and SVG surfaces analyse a page by uniting every operation's extents into one
+// region, whose cost grows with the region: one paint per element on the page made that
+// quadratic in the number of elements (10,000 took 0.6 s, 40,000 minutes). A group is one
+// operation on the page above it, so no region holds more than kFan elements' extents and
+// the work is n log n; the order of painting, and so the picture, is the same.
+constexpr std::size_t kFan = 64;
+
+void paint_grouped(const Drawing& d, cairo_t* cr, std::span<const Placed> run) {
+  if (run.size() <= kFan) {
+    for (const Placed& e : run) paint_placed(cr, e);
+    return;
+  }
+  std::size_t chunk = kFan;
+  while (chunk * kFan < run.size()) chunk *= kFan;
+  for (std::size_t s = 0; s < run.size(); s += chunk) {
+    const std::span<const Placed> part = run.subspan(s, std::min(chunk, run.size() - s));
+    if (part.size() == 1) {
+      paint_placed(cr, part.front());
+      continue;
+    }
+    const cairo_rectangle_t box{0.0, 0.0, d.width, d.height};
+    Surface group(cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &box));
+    {
+      Context g(cairo_create(group.get()));
+      paint_grouped(d, g.get(), part);
+    }
+    cairo_set_source_surface(cr, group.get(), 0.0, 0.0);
+    cairo_paint(cr);
+  }
+}
+
 void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& motifs,
-                   Progress& progress) {
+                   Progress& progress, bool vector) {
+  std::vector<Placed> placed;
+  placed.reserve(d.layout->proxies.size());
   for (const Proxy& p : d.layout->proxies) {
     progress.step();
-    if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) continue;
-    const Motif& m = *d.motifs[*p.motif];
-    const ElementFit fit = d.fit == Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
-    if (d.fit == Fit::contain && !(fit.scale > 0.0)) continue;  // no ink to fit
-    cairo_save(cr);
-    cairo_translate(cr, p.center.x, p.center.y);
-    // The layout's angle turns an upright motif (up the page) to its place; the flip mirrors
-    // it about its vertical axis first. A motif whose own up is elsewhere turns upright first.
-    cairo_rotate(cr, p.angle * std::numbers::pi / 180.0);
-    if (p.flip) cairo_scale(cr, -1.0, 1.0);
-    if (d.fit == Fit::square) {
-      // The thesis's texture quad: the box on the proxy's 2r square, upright.
-      cairo_scale(cr, 2.0 * p.radius / m.width, 2.0 * p.radius / m.height);
-      cairo_translate(cr, -m.width / 2.0, -m.height / 2.0);
-    } else {
-      // Standing: the base sits on the proxy's edge below its centre (towards the curve).
-      if (fit.standing) cairo_translate(cr, 0.0, p.radius);
-      cairo_rotate(cr, -std::atan2(m.up.x, -m.up.y));
-      cairo_scale(cr, fit.scale, fit.scale);
-      cairo_translate(cr, -fit.origin.x, -fit.origin.y);
+    if (const std::optional<cairo_matrix_t> t = element_matrix(d, p)) {
+      placed.push_back({motifs[*p.motif].get(), *t});
     }
-    cairo_set_source_surface(cr, motifs[*p.motif].get(), 0.0, 0.0);
-    cairo_paint(cr);
-    cairo_restore(cr);
+  }
+  if (vector) {
+    paint_grouped(d, cr, placed);
+  } else {
+    for (const Placed& e : placed) paint_placed(cr, e);
   }
 }
 
@@ -269,8 +334,9 @@ bool shown(const Drawing& d, Layer id) {
   return false;
 }
 
+// `vector`: the surface is Cairo's PDF or SVG (elements are painted in groups).
 void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surface>& motifs,
-                Progress& progress) {
+                Progress& progress, bool vector) {
   if (id == Layer::background) {
     set_colour(cr, d.background);
     cairo_paint(cr);
@@ -283,7 +349,7 @@ void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surfa
   if (!d.layout) return;
   switch (id) {
     case Layer::elements:
-      draw_elements(d, cr, motifs, progress);
+      draw_elements(d, cr, motifs, progress, vector);
       break;
     case Layer::curve:
       draw_curves(d, cr);
@@ -316,45 +382,100 @@ void check(cairo_t* cr) {
 }
 
 // The visible layers, in order, nothing outside the canvas.
-void draw(const Drawing& d, cairo_t* cr, Progress& progress) {
+void draw(const Drawing& d, cairo_t* cr, Progress& progress, bool vector) {
   const std::vector<Surface> motifs =
       shown(d, Layer::elements) ? record_motifs(d, progress) : std::vector<Surface>{};
   cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
   cairo_clip(cr);
   for (const LayerInfo& layer : kLayers) {
-    if (flourish::shown(d.show, layer)) draw_layer(d, layer.layer, cr, motifs, progress);
+    if (flourish::shown(d.show, layer)) draw_layer(d, layer.layer, cr, motifs, progress, vector);
   }
   check(cr);
 }
 
-// Each layer, shown or not, drawn alone into an SVG document by Cairo, then the documents
-// made one with a layer group each (svg::merge_layers).
+// An SVG document as Cairo writes it, `width` x `height` in `unit`, of what `paint` draws.
+template <typename Paint>
+std::string cairo_svg(double width, double height, cairo_svg_unit_t unit, Paint&& paint) {
+  std::string text;
+  {
+    Surface surface(cairo_svg_surface_create_for_stream(append_to_string, &text, width, height));
+    cairo_svg_surface_set_document_unit(surface.get(), unit);
+    {
+      Context cr(cairo_create(surface.get()));
+      paint(cr.get());
+      check(cr.get());
+    }
+    cairo_surface_finish(surface.get());
+    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+      throw std::runtime_error(std::string("cannot write the SVG: ") +
+                               cairo_status_to_string(cairo_surface_status(surface.get())));
+    }
+  }
+  return text;
+}
+
+// The elements layer: each motif drawn once (by librsvg, into Cairo's SVG, clipped to its
+// box as in PDF and PNG) and a <use> of it per element. Painting the elements through Cairo
+// instead wrote the same <use>s, but Cairo's page analysis made that quadratic in the
+// number of elements (see paint_grouped), and grouping would have hidden the elements in
+// nested definitions where a designer cannot select them.
+std::string elements_svg(const Drawing& d, double scale, Progress& progress) {
+  std::vector<bool> used(d.motifs.size(), false);
+  std::vector<svg::Instance> instances;
+  instances.reserve(d.layout->proxies.size());
+  for (const Proxy& p : d.layout->proxies) {
+    progress.step();
+    const std::optional<cairo_matrix_t> t = element_matrix(d, p);
+    if (!t) continue;
+    used[*p.motif] = true;
+    instances.push_back({*p.motif,
+                         {scale * t->xx, scale * t->yx, scale * t->xy, scale * t->yy, scale * t->x0,
+                          scale * t->y0}});
+  }
+  std::vector<std::string> motifs(d.motifs.size());
+  for (std::size_t k = 0; k < d.motifs.size(); ++k) {
+    progress.step();
+    if (!used[k]) continue;
+    const Motif& m = *d.motifs[k];
+    motifs[k] = cairo_svg(m.width, m.height, CAIRO_SVG_UNIT_USER, [&](cairo_t* cr) {
+      cairo_rectangle(cr, 0.0, 0.0, m.width, m.height);
+      cairo_clip(cr);
+      detail::draw_svg(motif_artwork(d, m), cr);
+    });
+  }
+  return svg::instances_document(motifs, instances);
+}
+
+// Each layer, shown or not, an SVG document of its own, then the documents made one with a
+// layer group each (svg::merge_layers). Cairo draws every layer but two: the elements
+// (elements_svg) and the proxies, written as <circle>s, which Cairo would write as four
+// Bezier segments each at five times the size.
 std::string render_svg(const Drawing& d, Progress& progress) {
-  const std::vector<Surface> motifs = record_motifs(d, progress);
+  // Cairo writes the surface's size with the document unit's name as given, so the size is
+  // given in that unit: the SVG is w mm wide for an mm canvas, its user unit a mm.
+  const double per_pt = svg_units_per_point(d.unit);
+  const double scale = d.width_pt * per_pt / d.width;  // document units a canvas unit
   std::vector<svg::LayerDocument> layers;
   for (const LayerInfo& layer : kLayers) {
     const Layer id = layer.layer;
     std::string text;
-    {
-      // Cairo writes the surface's size with the document unit's name as given, so the size
-      // is given in that unit: the SVG is w mm wide for an mm canvas, its user unit a mm.
-      const double per_pt = svg_units_per_point(d.unit);
-      Surface surface(cairo_svg_surface_create_for_stream(
-          append_to_string, &text, d.width_pt * per_pt, d.height_pt * per_pt));
-      cairo_svg_surface_set_document_unit(surface.get(), svg_unit(d.unit));
-      {
-        Context cr(cairo_create(surface.get()));
-        cairo_scale(cr.get(), d.width_pt * per_pt / d.width, d.height_pt * per_pt / d.height);
-        cairo_rectangle(cr.get(), 0.0, 0.0, d.width, d.height);
-        cairo_clip(cr.get());
-        draw_layer(d, id, cr.get(), motifs, progress);
-        check(cr.get());
+    if (d.layout && id == Layer::elements) {
+      text = elements_svg(d, scale, progress);
+    } else if (d.layout && id == Layer::proxies) {
+      std::vector<svg::Circle> circles;
+      circles.reserve(d.layout->proxies.size());
+      for (const Proxy& p : d.layout->proxies) {
+        circles.push_back({p.center * scale, p.radius * scale});
       }
-      cairo_surface_finish(surface.get());
-      if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-        throw std::runtime_error(std::string("cannot write the SVG: ") +
-                                 cairo_status_to_string(cairo_surface_status(surface.get())));
-      }
+      text = svg::circles_document(circles, hairline(d) * scale, "rgb(0%,55%,25%)", 0.9);
+    } else {
+      text =
+          cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit), [&](cairo_t* cr) {
+            cairo_scale(cr, scale, d.height_pt * per_pt / d.height);
+            cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
+            cairo_clip(cr);
+            draw_layer(d, id, cr, {}, progress, true);
+          });
     }
     layers.push_back({std::string(layer.label), flourish::shown(d.show, layer), std::move(text)});
   }
@@ -388,7 +509,7 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
     {
       Context cr(cairo_create(surface.get()));
       cairo_scale(cr.get(), w / d.width, h / d.height);
-      draw(d, cr.get(), progress);
+      draw(d, cr.get(), progress, false);
     }
     if (cairo_surface_write_to_png_stream(surface.get(), append_to_string, &out) !=
         CAIRO_STATUS_SUCCESS) {
@@ -406,7 +527,7 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
   {
     Context cr(cairo_create(surface.get()));
     cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);
-    draw(d, cr.get(), progress);
+    draw(d, cr.get(), progress, true);
   }
   cairo_surface_finish(surface.get());
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "flourish/limits.hpp"
 #include "flourish/svg.hpp"
 #include "svg_xml.hpp"
 
@@ -77,6 +78,24 @@ void rename(pugi::xml_node node, const Names& names) {
   }
 }
 
+pugi::xml_node svg_root(pugi::xml_document& out) {
+  pugi::xml_node root = out.append_child("svg");
+  root.append_attribute("xmlns") = xml::kSvgNs;
+  root.append_attribute("xmlns:xlink") = xml::kXlinkNs;
+  root.append_attribute("version") = "1.1";
+  return root;
+}
+
+std::string saved(const pugi::xml_document& doc) {
+  std::ostringstream text;
+  doc.save(text, "", pugi::format_raw);
+  return text.str();
+}
+
+// Numbers as a drawing needs them: seven significant digits, a hundredth of a micrometre on
+// a metre-wide page.
+std::string number(double v) { return format_number(v, 7); }
+
 std::string layer_id(const std::string& label) {
   std::string id = "layer-";
   for (char c : label) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
@@ -87,11 +106,8 @@ std::string layer_id(const std::string& label) {
 
 std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title) {
   pugi::xml_document out;
-  pugi::xml_node root = out.append_child("svg");
-  root.append_attribute("xmlns") = xml::kSvgNs;
-  root.append_attribute("xmlns:xlink") = xml::kXlinkNs;
+  pugi::xml_node root = svg_root(out);
   root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
-  root.append_attribute("version") = "1.1";
   if (!title.empty()) root.append_child("title").text() = title.c_str();
   pugi::xml_node defs = root.append_child("defs");
   for (std::size_t k = 0; k < layers.size(); ++k) {
@@ -123,9 +139,78 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
       }
     }
   }
-  std::ostringstream text;
-  out.save(text, "", pugi::format_raw);
-  return text.str();
+  return saved(out);
+}
+
+}  // namespace flourish::svg
+
+namespace flourish::svg {
+
+std::string instances_document(const std::vector<std::string>& motifs,
+                               const std::vector<Instance>& instances) {
+  pugi::xml_document out;
+  pugi::xml_node root = svg_root(out);
+  pugi::xml_node defs = root.append_child("defs");
+  for (std::size_t k = 0; k < motifs.size(); ++k) {
+    if (motifs[k].empty()) continue;
+    const std::string id = "motif" + std::to_string(k);
+    xml::Parsed parsed = xml::parse(motifs[k], id);
+    const pugi::xml_node doc = parsed.doc.document_element();
+    Names names;
+    name_ids(doc, id + "-", names);
+    rename(doc, names);
+    pugi::xml_node group = defs.append_child("g");
+    group.append_attribute("id") = id.c_str();
+    for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
+      if (c.type() != pugi::node_element) continue;
+      if (xml::local_name(c) == "defs") {
+        for (pugi::xml_node d = c.first_child(); d; d = d.next_sibling()) defs.append_copy(d);
+      } else {
+        group.append_copy(c);
+      }
+    }
+  }
+  pugi::xml_node body = root.append_child("g");
+  std::string transform;
+  for (const Instance& e : instances) {
+    pugi::xml_node use = body.append_child("use");
+    use.append_attribute("xlink:href") = ("#motif" + std::to_string(e.motif)).c_str();
+    transform = "matrix(";
+    for (std::size_t i = 0; i < e.matrix.size(); ++i) {
+      if (i > 0) transform += ',';
+      transform += number(e.matrix[i]);
+    }
+    transform += ')';
+    use.append_attribute("transform") = transform.c_str();
+  }
+  return saved(out);
+}
+
+std::string circles_document(const std::vector<Circle>& circles, double line_width,
+                             const std::string& colour, double opacity) {
+  pugi::xml_document out;
+  pugi::xml_node root = svg_root(out);
+  pugi::xml_node rings = root.append_child("g");
+  rings.append_attribute("style") =
+      ("fill:none;stroke:" + colour + ";stroke-opacity:" + number(opacity) +
+       ";stroke-width:" + number(line_width))
+          .c_str();
+  pugi::xml_node dots = root.append_child("g");
+  dots.append_attribute("style") =
+      ("fill:" + colour + ";fill-opacity:" + number(opacity) + ";stroke:none").c_str();
+  const std::string dot = number(1.5 * line_width);
+  for (const Circle& c : circles) {
+    const std::string cx = number(c.centre.x), cy = number(c.centre.y);
+    pugi::xml_node ring = rings.append_child("circle");
+    ring.append_attribute("cx") = cx.c_str();
+    ring.append_attribute("cy") = cy.c_str();
+    ring.append_attribute("r") = number(c.radius).c_str();
+    pugi::xml_node centre = dots.append_child("circle");
+    centre.append_attribute("cx") = cx.c_str();
+    centre.append_attribute("cy") = cy.c_str();
+    centre.append_attribute("r") = dot.c_str();
+  }
+  return saved(out);
 }
 
 }  // namespace flourish::svg

@@ -7,6 +7,7 @@
 #include <librsvg/rsvg.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <regex>
 #include <set>
@@ -211,6 +212,36 @@ struct PngReader {
   }
 };
 
+cairo_surface_t* png_surface(const std::string& png) {
+  PngReader reader{png};
+  return cairo_image_surface_create_from_png_stream(PngReader::read, &reader);
+}
+
+// How two pictures of the same size differ: the mean over pixels of the largest channel
+// difference, and the share of pixels that differ visibly (by more than 48 of 255).
+struct Difference {
+  double mean = 0.0, visible = 0.0;
+};
+
+Difference difference(cairo_surface_t* want, cairo_surface_t* got) {
+  const auto a = pixels_of(want), b = pixels_of(got);
+  EXPECT_EQ(a.size(), b.size());
+  if (a.size() != b.size() || a.empty()) return {255.0, 1.0};
+  std::size_t far = 0;
+  double total = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    int worst = 0;
+    for (int shift = 0; shift < 32; shift += 8) {
+      worst = std::max(worst, std::abs(static_cast<int>((a[i] >> shift) & 255) -
+                                       static_cast<int>((b[i] >> shift) & 255)));
+    }
+    total += worst;
+    far += worst > 48 ? 1 : 0;
+  }
+  return {total / static_cast<double>(a.size()),
+          static_cast<double>(far) / static_cast<double>(a.size())};
+}
+
 // The SVG output, drawn back by librsvg at the PNG's size, matches the PNG output: the
 // same picture to within antialiasing.
 TEST(Render, SvgDrawnBackMatchesThePng) {
@@ -223,8 +254,7 @@ TEST(Render, SvgDrawnBackMatchesThePng) {
   const std::string png = render(r.drawing, RenderFormat::png, {});
   const std::string svg = render(r.drawing, RenderFormat::svg, {});
 
-  PngReader reader{png};
-  cairo_surface_t* want = cairo_image_surface_create_from_png_stream(PngReader::read, &reader);
+  cairo_surface_t* want = png_surface(png);
   ASSERT_EQ(cairo_surface_status(want), CAIRO_STATUS_SUCCESS);
   const int w = cairo_image_surface_get_width(want), h = cairo_image_surface_get_height(want);
   cairo_surface_t* got = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
@@ -238,29 +268,97 @@ TEST(Render, SvgDrawnBackMatchesThePng) {
   g_object_unref(handle);
   cairo_destroy(cr);
 
-  const auto a = pixels_of(want), b = pixels_of(got);
-  ASSERT_EQ(a.size(), b.size());
-  std::size_t far = 0;
-  double total = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    int worst = 0;
-    for (int shift = 0; shift < 32; shift += 8) {
-      worst = std::max(worst, std::abs(static_cast<int>((a[i] >> shift) & 255) -
-                                       static_cast<int>((b[i] >> shift) & 255)));
-    }
-    total += worst;
-    far += worst > 48 ? 1 : 0;
-  }
-  EXPECT_LT(total / a.size(), 2.0);  // mean channel difference
-  EXPECT_LT(far, a.size() / 100);    // and few pixels differ visibly at all
+  const Difference d = difference(want, got);
+  EXPECT_LT(d.mean, 2.0);
+  EXPECT_LT(d.visible, 0.01);
   cairo_surface_destroy(want);
   cairo_surface_destroy(got);
 }
 
+// The largest difference, in any channel, between the means of two pictures' blocks of
+// `side` x `side` pixels: antialiasing evens out in a block, a missing element does not.
+double block_difference(cairo_surface_t* want, cairo_surface_t* got, int side) {
+  const auto a = pixels_of(want), b = pixels_of(got);
+  const int w = cairo_image_surface_get_width(want), h = cairo_image_surface_get_height(want);
+  EXPECT_EQ(a.size(), b.size());
+  if (a.size() != b.size()) return 255.0;
+  double worst = 0.0;
+  for (int by = 0; by + side <= h; by += side) {
+    for (int bx = 0; bx + side <= w; bx += side) {
+      for (int shift = 0; shift < 32; shift += 8) {
+        double sum = 0.0;
+        for (int y = by; y < by + side; ++y) {
+          for (int x = bx; x < bx + side; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                  static_cast<std::size_t>(x);
+            sum += static_cast<double>(static_cast<int>((a[i] >> shift) & 255) -
+                                       static_cast<int>((b[i] >> shift) & 255));
+          }
+        }
+        worst = std::max(worst, std::abs(sum) / (side * side));
+      }
+    }
+  }
+  return worst;
+}
+
+// A scene of thousands of small elements (a fill), more than the PDF composer's groups of
+// groups hold.
+fs::path write_crowd(const TempDir& dir) {
+  dir.write("bud.svg", kBud);
+  return dir.write("crowd.json", R"({"flourish": 1,
+    "canvas": {"width": 480, "height": 480, "background": "#fbf7ee"},
+    "seeding": {"mode": "fill", "scatter_count": 6000}, "radius": {"min": 1.5, "max": 3},
+    "motifs": {"list": [{"file": "bud.svg", "min": 1.5, "max": 3}]}})");
+}
+
+// Every element of a crowd is in the SVG once, as a <use> of the motif, which the file holds
+// once; the proxies are circles.
+TEST(Render, SvgHoldsEachMotifOnceAndAUsePerElement) {
+  TempDir dir;
+  Rendered r = prepare(write_crowd(dir));
+  const std::size_t n = r.result.layout.proxies.size();
+  ASSERT_GT(n, 4096u);
+  const std::string svg = render(r.drawing, RenderFormat::svg, {});
+  EXPECT_EQ(count(svg, "<use"), n);
+  EXPECT_EQ(count(svg, "fill:rgb(63.921571%,23.137255%,29.803923%)"), 1u) << "the bud, once";
+  EXPECT_EQ(count(svg, "<circle"), 2 * n) << "each proxy's circle and centre";
+}
+
+// The PDF drawn back by poppler's pdftoppm (poppler-utils, installed by scripts/deps) is the
+// picture the PNG is, thousands of elements and all.
+TEST(Render, PdfOfThousandsOfElementsDrawnBackMatchesThePng) {
+  TempDir dir;
+  Rendered r = prepare(write_crowd(dir));
+  ASSERT_GT(r.result.layout.proxies.size(), 4096u);
+  cairo_surface_t* want = png_surface(render(r.drawing, RenderFormat::png, {.dpi = 144}));
+  ASSERT_EQ(cairo_surface_status(want), CAIRO_STATUS_SUCCESS);
+  dir.write("crowd.pdf", render(r.drawing, RenderFormat::pdf, {}));
+  const std::string command = "pdftoppm -r 144 -png -singlefile '" +
+                              (dir.path() / "crowd.pdf").string() + "' '" +
+                              (dir.path() / "page").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command << " (is poppler-utils installed?)";
+  cairo_surface_t* got = cairo_image_surface_create_from_png((dir.path() / "page.png").c_str());
+  ASSERT_EQ(cairo_surface_status(got), CAIRO_STATUS_SUCCESS);
+  // pdftoppm writes RGB; as ARGB32 with the alpha of an opaque page.
+  cairo_surface_t* page = cairo_image_surface_create(
+      CAIRO_FORMAT_ARGB32, cairo_image_surface_get_width(got), cairo_image_surface_get_height(got));
+  cairo_t* cr = cairo_create(page);
+  cairo_set_source_surface(cr, got, 0, 0);
+  cairo_paint(cr);
+  cairo_destroy(cr);
+  // Poppler and Cairo antialias thousands of small edges differently, but alike on average
+  // over 16 x 16 pixels (the means differ by 8.6 at most here), where one element left out
+  // moves a mean by 36.
+  EXPECT_LT(block_difference(want, page, 16), 16.0);
+  cairo_surface_destroy(page);
+  cairo_surface_destroy(got);
+  cairo_surface_destroy(want);
+}
+
 // The pixel at (x, y) of a PNG as 0xRRGGBB (opaque images only).
 std::uint32_t rgb_at(const std::string& png, int x, int y) {
-  PngReader reader{png};
-  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(PngReader::read, &reader);
+  cairo_surface_t* s = png_surface(png);
   const auto px = pixels_of(s);
   const int w = cairo_image_surface_get_width(s);
   cairo_surface_destroy(s);
@@ -367,7 +465,9 @@ TEST(Render, InkBalanceWeighsTheElementsAndSaysSo) {
   }
   EXPECT_NEAR(left, l.layout.totals.left, 1e-6 * left);
   EXPECT_NEAR(right, l.layout.totals.right, 1e-6 * right);
-  if (l.layout.totals.balanced) EXPECT_NEAR(left, right, 1e-6 * left);
+  if (l.layout.totals.balanced) {
+    EXPECT_NEAR(left, right, 1e-6 * left);
+  }
   const std::string json = layout_to_json(l.layout, l.input);
   EXPECT_NE(json.find("\"by\":\"ink\""), std::string::npos);
   EXPECT_NE(layout_summary(l).find("balanced by ink"), std::string::npos) << layout_summary(l);
