@@ -21,7 +21,35 @@ namespace flourish::detail {
 namespace {
 
 constexpr std::size_t kMaxLattice = std::size_t{1} << 24;  // candidates, at most
-constexpr float kNone = -std::numeric_limits<float>::infinity();
+
+// A candidate's value in 16 bits, an upper bound still: 0 is none (given up, or nothing
+// there), 1 is no room (inside something), and above that the room rounded up to a 65,000th
+// of the largest the fill asks for. Half the memory of a float, which on a 4096² canvas at
+// radius 2 is 70 MB less to allocate and touch; the order is the values' order, so the
+// pyramid takes the maximum of codes.
+using Code = std::uint16_t;
+constexpr Code kNone = 0;
+
+class Quantum {
+ public:
+  explicit Quantum(double cap) : step_(cap > 0.0 ? cap / 65000.0 : 1.0) {}
+  Code code(double v) const {
+    if (!(v > 0.0)) return v == -std::numeric_limits<double>::infinity() ? kNone : Code{1};
+    return static_cast<Code>(std::min(65535.0, 1.0 + std::ceil(v / step_)));
+  }
+  // No room reads as a step below zero, so that it stays below a marginal value of 0.
+  double value(Code c) const {
+    if (c == kNone) return -std::numeric_limits<double>::infinity();
+    return c == 1 ? -step_ : (c - 1.0) * step_;
+  }
+  // The smallest code whose value is at least v (v >= 0).
+  Code at_least(double v) const {
+    return static_cast<Code>(std::min(65535.0, 2.0 + std::max(0.0, std::ceil(v / step_ - 1.0))));
+  }
+
+ private:
+  double step_;
+};
 
 // A max pyramid over the candidate lattice (a max-mipmap): level 0 holds the values, each
 // level above the maximum of 2 x 2 cells below. The largest value is found in one descent,
@@ -31,14 +59,14 @@ class MaxPyramid {
   MaxPyramid(std::size_t width, std::size_t height) {
     std::size_t w = width, h = height;
     for (;;) {
-      levels_.push_back({w, h, std::vector<float>(w * h, kNone)});
+      levels_.push_back({w, h, std::vector<Code>(w * h, kNone)});
       if (w == 1 && h == 1) break;
       w = (w + 1) / 2;
       h = (h + 1) / 2;
     }
   }
-  float& at(std::size_t i, std::size_t j) { return levels_[0].v[j * levels_[0].w + i]; }
-  float at(std::size_t i, std::size_t j) const { return levels_[0].v[j * levels_[0].w + i]; }
+  Code& at(std::size_t i, std::size_t j) { return levels_[0].v[j * levels_[0].w + i]; }
+  Code at(std::size_t i, std::size_t j) const { return levels_[0].v[j * levels_[0].w + i]; }
   // Repairs the levels above the rectangle [i0, i1] x [j0, j1] of level 0.
   void refresh(std::size_t i0, std::size_t j0, std::size_t i1, std::size_t j1) {
     for (std::size_t l = 1; l < levels_.size(); ++l) {
@@ -51,13 +79,13 @@ class MaxPyramid {
     }
   }
   void refresh_all() { refresh(0, 0, levels_[0].w - 1, levels_[0].h - 1); }
-  float top() const { return levels_.back().v[0]; }
+  Code top() const { return levels_.back().v[0]; }
   // Level-0 position of the largest value (the first in scan order among equals).
   std::pair<std::size_t, std::size_t> argmax() const {
     std::size_t x = 0, y = 0;
     for (std::size_t l = levels_.size() - 1; l > 0; --l) {
       const Level& below = levels_[l - 1];
-      const float want = levels_[l].v[y * levels_[l].w + x];
+      const Code want = levels_[l].v[y * levels_[l].w + x];
       std::size_t bx = 2 * x, by = 2 * y;
       bool found = false;
       for (std::size_t dy = 0; dy < 2 && !found; ++dy) {
@@ -76,10 +104,10 @@ class MaxPyramid {
  private:
   struct Level {
     std::size_t w, h;
-    std::vector<float> v;
+    std::vector<Code> v;
   };
-  static float max4(const Level& b, std::size_t x, std::size_t y) {
-    float m = kNone;
+  static Code max4(const Level& b, std::size_t x, std::size_t y) {
+    Code m = kNone;
     for (std::size_t dy = 0; dy < 2; ++dy) {
       const std::size_t cy = 2 * y + dy;
       if (cy >= b.h) break;
@@ -94,27 +122,35 @@ class MaxPyramid {
 };
 
 // The candidates: lattice points at the middle of nx x ny cells of hx x hy, each with its
-// value (an upper bound of its clearance, up to cap) and whether that value is exact.
+// value (an upper bound of its clearance, up to cap) and whether that value is exact (no
+// flags when all are).
 struct Candidates {
   std::size_t nx = 1, ny = 1;
   double hx = 1.0, hy = 1.0;
+  Quantum q{1.0};
   MaxPyramid tree{1, 1};
   std::vector<std::uint8_t> measured;
 
   Vec2 point(std::size_t i, std::size_t j) const {
     return Vec2{(static_cast<double>(i) + 0.5) * hx, (static_cast<double>(j) + 0.5) * hy};
   }
-  double value(std::size_t a, std::size_t b) const { return static_cast<double>(tree.at(a, b)); }
+  double value(std::size_t a, std::size_t b) const { return q.value(tree.at(a, b)); }
+  // Lowers (never raises) the value at (a, b) to v, without repairing the pyramid.
+  void lower(std::size_t a, std::size_t b, double v) {
+    Code& c = tree.at(a, b);
+    c = std::min(c, q.code(v));
+  }
   void set(std::size_t a, std::size_t b, double v) {
-    tree.at(a, b) = static_cast<float>(v);
+    tree.at(a, b) = q.code(v);
     tree.refresh(a, b, a, b);
   }
+  bool is_measured(std::size_t k) const { return measured.empty() || measured[k] != 0; }
   double cell() const { return std::max(hx, hy); }
 };
 
 // Step 1: lattice points half the minimum radius apart, coarser (said in a warning) when the
 // canvas would need more than kMaxLattice of them.
-Candidates lattice_for(const LayoutInput& in, Warnings& warnings) {
+Candidates lattice_for(const LayoutInput& in, double cap, Warnings& warnings) {
   // check_layout_input keeps min_radius above 0; a step that still rounds to nothing would
   // never grow below, so it starts at a canvas at the least.
   double h = in.min_radius / 2.0;
@@ -135,8 +171,8 @@ Candidates lattice_for(const LayoutInput& in, Warnings& warnings) {
   c.ny = static_cast<std::size_t>(std::max(1.0, std::floor(in.height / h)));
   c.hx = in.width / static_cast<double>(c.nx);
   c.hy = in.height / static_cast<double>(c.ny);
+  c.q = Quantum(cap);
   c.tree = MaxPyramid(c.nx, c.ny);
-  c.measured.assign(c.nx * c.ny, 0);
   return c;
 }
 
@@ -145,7 +181,7 @@ void bound_by_canvas(Candidates& c, const OccupancyGrid& grid, double cap) {
   for (std::size_t j = 0; j < c.ny; ++j) {
     for (std::size_t i = 0; i < c.nx; ++i) {
       const double room = grid.clearance_of(kCanvasEdge | kRaster, c.point(i, j), cap);
-      c.tree.at(i, j) = static_cast<float>(std::min(cap, room));
+      c.tree.at(i, j) = c.q.code(std::min(cap, room));
     }
   }
 }
@@ -197,6 +233,7 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
     band += (hi.x - lo.x + pad) * (hi.y - lo.y + pad) / (hx * hy) * static_cast<double>(e - s);
   });
   if (band > 8.0 * static_cast<double>(nx * ny)) {
+    c.measured.assign(nx * ny, 0);
     constexpr std::size_t kTile = 8;
     for (std::size_t tj = 0; tj < ny; tj += kTile) {
       for (std::size_t ti = 0; ti < nx; ti += kTile) {
@@ -213,7 +250,6 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
     }
     return;
   }
-  std::fill(c.measured.begin(), c.measured.end(), 1);
   for_each_chunk([&](const Chain& chain, std::size_t s, std::size_t e, Vec2 lo, Vec2 hi) {
     const double pad = cap + chain.half_width;
     const auto i0 = static_cast<std::size_t>(
@@ -231,8 +267,7 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
         for (std::size_t v = s; v < e; ++v) {
           d = std::min(d, segment_distance(q, chain.points[v], chain.points[v + 1]));
         }
-        float& value = c.tree.at(a, b);
-        value = std::min(value, static_cast<float>(d - chain.half_width));
+        c.lower(a, b, d - chain.half_width);
       }
     }
   });
@@ -249,7 +284,7 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
       for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
         const double a0 = std::max(0.0, std::ceil(xs[k] / hx - 0.5));
         const double a1 = std::min(static_cast<double>(nx) - 1.0, std::floor(xs[k + 1] / hx - 0.5));
-        for (double a = a0; a <= a1; a += 1.0) c.tree.at(static_cast<std::size_t>(a), b) = -1.0f;
+        for (double a = a0; a <= a1; a += 1.0) c.tree.at(static_cast<std::size_t>(a), b) = 1;
       }
     }
   }
@@ -332,25 +367,38 @@ Spot best_spot(const Candidates& c, const OccupancyGrid& grid, std::size_t i, st
 void lower_around(Candidates& c, const Proxy& placed, double room, double cap, double marginal) {
   const Vec2 p = placed.center;
   const double reach = placed.radius + std::min(cap, room);
-  const auto i0 = static_cast<std::size_t>(std::max(0.0, std::floor((p.x - reach) / c.hx)));
-  const auto i1 =
-      std::min(c.nx - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((p.x + reach) / c.hx))));
-  const auto j0 = static_cast<std::size_t>(std::max(0.0, std::floor((p.y - reach) / c.hy)));
-  const auto j1 =
-      std::min(c.ny - 1, static_cast<std::size_t>(std::max(0.0, std::ceil((p.y + reach) / c.hy))));
+  auto index = [](double at, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(at, 0.0, static_cast<double>(n - 1)));
+  };
+  // Lattice point (a, b) is at ((a + 0.5) hx, (b + 0.5) hy): the rows and, in each, the
+  // columns within reach.
+  const std::size_t j0 = index(std::ceil((p.y - reach) / c.hy - 0.5), c.ny);
+  const std::size_t j1 = index(std::floor((p.y + reach) / c.hy - 0.5), c.ny);
+  const Code floor = c.q.at_least(marginal);
+  // The pyramid is repaired over the candidates that changed only.
+  std::size_t lo_a = c.nx, hi_a = 0, lo_b = c.ny, hi_b = 0;
   for (std::size_t b = j0; b <= j1; ++b) {
     const double dy = (static_cast<double>(b) + 0.5) * c.hy - p.y;
-    for (std::size_t a = i0; a <= i1; ++a) {
-      float& v = c.tree.at(a, b);
-      if (static_cast<double>(v) < marginal) continue;
+    if (std::abs(dy) >= reach) continue;
+    const double half = std::sqrt(reach * reach - dy * dy);  // the row's chord of the reach
+    const std::size_t a0 = index(std::ceil((p.x - half) / c.hx - 0.5), c.nx);
+    const std::size_t a1 = index(std::floor((p.x + half) / c.hx - 0.5), c.nx);
+    for (std::size_t a = a0; a <= a1; ++a) {
+      Code& code = c.tree.at(a, b);
+      if (code < floor) continue;
+      const double v = c.q.value(code);
       const double dx = (static_cast<double>(a) + 0.5) * c.hx - p.x;
-      const double lim = static_cast<double>(v) + placed.radius;
+      const double lim = v + placed.radius;
       const double d2 = dx * dx + dy * dy;
       if (d2 >= lim * lim) continue;
-      v = static_cast<float>(std::sqrt(d2) - placed.radius);
+      const Code lowered = c.q.code(std::sqrt(d2) - placed.radius);
+      if (lowered >= code) continue;
+      code = lowered;
+      lo_a = std::min(lo_a, a), hi_a = std::max(hi_a, a);
+      lo_b = std::min(lo_b, b), hi_b = std::max(hi_b, b);
     }
   }
-  c.tree.refresh(i0, j0, i1, j1);
+  if (lo_a <= hi_a) c.tree.refresh(lo_a, lo_b, hi_a, hi_b);
 }
 
 }  // namespace
@@ -360,7 +408,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   const double gap = in.seeding.gap;
   const double cap = in.max_radius + gap;
   const double need = in.min_radius + gap;
-  Candidates c = lattice_for(in, warnings);
+  Candidates c = lattice_for(in, cap, warnings);
   bound_by_canvas(c, grid, cap);
   bound_by_chains(c, in, sampled, grid, cap);
   c.tree.refresh_all();
@@ -376,12 +424,12 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   // At most one proxy per lattice cell of the minimum circle's area.
   out.reserve(std::min<std::size_t>(count, c.nx * c.ny / 12 + 1));
   while (out.size() < count) {
-    if (static_cast<double>(c.tree.top()) < marginal) break;
+    if (c.q.value(c.tree.top()) < marginal) break;
     const auto [i, j] = c.tree.argmax();
     const std::size_t k = j * c.nx + i;
-    if (!c.measured[k]) {
+    if (!c.is_measured(k)) {
       c.measured[k] = 1;
-      c.set(i, j, std::min<double>(c.tree.at(i, j), grid.clearance(c.point(i, j), cap)));
+      c.set(i, j, std::min(c.value(i, j), grid.clearance(c.point(i, j), cap)));
       continue;
     }
     const Spot s = best_spot(c, grid, i, j, cap, need);
