@@ -57,6 +57,8 @@ class Curve {
   // Position and derivative on segment `segment` at local parameter u in [0, 1].
   Vec2 point(std::size_t segment, double u) const;
   Vec2 derivative(std::size_t segment, double u) const;
+  // Segment `segment` as a cubic Bezier (a Catmull-Rom segment is one too).
+  Bezier bezier(std::size_t segment) const;
 
   double length() const { return total_length_; }
   // The point at arc length s from the start, s clamped to [0, length()].
@@ -136,6 +138,7 @@ struct SampledCurve {
   // sample's foot at the middle of one of its segments. A closed curve repeats its first
   // vertex at the end.
   std::vector<Vec2> polyline;
+  std::vector<Bezier> path;  // the curve itself, segment by segment, to draw it exactly
   double length = 0.0;
   double step = 0.0;  // arc length between consecutive samples
   bool closed = false;

@@ -177,6 +177,12 @@ Vec2 Curve::point(std::size_t segment, double u) const {
   return c[0] + u * (c[1] + u * (c[2] + u * c[3]));
 }
 
+Bezier Curve::bezier(std::size_t segment) const {
+  const auto& c = segments_[segment].c;
+  // The inverse of the power basis above: p1 = c0 + c1/3, p2 = c0 + 2 c1/3 + c2/3.
+  return {c[0], c[0] + c[1] / 3.0, c[0] + (2.0 * c[1] + c[2]) / 3.0, c[0] + c[1] + c[2] + c[3]};
+}
+
 Vec2 Curve::derivative(std::size_t segment, double u) const {
   const auto& c = segments_[segment].c;
   return c[1] + u * (2.0 * c[2] + u * 3.0 * c[3]);

@@ -35,6 +35,8 @@ void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCur
   }
   out.points.clear();
   out.polyline.clear();
+  out.path.clear();
+  for (std::size_t s = 0; s < curve.segment_count(); ++s) out.path.push_back(curve.bezier(s));
   const double length = curve.length();
   out.length = length;
   out.closed = curve.closed();

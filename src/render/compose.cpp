@@ -236,6 +236,19 @@ void polyline_path(cairo_t* cr, const std::vector<Vec2>& pts) {
   }
 }
 
+// The curve as the layout's Bezier segments (its polyline for a layout made without them).
+void curve_path(cairo_t* cr, const SampledCurve& s) {
+  if (s.path.empty()) {
+    polyline_path(cr, s.polyline);
+    return;
+  }
+  cairo_move_to(cr, s.path.front()[0].x, s.path.front()[0].y);
+  for (const Bezier& b : s.path) {
+    cairo_curve_to(cr, b[1].x, b[1].y, b[2].x, b[2].y, b[3].x, b[3].y);
+  }
+  if (s.closed) cairo_close_path(cr);
+}
+
 void draw_curves(const Drawing& d, cairo_t* cr) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -254,13 +267,13 @@ void draw_curves(const Drawing& d, cairo_t* cr) {
       continue;
     }
     if (look.outline) {
-      polyline_path(cr, s.polyline);
+      curve_path(cr, s);
       set_colour(cr, look.outline_color);
       cairo_set_line_width(cr, look.width + 2.0 * look.outline_width);
       cairo_stroke(cr);
     }
     if (look.width > 0.0) {
-      polyline_path(cr, s.polyline);
+      curve_path(cr, s);
       set_colour(cr, look.color);
       cairo_set_line_width(cr, look.width);
       cairo_stroke(cr);

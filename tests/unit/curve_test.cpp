@@ -78,6 +78,34 @@ TEST(Curve, PassesThroughEveryControlPoint) {
   }
 }
 
+// What a render draws (SampledCurve::path) is the curve the layout followed: each segment's
+// Bezier, Catmull-Rom or as a guide drew it, is the same cubic.
+TEST(Curve, EachSegmentIsTheBezierItIsDrawnAs) {
+  const Bezier drawn{Vec2{0, 0}, Vec2{30, 90}, Vec2{70, -40}, Vec2{100, 10}};
+  for (const CurveShape& shape :
+       {CurveShape{.points = {{10, 10}, {100, 40}, {60, 200}, {300, 120}}},
+        CurveShape{.beziers = {drawn}}}) {
+    const Curve c(shape);
+    const SampledCurve s = sample_curve(c, {.spacing = 5.0});
+    ASSERT_EQ(s.path.size(), c.segment_count());
+    for (std::size_t k = 0; k < c.segment_count(); ++k) {
+      const Bezier b = s.path[k];
+      for (double u = 0.0; u <= 1.0; u += 0.125) {
+        const double v = 1.0 - u;
+        const Vec2 p =
+            v * v * v * b[0] + 3.0 * v * v * u * b[1] + 3.0 * v * u * u * b[2] + u * u * u * b[3];
+        EXPECT_NEAR(p.x, c.point(k, u).x, 1e-9) << k << " " << u;
+        EXPECT_NEAR(p.y, c.point(k, u).y, 1e-9) << k << " " << u;
+      }
+    }
+  }
+  const Bezier b = Curve(CurveShape{.beziers = {drawn}}).bezier(0);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(b[i].x, drawn[i].x, 1e-12);
+    EXPECT_NEAR(b[i].y, drawn[i].y, 1e-12);
+  }
+}
+
 TEST(Curve, ClosedCurveHasOneSegmentPerPointAndJoinsUp) {
   const std::vector<Vec2> pts{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
   Curve c({.points = pts, .closed = true});

@@ -183,6 +183,12 @@ TEST(Render, SvgHoldsEveryLayerAsAnInkscapeLayer) {
     EXPECT_TRUE(ids.insert((*it)[1]).second) << "duplicate id " << (*it)[1];
   }
   EXPECT_GE(count(svg, "<use"), r.result.layout.proxies.size());
+  // The curve is drawn as its two Catmull-Rom segments, cubic Beziers, not as the layout's
+  // polyline (a vertex a unit apart): smooth at any zoom, and small.
+  const std::size_t curve = svg.find("inkscape:label=\"curve\"");
+  const std::string layer = svg.substr(curve, svg.find("inkscape:label", curve + 20) - curve);
+  EXPECT_EQ(count(layer, " C "), 2u) << layer;
+  EXPECT_EQ(count(layer, " L "), 0u) << layer;
   EXPECT_EQ(render(r.drawing, RenderFormat::svg, {}), svg);  // reproducible
 }
 
