@@ -8,6 +8,7 @@
 #include "fill.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/common.hpp>
 #include <limits>
@@ -300,15 +301,21 @@ bool may_fit_near(const Candidates& c, std::size_t i, std::size_t j, double need
   for (int sy = -2; sy <= 2; ++sy) {
     for (int sx = -2; sx <= 2; ++sx) {
       const Vec2 x = q + Vec2{sx * 0.25 * c.hx, sy * 0.25 * c.hy};
-      double bound = std::numeric_limits<double>::infinity();
-      for (std::size_t b = j > 0 ? j - 1 : 0; b <= std::min(c.ny - 1, j + 1); ++b) {
+      // The sample fits nowhere as soon as one neighbour's bound says so.
+      bool fits = true;
+      for (std::size_t b = j > 0 ? j - 1 : 0; fits && b <= std::min(c.ny - 1, j + 1); ++b) {
         for (std::size_t a = i > 0 ? i - 1 : 0; a <= std::min(c.nx - 1, i + 1); ++a) {
+          const double v = c.value(a, b) + slack;
+          if (v >= need) continue;  // no limit at any distance
           const Vec2 qn = c.point(a, b);
           const double dx = x.x - qn.x, dy = x.y - qn.y;
-          bound = std::min(bound, c.value(a, b) + std::sqrt(dx * dx + dy * dy));
+          if (v + std::sqrt(dx * dx + dy * dy) < need) {
+            fits = false;
+            break;
+          }
         }
       }
-      if (bound + slack >= need) return true;
+      if (fits) return true;
     }
   }
   return false;
@@ -350,12 +357,19 @@ Spot best_spot(const Candidates& c, const OccupancyGrid& grid, std::size_t i, st
     return s;
   }
   if (!may_fit_near(c, i, j, need)) return s;
+  static const std::array<Vec2, 16> kCompass = [] {
+    std::array<Vec2, 16> out{};
+    for (std::size_t d = 0; d < out.size(); ++d) {
+      const double a = static_cast<double>(d) * (std::numbers::pi / 8.0);
+      out[d] = Vec2{std::cos(a), std::sin(a)};
+    }
+    return out;
+  }();
   for (double step = 0.5 * c.cell(); step > 0.01 * c.cell() && s.room < need; step *= 0.5) {
     for (int moves = 0, moved = 1; moved && s.room < need && moves < 64; ++moves) {
       moved = 0;
-      for (int d = 0; d < 16 && !moved; ++d) {
-        const double a = d * (std::numbers::pi / 8.0);
-        moved = try_at(s.centre + Vec2{std::cos(a), std::sin(a)} * step) ? 1 : 0;
+      for (std::size_t d = 0; d < kCompass.size() && !moved; ++d) {
+        moved = try_at(s.centre + kCompass[d] * step) ? 1 : 0;
       }
     }
   }
