@@ -7,6 +7,7 @@ standard library; outputs committed, byte-identical on a rerun):
   along-curve.json      the bench's 50-point wandering curve on 2048 x 2048, sample distance 1
   spiral.svg            a guide: an Archimedean spiral about 26,000 units long
   spiral.settings.json  ~1,000 elements of one floral motif along it
+  spiral-scatter.svg    the same spiral and motif for Inkscape's Scatter (pathscatter.py)
 """
 import json
 import math
@@ -115,6 +116,15 @@ def main():
         "radius": {"min": 3, "max": 14},
         "motifs": {"list": [{"file": "floral/leaf.svg", "min": 3, "max": 14,
                              "anchor": [0.5, 1]}]}}))
+    # The same spiral with the same leaf as a group, for Inkscape's own Scatter extension
+    # (Extensions > Generate from Path > Scatter): clones of the leaf along the path.
+    leaf = open(os.path.join(HERE, "..", "..", "..", "motifs", "floral", "leaf.svg")).read()
+    body = leaf[leaf.index(">") + 1:leaf.rindex("</svg>")]
+    write("spiral-scatter.svg", (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="1600" height="1600" '
+        'viewBox="0 0 1600 1600">\n'
+        f'  <path id="spiral" d="{d}" fill="none" stroke="#2b2b2b" stroke-width="2"/>\n'
+        f'  <g id="leaf" transform="rotate(90) scale(0.16)">{body}</g>\n</svg>\n'))
 
 
 if __name__ == "__main__":

@@ -58,6 +58,39 @@ def measure(binaries, args, output, runs):
     return [statistics.median(t) for t in times], peaks, sizes
 
 
+PATHSCATTER = "/usr/share/inkscape/extensions/pathscatter.py"
+
+
+def pathscatter_row(flourish, runs):
+    """Inkscape's own Scatter extension on the same spiral and leaf, side by side with
+    flourish's spiral case, when Inkscape (with its Python, /usr/bin/python3) is there."""
+    if not os.path.exists(PATHSCATTER):
+        print("\n(Inkscape's pathscatter.py not installed: no comparison with it)")
+        return
+    here = os.path.dirname(PATHSCATTER)
+    scatter = ["/usr/bin/python3", PATHSCATTER, "--id=spiral",
+               "--id=leaf", "--copymode=clone", "--space=9.5",
+               os.path.join(HERE, "spiral-scatter.svg")]
+    ours = ["render", os.path.join(HERE, "spiral.svg"), "--scene",
+            os.path.join(HERE, "spiral.settings.json")]
+    theirs, mine = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(runs):
+            start = time.perf_counter()
+            out = subprocess.run(scatter, cwd=here, capture_output=True)
+            theirs.append(time.perf_counter() - start)
+            if out.returncode != 0:
+                print(f"\n(pathscatter.py failed: {out.stderr.decode()[-300:]})")
+                return
+            clones = out.stdout.count(b"<use")
+            t, _ = run_once(flourish, ours + ["-o", os.path.join(tmp, "s.svg")])
+            mine.append(t)
+    a, b = statistics.median(theirs), statistics.median(mine)
+    print(f"\nInkscape's Scatter (pathscatter.py, {clones} clones of the leaf, no collision "
+          f"handling) on the spiral: {a * 1000:.0f} ms; flourish's spiral case: "
+          f"{b * 1000:.0f} ms; {a / b:.1f}x faster")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("flourish")
@@ -80,6 +113,7 @@ def main():
                 cells.append(f"{medians[0] / medians[1]:.2f}")
             print(f"| {name} | " + " | ".join(cells) + " |", flush=True)
     print(f"\n(median of {a.runs} whole-process runs each, interleaved; peak = max RSS)")
+    pathscatter_row(a.flourish, a.runs)
 
 
 if __name__ == "__main__":
