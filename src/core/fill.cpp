@@ -81,6 +81,11 @@ class MaxPyramid {
   }
   void refresh_all() { refresh(0, 0, levels_[0].w - 1, levels_[0].h - 1); }
   Code top() const { return levels_.back().v[0]; }
+  // The largest value of the 2^l x 2^l block (x, y) of level 0 (as of the last refresh).
+  Code block(std::size_t l, std::size_t x, std::size_t y) const {
+    return levels_[l].v[y * levels_[l].w + x];
+  }
+  std::size_t levels() const { return levels_.size(); }
   // Level-0 position of the largest value (the first in scan order among equals).
   std::pair<std::size_t, std::size_t> argmax() const {
     std::size_t x = 0, y = 0;
@@ -178,7 +183,19 @@ Candidates lattice_for(const LayoutInput& in, double cap, Warnings& warnings) {
 }
 
 // Step 2a: every value from the canvas edge and the raster, which are exact at once.
-void bound_by_canvas(Candidates& c, const OccupancyGrid& grid, double cap) {
+void bound_by_canvas(Candidates& c, const LayoutInput& in, const OccupancyGrid& grid, double cap) {
+  if (!in.raster) {
+    // Only the canvas edge, whose distance is known in closed form.
+    for (std::size_t j = 0; j < c.ny; ++j) {
+      const double y = (static_cast<double>(j) + 0.5) * c.hy;
+      const double edge_y = std::min(y, in.height - y);
+      for (std::size_t i = 0; i < c.nx; ++i) {
+        const double x = (static_cast<double>(i) + 0.5) * c.hx;
+        c.tree.at(i, j) = c.q.code(std::min({cap, edge_y, x, in.width - x}));
+      }
+    }
+    return;
+  }
   for (std::size_t j = 0; j < c.ny; ++j) {
     for (std::size_t i = 0; i < c.nx; ++i) {
       const double room = grid.clearance_of(kCanvasEdge | kRaster, c.point(i, j), cap);
@@ -384,32 +401,49 @@ void lower_around(Candidates& c, const Proxy& placed, double room, double cap, d
   auto index = [](double at, std::size_t n) {
     return static_cast<std::size_t>(std::clamp(at, 0.0, static_cast<double>(n - 1)));
   };
-  // Lattice point (a, b) is at ((a + 0.5) hx, (b + 0.5) hy): the rows and, in each, the
-  // columns within reach.
+  // Lattice point (a, b) is at ((a + 0.5) hx, (b + 0.5) hy): the candidates within reach.
+  const std::size_t i0 = index(std::ceil((p.x - reach) / c.hx - 0.5), c.nx);
+  const std::size_t i1 = index(std::floor((p.x + reach) / c.hx - 0.5), c.nx);
   const std::size_t j0 = index(std::ceil((p.y - reach) / c.hy - 0.5), c.ny);
   const std::size_t j1 = index(std::floor((p.y + reach) / c.hy - 0.5), c.ny);
   const Code floor = c.q.at_least(marginal);
-  // The pyramid is repaired over the candidates that changed only.
-  std::size_t lo_a = c.nx, hi_a = 0, lo_b = c.ny, hi_b = 0;
-  for (std::size_t b = j0; b <= j1; ++b) {
-    const double dy = (static_cast<double>(b) + 0.5) * c.hy - p.y;
-    if (std::abs(dy) >= reach) continue;
-    const double half = std::sqrt(reach * reach - dy * dy);  // the row's chord of the reach
-    const std::size_t a0 = index(std::ceil((p.x - half) / c.hx - 0.5), c.nx);
-    const std::size_t a1 = index(std::floor((p.x + half) / c.hx - 0.5), c.nx);
-    for (std::size_t a = a0; a <= a1; ++a) {
-      Code& code = c.tree.at(a, b);
-      if (code < floor) continue;
-      const double v = c.q.value(code);
-      const double dx = (static_cast<double>(a) + 0.5) * c.hx - p.x;
-      const double lim = v + placed.radius;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 >= lim * lim) continue;
-      const Code lowered = c.q.code(std::sqrt(d2) - placed.radius);
-      if (lowered >= code) continue;
-      code = lowered;
-      lo_a = std::min(lo_a, a), hi_a = std::max(hi_a, a);
-      lo_b = std::min(lo_b, b), hi_b = std::max(hi_b, b);
+  // Taken 4 x 4 at a time, by the pyramid's maxima: a block is passed over when nothing in
+  // it is above the floor, or when even its largest value could not fall this far away
+  // (a candidate falls only within its value of the new circle's edge). Late in a fill most
+  // of a reach is inside circles already placed.
+  const std::size_t level = std::min<std::size_t>(2, c.tree.levels() - 1);
+  const std::size_t side = std::size_t{1} << level;
+  std::size_t lo_a = c.nx, hi_a = 0, lo_b = c.ny, hi_b = 0;  // what changed, to repair
+  for (std::size_t by = j0 / side; by <= j1 / side; ++by) {
+    const std::size_t b0 = std::max(j0, by * side), b1 = std::min(j1, by * side + side - 1);
+    const double y0 = (static_cast<double>(b0) + 0.5) * c.hy - p.y;
+    const double y1 = (static_cast<double>(b1) + 0.5) * c.hy - p.y;
+    const double near_y = y0 > 0.0 ? y0 : (y1 < 0.0 ? -y1 : 0.0);
+    for (std::size_t bx = i0 / side; bx <= i1 / side; ++bx) {
+      const Code top = c.tree.block(level, bx, by);
+      if (top < floor) continue;
+      const std::size_t a0 = std::max(i0, bx * side), a1 = std::min(i1, bx * side + side - 1);
+      const double x0 = (static_cast<double>(a0) + 0.5) * c.hx - p.x;
+      const double x1 = (static_cast<double>(a1) + 0.5) * c.hx - p.x;
+      const double near_x = x0 > 0.0 ? x0 : (x1 < 0.0 ? -x1 : 0.0);
+      const double most = c.q.value(top) + placed.radius;
+      if (near_x * near_x + near_y * near_y >= most * most) continue;
+      for (std::size_t b = b0; b <= b1; ++b) {
+        const double dy = (static_cast<double>(b) + 0.5) * c.hy - p.y;
+        for (std::size_t a = a0; a <= a1; ++a) {
+          Code& code = c.tree.at(a, b);
+          if (code < floor) continue;
+          const double dx = (static_cast<double>(a) + 0.5) * c.hx - p.x;
+          const double lim = c.q.value(code) + placed.radius;
+          const double d2 = dx * dx + dy * dy;
+          if (d2 >= lim * lim) continue;
+          const Code lowered = c.q.code(std::sqrt(d2) - placed.radius);
+          if (lowered >= code) continue;
+          code = lowered;
+          lo_a = std::min(lo_a, a), hi_a = std::max(hi_a, a);
+          lo_b = std::min(lo_b, b), hi_b = std::max(hi_b, b);
+        }
+      }
     }
   }
   if (lo_a <= hi_a) c.tree.refresh(lo_a, lo_b, hi_a, hi_b);
@@ -423,7 +457,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   const double cap = in.max_radius + gap;
   const double need = in.min_radius + gap;
   Candidates c = lattice_for(in, cap, warnings);
-  bound_by_canvas(c, grid, cap);
+  bound_by_canvas(c, in, grid, cap);
   bound_by_chains(c, in, sampled, grid, cap);
   c.tree.refresh_all();
 
