@@ -56,8 +56,8 @@ struct Drawing {
 
 struct RenderOptions {
   double dpi = 96.0;  // PNG pixels per inch, > 0
-  // Told the fraction done (0 to 1, at most once a percent) as motifs are recorded and
-  // elements drawn; empty: nothing is told.
+  // Told the fraction done (0 to 1, at most once a percent) as motifs are drawn and
+  // elements placed, and 1 at the end in any case; empty: nothing is told.
   std::function<void(double)> progress{};
 };
 

@@ -177,12 +177,20 @@ struct Instance {
   std::array<double, 6> matrix{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
 };
 
-// A layer document (for merge_layers) holding each motif once, in its <defs>, as the group
-// of what that motif's document (as Cairo writes it) draws, and a <use> of it for every
-// instance, in order: the file says each motif once however many elements show it. An
-// empty document stands for a motif that no instance uses.
-std::string instances_document(const std::vector<std::string>& motifs,
-                               const std::vector<Instance>& instances);
+// A motif as instances_document takes it: its name, what it draws (an SVG document as Cairo
+// writes it; empty for a motif no instance uses) and its box, 0 0 width height.
+struct MotifDocument {
+  std::string name;
+  std::string svg;
+  double width = 0.0, height = 0.0;
+};
+
+// A layer document (for merge_layers) holding each motif once, in its <defs>, as a group
+// (labelled with the motif's name, clipped to its box) of what its document draws, and a
+// <use> of it for every instance, in order, clipped to the canvas (0 0 width height): the
+// file says each motif once however many elements show it.
+std::string instances_document(const std::vector<MotifDocument>& motifs,
+                               const std::vector<Instance>& instances, double width, double height);
 
 struct Circle {
   Vec2 centre{};
@@ -190,10 +198,11 @@ struct Circle {
 };
 
 // A layer document of circles, each stroked `line_width` wide with a dot of 1.5 line widths
-// at its centre, in `colour` ("rgb(...)") at `opacity`: the proxies as the buffer window
-// shows them, as <circle> elements.
+// at its centre, in `colour` ("rgb(...)") at `opacity`, clipped to the canvas (0 0 width
+// height): the proxies as the buffer window shows them, as <circle> elements.
 std::string circles_document(const std::vector<Circle>& circles, double line_width,
-                             const std::string& colour, double opacity);
+                             const std::string& colour, double opacity, double width,
+                             double height);
 
 // The document as pugixml writes it back: well-formed, without its DOCTYPE (so that no
 // entity is ever declared, let alone expanded, when librsvg reads it), every <switch>

@@ -532,6 +532,9 @@ StyleSheet style_sheet(const Style& style) {
   for (SampledCurve c : ornament.layout.sampled) {
     for (Vec2& v : c.points) v += Vec2{ox, oy};
     for (Vec2& v : c.polyline) v += Vec2{ox, oy};
+    for (Bezier& b : c.path) {
+      for (Vec2& v : b) v += Vec2{ox, oy};
+    }
     l.sampled.push_back(std::move(c));
   }
 

@@ -55,13 +55,13 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
   return CAIRO_STATUS_SUCCESS;
 }
 
-// Work done so far, told to RenderOptions::progress: one unit per motif recorded and per
-// element drawn, at most once per percent.
+// Work done so far, told to RenderOptions::progress: one unit per motif drawn and per
+// element placed, at most once per percent. The elements are work in SVG, which holds every
+// layer, and elsewhere when they are shown.
 class Progress {
  public:
-  Progress(const Drawing& d, const RenderOptions& o)
-      : report_(o.progress),
-        total_(static_cast<double>(d.motifs.size() + (d.layout ? d.layout->proxies.size() : 0))) {}
+  Progress(const Drawing& d, const RenderOptions& o, RenderFormat format)
+      : report_(o.progress), total_(work(d, format)) {}
   void step() {
     if (!report_ || total_ <= 0.0) return;
     ++done_;
@@ -71,8 +71,16 @@ class Progress {
       report_(f);
     }
   }
+  // Says the whole is done, if the steps have not (nothing to count, or less than counted).
+  void finish() {
+    if (report_ && told_ < 1.0) {
+      told_ = 1.0;
+      report_(1.0);
+    }
+  }
 
  private:
+  static double work(const Drawing& d, RenderFormat format);
   const std::function<void(double)>& report_;
   double total_, done_ = 0.0, told_ = 0.0;
 };
@@ -347,6 +355,13 @@ bool shown(const Drawing& d, Layer id) {
   return false;
 }
 
+double Progress::work(const Drawing& d, RenderFormat format) {
+  if (format != RenderFormat::svg && !shown(d, Layer::elements)) return 0.0;
+  const auto motifs = std::count_if(d.motifs.begin(), d.motifs.end(),
+                                    [](const std::optional<Motif>& m) { return m.has_value(); });
+  return static_cast<double>(motifs) + static_cast<double>(d.layout ? d.layout->proxies.size() : 0);
+}
+
 // `vector`: the surface is Cairo's PDF or SVG (elements are painted in groups).
 void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surface>& motifs,
                 Progress& progress, bool vector) {
@@ -427,11 +442,11 @@ std::string cairo_svg(double width, double height, cairo_svg_unit_t unit, Paint&
   return text;
 }
 
-// The elements layer: each motif drawn once (by librsvg, into Cairo's SVG, clipped to its
-// box as in PDF and PNG) and a <use> of it per element. Painting the elements through Cairo
-// instead wrote the same <use>s, but Cairo's page analysis made that quadratic in the
-// number of elements (see paint_grouped), and grouping would have hidden the elements in
-// nested definitions where a designer cannot select them.
+// The elements layer: each motif drawn once (by librsvg, into Cairo's SVG; clipped to its
+// box by instances_document, as PDF and PNG clip it) and a <use> of it per element. Painting the
+// elements through Cairo instead wrote the same <use>s, but Cairo's page analysis made that
+// quadratic in the number of elements (see paint_grouped), and grouping would have hidden the
+// elements in nested definitions where a designer cannot select them.
 std::string elements_svg(const Drawing& d, double scale, Progress& progress) {
   std::vector<bool> used(d.motifs.size(), false);
   std::vector<svg::Instance> instances;
@@ -445,18 +460,18 @@ std::string elements_svg(const Drawing& d, double scale, Progress& progress) {
                          {scale * t->xx, scale * t->yx, scale * t->xy, scale * t->yy, scale * t->x0,
                           scale * t->y0}});
   }
-  std::vector<std::string> motifs(d.motifs.size());
+  std::vector<svg::MotifDocument> motifs(d.motifs.size());
   for (std::size_t k = 0; k < d.motifs.size(); ++k) {
+    if (!d.motifs[k]) continue;
     progress.step();
     if (!used[k]) continue;
     const Motif& m = *d.motifs[k];
-    motifs[k] = cairo_svg(m.width, m.height, CAIRO_SVG_UNIT_USER, [&](cairo_t* cr) {
-      cairo_rectangle(cr, 0.0, 0.0, m.width, m.height);
-      cairo_clip(cr);
-      detail::draw_svg(motif_artwork(d, m), cr);
-    });
+    motifs[k] = {m.name,
+                 cairo_svg(m.width, m.height, CAIRO_SVG_UNIT_USER,
+                           [&](cairo_t* cr) { detail::draw_svg(motif_artwork(d, m), cr); }),
+                 m.width, m.height};
   }
-  return svg::instances_document(motifs, instances);
+  return svg::instances_document(motifs, instances, d.width * scale, d.height * scale);
 }
 
 // Each layer, shown or not, an SVG document of its own, then the documents made one with a
@@ -480,7 +495,8 @@ std::string render_svg(const Drawing& d, Progress& progress) {
       for (const Proxy& p : d.layout->proxies) {
         circles.push_back({p.center * scale, p.radius * scale});
       }
-      text = svg::circles_document(circles, hairline(d) * scale, "rgb(0%,55%,25%)", 0.9);
+      text = svg::circles_document(circles, hairline(d) * scale, "rgb(0%,55%,25%)", 0.9,
+                                   d.width * scale, d.height * scale);
     } else {
       text =
           cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit), [&](cairo_t* cr) {
@@ -495,15 +511,8 @@ std::string render_svg(const Drawing& d, Progress& progress) {
   return svg::merge_layers(layers, d.title);
 }
 
-}  // namespace
-
-std::pair<int, int> png_size(const Drawing& d, double dpi) {
-  auto px = [&](double pt) { return std::max(1, static_cast<int>(std::lround(pt / 72.0 * dpi))); };
-  return {px(d.width_pt), px(d.height_pt)};
-}
-
-std::string render(const Drawing& d, RenderFormat format, const RenderOptions& options) {
-  Progress progress(d, options);
+std::string render_format(const Drawing& d, RenderFormat format, const RenderOptions& options,
+                          Progress& progress) {
   if (format == RenderFormat::svg) return render_svg(d, progress);
   std::string out;
   if (format == RenderFormat::png) {
@@ -547,6 +556,20 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
     throw std::runtime_error(std::string("cannot write the PDF: ") +
                              cairo_status_to_string(cairo_surface_status(surface.get())));
   }
+  return out;
+}
+
+}  // namespace
+
+std::pair<int, int> png_size(const Drawing& d, double dpi) {
+  auto px = [&](double pt) { return std::max(1, static_cast<int>(std::lround(pt / 72.0 * dpi))); };
+  return {px(d.width_pt), px(d.height_pt)};
+}
+
+std::string render(const Drawing& d, RenderFormat format, const RenderOptions& options) {
+  Progress progress(d, options, format);
+  std::string out = render_format(d, format, options, progress);
+  progress.finish();
   return out;
 }
 

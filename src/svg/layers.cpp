@@ -146,21 +146,38 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
 
 namespace flourish::svg {
 
-std::string instances_document(const std::vector<std::string>& motifs,
-                               const std::vector<Instance>& instances) {
+// A clip path of the rectangle 0 0 width height, as `id`, in `defs`.
+void clip_rectangle(pugi::xml_node defs, const std::string& id, double width, double height) {
+  pugi::xml_node clip = defs.append_child("clipPath");
+  clip.append_attribute("id") = id.c_str();
+  pugi::xml_node rect = clip.append_child("rect");
+  rect.append_attribute("width") = number(width).c_str();
+  rect.append_attribute("height") = number(height).c_str();
+}
+
+std::string instances_document(const std::vector<MotifDocument>& motifs,
+                               const std::vector<Instance>& instances, double width,
+                               double height) {
   pugi::xml_document out;
   pugi::xml_node root = svg_root(out);
+  root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
   pugi::xml_node defs = root.append_child("defs");
   for (std::size_t k = 0; k < motifs.size(); ++k) {
-    if (motifs[k].empty()) continue;
+    const MotifDocument& m = motifs[k];
+    if (m.svg.empty()) continue;
     const std::string id = "motif" + std::to_string(k);
-    xml::Parsed parsed = xml::parse(motifs[k], id);
+    xml::Parsed parsed = xml::parse(m.svg, id);
     const pugi::xml_node doc = parsed.doc.document_element();
     Names names;
     name_ids(doc, id + "-", names);
     rename(doc, names);
+    // Cairo leaves out a clip as large as its page, so the box is clipped here, as PDF and
+    // PNG clip each motif to its box.
+    clip_rectangle(defs, id + "-box", m.width, m.height);
     pugi::xml_node group = defs.append_child("g");
     group.append_attribute("id") = id.c_str();
+    group.append_attribute("inkscape:label") = m.name.c_str();
+    group.append_attribute("clip-path") = ("url(#" + id + "-box)").c_str();
     for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
       if (c.type() != pugi::node_element) continue;
       if (xml::local_name(c) == "defs") {
@@ -170,7 +187,9 @@ std::string instances_document(const std::vector<std::string>& motifs,
       }
     }
   }
+  clip_rectangle(defs, "canvas", width, height);
   pugi::xml_node body = root.append_child("g");
+  body.append_attribute("clip-path") = "url(#canvas)";
   std::string transform;
   for (const Instance& e : instances) {
     pugi::xml_node use = body.append_child("use");
@@ -187,15 +206,19 @@ std::string instances_document(const std::vector<std::string>& motifs,
 }
 
 std::string circles_document(const std::vector<Circle>& circles, double line_width,
-                             const std::string& colour, double opacity) {
+                             const std::string& colour, double opacity, double width,
+                             double height) {
   pugi::xml_document out;
   pugi::xml_node root = svg_root(out);
-  pugi::xml_node rings = root.append_child("g");
+  clip_rectangle(root.append_child("defs"), "canvas", width, height);
+  pugi::xml_node body = root.append_child("g");
+  body.append_attribute("clip-path") = "url(#canvas)";
+  pugi::xml_node rings = body.append_child("g");
   rings.append_attribute("style") =
       ("fill:none;stroke:" + colour + ";stroke-opacity:" + number(opacity) +
        ";stroke-width:" + number(line_width))
           .c_str();
-  pugi::xml_node dots = root.append_child("g");
+  pugi::xml_node dots = body.append_child("g");
   dots.append_attribute("style") =
       ("fill:" + colour + ";fill-opacity:" + number(opacity) + ";stroke:none").c_str();
   const std::string dot = number(1.5 * line_width);

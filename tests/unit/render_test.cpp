@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <librsvg/rsvg.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +15,7 @@
 
 #include "flourish/error.hpp"
 #include "flourish/project.hpp"
+#include "flourish/scene.hpp"
 #include "temp_dir.hpp"
 
 namespace flourish {
@@ -248,18 +250,11 @@ Difference difference(cairo_surface_t* want, cairo_surface_t* got) {
           static_cast<double>(far) / static_cast<double>(a.size())};
 }
 
-// The SVG output, drawn back by librsvg at the PNG's size, matches the PNG output: the
+// The SVG of a drawing drawn back by librsvg at the size of its PNG, against the PNG: the
 // same picture to within antialiasing.
-TEST(Render, SvgDrawnBackMatchesThePng) {
-  TempDir dir;
-  Rendered r =
-      prepare(write_scene(dir, R"({"width": 200, "height": 100, "background": "#fbf7ee"})",
-                          R"(, "no_draw": [{"polygon": [[150, 5], [195, 5], [195, 25]]}])"));
-  r.drawing.show.proxies = true;
-  r.drawing.show.no_draw = true;
-  const std::string png = render(r.drawing, RenderFormat::png, {});
-  const std::string svg = render(r.drawing, RenderFormat::svg, {});
-
+void expect_svg_draws_the_png(const Drawing& d) {
+  const std::string png = render(d, RenderFormat::png, {});
+  const std::string svg = render(d, RenderFormat::svg, {});
   cairo_surface_t* want = png_surface(png);
   ASSERT_EQ(cairo_surface_status(want), CAIRO_STATUS_SUCCESS);
   const int w = cairo_image_surface_get_width(want), h = cairo_image_surface_get_height(want);
@@ -273,12 +268,45 @@ TEST(Render, SvgDrawnBackMatchesThePng) {
   ASSERT_TRUE(rsvg_handle_render_document(handle, cr, &viewport, &error));
   g_object_unref(handle);
   cairo_destroy(cr);
-
-  const Difference d = difference(want, got);
-  EXPECT_LT(d.mean, 2.0);
-  EXPECT_LT(d.visible, 0.01);
+  const Difference diff = difference(want, got);
+  EXPECT_LT(diff.mean, 2.0);
+  EXPECT_LT(diff.visible, 0.01);
   cairo_surface_destroy(want);
   cairo_surface_destroy(got);
+}
+
+// The SVG output, drawn back by librsvg at the PNG's size, matches the PNG output, in px at
+// 96 and at 192 dpi and in mm (each a different scale from canvas to SVG units).
+TEST(Render, SvgDrawnBackMatchesThePng) {
+  for (const char* canvas :
+       {R"({"width": 200, "height": 100, "background": "#fbf7ee"})",
+        R"({"width": 200, "height": 100, "background": "#fbf7ee", "dpi": 192})",
+        R"({"width": 200, "height": 100, "background": "#fbf7ee", "unit": "mm"})"}) {
+    SCOPED_TRACE(canvas);
+    TempDir dir;
+    Rendered r = prepare(
+        write_scene(dir, canvas, R"(, "no_draw": [{"polygon": [[150, 5], [195, 5], [195, 25]]}])"));
+    r.drawing.show.proxies = true;
+    r.drawing.show.no_draw = true;
+    expect_svg_draws_the_png(r.drawing);
+  }
+}
+
+// What a motif draws outside its own box is cut off in every format, and a closed curve is
+// drawn closed: a bar twice as long as its motif's box, on a closed curve.
+TEST(Render, AMotifIsClippedToItsBoxAndAClosedCurveClosesInEveryFormat) {
+  TempDir dir;
+  dir.write("bar.svg",
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+            "<rect x='-50' y='40' width='200' height='20' fill='#2a6f97'/></svg>");
+  Rendered r = prepare(dir.write("scene.json", R"({"flourish": 1,
+    "canvas": {"width": 240, "height": 240, "background": "#fbf7ee"},
+    "curves": [{"points": [[60, 60], [180, 60], [180, 180], [60, 180]], "closed": true,
+                "width": 3, "outline": {"show": true, "width": 2}}],
+    "seeding": {"sample_distance": 14}, "radius": {"min": 4, "max": 10},
+    "motifs": {"list": [{"file": "bar.svg", "min": 4, "max": 10}]}})"));
+  ASSERT_GT(r.result.layout.proxies.size(), 10u);
+  expect_svg_draws_the_png(r.drawing);
 }
 
 // The largest difference, in any channel, between the means of two pictures' blocks of
@@ -544,6 +572,46 @@ TEST(Render, TwoRendersInOneProcessMeasureEachMotifOnce) {
             std::string(kBud).replace(std::string(kBud).find("r=\"44\""), 6, "r=\"40\""));
   (void)prepare(scene);
   EXPECT_EQ(motif_cache_stats().measured, 3u);
+}
+
+// The contact sheet's ornament is moved below the motif cells whole: the curve it draws (its
+// Bezier path) with its samples and polyline.
+TEST(Render, TheStyleSheetDrawsItsCurveUnderItsOrnament) {
+  const StyleSheet sheet = style_sheet(load_style(builtin_style_file("floral")));
+  ASSERT_FALSE(sheet.layout->sampled.empty());
+  for (const SampledCurve& c : sheet.layout->sampled) {
+    ASSERT_FALSE(c.path.empty());
+    double lo = 1e300, hi = -1e300, path_lo = 1e300, path_hi = -1e300;
+    for (Vec2 v : c.polyline) lo = std::min(lo, v.y), hi = std::max(hi, v.y);
+    for (const Bezier& b : c.path) {
+      for (double u = 0.0; u <= 1.0; u += 1.0 / 64.0) {
+        const double v = 1.0 - u;
+        const double y = v * v * v * b[0].y + 3.0 * v * v * u * b[1].y + 3.0 * v * u * u * b[2].y +
+                         u * u * u * b[3].y;
+        path_lo = std::min(path_lo, y), path_hi = std::max(path_hi, y);
+      }
+    }
+    EXPECT_NEAR(path_lo, lo, 1.0);
+    EXPECT_NEAR(path_hi, hi, 1.0);
+  }
+}
+
+// RenderOptions::progress climbs to 1 and ends there, in every format, whether or not the
+// elements are shown (a command draws its progress bar from it).
+TEST(Render, ProgressClimbsToOneInEveryFormat) {
+  TempDir dir;
+  Rendered r = prepare(write_scene(dir, R"({"width": 200, "height": 100})"));
+  for (const bool elements : {true, false}) {
+    r.drawing.show.elements = elements;
+    for (const RenderFormat format : {RenderFormat::png, RenderFormat::pdf, RenderFormat::svg}) {
+      std::vector<double> told;
+      render(r.drawing, format, {.progress = [&](double f) { told.push_back(f); }});
+      ASSERT_FALSE(told.empty());
+      EXPECT_EQ(told.back(), 1.0);
+      EXPECT_TRUE(std::is_sorted(told.begin(), told.end()));
+      EXPECT_GE(told.front(), 0.0);
+    }
+  }
 }
 
 }  // namespace
