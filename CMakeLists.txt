@@ -76,9 +76,13 @@ pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 add_library(flourish_render
   src/render/artwork.cpp
   src/render/compose.cpp
-  src/render/motif.cpp)
+  src/render/motif.cpp
+  src/render/rsvg_library.cpp)
 add_library(flourish::render ALIAS flourish_render)
-target_link_libraries(flourish_render PUBLIC flourish_svg PRIVATE PkgConfig::RSVG PkgConfig::CAIRO)
+# librsvg's headers only: the library itself is loaded when first needed (rsvg_library.hpp).
+target_include_directories(flourish_render SYSTEM PRIVATE
+  $<TARGET_PROPERTY:PkgConfig::RSVG,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(flourish_render PUBLIC flourish_svg PRIVATE PkgConfig::CAIRO ${CMAKE_DL_LIBS})
 set_target_properties(flourish_render PROPERTIES EXPORT_NAME render OUTPUT_NAME flourish_render)
 
 # --- project: opening scenes and guides, drawing their artwork ---------------------------
@@ -120,8 +124,8 @@ install(DIRECTORY include/flourish DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
 install(DIRECTORY motifs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/flourish/motifs)
 
 set(FLOURISH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/flourish)
-# Static libraries carry their PRIVATE dependencies (nlohmann_json, pugixml, Cairo,
-# librsvg) as $<LINK_ONLY:...> in their link interface, so the package must find those
+# Static libraries carry their PRIVATE dependencies (nlohmann_json, pugixml, zlib, Cairo)
+# as $<LINK_ONLY:...> in their link interface, so the package must find those
 # too; shared ones do not.
 get_target_property(FLOURISH_SCENE_TYPE flourish_scene TYPE)
 if(FLOURISH_SCENE_TYPE STREQUAL "STATIC_LIBRARY")

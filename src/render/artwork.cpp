@@ -11,12 +11,13 @@
 #include "flourish/error.hpp"
 #include "flourish/limits.hpp"
 #include "render_detail.hpp"
+#include "rsvg_library.hpp"
 
 namespace flourish {
 namespace {
 
 struct GObjectFree {
-  void operator()(void* p) const { g_object_unref(p); }
+  void operator()(void* p) const { detail::rsvg_library().object_unref(p); }
 };
 struct SurfaceFree {
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
@@ -30,22 +31,23 @@ std::string format_cell(double v) { return format_number(v, 3); }
 }  // namespace
 
 void detail::draw_svg(const Artwork& art, cairo_t* cr) {
+  const RsvgLibrary& rsvg = rsvg_library();
   std::unique_ptr<RsvgHandle, GObjectFree> handle(
-      rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE));
+      rsvg.handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE));
   // CSS's 96 px an inch, as flourish's reader measures lengths (librsvg's default is 90).
-  rsvg_handle_set_dpi(handle.get(), 96.0);
+  rsvg.handle_set_dpi(handle.get(), 96.0);
   if (!art.base_dir.empty()) {
     // librsvg then loads only files in this folder or below it.
     std::unique_ptr<GFile, GObjectFree> base(
-        g_file_new_for_path((art.base_dir / "artwork.svg").c_str()));
-    rsvg_handle_set_base_gfile(handle.get(), base.get());
+        rsvg.file_new_for_path((art.base_dir / "artwork.svg").c_str()));
+    rsvg.handle_set_base_gfile(handle.get(), base.get());
   }
-  std::unique_ptr<GInputStream, GObjectFree> stream(g_memory_input_stream_new_from_data(
+  std::unique_ptr<GInputStream, GObjectFree> stream(rsvg.memory_input_stream_new_from_data(
       art.svg.data(), static_cast<gssize>(art.svg.size()), nullptr));
   GError* error = nullptr;
-  if (!rsvg_handle_read_stream_sync(handle.get(), stream.get(), nullptr, &error)) {
+  if (!rsvg.handle_read_stream_sync(handle.get(), stream.get(), nullptr, &error)) {
     const std::string reason = error ? error->message : "unknown error";
-    g_clear_error(&error);
+    rsvg.clear_error(&error);
     throw InputError(art.name, "", "librsvg cannot read it: " + reason);
   }
   cairo_save(cr);
@@ -54,9 +56,9 @@ void detail::draw_svg(const Artwork& art, cairo_t* cr) {
   cairo_matrix_init(&cm, m.a, m.b, m.c, m.d, m.e, m.f);
   cairo_transform(cr, &cm);
   const RsvgRectangle viewport{0.0, 0.0, art.width, art.height};
-  if (!rsvg_handle_render_document(handle.get(), cr, &viewport, &error)) {
+  if (!rsvg.handle_render_document(handle.get(), cr, &viewport, &error)) {
     const std::string reason = error ? error->message : "unknown error";
-    g_clear_error(&error);
+    rsvg.clear_error(&error);
     cairo_restore(cr);
     throw InputError(art.name, "", "librsvg cannot draw it: " + reason);
   }
