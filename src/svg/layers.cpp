@@ -96,6 +96,24 @@ std::string saved(const pugi::xml_document& doc) {
 // a metre-wide page.
 std::string number(double v) { return format_number(v, 7); }
 
+// Each id of a parsed document (`doc`) given `prefix` first, so that none collides with
+// another document's; then what it draws copied into `group` and its definitions into
+// `defs`.
+void take_document(const pugi::xml_node& doc, const std::string& prefix, pugi::xml_node defs,
+                   pugi::xml_node group) {
+  Names names;
+  name_ids(doc, prefix, names);
+  rename(doc, names);
+  for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    if (xml::local_name(c) == "defs") {
+      for (pugi::xml_node d = c.first_child(); d; d = d.next_sibling()) defs.append_copy(d);
+    } else {
+      group.append_copy(c);
+    }
+  }
+}
+
 std::string layer_id(const std::string& label) {
   std::string id = "layer-";
   for (char c : label) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
@@ -119,25 +137,15 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
         if (const pugi::xml_attribute v = doc.attribute(a)) root.append_attribute(a) = v.value();
       }
     }
-    Names names;
     std::string prefix = "l";  // (appended in steps: GCC 12 warns falsely on "l" + ... + "-")
     prefix += std::to_string(k);
     prefix += '-';
-    name_ids(doc, prefix, names);
-    rename(doc, names);
     pugi::xml_node group = root.append_child("g");
     group.append_attribute("id") = layer_id(layer.label).c_str();
     group.append_attribute("inkscape:groupmode") = "layer";
     group.append_attribute("inkscape:label") = layer.label.c_str();
     if (!layer.visible) group.append_attribute("style") = "display:none";
-    for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
-      if (c.type() != pugi::node_element) continue;
-      if (xml::local_name(c) == "defs") {
-        for (pugi::xml_node d = c.first_child(); d; d = d.next_sibling()) defs.append_copy(d);
-      } else {
-        group.append_copy(c);
-      }
-    }
+    take_document(doc, prefix, defs, group);
   }
   return saved(out);
 }
@@ -167,10 +175,6 @@ std::string instances_document(const std::vector<MotifDocument>& motifs,
     if (m.svg.empty()) continue;
     const std::string id = "motif" + std::to_string(k);
     xml::Parsed parsed = xml::parse(m.svg, id);
-    const pugi::xml_node doc = parsed.doc.document_element();
-    Names names;
-    name_ids(doc, id + "-", names);
-    rename(doc, names);
     // Cairo leaves out a clip as large as its page, so the box is clipped here, as PDF and
     // PNG clip each motif to its box.
     clip_rectangle(defs, id + "-box", m.width, m.height);
@@ -178,14 +182,7 @@ std::string instances_document(const std::vector<MotifDocument>& motifs,
     group.append_attribute("id") = id.c_str();
     group.append_attribute("inkscape:label") = m.name.c_str();
     group.append_attribute("clip-path") = ("url(#" + id + "-box)").c_str();
-    for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
-      if (c.type() != pugi::node_element) continue;
-      if (xml::local_name(c) == "defs") {
-        for (pugi::xml_node d = c.first_child(); d; d = d.next_sibling()) defs.append_copy(d);
-      } else {
-        group.append_copy(c);
-      }
-    }
+    take_document(parsed.doc.document_element(), id + "-", defs, group);
   }
   clip_rectangle(defs, "canvas", width, height);
   pugi::xml_node body = root.append_child("g");
