@@ -218,7 +218,7 @@ void paint_grouped(const Drawing& d, cairo_t* cr, std::span<const Placed> run) {
 }
 
 void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& motifs,
-                   Progress& progress, bool vector) {
+                   Progress& progress, bool group) {
   std::vector<Placed> placed;
   placed.reserve(d.layout->proxies.size());
   for (const Proxy& p : d.layout->proxies) {
@@ -227,7 +227,7 @@ void draw_elements(const Drawing& d, cairo_t* cr, const std::vector<Surface>& mo
       placed.push_back({motifs[*p.motif].get(), *t});
     }
   }
-  if (vector) {
+  if (group) {
     paint_grouped(d, cr, placed);
   } else {
     for (const Placed& e : placed) paint_placed(cr, e);
@@ -362,9 +362,9 @@ double Progress::work(const Drawing& d, RenderFormat format) {
   return static_cast<double>(motifs) + static_cast<double>(d.layout ? d.layout->proxies.size() : 0);
 }
 
-// `vector`: the surface is Cairo's PDF or SVG (elements are painted in groups).
+// `group`: paint the elements in nested groups (Cairo's PDF surface, see paint_grouped).
 void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surface>& motifs,
-                Progress& progress, bool vector) {
+                Progress& progress, bool group) {
   if (id == Layer::background) {
     set_colour(cr, d.background);
     cairo_paint(cr);
@@ -377,7 +377,7 @@ void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surfa
   if (!d.layout) return;
   switch (id) {
     case Layer::elements:
-      draw_elements(d, cr, motifs, progress, vector);
+      draw_elements(d, cr, motifs, progress, group);
       break;
     case Layer::curve:
       draw_curves(d, cr);
@@ -410,13 +410,13 @@ void check(cairo_t* cr) {
 }
 
 // The visible layers, in order, nothing outside the canvas.
-void draw(const Drawing& d, cairo_t* cr, Progress& progress, bool vector) {
+void draw(const Drawing& d, cairo_t* cr, Progress& progress, bool group) {
   const std::vector<Surface> motifs =
       shown(d, Layer::elements) ? record_motifs(d, progress) : std::vector<Surface>{};
   cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
   cairo_clip(cr);
   for (const LayerInfo& layer : kLayers) {
-    if (flourish::shown(d.show, layer)) draw_layer(d, layer.layer, cr, motifs, progress, vector);
+    if (flourish::shown(d.show, layer)) draw_layer(d, layer.layer, cr, motifs, progress, group);
   }
   check(cr);
 }
@@ -503,7 +503,7 @@ std::string render_svg(const Drawing& d, Progress& progress) {
             cairo_scale(cr, scale, d.height_pt * per_pt / d.height);
             cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
             cairo_clip(cr);
-            draw_layer(d, id, cr, {}, progress, true);
+            draw_layer(d, id, cr, {}, progress, false);
           });
     }
     layers.push_back({std::string(layer.label), flourish::shown(d.show, layer), std::move(text)});
