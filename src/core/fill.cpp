@@ -79,7 +79,24 @@ class MaxPyramid {
       }
     }
   }
-  void refresh_all() { refresh(0, 0, levels_[0].w - 1, levels_[0].h - 1); }
+  // Builds every level above level 0 afresh: rows of whole 2 x 2 cells in a loop the
+  // compiler vectorises, the odd last column and row apart.
+  void refresh_all() {
+    for (std::size_t l = 1; l < levels_.size(); ++l) {
+      const Level& below = levels_[l - 1];
+      Level& here = levels_[l];
+      const std::size_t pairs = below.w / 2;
+      for (std::size_t y = 0; y < here.h; ++y) {
+        const Code* r0 = &below.v[2 * y * below.w];
+        const Code* r1 = 2 * y + 1 < below.h ? r0 + below.w : r0;
+        Code* out = &here.v[y * here.w];
+        for (std::size_t x = 0; x < pairs; ++x) {
+          out[x] = std::max(std::max(r0[2 * x], r0[2 * x + 1]), std::max(r1[2 * x], r1[2 * x + 1]));
+        }
+        if (pairs < here.w) out[pairs] = std::max(r0[2 * pairs], r1[2 * pairs]);
+      }
+    }
+  }
   Code top() const { return levels_.back().v[0]; }
   // The largest value of the 2^l x 2^l block (x, y) of level 0 (as of the last refresh).
   Code block(std::size_t l, std::size_t x, std::size_t y) const {
@@ -185,14 +202,23 @@ Candidates lattice_for(const LayoutInput& in, double cap, Warnings& warnings) {
 // Step 2a: every value from the canvas edge and the raster, which are exact at once.
 void bound_by_canvas(Candidates& c, const LayoutInput& in, const OccupancyGrid& grid, double cap) {
   if (!in.raster) {
-    // Only the canvas edge, whose distance is known in closed form.
+    // Only the canvas edge, whose distance is known in closed form: a row is the cap but
+    // for its ends, where the side edges are nearer, so only the ends are computed.
     for (std::size_t j = 0; j < c.ny; ++j) {
       const double y = (static_cast<double>(j) + 0.5) * c.hy;
-      const double edge_y = std::min(y, in.height - y);
-      for (std::size_t i = 0; i < c.nx; ++i) {
-        const double x = (static_cast<double>(i) + 0.5) * c.hx;
-        c.tree.at(i, j) = c.q.code(std::min({cap, edge_y, x, in.width - x}));
-      }
+      const double row = std::min({cap, y, in.height - y});
+      const Code inner = c.q.code(row);
+      Code* out = &c.tree.at(0, j);
+      std::size_t i = 0;
+      auto edge = [&](std::size_t k) {
+        const double x = (static_cast<double>(k) + 0.5) * c.hx;
+        return c.q.code(std::min({row, x, in.width - x}));
+      };
+      for (; i < c.nx && (static_cast<double>(i) + 0.5) * c.hx < row; ++i) out[i] = edge(i);
+      std::size_t end = c.nx;
+      while (end > i && in.width - (static_cast<double>(end - 1) + 0.5) * c.hx < row) --end;
+      std::fill(out + i, out + end, inner);
+      for (std::size_t k = end; k < c.nx; ++k) out[k] = edge(k);
     }
     return;
   }

@@ -97,15 +97,6 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
     no_draw.push_back({{"polygon", points(polygon)}, {"active", input.no_draw_active}});
   }
 
-  std::string proxies = layout.proxies.empty() ? "[]" : "[\n";
-  proxies.reserve(layout.proxies.size() * 160 + 8);
-  for (std::size_t i = 0; i < layout.proxies.size(); ++i) {
-    proxies += "    ";
-    append_proxy(proxies, layout.proxies[i]);
-    proxies += i + 1 < layout.proxies.size() ? ",\n" : "\n";
-  }
-  if (!layout.proxies.empty()) proxies += "  ]";
-
   const Totals& t = layout.totals;
   Json totals;
   totals["by"] = balance_name(t.by);
@@ -129,7 +120,17 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
   s += "  \"canvas\": " + dump(canvas) + ",\n";
   s += "  \"curves\": " + lines(curves) + ",\n";
   s += "  \"no_draw\": " + lines(no_draw) + ",\n";
-  s += "  \"proxies\": " + proxies + ",\n";
+  // The proxies, the bulk of the text, are written in place: no copy of megabytes.
+  s.reserve(s.size() + layout.proxies.size() * 160 + 1024);
+  s += "  \"proxies\": ";
+  s += layout.proxies.empty() ? "[]" : "[\n";
+  for (std::size_t i = 0; i < layout.proxies.size(); ++i) {
+    s += "    ";
+    append_proxy(s, layout.proxies[i]);
+    s += i + 1 < layout.proxies.size() ? ",\n" : "\n";
+  }
+  if (!layout.proxies.empty()) s += "  ]";
+  s += ",\n";
   s += "  \"totals\": " + dump(totals) + ",\n";
   s += "  \"warnings\": " + lines(warnings) + ",\n";
   s += "  \"warning_codes\": " + lines(codes) + "\n";
