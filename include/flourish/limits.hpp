@@ -64,6 +64,12 @@ inline constexpr double kMaxRasterCells = 400000000.0;
 // SCENE.md's ranges.
 namespace limits {
 inline const Range kCanvasSide{.lo = 0, .hi = kMaxCanvasSize, .lo_open = true};
+// Cut settings, in millimetres (SCENE.md "Cut settings").
+inline const Range kKerf{.lo = 0, .hi = 2};
+inline const Range kMinFeature{.lo = 0, .hi = 5};
+inline const Range kMinArea{.lo = 0, .hi = 1000000};
+inline const Range kBridge{.lo = 0.2, .hi = 10};
+inline const Range kFrame{.lo = 0, .hi = 10000};
 inline const Range kDpi{.lo = 0, .hi = 100000, .lo_open = true};
 inline const Range kCoordinate{.lo = -kMaxCoordinate, .hi = kMaxCoordinate};
 inline const Range kTension{.lo = 0, .hi = 1};

@@ -17,6 +17,7 @@
 #include "flourish/layout.hpp"
 #include "flourish/look.hpp"
 #include "flourish/motif.hpp"
+#include "flourish/svg.hpp"
 
 namespace flourish {
 
@@ -81,6 +82,10 @@ ElementFit contain_fit(const Motif& motif, double r);
 // The ink an element of `motif` covers on a proxy of radius 1 (it grows as r^2), as drawn with
 // `fit`: MotifRange::ink for ink balance.
 double element_ink(const Motif& motif, Fit fit);
+
+// The map from the box of an element's motif (its CSS px) to the canvas: where render()
+// draws it and cut outlines it; none when the element has no motif or no ink to fit.
+std::optional<svg::Affine> element_transform(const Drawing& drawing, const Proxy& proxy);
 
 // PNG pixels for a drawing at `dpi`: its physical size times the dpi, at least 1 a side.
 std::pair<int, int> png_size(const Drawing& drawing, double dpi);

@@ -72,6 +72,28 @@ struct Import {
   bool operator==(const Import&) const = default;
 };
 
+// What the cut output makes (SCENE.md "Cut settings"); lengths in millimetres whatever the
+// canvas unit, because cutters think in millimetres.
+enum class CutMode { pieces, lace, stencil };
+enum class CutTarget { laser, vinyl };
+
+struct CutSettings {
+  CutMode mode = CutMode::pieces;
+  CutTarget target = CutTarget::laser;
+  double kerf = 0.0;                    // outlines offset outward by half of it, 0 to 2
+  std::optional<double> min_feature{};  // 0 to 5; absent: 0.5 for a laser, 1 for vinyl
+  double min_area = 0.25;               // mm², islands and holes smaller are dropped
+  double bridge = 1.5;                  // bridges' width in lace and stencil, 0.2 to 10
+  bool curve = true;                    // the structural curve cut as a band
+  double frame = 0.0;                   // a frame this far inside the page's edge; 0: none
+  bool mirror = false;                  // mirrored left to right (heat-transfer vinyl)
+  bool score_curve = false;             // the curve's centre line on the SCORE layer
+  bool engrave_detail = false;          // the elements' inner detail on the ENGRAVE layer
+  bool weed_box = false;                // a rectangle round the design for weeding
+  bool operator==(const CutSettings&) const = default;
+  double feature() const { return min_feature.value_or(target == CutTarget::vinyl ? 1.0 : 0.5); }
+};
+
 struct Scene {
   std::uint64_t seed = 1;
   Canvas canvas;
@@ -90,6 +112,7 @@ struct Scene {
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;
+  CutSettings cut;
 
   bool operator==(const Scene&) const;
 };

@@ -84,6 +84,8 @@ std::vector<std::vector<Vec2>> flatten(const Path& path, double tolerance);
 std::size_t flattened_size(const Path& path, double tolerance);
 
 enum class FillRule { nonzero, evenodd };
+enum class LineJoin { miter, round, bevel };
+enum class LineCap { butt, round, square };
 
 // A group that names what it holds: an Inkscape layer (named by its label, or its id when
 // it has none), or a g, nested svg or use with an id (Illustrator writes layers as groups
@@ -107,6 +109,9 @@ struct Item {
   std::string stroke;
   double stroke_width = 1.0;  // document units
   FillRule fill_rule = FillRule::nonzero;
+  LineJoin line_join = LineJoin::miter;  // how the stroke turns at corners
+  LineCap line_cap = LineCap::butt;      // how it ends on an open subpath
+  double miter_limit = 4.0;              // stroke-miterlimit, at least 1
   double opacity = 1.0;  // opacity times fill-opacity, through the groups holding it
 
   bool filled() const { return fill != "none"; }

@@ -145,30 +145,12 @@ cairo_svg_unit_t svg_unit(CanvasUnit unit) {
 // Hairlines for the overlays: a thousandth of the canvas diagonal.
 double hairline(const Drawing& d) { return std::hypot(d.width, d.height) / 1000.0; }
 
-// Where a placed element's motif goes: the transform from the motif's own box to the
-// canvas, or nothing when the element has no motif or no ink to fit.
+// Where a placed element's motif goes, as Cairo takes it (element_transform).
 std::optional<cairo_matrix_t> element_matrix(const Drawing& d, const Proxy& p) {
-  if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) return std::nullopt;
-  const Motif& m = *d.motifs[*p.motif];
-  const ElementFit fit = d.fit == Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
-  if (d.fit == Fit::contain && !(fit.scale > 0.0)) return std::nullopt;  // no ink to fit
+  const std::optional<svg::Affine> m = element_transform(d, p);
+  if (!m) return std::nullopt;
   cairo_matrix_t t;
-  cairo_matrix_init_translate(&t, p.center.x, p.center.y);
-  // The layout's angle turns an upright motif (up the page) to its place; the flip mirrors
-  // it about its vertical axis first. A motif whose own up is elsewhere turns upright first.
-  cairo_matrix_rotate(&t, p.angle * std::numbers::pi / 180.0);
-  if (p.flip) cairo_matrix_scale(&t, -1.0, 1.0);
-  if (d.fit == Fit::square) {
-    // The thesis's texture quad: the box on the proxy's 2r square, upright.
-    cairo_matrix_scale(&t, 2.0 * p.radius / m.width, 2.0 * p.radius / m.height);
-    cairo_matrix_translate(&t, -m.width / 2.0, -m.height / 2.0);
-  } else {
-    // Standing: the base sits on the proxy's edge below its centre (towards the curve).
-    if (fit.standing) cairo_matrix_translate(&t, 0.0, p.radius);
-    cairo_matrix_rotate(&t, -std::atan2(m.up.x, -m.up.y));
-    cairo_matrix_scale(&t, fit.scale, fit.scale);
-    cairo_matrix_translate(&t, -fit.origin.x, -fit.origin.y);
-  }
+  cairo_matrix_init(&t, m->a, m->b, m->c, m->d, m->e, m->f);
   return t;
 }
 
@@ -564,6 +546,32 @@ std::string render_format(const Drawing& d, RenderFormat format, const RenderOpt
 std::pair<int, int> png_size(const Drawing& d, double dpi) {
   auto px = [&](double pt) { return std::max(1, static_cast<int>(std::lround(pt / 72.0 * dpi))); };
   return {px(d.width_pt), px(d.height_pt)};
+}
+
+std::optional<svg::Affine> element_transform(const Drawing& d, const Proxy& p) {
+  if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) return std::nullopt;
+  const Motif& m = *d.motifs[*p.motif];
+  const ElementFit fit = d.fit == Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
+  if (d.fit == Fit::contain && !(fit.scale > 0.0)) return std::nullopt;  // no ink to fit
+  auto translate = [](double x, double y) { return svg::Affine{1, 0, 0, 1, x, y}; };
+  auto scale = [](double x, double y) { return svg::Affine{x, 0, 0, y, 0, 0}; };
+  auto rotate = [](double radians) {
+    const double c = std::cos(radians), s = std::sin(radians);
+    return svg::Affine{c, s, -s, c, 0, 0};
+  };
+  // The layout's angle turns an upright motif (up the page) to its place; the flip mirrors
+  // it about its vertical axis first. A motif whose own up is elsewhere turns upright first.
+  svg::Affine t = translate(p.center.x, p.center.y) * rotate(p.angle * std::numbers::pi / 180.0);
+  if (p.flip) t = t * scale(-1.0, 1.0);
+  if (d.fit == Fit::square) {
+    // The thesis's texture quad: the box on the proxy's 2r square, upright.
+    return t * scale(2.0 * p.radius / m.width, 2.0 * p.radius / m.height) *
+           translate(-m.width / 2.0, -m.height / 2.0);
+  }
+  // Standing: the base sits on the proxy's edge below its centre (towards the curve).
+  if (fit.standing) t = t * translate(0.0, p.radius);
+  return t * rotate(-std::atan2(m.up.x, -m.up.y)) * scale(fit.scale, fit.scale) *
+         translate(-fit.origin.x, -fit.origin.y);
 }
 
 std::string render(const Drawing& d, RenderFormat format, const RenderOptions& options) {

@@ -80,7 +80,8 @@ bool Scene::operator==(const Scene& o) const {
          no_draw_active == o.no_draw_active && same_seeding(seeding, o.seeding) &&
          min_radius == o.min_radius && max_radius == o.max_radius && balance == o.balance &&
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
-         motifs == o.motifs && show == o.show && invert == o.invert && imports == o.imports;
+         motifs == o.motifs && show == o.show && invert == o.invert && imports == o.imports &&
+         cut == o.cut;
 }
 
 Scene default_scene() {
@@ -400,6 +401,20 @@ Problem scene_only_problem(const Scene& s) {
     return InputProblem{"/imports", "expected an array of at most " + std::to_string(kMaxImports) +
                                         " imports, got " + std::to_string(s.imports.size())};
   }
+  const CutSettings& cut = s.cut;
+  if (static_cast<unsigned>(cut.mode) > static_cast<unsigned>(CutMode::stencil)) {
+    return InputProblem{"/cut/mode", "not a cut mode"};
+  }
+  if (static_cast<unsigned>(cut.target) > static_cast<unsigned>(CutTarget::vinyl)) {
+    return InputProblem{"/cut/target", "not a cut target"};
+  }
+  if (auto e = range_problem(limits::kKerf, cut.kerf, "/cut/kerf")) return e;
+  if (cut.min_feature) {
+    if (auto e = range_problem(limits::kMinFeature, *cut.min_feature, "/cut/min_feature")) return e;
+  }
+  if (auto e = range_problem(limits::kMinArea, cut.min_area, "/cut/min_area")) return e;
+  if (auto e = range_problem(limits::kBridge, cut.bridge, "/cut/bridge")) return e;
+  if (auto e = range_problem(limits::kFrame, cut.frame, "/cut/frame")) return e;
   for (std::size_t i = 0; i < s.imports.size(); ++i) {
     const Import& im = s.imports[i];
     const std::string p = "/imports/" + std::to_string(i);

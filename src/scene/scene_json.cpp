@@ -39,6 +39,10 @@ constexpr std::pair<std::string_view, Balance> kBalances[] = {{"none", Balance::
                                                               {"ink", Balance::ink}};
 constexpr std::pair<std::string_view, Fit> kFits[] = {{"contain", Fit::contain},
                                                       {"square", Fit::square}};
+constexpr std::pair<std::string_view, CutMode> kCutModes[] = {
+    {"pieces", CutMode::pieces}, {"lace", CutMode::lace}, {"stencil", CutMode::stencil}};
+constexpr std::pair<std::string_view, CutTarget> kCutTargets[] = {{"laser", CutTarget::laser},
+                                                                  {"vinyl", CutTarget::vinyl}};
 
 template <class E, std::size_t N>
 std::string_view name_of(const std::pair<std::string_view, E> (&table)[N], E value) {
@@ -123,9 +127,10 @@ class SceneParser {
       r_.fail("/flourish",
               "expected 1 (the only scene format version), got " + detail::describe(version));
     }
-    r_.object(root, "",
-              {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding",
-               "radius", "balance", "elements", "style", "motifs", "show", "invert", "imports"});
+    r_.object(
+        root, "",
+        {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding", "radius",
+         "balance", "elements", "style", "motifs", "show", "invert", "imports", "cut"});
     if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
     if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
     if (auto v = JsonReader::member(root, "curves")) curves(*v);
@@ -144,6 +149,7 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "show")) show(*v);
     if (auto v = JsonReader::member(root, "invert")) s_.invert = r_.boolean(*v, "/invert");
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
+    if (auto v = JsonReader::member(root, "cut")) cut(*v);
 
     // The ranges, for this scene as for any other (one validator: scene_problem).
     if (auto e =
@@ -276,6 +282,40 @@ class SceneParser {
   }
 
   void style(const Json& v) { s_.style = r_.string(v, "/style", false); }
+
+  void cut(const Json& v) {
+    const std::string p = "/cut";
+    CutSettings& c = s_.cut;
+    r_.object(v, p,
+              {"mode", "target", "kerf", "min_feature", "min_area", "bridge", "curve", "frame",
+               "mirror", "score_curve", "engrave_detail", "weed_box"});
+    if (auto m = JsonReader::member(v, "mode"))
+      c.mode = read_choice(r_, *m, p + "/mode", kCutModes);
+    if (auto t = JsonReader::member(v, "target")) {
+      c.target = read_choice(r_, *t, p + "/target", kCutTargets);
+    }
+    if (auto k = JsonReader::member(v, "kerf")) c.kerf = r_.number(*k, p + "/kerf", limits::kKerf);
+    if (auto f = JsonReader::member(v, "min_feature")) {
+      c.min_feature = r_.number(*f, p + "/min_feature", limits::kMinFeature);
+    }
+    if (auto a = JsonReader::member(v, "min_area")) {
+      c.min_area = r_.number(*a, p + "/min_area", limits::kMinArea);
+    }
+    if (auto b = JsonReader::member(v, "bridge")) {
+      c.bridge = r_.number(*b, p + "/bridge", limits::kBridge);
+    }
+    if (auto f = JsonReader::member(v, "frame"))
+      c.frame = r_.number(*f, p + "/frame", limits::kFrame);
+    const std::pair<const char*, bool CutSettings::*> flags[] = {
+        {"curve", &CutSettings::curve},
+        {"mirror", &CutSettings::mirror},
+        {"score_curve", &CutSettings::score_curve},
+        {"engrave_detail", &CutSettings::engrave_detail},
+        {"weed_box", &CutSettings::weed_box}};
+    for (const auto& [key, flag] : flags) {
+      if (auto b = JsonReader::member(v, key)) c.*flag = r_.boolean(*b, pointer_to(p, key));
+    }
+  }
 
   void motifs(const Json& v) {
     const std::string p = "/motifs";
@@ -480,6 +520,19 @@ std::string scene_to_json(const Scene& s) {
                        {"rotate", number(im.rotate)}});
   }
   root["imports"] = std::move(imports);
+  const CutSettings& c = s.cut;
+  root["cut"] = {{"mode", name_of(kCutModes, c.mode)},
+                 {"target", name_of(kCutTargets, c.target)},
+                 {"kerf", number(c.kerf)},
+                 {"min_area", number(c.min_area)},
+                 {"bridge", number(c.bridge)},
+                 {"curve", c.curve},
+                 {"frame", number(c.frame)},
+                 {"mirror", c.mirror},
+                 {"score_curve", c.score_curve},
+                 {"engrave_detail", c.engrave_detail},
+                 {"weed_box", c.weed_box}};
+  if (c.min_feature) root["cut"]["min_feature"] = number(*c.min_feature);
   return root.dump(2) + "\n";
 }
 

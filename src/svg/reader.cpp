@@ -52,6 +52,9 @@ struct Style {
   std::string stroke = "none";
   std::string stroke_width = "1";
   FillRule fill_rule = FillRule::nonzero;
+  LineJoin line_join = LineJoin::miter;
+  LineCap line_cap = LineCap::butt;
+  double miter_limit = 4.0;
   double fill_opacity = 1.0;
   bool visible = true;
   // Not inherited:
@@ -392,8 +395,17 @@ class Reader {
   // style-sheet rules by specificity and order, then its style attribute.
   std::vector<std::pair<std::string, std::string>> declarations(const pugi::xml_node& node) {
     std::vector<std::pair<std::string, std::string>> out;
-    static const char* const kProps[] = {"fill",         "stroke",  "stroke-width", "fill-rule",
-                                         "fill-opacity", "opacity", "display",      "visibility"};
+    static const char* const kProps[] = {"fill",
+                                         "stroke",
+                                         "stroke-width",
+                                         "fill-rule",
+                                         "stroke-linejoin",
+                                         "stroke-linecap",
+                                         "stroke-miterlimit",
+                                         "fill-opacity",
+                                         "opacity",
+                                         "display",
+                                         "visibility"};
     for (const char* p : kProps) {
       if (const auto a = node.attribute(p)) out.emplace_back(p, trim(a.value()));
     }
@@ -454,6 +466,18 @@ class Reader {
         style.stroke_width = value;
       } else if (name == "fill-rule") {
         style.fill_rule = value == "evenodd" ? FillRule::evenodd : FillRule::nonzero;
+      } else if (name == "stroke-linejoin") {
+        // SVG 2's miter-clip and arcs are drawn by librsvg as miter: so are they here.
+        style.line_join = value == "round"   ? LineJoin::round
+                          : value == "bevel" ? LineJoin::bevel
+                                             : LineJoin::miter;
+      } else if (name == "stroke-linecap") {
+        style.line_cap = value == "round"    ? LineCap::round
+                         : value == "square" ? LineCap::square
+                                             : LineCap::butt;
+      } else if (name == "stroke-miterlimit") {
+        std::size_t pos = 0;
+        if (const auto n = scan_number(value, pos); n && *n >= 1.0) style.miter_limit = *n;
       } else if (name == "fill-opacity") {
         style.fill_opacity = unit_interval(value, 1.0);
       } else if (name == "opacity") {
@@ -591,6 +615,9 @@ class Reader {
     item.stroke = style.stroke;
     item.stroke_width = length(node, "stroke-width", style.stroke_width, Axis::other) * m.scale();
     item.fill_rule = style.fill_rule;
+    item.line_join = style.line_join;
+    item.line_cap = style.line_cap;
+    item.miter_limit = style.miter_limit;
     item.opacity = style.opacity * style.fill_opacity;
     const std::size_t item_bytes =
         sizeof(Item) + item.id.size() + item.tag.size() + item.fill.size() + item.stroke.size();
