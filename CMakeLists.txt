@@ -85,10 +85,17 @@ target_include_directories(flourish_render SYSTEM PRIVATE
 target_link_libraries(flourish_render PUBLIC flourish_svg PRIVATE PkgConfig::CAIRO ${CMAKE_DL_LIBS})
 set_target_properties(flourish_render PROPERTIES EXPORT_NAME render OUTPUT_NAME flourish_render)
 
+# --- cut: outlines for laser and vinyl cutters (Clipper, private) -------------------------
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+add_library(flourish_cut src/cut/cut.cpp)
+add_library(flourish::cut ALIAS flourish_cut)
+target_link_libraries(flourish_cut PUBLIC flourish_svg flourish_scene PRIVATE PkgConfig::POLYCLIPPING)
+set_target_properties(flourish_cut PROPERTIES EXPORT_NAME cut OUTPUT_NAME flourish_cut)
+
 # --- project: opening scenes and guides, drawing their artwork ---------------------------
 add_library(flourish_project src/project/project.cpp src/project/plan.cpp)
 add_library(flourish::project ALIAS flourish_project)
-target_link_libraries(flourish_project PUBLIC flourish_scene flourish_render)
+target_link_libraries(flourish_project PUBLIC flourish_scene flourish_render flourish_cut)
 set_target_properties(flourish_project PROPERTIES EXPORT_NAME project OUTPUT_NAME flourish_project)
 
 # --- the command -----------------------------------------------------------------------
@@ -113,7 +120,8 @@ include(CMakePackageConfigHelpers)
 # The public headers use C++20 (defaulted comparisons), so consumers need it too.
 target_compile_features(flourish_core PUBLIC cxx_std_20)
 
-install(TARGETS flourish_core flourish_scene flourish_svg flourish_render flourish_project
+install(TARGETS flourish_core flourish_scene flourish_svg flourish_render flourish_cut
+  flourish_project
   EXPORT flourishTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

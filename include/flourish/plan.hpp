@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "flourish/cut.hpp"
 #include "flourish/project.hpp"
 
 namespace flourish {
@@ -56,6 +57,10 @@ class Plan {
   // plan opened without measure_motifs measures its motifs here, which may throw InputError.
   Drawing drawing(const SceneLayout& laid_out) const;
   Drawing drawing(const SceneLayout&& laid_out) const = delete;  // it would dangle
+  // The cut of `laid_out` (a result of lay_out()) by the scene's cut settings: the same
+  // elements render() draws, outlined. Throws InputError for settings the page cannot hold or
+  // a motif that cannot be outlined (and, opened without measure_motifs, as drawing() does).
+  Cut cut(const SceneLayout& laid_out) const;
   // Every file the plan read: an output must be none of them.
   std::vector<std::filesystem::path> files_read() const;
 

@@ -339,6 +339,7 @@ Command add_check(CLI::App& app) {
 struct RenderCommandOptions {
   InputOptions in;
   std::vector<std::string> outputs;
+  std::vector<std::string> cuts;
   double dpi = 96.0;
   std::vector<std::string> show;
 };
@@ -379,11 +380,36 @@ flourish::RenderFormat format_of(const std::string& out) {
   throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
 }
 
-// Draws `drawing` into every output, then writes them: each staged beside its target before
-// any replaces it, so that a failure on the way leaves every output as it was. Returns a
-// "wrote FILE" line for each.
-std::string write_drawings(const flourish::Drawing& drawing,
-                           const std::vector<std::string>& outputs, double dpi) {
+// A cut file's type from its extension: only SVG so far.
+void check_cut_output(const std::string& out) {
+  std::string ext = fs::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".svg") return;
+  if (ext == ".dxf") {
+    throw flourish::InputError(out, "",
+                               "DXF cut files are not written by this version yet; "
+                               "write .svg");
+  }
+  throw flourish::InputError(out, "", "unknown cut file type \"" + ext + "\" (.svg)");
+}
+
+// What a cut says: its contours and the head's travel.
+std::string cut_summary(const flourish::Cut& cut) {
+  return "cut: " + std::to_string(cut.cut.size()) + " contour" + (cut.cut.size() == 1 ? "" : "s") +
+         (cut.score.empty() ? "" : ", " + std::to_string(cut.score.size()) + " to score") +
+         " on a " + flourish::format_number(cut.width, 6) + " x " +
+         flourish::format_number(cut.height, 6) + " mm page; travel " +
+         flourish::format_fixed(cut.travel, 0) + " mm (" +
+         flourish::format_fixed(cut.travel_unordered, 0) + " mm unordered)\n";
+}
+
+// Draws `drawing` into every output and cuts into every cut file, then writes them: each
+// staged beside its target before any replaces it, so that a failure on the way leaves
+// every output as it was. Returns a "wrote FILE" line for each.
+std::string write_outputs(const flourish::Drawing& drawing, const std::vector<std::string>& outputs,
+                          double dpi, const flourish::Cut* cut,
+                          const std::vector<std::string>& cuts) {
   std::vector<std::unique_ptr<StagedFile>> staged;
   for (const std::string& out : outputs) {
     const flourish::RenderFormat format = format_of(out);
@@ -391,10 +417,13 @@ std::string write_drawings(const flourish::Drawing& drawing,
     staged.push_back(std::make_unique<StagedFile>(
         out, flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()})));
   }
+  for (const std::string& out : cuts) {
+    staged.push_back(std::make_unique<StagedFile>(out, flourish::cut_svg(*cut, drawing.title)));
+  }
   std::string said;
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
+  for (std::size_t i = 0; i < staged.size(); ++i) {
     staged[i]->commit();
-    said += "wrote " + outputs[i] + "\n";
+    said += "wrote " + (i < outputs.size() ? outputs[i] : cuts[i - outputs.size()]) + "\n";
   }
   return said;
 }
@@ -404,18 +433,28 @@ int run_render(const RenderCommandOptions& o) {
     format_of(out);  // an unknown extension is said before any work
     refuse_input_as_output(o.in, out);
   }
+  for (const std::string& out : o.cuts) {
+    check_cut_output(out);
+    refuse_input_as_output(o.in, out);
+  }
   const flourish::Plan plan = flourish::Plan::open(o.in.path(), o.in.open());
   const flourish::SceneLayout result = plan.lay_out();
   const std::vector<fs::path> read = plan.files_read();
   for (const std::string& out : o.outputs) refuse_read_files(read, out);
+  for (const std::string& out : o.cuts) refuse_read_files(read, out);
+  flourish::Drawing drawing = plan.drawing(result);
+  apply_show(o.show, drawing.show);
+  std::optional<flourish::Cut> cut;
+  if (!o.cuts.empty()) cut = plan.cut(result);
   for (const flourish::Warning& w : result.layout.warnings) {
     std::cerr << "warning: " << w.message << '\n';
   }
-  flourish::Drawing drawing = plan.drawing(result);
-  apply_show(o.show, drawing.show);
+  if (cut) {
+    for (const flourish::Warning& w : cut->warnings) std::cerr << "warning: " << w.message << '\n';
+  }
   // Everything is drawn before anything is written.
-  const std::string wrote = write_drawings(drawing, o.outputs, o.dpi);
-  print(flourish::layout_summary(result) + wrote);
+  const std::string wrote = write_outputs(drawing, o.outputs, o.dpi, cut ? &*cut : nullptr, o.cuts);
+  print(flourish::layout_summary(result) + (cut ? cut_summary(*cut) : "") + wrote);
   return kExitOk;
 }
 
@@ -431,6 +470,10 @@ Command add_render(CLI::App& app) {
   sub->add_option("-o,--output", o->outputs, "Output file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE")
       ->required();
+  sub->add_option("--cut", o->cuts,
+                  "Also write a cut file (.svg) of the same layout, by the scene's cut settings "
+                  "(repeatable)")
+      ->type_name("FILE");
   add_dpi_option(sub, o->dpi);
   sub->add_option("--show", o->show,
                   "Layers to show (elements, curve, no-draw, proxies, normals, control-points, "
@@ -439,6 +482,49 @@ Command add_render(CLI::App& app) {
       ->delimiter(',');
   add_input_options(sub, o->in);
   return {sub, [o] { return run_render(*o); }};
+}
+
+// flourish cut [INPUT] -o OUT.svg ...: the cut file alone.
+struct CutCommandOptions {
+  InputOptions in;
+  std::vector<std::string> outputs;
+};
+
+int run_cut(const CutCommandOptions& o) {
+  for (const std::string& out : o.outputs) {
+    check_cut_output(out);
+    refuse_input_as_output(o.in, out);
+  }
+  const flourish::Plan plan = flourish::Plan::open(o.in.path(), o.in.open());
+  const flourish::SceneLayout result = plan.lay_out();
+  const std::vector<fs::path> read = plan.files_read();
+  for (const std::string& out : o.outputs) refuse_read_files(read, out);
+  const flourish::Cut cut = plan.cut(result);
+  for (const flourish::Warning& w : result.layout.warnings) {
+    std::cerr << "warning: " << w.message << '\n';
+  }
+  for (const flourish::Warning& w : cut.warnings) std::cerr << "warning: " << w.message << '\n';
+  const flourish::Drawing drawing = plan.drawing(result);
+  const std::string wrote = write_outputs(drawing, {}, 96.0, &cut, o.outputs);
+  print(flourish::layout_summary(result) + cut_summary(cut) + wrote);
+  return kExitOk;
+}
+
+Command add_cut(CLI::App& app) {
+  auto o = std::make_shared<CutCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "cut",
+      "Lay out a scene or a guide drawing and write a cut file for a laser or vinyl cutter: "
+      "closed outlines of the elements (and the curve's band), unioned so that nothing is cut "
+      "twice, in millimetres, by the scene's cut settings. Several -o share one layout.");
+  sub->add_option("INPUT", o->in.input,
+                  "Scene file (JSON) or guide drawing (SVG); the built-in default scene when "
+                  "omitted");
+  sub->add_option("-o,--output", o->outputs, "Cut file, .svg (repeatable)")
+      ->type_name("FILE")
+      ->required();
+  add_input_options(sub, o->in);
+  return {sub, [o] { return run_cut(*o); }};
 }
 
 // flourish styles [STYLE -o SHEET.png|.svg|.pdf]
@@ -499,7 +585,7 @@ int run_styles(const StylesOptions& o) {
     refuse_read_files(read, out);
   }
   const flourish::StyleSheet sheet = flourish::style_sheet(style);
-  print(write_drawings(sheet.drawing, o.outputs, o.dpi));
+  print(write_outputs(sheet.drawing, o.outputs, o.dpi, nullptr, {}));
   return kExitOk;
 }
 
@@ -553,7 +639,8 @@ int main(int argc, char** argv) {
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
   app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands{add_layout(app), add_render(app), add_check(app), add_styles(app)};
+  std::vector<Command> commands{add_layout(app), add_render(app), add_cut(app), add_check(app),
+                                add_styles(app)};
 
   try {
     app.parse(argc, argv);

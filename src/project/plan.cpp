@@ -1,7 +1,11 @@
 // The engine's plan: opening, resolving and measuring once; laying out and drawing after.
 #include "flourish/plan.hpp"
 
+#include <algorithm>
 #include <utility>
+
+#include "flourish/render.hpp"
+#include "flourish/svg.hpp"
 
 namespace flourish {
 
@@ -43,6 +47,45 @@ void Plan::lay_out(Layouter& layouter, SceneLayout& out) const {
 Drawing Plan::drawing(const SceneLayout& laid_out) const {
   if (motifs_.size() == prepared_.motifs.size()) return drawing_for(project_, laid_out, motifs_);
   return drawing_for(project_, laid_out);
+}
+
+Cut Plan::cut(const SceneLayout& laid_out) const {
+  const Drawing d = drawing(laid_out);
+  CutInput in;
+  in.name = project_.settings_name.empty() ? project_.name : project_.settings_name;
+  in.width = d.width;
+  in.height = d.height;
+  in.mm_per_unit = d.width > 0.0 ? d.width_pt / d.width * (25.4 / 72.0) : 1.0;
+  in.settings = project_.scene.cut;
+  for (const std::optional<Motif>& m : d.motifs) {
+    CutMotif cm;
+    if (m) {
+      cm.name = m->name;
+      cm.geometry = svg::read_svg(m->svg, m->name, {.language = project_.language});
+      // The viewBox fitted to the box as librsvg fits it (xMidYMid meet).
+      const svg::Document& g = cm.geometry;
+      if (g.width > 0.0 && g.height > 0.0) {
+        const double s = std::min(m->width / g.width, m->height / g.height);
+        cm.to_box = {s, 0, 0, s, (m->width - s * g.width) / 2.0, (m->height - s * g.height) / 2.0};
+      }
+    }
+    in.motifs.push_back(std::move(cm));
+  }
+  if (d.show.elements) {
+    for (const Proxy& p : laid_out.layout.proxies) {
+      if (auto t = element_transform(d, p)) in.elements.push_back({*p.motif, *t});
+    }
+  }
+  for (std::size_t k = 0; k < d.curves.size() && k < laid_out.layout.sampled.size(); ++k) {
+    const CurveLook& look = d.curves[k];
+    CutCurve c;
+    c.polyline = laid_out.layout.sampled[k].polyline;
+    c.width = look.width + (look.outline ? 2.0 * look.outline_width : 0.0);
+    c.closed = c.polyline.size() > 2 && c.polyline.front() == c.polyline.back();
+    c.drawn = d.show.curve && look.display == CurveDisplay::solid;
+    in.curves.push_back(std::move(c));
+  }
+  return make_cut(in);
 }
 
 std::vector<std::filesystem::path> Plan::files_read() const {

@@ -489,6 +489,57 @@ TEST_F(Cli, RenderWritesEachOutputOrNone) {
             0u);
 }
 
+// flourish cut and render --cut: one layout, the cut file beside the drawing; a cut file type
+// it cannot write is refused before any work, and nothing is written.
+TEST_F(Cli, CutWritesACutFileOrNone) {
+  write("bud.svg",
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>"
+        "<circle cx='5' cy='5' r='4'/></svg>");
+  fs::path scene = write("s.json", R"({"flourish": 1, "canvas": {"width": 200, "height": 150,
+    "unit": "mm"}, "curves": [{"points": [[20, 130], [180, 20]], "width": 1}],
+    "radius": {"min": 3, "max": 12},
+    "motifs": {"list": [{"file": "bud.svg", "min": 3, "max": 12}]}, "cut": {"frame": 4}})");
+  const fs::path cut = dir_ / "cut.svg", png = dir_ / "out.png", both = dir_ / "both.svg";
+  Result r = flourish("cut " + quote(scene.string()) + " -o " + quote(cut.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string file = read(cut);
+  EXPECT_NE(file.find("width=\"200mm\" height=\"150mm\" viewBox=\"0 0 200 150\""),
+            std::string::npos);
+  EXPECT_NE(file.find("inkscape:label=\"CUT\""), std::string::npos);
+  EXPECT_NE(r.out.find("cut: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote " + cut.string()), std::string::npos) << r.out;
+
+  r = flourish("render " + quote(scene.string()) + " -o " + quote(png.string()) + " --cut " +
+               quote(both.string()) + " --dpi 24");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read(png).substr(1, 3), "PNG");
+  EXPECT_EQ(read(both), file);  // the same layout, the same cut
+
+  fs::path kept = write("kept.svg", "precious");
+  for (const std::string& args :
+       {"cut " + quote(scene.string()) + " -o " + quote((dir_ / "x.dxf").string()),
+        "cut " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o " +
+            quote((dir_ / "x.eps").string()),
+        "render " + quote(scene.string()) + " -o " + quote(kept.string()) + " --cut " +
+            quote((dir_ / "x.dxf").string())}) {
+    SCOPED_TRACE(args);
+    r = flourish(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(line_count(r.err), 1u) << r.err;
+  }
+  fs::path too_wide = write("w.json", R"({"flourish": 1, "canvas": {"width": 200, "height": 150,
+    "unit": "mm"}, "curves": [{"points": [[20, 130], [180, 20]]}],
+    "motifs": {"list": [{"file": "bud.svg", "min": 3, "max": 12}]}, "cut": {"frame": 80}})");
+  r = flourish("render " + quote(too_wide.string()) + " -o " + quote(kept.string()) + " --cut " +
+               quote((dir_ / "c.svg").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/cut/frame"), std::string::npos) << r.err;
+  EXPECT_EQ(read(kept), "precious");
+  EXPECT_EQ(stray_files({"bud.svg", "s.json", "w.json", "cut.svg", "out.png", "both.svg",
+                         "kept.svg"}),
+            0u);
+}
+
 }  // namespace
 
 namespace {

@@ -1,0 +1,81 @@
+// Cut output for laser cutters and vinyl cutters: every element's outline from its motif's
+// vector geometry (never from pixels), unioned with Clipper so that nothing is cut twice,
+// cleaned of features too small to cut, ordered for a short head travel, written as SVG.
+//
+// What a Cut holds, in millimetres on the page (y down, the page's top-left at 0, 0):
+// - `cut`: closed contours, each a simple polygon (its first point not repeated), none
+//   touching another; a contour inside another comes before it; between pieces, each next
+//   piece is the nearest to where the head stands;
+// - `score`: open polylines (the curve's centre line when asked);
+// - everything inside the page.
+// No Clipper type appears here.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "flourish/geometry.hpp"
+#include "flourish/scene.hpp"
+#include "flourish/svg.hpp"
+#include "flourish/warning.hpp"
+
+namespace flourish {
+
+// A motif as the cut takes it: its geometry as flourish's SVG reader gives it, and the map
+// from that document's coordinates to the motif's box (the viewBox fitted to its viewport).
+struct CutMotif {
+  std::string name;  // for messages
+  svg::Document geometry;
+  svg::Affine to_box{};
+};
+
+// One element: its motif and the map from the motif's box to the canvas (element_transform).
+struct CutElement {
+  std::size_t motif = 0;
+  svg::Affine transform{};
+};
+
+// A structural curve as drawn: its polyline in canvas units and its stroke's full width.
+struct CutCurve {
+  std::vector<Vec2> polyline;
+  double width = 0.0;
+  bool closed = false;
+  bool drawn = true;  // false for a hidden curve, which is not cut
+};
+
+struct CutInput {
+  std::string name = "cut";  // the scene, as messages name it
+  double width = 0.0;        // the canvas, in its units
+  double height = 0.0;
+  double mm_per_unit = 1.0;  // its physical scale
+  std::vector<CutMotif> motifs;
+  std::vector<CutElement> elements;
+  std::vector<CutCurve> curves;
+  CutSettings settings;
+};
+
+struct Cut {
+  double width = 0.0;  // the page, mm
+  double height = 0.0;
+  std::vector<std::vector<Vec2>> cut;
+  std::vector<std::vector<Vec2>> score;
+  // The head's travel between contours (mm), in the order the union gave them and as
+  // ordered: what the nearest-neighbour order saves.
+  double travel_unordered = 0.0;
+  double travel = 0.0;
+  Warnings warnings;  // codes cut-*: text not cut, slivers removed, islands dropped
+};
+
+// The cut of `input` in its settings' mode. Throws InputError (naming the motif) for a motif
+// whose geometry cannot be outlined, and for settings the page cannot hold (a frame wider
+// than half the page).
+Cut make_cut(const CutInput& input);
+
+// The cut as an SVG for a cutter's software: width and height in mm with a viewBox of the
+// same numbers; only layer groups at the top (ENGRAVE, SCORE, CUT, in that order), each path
+// unfilled with a hairline stroke of 0.025 mm in the layer's pure colour (CUT #ff0000, SCORE
+// #0000ff); no transform, use, text, clip or gradient anywhere. `title` names the design.
+std::string cut_svg(const Cut& cut, const std::string& title);
+
+}  // namespace flourish

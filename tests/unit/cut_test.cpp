@@ -1,0 +1,505 @@
+// Cut output: what a laser's or a vinyl cutter's software needs of the file (the issue's file
+// rules, each checked over every example), and that the outline is the elements' own shape.
+#include "flourish/cut.hpp"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <map>
+#include <pugixml.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "flourish/error.hpp"
+#include "flourish/plan.hpp"
+#include "flourish/render.hpp"
+#include "temp_dir.hpp"
+
+namespace flourish {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+const fs::path kExamples = fs::path(FLOURISH_SOURCE_DIR) / "examples";
+
+// Every example as the README runs it: scenes alone, guides with their settings.
+std::vector<std::pair<std::string, Plan>> example_plans() {
+  std::vector<std::pair<std::string, Plan>> out;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(kExamples)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& p : files) {
+    const std::string name = p.filename().string();
+    if (p.extension() == ".json" && name.find(".settings.") == std::string::npos) {
+      out.emplace_back(name, Plan::open(p));
+    } else if (p.extension() == ".svg") {
+      OpenOptions o;
+      o.settings = kExamples / (p.stem().string() + ".settings.json");
+      out.emplace_back(name, Plan::open(p, o));
+    }
+  }
+  return out;
+}
+
+struct Contour {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+// The cut file's paths by layer, read back as a cutter's software reads them.
+std::map<std::string, std::vector<Contour>> read_layers(const std::string& svg) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_string(svg.c_str()));
+  std::map<std::string, std::vector<Contour>> out;
+  for (pugi::xml_node g : doc.child("svg").children("g")) {
+    auto& layer = out[g.attribute("id").value()];
+    for (pugi::xml_node p : g.children("path")) {
+      Contour c;
+      const std::string d = p.attribute("d").value();
+      static const std::regex number_pair(R"((-?[0-9.]+),(-?[0-9.]+))");
+      for (auto it = std::sregex_iterator(d.begin(), d.end(), number_pair);
+           it != std::sregex_iterator(); ++it) {
+        c.points.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+      }
+      c.closed = !d.empty() && d.back() == 'Z';
+      layer.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+double signed_area(const std::vector<Vec2>& p) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec2 u = p[k], v = p[(k + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return a / 2.0;
+}
+
+bool inside(Vec2 q, const std::vector<Vec2>& poly) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 a = poly[i], b = poly[j];
+    if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.x * ab.x + ab.y * ab.y;
+  const double t =
+      len2 > 0.0 ? std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / len2, 0.0, 1.0) : 0.0;
+  const Vec2 c = a + t * ab;
+  return std::hypot(p.x - c.x, p.y - c.y);
+}
+
+// The page of a cut file from its root: width and height in mm and the viewBox.
+struct Page {
+  std::string width, height, view_box;
+};
+Page page_of(const std::string& svg) {
+  pugi::xml_document doc;
+  doc.load_string(svg.c_str());
+  const pugi::xml_node root = doc.child("svg");
+  return {root.attribute("width").value(), root.attribute("height").value(),
+          root.attribute("viewBox").value()};
+}
+
+// Checks rules 1 to 7 of the issue on one cut file.
+void expect_cutter_ready(const std::string& svg, const Cut& cut) {
+  // 1. The page in mm, one user unit a millimetre.
+  const Page page = page_of(svg);
+  ASSERT_TRUE(page.width.ends_with("mm") && page.height.ends_with("mm"));
+  const std::string w = page.width.substr(0, page.width.size() - 2);
+  const std::string h = page.height.substr(0, page.height.size() - 2);
+  EXPECT_EQ(page.view_box, "0 0 " + w + " " + h);
+  EXPECT_NEAR(std::stod(w), cut.width, 1e-3);
+
+  // 2. Only layers at the top, ENGRAVE first and CUT last; 3. nothing a cutter drops.
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(svg.c_str()));
+  std::vector<std::string> layers;
+  for (pugi::xml_node n : doc.child("svg").children()) {
+    if (n.type() != pugi::node_element || std::string(n.name()) == "title") continue;
+    ASSERT_EQ(std::string(n.name()), "g");
+    EXPECT_EQ(std::string(n.attribute("inkscape:groupmode").value()), "layer");
+    EXPECT_EQ(std::string(n.attribute("id").value()), n.attribute("inkscape:label").value());
+    layers.push_back(n.attribute("id").value());
+  }
+  EXPECT_EQ(layers, (std::vector<std::string>{"ENGRAVE", "SCORE", "CUT"}));
+  const std::set<std::string> banned{
+      "use",    "symbol",  "text",           "image",          "clipPath", "mask",
+      "filter", "pattern", "linearGradient", "radialGradient", "style"};
+  for (pugi::xpath_node x : doc.select_nodes("//*")) {
+    const pugi::xml_node n = x.node();
+    EXPECT_EQ(banned.count(n.name()), 0u) << n.name();
+    EXPECT_FALSE(n.attribute("transform")) << n.name();
+    EXPECT_FALSE(n.attribute("xlink:href")) << n.name();
+    EXPECT_FALSE(n.attribute("href")) << n.name();
+  }
+  // 4. Hairlines, unfilled, in the layer's pure colour.
+  for (const auto& [layer, colour] : {std::pair{"CUT", "#ff0000"}, std::pair{"SCORE", "#0000ff"}}) {
+    for (pugi::xml_node p : doc.child("svg").find_child_by_attribute("g", "id", layer).children()) {
+      EXPECT_EQ(std::string(p.attribute("style").value()),
+                std::string("fill:none;stroke:") + colour + ";stroke-width:0.025");
+    }
+  }
+  const auto paths = read_layers(svg);
+  const std::vector<Contour>& cuts = paths.at("CUT");
+  ASSERT_EQ(cuts.size(), cut.cut.size());
+  // 5. Closed, no zero-length segment, no two contours within 0.01 mm of each other; 7. all
+  // inside the page.
+  for (const Contour& c : cuts) {
+    ASSERT_TRUE(c.closed);
+    ASSERT_GE(c.points.size(), 3u);
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      const Vec2 a = c.points[k], b = c.points[(k + 1) % c.points.size()];
+      EXPECT_GT(std::hypot(b.x - a.x, b.y - a.y), 0.0);
+      EXPECT_TRUE(a.x >= 0.0 && a.y >= 0.0 && a.x <= cut.width + 1e-9 && a.y <= cut.height + 1e-9);
+    }
+  }
+  // Segments binned on a 0.5 mm grid; each vertex against the other contours' segments near it.
+  const double cell = 0.5;
+  std::map<std::pair<long, long>, std::vector<std::pair<std::size_t, std::size_t>>> grid;
+  auto key = [&](Vec2 p) {
+    return std::pair{static_cast<long>(std::floor(p.x / cell)),
+                     static_cast<long>(std::floor(p.y / cell))};
+  };
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    const auto& pts = cuts[i].points;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const Vec2 a = pts[k], b = pts[(k + 1) % pts.size()];
+      const auto [x0, y0] = key(glm::min(a, b));
+      const auto [x1, y1] = key(glm::max(a, b));
+      for (long x = x0; x <= x1; ++x) {
+        for (long y = y0; y <= y1; ++y) grid[{x, y}].push_back({i, k});
+      }
+    }
+  }
+  std::size_t too_close = 0;
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    for (Vec2 p : cuts[i].points) {
+      const auto it = grid.find(key(p));
+      if (it == grid.end()) continue;
+      for (const auto& [j, k] : it->second) {
+        if (j == i) continue;
+        const auto& q = cuts[j].points;
+        if (segment_distance(p, q[k], q[(k + 1) % q.size()]) < 0.01 - 1e-6) {
+          if (++too_close < 4) {
+            ADD_FAILURE() << "contour " << i << " (" << cuts[i].points.size() << " points, area "
+                          << signed_area(cuts[i].points) << ") at " << p.x << "," << p.y << " is "
+                          << segment_distance(p, q[k], q[(k + 1) % q.size()]) << " mm from contour "
+                          << j << " (" << q.size() << " points, area " << signed_area(q) << ")";
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(too_close, 0u);
+  // 6. A contour inside another comes before it.
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const bool j_in_i =
+          inside(cuts[j].points[0], cuts[i].points) &&
+          std::abs(signed_area(cuts[j].points)) < std::abs(signed_area(cuts[i].points));
+      const bool i_in_j =
+          inside(cuts[i].points[0], cuts[j].points) &&
+          std::abs(signed_area(cuts[i].points)) < std::abs(signed_area(cuts[j].points));
+      EXPECT_FALSE(i_in_j) << "contour " << i << " lies inside contour " << j << ", cut before it";
+      (void)j_in_i;
+    }
+  }
+}
+
+TEST(Cut, EveryExampleGivesAFileACutterTakesAsItIs) {
+  int checked = 0;
+  for (const auto& [name, plan] : example_plans()) {
+    SCOPED_TRACE(name);
+    const SceneLayout laid_out = plan.lay_out();
+    const Cut cut = plan.cut(laid_out);
+    EXPECT_GT(cut.cut.size(), 10u);
+    expect_cutter_ready(cut_svg(cut, name), cut);
+    EXPECT_LE(cut.travel, cut.travel_unordered + 1e-9);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
+// The ink of the cut's contours filled, and of the ornament drawn, in pixels: each pixel
+// counts by its coverage. The ornament's coverage comes from two renders, on white and on
+// black: an opaque ink c over a background b at coverage a gives a c + (1 - a) b, so the
+// difference of the two is (1 - a) times 255, whatever the ink's colour.
+double ink_of_cut(const Cut& cut, int w, int h, double px_per_mm) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  cairo_scale(cr, px_per_mm, px_per_mm);
+  for (const auto& c : cut.cut) {
+    cairo_move_to(cr, c[0].x, c[0].y);
+    for (std::size_t k = 1; k < c.size(); ++k) cairo_line_to(cr, c[k].x, c[k].y);
+    cairo_close_path(cr);
+  }
+  cairo_fill(cr);
+  cairo_surface_flush(s);
+  double ink = 0.0;
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) ink += data[y * stride + x] / 255.0;
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(s);
+  return ink;
+}
+
+cairo_surface_t* png_surface(const std::string& png) {
+  struct Reader {
+    const std::string* bytes;
+    std::size_t at = 0;
+  } reader{&png};
+  return cairo_image_surface_create_from_png_stream(
+      [](void* closure, unsigned char* data, unsigned int length) {
+        auto* r = static_cast<Reader*>(closure);
+        if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
+        std::copy_n(r->bytes->data() + r->at, length, data);
+        r->at += length;
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &reader);
+}
+
+double ink_of_drawing(Drawing d, double dpi, int& w, int& h) {
+  d.background = "#ffffff";
+  cairo_surface_t* white = png_surface(render(d, RenderFormat::png, {.dpi = dpi}));
+  d.background = "#000000";
+  cairo_surface_t* black = png_surface(render(d, RenderFormat::png, {.dpi = dpi}));
+  w = cairo_image_surface_get_width(white);
+  h = cairo_image_surface_get_height(white);
+  const int stride = cairo_image_surface_get_stride(white);
+  const unsigned char* a = cairo_image_surface_get_data(white);
+  const unsigned char* b = cairo_image_surface_get_data(black);
+  double ink = 0.0;
+  for (int y = 0; y < h; ++y) {
+    const auto* on_white = reinterpret_cast<const std::uint32_t*>(a + y * stride);
+    const auto* on_black = reinterpret_cast<const std::uint32_t*>(b + y * stride);
+    for (int x = 0; x < w; ++x) {
+      double through = 0.0;  // 1 - coverage, by the mean of the three channels
+      for (int shift : {0, 8, 16}) {
+        through += static_cast<double>(((on_white[x] >> shift) & 0xff) -
+                                       static_cast<int>((on_black[x] >> shift) & 0xff)) /
+                   255.0;
+      }
+      ink += std::clamp(1.0 - through / 3.0, 0.0, 1.0);
+    }
+  }
+  cairo_surface_destroy(white);
+  cairo_surface_destroy(black);
+  return ink;
+}
+
+// The outline is the elements' union: the area the cut encloses is the area their ink covers,
+// each rasterised on its own (the cut by Cairo from the file's contours, the ornament by
+// flourish's render through librsvg), within half a percent.
+TEST(Cut, TheOutlineEnclosesWhatTheElementsCover) {
+  for (const std::string name : {"garland.json", "figure-e-floral.json", "balanced-border.json"}) {
+    SCOPED_TRACE(name);
+    Scene scene = load_scene(kExamples / name);
+    scene.cut.min_feature = 0.0;  // nothing removed: the outline alone
+    scene.cut.min_area = 0.0;
+    scene.cut.curve = false;
+    const Plan plan = Plan::from_scene(scene, name, kExamples);
+    const SceneLayout laid_out = plan.lay_out();
+    const Cut cut = plan.cut(laid_out);
+    Drawing d = plan.drawing(laid_out);
+    d.show.curve = false;
+    const double dpi = 254.0;  // 10 px per mm
+    int w = 0, h = 0;
+    const double drawn = ink_of_drawing(d, dpi, w, h);
+    const double cut_ink = ink_of_cut(cut, w, h, dpi / 25.4);
+    ASSERT_GT(drawn, 0.02 * w * h);
+    EXPECT_NEAR(cut_ink / drawn, 1.0, 0.005) << "drawn " << drawn << ", cut " << cut_ink;
+  }
+}
+
+// A scene of one motif of our own, in a folder of its own.
+fs::path scene_of(const TempDir& dir, const std::string& motif, const std::string& cut) {
+  dir.write("m.svg", motif);
+  return dir.write("scene.json", R"({"flourish": 1, "seed": 3,
+    "canvas": {"width": 200, "height": 120, "unit": "mm"},
+    "curves": [{"points": [[20, 60], [80, 30], [120, 90], [180, 60]], "width": 1}],
+    "seeding": {"sample_distance": 12}, "radius": {"min": 4, "max": 12},
+    "motifs": {"list": [{"file": "m.svg", "min": 4, "max": 12}]}, "cut": )" +
+                                     cut + "}");
+}
+
+constexpr const char* kBlob =
+    "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+    "<path d='M50 5 C80 5 95 30 95 50 C95 80 70 95 50 95 C20 95 5 70 5 50 C5 25 25 5 50 5 Z' "
+    "fill='#336699'/></svg>";
+
+TEST(Cut, OpenStrokesSelfIntersectionsAndSliversGiveClosedOutlines) {
+  TempDir dir;
+  const std::string motif =
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+      // an open stroke with round caps
+      "<path d='M10 90 Q50 10 90 90' fill='none' stroke='#000' stroke-width='8' "
+      "stroke-linecap='round'/>"
+      // a bow tie: self-intersecting, nonzero
+      "<path d='M20 20 L80 60 L80 20 L20 60 Z' fill='#a00'/>"
+      // a zero-area sliver
+      "<path d='M10 10 L90 10 L10 10 Z' fill='#0a0'/>"
+      "</svg>";
+  const Plan plan = Plan::open(scene_of(dir, motif, R"({"curve": false})"));
+  const Cut cut = plan.cut(plan.lay_out());
+  ASSERT_GT(cut.cut.size(), 5u);
+  expect_cutter_ready(cut_svg(cut, "t"), cut);
+  for (const auto& c : cut.cut) EXPECT_GT(std::abs(signed_area(c)), 0.25 - 1e-9);
+}
+
+TEST(Cut, TextInAMotifIsNamedInAWarning) {
+  TempDir dir;
+  const std::string motif =
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+      "<circle cx='50' cy='50' r='40' fill='#369'/><text x='20' y='50'>Hi</text></svg>";
+  const Plan plan = Plan::open(scene_of(dir, motif, "{}"));
+  const Cut cut = plan.cut(plan.lay_out());
+  const auto it = std::find_if(cut.warnings.begin(), cut.warnings.end(),
+                               [](const Warning& w) { return w.code == "cut-motif-text"; });
+  ASSERT_NE(it, cut.warnings.end());
+  EXPECT_NE(it->message.find("m.svg"), std::string::npos) << it->message;
+}
+
+// A neck thinner than the minimum feature is opened (two pieces), and said; with none asked,
+// the dumbbell stays one piece.
+TEST(Cut, NecksThinnerThanTheMinimumFeatureAreRemoved) {
+  const std::string dumbbell =
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+      "<circle cx='20' cy='50' r='18' fill='#000'/><circle cx='80' cy='50' r='18' fill='#000'/>"
+      "<rect x='20' y='49.8' width='60' height='0.4' fill='#000'/></svg>";
+  auto pieces = [&](const std::string& cut_settings, Warnings* warnings) {
+    TempDir dir;
+    const Plan plan = Plan::open(scene_of(dir, dumbbell, cut_settings));
+    const Cut cut = plan.cut(plan.lay_out());
+    if (warnings) *warnings = cut.warnings;
+    return cut.cut.size();
+  };
+  Warnings said;
+  const std::size_t kept = pieces(R"({"curve": false, "min_feature": 0})", nullptr);
+  const std::size_t opened = pieces(R"({"curve": false, "min_feature": 1})", &said);
+  EXPECT_EQ(opened, 2 * kept);
+  EXPECT_TRUE(std::any_of(said.begin(), said.end(),
+                          [](const Warning& w) { return w.code == "cut-min-feature"; }));
+}
+
+TEST(Cut, KerfGrowsEveryPieceByHalfOfIt) {
+  TempDir dir;
+  auto area = [&](const std::string& settings) {
+    const Plan plan = Plan::open(scene_of(dir, kBlob, settings));
+    const Cut cut = plan.cut(plan.lay_out());
+    double a = 0.0, perimeter = 0.0;
+    for (const auto& c : cut.cut) {
+      a += signed_area(c);
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        perimeter += std::hypot(c[(k + 1) % c.size()].x - c[k].x, c[(k + 1) % c.size()].y - c[k].y);
+      }
+    }
+    return std::pair{std::abs(a), perimeter};
+  };
+  const auto [bare, perimeter] = area(R"({"curve": false, "kerf": 0})");
+  const auto [grown, unused] = area(R"({"curve": false, "kerf": 0.4})");
+  (void)unused;
+  // Each piece grows by its perimeter times 0.2 mm (and a little more at convex turns).
+  EXPECT_NEAR(grown - bare, perimeter * 0.2, perimeter * 0.2 * 0.05);
+}
+
+TEST(Cut, MirrorFrameAndScoreDoWhatTheySay) {
+  TempDir dir;
+  const Plan plain = Plan::open(scene_of(dir, kBlob, R"({"curve": false})"));
+  const Cut a = plain.cut(plain.lay_out());
+  const Plan mirrored =
+      Plan::open(scene_of(dir, kBlob, R"({"curve": false, "mirror": true, "frame": 5,
+                                          "score_curve": true})"));
+  const Cut b = mirrored.cut(mirrored.lay_out());
+  ASSERT_EQ(b.cut.size(), a.cut.size() + 1);
+  // The frame comes last, 5 mm inside the 200 x 120 mm page.
+  const auto& frame = b.cut.back();
+  ASSERT_EQ(frame.size(), 4u);
+  for (Vec2 v : frame) {
+    EXPECT_TRUE(std::abs(v.x - 5) < 1e-9 || std::abs(v.x - 195) < 1e-9);
+    EXPECT_TRUE(std::abs(v.y - 5) < 1e-9 || std::abs(v.y - 115) < 1e-9);
+  }
+  // Mirrored: every piece's box reflected about the page's middle.
+  auto boxes = [](const Cut& c, bool mirror) {
+    std::multiset<std::pair<long, long>> out;
+    for (std::size_t i = 0; i < c.cut.size(); ++i) {
+      if (c.cut[i].size() == 4) continue;  // the frame
+      double lo = 1e9, top = 1e9;
+      for (Vec2 v : c.cut[i])
+        lo = std::min(lo, mirror ? 200.0 - v.x : v.x), top = std::min(top, v.y);
+      out.insert({std::lround(lo * 100), std::lround(top * 100)});
+    }
+    return out;
+  };
+  EXPECT_EQ(boxes(b, false), boxes(a, true));
+  ASSERT_EQ(b.score.size(), 1u);
+  const std::string svg = cut_svg(b, "t");
+  expect_cutter_ready(svg, b);
+  EXPECT_EQ(read_layers(svg).at("SCORE").size(), 1u);
+}
+
+TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
+  TempDir dir;
+  for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"frame": 70})", "/cut/frame"},
+           {R"({"mode": "lace"})", "/cut/mode"},
+           {R"({"target": "vinyl"})", "/cut/target"}}) {
+    SCOPED_TRACE(settings);
+    const Plan plan = Plan::open(scene_of(dir, kBlob, settings));
+    try {
+      plan.cut(plan.lay_out());
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), pointer);
+      EXPECT_NE(e.file().find("scene.json"), std::string::npos);
+    }
+  }
+  // Out of range and unknown keys: the scene reader's own errors.
+  for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"kerf": 3})", "/cut/kerf"},
+           {R"({"bridge": 0.1})", "/cut/bridge"},
+           {R"({"min_feature": -1})", "/cut/min_feature"},
+           {R"({"mode": "tiles"})", "/cut/mode"},
+           {R"({"kerff": 1})", "/cut/kerff"}}) {
+    SCOPED_TRACE(settings);
+    try {
+      Plan::open(scene_of(dir, kBlob, settings));
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), pointer);
+    }
+  }
+}
+
+TEST(Cut, SettingsSurviveASaveAndALoad) {
+  Scene s;
+  s.curves.push_back({});
+  s.curves[0].points = {{10, 10}, {200, 300}};
+  s.cut.kerf = 0.15;
+  s.cut.min_feature = 0.8;
+  s.cut.frame = 3;
+  s.cut.mirror = true;
+  s.cut.score_curve = true;
+  EXPECT_EQ(parse_scene(scene_to_json(s), "s.json"), s);
+}
+
+}  // namespace
+}  // namespace flourish
