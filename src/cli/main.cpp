@@ -252,6 +252,13 @@ void add_language_option(CLI::App* sub, InputOptions& o) {
       });
 }
 
+// INPUT, for the commands that lay out.
+void add_input_argument(CLI::App* sub, InputOptions& o) {
+  sub->add_option("INPUT", o.input,
+                  "Scene file (JSON) or guide drawing (SVG); the built-in default scene when "
+                  "omitted");
+}
+
 void add_input_options(CLI::App* sub, InputOptions& o) {
   sub->add_option("--scene", o.settings,
                   "Settings for a guide drawing: a scene file whose canvas, curves and no-draw "
@@ -464,9 +471,7 @@ Command add_render(CLI::App& app) {
       "render",
       "Lay out a scene or a guide drawing and draw it: SVG (Inkscape layers) and PDF at its "
       "physical size, PNG at --dpi. Several -o share one layout.");
-  sub->add_option("INPUT", o->in.input,
-                  "Scene file (JSON) or guide drawing (SVG); the built-in default scene when "
-                  "omitted");
+  add_input_argument(sub, o->in);
   sub->add_option("-o,--output", o->outputs, "Output file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE")
       ->required();
@@ -484,47 +489,20 @@ Command add_render(CLI::App& app) {
   return {sub, [o] { return run_render(*o); }};
 }
 
-// flourish cut [INPUT] -o OUT.svg ...: the cut file alone.
-struct CutCommandOptions {
-  InputOptions in;
-  std::vector<std::string> outputs;
-};
-
-int run_cut(const CutCommandOptions& o) {
-  for (const std::string& out : o.outputs) {
-    check_cut_output(out);
-    refuse_input_as_output(o.in, out);
-  }
-  const flourish::Plan plan = flourish::Plan::open(o.in.path(), o.in.open());
-  const flourish::SceneLayout result = plan.lay_out();
-  const std::vector<fs::path> read = plan.files_read();
-  for (const std::string& out : o.outputs) refuse_read_files(read, out);
-  const flourish::Cut cut = plan.cut(result);
-  for (const flourish::Warning& w : result.layout.warnings) {
-    std::cerr << "warning: " << w.message << '\n';
-  }
-  for (const flourish::Warning& w : cut.warnings) std::cerr << "warning: " << w.message << '\n';
-  const flourish::Drawing drawing = plan.drawing(result);
-  const std::string wrote = write_outputs(drawing, {}, 96.0, &cut, o.outputs);
-  print(flourish::layout_summary(result) + cut_summary(cut) + wrote);
-  return kExitOk;
-}
-
+// flourish cut [INPUT] -o OUT.svg ...: the cut files alone, as render --cut writes them.
 Command add_cut(CLI::App& app) {
-  auto o = std::make_shared<CutCommandOptions>();
+  auto o = std::make_shared<RenderCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "cut",
       "Lay out a scene or a guide drawing and write a cut file for a laser or vinyl cutter: "
       "closed outlines of the elements (and the curve's band), unioned so that nothing is cut "
       "twice, in millimetres, by the scene's cut settings. Several -o share one layout.");
-  sub->add_option("INPUT", o->in.input,
-                  "Scene file (JSON) or guide drawing (SVG); the built-in default scene when "
-                  "omitted");
-  sub->add_option("-o,--output", o->outputs, "Cut file, .svg (repeatable)")
+  add_input_argument(sub, o->in);
+  sub->add_option("-o,--output", o->cuts, "Cut file, .svg (repeatable)")
       ->type_name("FILE")
       ->required();
   add_input_options(sub, o->in);
-  return {sub, [o] { return run_cut(*o); }};
+  return {sub, [o] { return run_render(*o); }};
 }
 
 // flourish styles [STYLE -o SHEET.png|.svg|.pdf]

@@ -1,16 +1,21 @@
 // The cut, in steps: each motif's outline once, in its own coordinates (outline_motif: its
 // filled regions by their fill rule and its strokes outlined at their width, joins and caps,
 // all united); the elements' outlines placed on the page in millimetres, with the curves'
-// bands, united and clipped to the page in one Clipper pass (unite); cleaned (clean: the
-// opening that removes slivers and necks, the kerf, small islands and holes); ordered for
-// the head (order). Clipper works in integers: a micrometre each.
+// bands in short runs; the shapes grouped by whether their boxes meet (groups_of), and each
+// group united, cleaned (the opening that removes slivers and necks, the joining of what is
+// closer than the tolerance, the kerf, the page, small islands and holes) on its own; then
+// every contour ordered for the head (emit). Clipper works in integers: a micrometre each.
 #include "flourish/cut.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <glm/common.hpp>
 #include <limits>
+#include <memory>
 #include <polyclipping/clipper.hpp>
 #include <string>
+#include <unordered_map>
 
 #include "flourish/error.hpp"
 #include "flourish/limits.hpp"
@@ -35,10 +40,10 @@ Vec2 to_mm(const IntPoint& p) {
 
 double area_mm2(const Path& path) { return ClipperLib::Area(path) / (kPerMm * kPerMm); }
 
-// The union of `paths` (any orientation, by `rule`), as Clipper's simple polygons.
+// The union of `paths` (any orientation, by `rule`): polygons that may touch at a vertex
+// (only the final pass is made strictly simple, which costs more).
 Paths united(const Paths& paths, ClipperLib::PolyFillType rule) {
   ClipperLib::Clipper c;
-  c.StrictlySimple(true);
   c.AddPaths(paths, ClipperLib::ptSubject, true);
   Paths out;
   c.Execute(ClipperLib::ctUnion, out, rule, rule);
@@ -173,33 +178,42 @@ std::vector<Vec2> started_near(const Path& path, Vec2 head) {
   return out;
 }
 
-// How far the head at `p` is from a contour's box: what chooses the next contour.
-double box_distance(const Path& path, Vec2 p) {
+// A contour's box in mm, and how far the head at `p` is from it (squared): what chooses the
+// next contour.
+struct Box {
+  Vec2 lo{}, hi{};
+  double distance2(Vec2 p) const {
+    const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+    const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+    return dx * dx + dy * dy;
+  }
+};
+
+Box box_of(const Path& path) {
   ClipperLib::cInt x0 = std::numeric_limits<ClipperLib::cInt>::max(), y0 = x0;
   ClipperLib::cInt x1 = std::numeric_limits<ClipperLib::cInt>::min(), y1 = x1;
   for (const IntPoint& ip : path) {
     x0 = std::min(x0, ip.X), x1 = std::max(x1, ip.X);
     y0 = std::min(y0, ip.Y), y1 = std::max(y1, ip.Y);
   }
-  const Vec2 lo = to_mm({x0, y0}), hi = to_mm({x1, y1});
-  const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
-  const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
-  return dx * dx + dy * dy;
+  return {to_mm({x0, y0}), to_mm({x1, y1})};
 }
 
 // The contours under `node` (its children's, then its own): what lies inside a contour is cut
 // before it, so that a piece does not move before its holes are cut. Siblings go nearest
 // (by their boxes) first from where the head stands.
 void emit(const ClipperLib::PolyNode& node, Vec2& head, std::vector<std::vector<Vec2>>& out) {
-  std::vector<const ClipperLib::PolyNode*> left(node.Childs.begin(), node.Childs.end());
+  std::vector<std::pair<const ClipperLib::PolyNode*, Box>> left;
+  left.reserve(node.Childs.size());
+  for (const ClipperLib::PolyNode* k : node.Childs) left.emplace_back(k, box_of(k->Contour));
   while (!left.empty()) {
     std::size_t best = 0;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < left.size() && best_d > 0.0; ++k) {
-      const double d = box_distance(left[k]->Contour, head);
+      const double d = left[k].second.distance2(head);
       if (d < best_d) best_d = d, best = k;
     }
-    const ClipperLib::PolyNode* next = left[best];
+    const ClipperLib::PolyNode* next = left[best].first;
     left[best] = left.back();
     left.pop_back();
     emit(*next, head, out);
@@ -218,6 +232,68 @@ void in_tree_order(const ClipperLib::PolyNode& node, std::vector<std::vector<Vec
     out.push_back(std::move(c));
   }
   for (const ClipperLib::PolyNode* k : node.Childs) in_tree_order(*k, out);
+}
+
+// The shapes in groups whose boxes, grown by `margin` mm, meet (transitively): union-find
+// over the pairs found in a grid of cells about the size of the typical box.
+std::vector<std::vector<std::size_t>> groups_of(const std::vector<Paths>& shapes, double margin) {
+  std::vector<Box> boxes;
+  boxes.reserve(shapes.size());
+  std::vector<double> sizes;
+  for (const Paths& shape : shapes) {
+    Box b{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+          {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+    for (const Path& p : shape) {
+      if (p.empty()) continue;
+      const Box q = box_of(p);
+      b.lo = glm::min(b.lo, q.lo);
+      b.hi = glm::max(b.hi, q.hi);
+    }
+    b.lo -= Vec2{margin, margin};
+    b.hi += Vec2{margin, margin};
+    boxes.push_back(b);
+    if (b.hi.x >= b.lo.x) sizes.push_back(std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y));
+  }
+  std::vector<std::size_t> parent(shapes.size());
+  for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = k;
+  auto find = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  if (!sizes.empty()) {
+    std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2),
+                     sizes.end());
+    const double cell = std::max(sizes[sizes.size() / 2], 0.1);
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+    auto cell_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      const Box& b = boxes[k];
+      if (!(b.hi.x >= b.lo.x)) continue;
+      // A box over many cells (a huge element) is compared with everything in them.
+      for (std::int64_t y = cell_of(b.lo.y); y <= cell_of(b.hi.y); ++y) {
+        for (std::int64_t x = cell_of(b.lo.x); x <= cell_of(b.hi.x); ++x) {
+          auto& here = grid[(static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint32_t>(x)];
+          for (std::size_t j : here) {
+            const Box& o = boxes[j];
+            if (b.lo.x <= o.hi.x && o.lo.x <= b.hi.x && b.lo.y <= o.hi.y && o.lo.y <= b.hi.y) {
+              parent[find(k)] = find(j);
+            }
+          }
+          here.push_back(k);
+        }
+      }
+    }
+  }
+  std::unordered_map<std::size_t, std::size_t> index;
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    if (shapes[k].empty()) continue;
+    const std::size_t r = find(k);
+    auto [it, fresh] = index.try_emplace(r, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(k);
+  }
+  return groups;
 }
 
 Path rectangle(double x0, double y0, double x1, double y1) {
@@ -262,13 +338,15 @@ Cut make_cut(const CutInput& in) {
     if (largest[k] > 0.0) outlines[k] = outline_motif(in.motifs[k], largest[k], out.warnings);
   }
 
-  // Every element's outline on the page, a flipped one turned back to positive.
-  Paths shapes;
+  // Every element's outline on the page, a flipped one turned back to positive; each a shape
+  // of its own, so that only shapes near each other are united together.
+  std::vector<Paths> shapes;
   for (const CutElement& e : in.elements) {
     if (e.motif >= outlines.size()) continue;
     const MotifOutline& o = outlines[e.motif];
     const svg::Affine& t = e.transform;
     const bool mirrored = t.a * t.d - t.b * t.c < 0.0;
+    Paths& shape = shapes.emplace_back();
     for (const Path& p : o.paths) {
       Path placed;
       placed.reserve(p.size());
@@ -278,22 +356,25 @@ Cut make_cut(const CutInput& in) {
         placed.push_back(to_int(t.apply(box) * in.mm_per_unit));
       }
       if (mirrored) std::reverse(placed.begin(), placed.end());
-      shapes.push_back(std::move(placed));
+      shape.push_back(std::move(placed));
     }
   }
   // The curves' bands, and their centre lines to score.
   for (const CutCurve& c : in.curves) {
     if (!c.drawn || c.polyline.size() < 2) continue;
-    Path line;
-    for (Vec2 v : c.polyline) line.push_back(to_int(v * in.mm_per_unit));
     if (s.curve && c.width > 0.0) {
-      ClipperLib::ClipperOffset o;
-      o.ArcTolerance = kTolerance * kPerMm;
-      o.AddPath(line, ClipperLib::jtRound,
-                c.closed ? ClipperLib::etClosedLine : ClipperLib::etOpenRound);
-      Paths band;
-      o.Execute(band, 0.5 * c.width * in.mm_per_unit * kPerMm);
-      shapes.insert(shapes.end(), band.begin(), band.end());
+      // In runs of 64 segments (overlapping by one), each a shape with a small box.
+      constexpr std::size_t kRun = 64;
+      for (std::size_t first = 0; first + 1 < c.polyline.size(); first += kRun) {
+        const std::size_t last = std::min(c.polyline.size() - 1, first + kRun);
+        Path line;
+        for (std::size_t k = first; k <= last; ++k)
+          line.push_back(to_int(c.polyline[k] * in.mm_per_unit));
+        ClipperLib::ClipperOffset o;
+        o.ArcTolerance = kTolerance * kPerMm;
+        o.AddPath(line, ClipperLib::jtRound, ClipperLib::etOpenRound);
+        o.Execute(shapes.emplace_back(), 0.5 * c.width * in.mm_per_unit * kPerMm);
+      }
     }
     if (s.score_curve) {
       std::vector<Vec2> centre;
@@ -305,69 +386,85 @@ Cut make_cut(const CutInput& in) {
     }
   }
 
-  // United and cleaned: the opening removes what is thinner than min_feature (slivers, necks)
-  // and rounds corners to half of it, as a beam of that width would; the kerf grows what is
-  // left; all of it inside the page.
-  Paths pieces = united(shapes, ClipperLib::pftNonZero);
-  const double before = [&] {
-    double a = 0.0;
-    for (const Path& p : pieces) a += area_mm2(p);
-    return a;
-  }();
+  // United and cleaned, group by group: shapes whose boxes (grown by what the cleaning may
+  // grow) do not meet cannot meet after it, so each group is cleaned on its own, and the
+  // sweep of each union holds only what is near.
   const double feature = s.feature();
-  if (feature > 0.0 && !pieces.empty()) {
-    pieces = united(offset(offset(pieces, -feature / 2.0), feature / 2.0), ClipperLib::pftNonZero);
-    double after = 0.0;
-    for (const Path& p : pieces) after += area_mm2(p);
-    if (before - after > 0.001 * std::max(before, 1.0)) {
-      out.warnings.push_back({"cut-min-feature", "cut: " + format_number(before - after, 4) +
-                                                     " mm² thinner than the minimum feature of " +
-                                                     format_number(feature, 4) +
-                                                     " mm removed (slivers, necks, tips)"});
-    }
-  }
-  // Pieces closer than the tolerance become one (no beam could cut between them): closed by
-  // half of it, after the opening, which would part them again.
   const double join = kTolerance / 2.0 + 0.001;  // a micrometre more, for the integer grid
-  pieces = united(offset(offset(pieces, join), -join), ClipperLib::pftNonZero);
-  pieces = offset(pieces, s.kerf / 2.0);
-
-  ClipperLib::PolyTree tree;
-  {
+  const double reach = join + s.kerf / 2.0 + 0.01;
+  std::vector<std::unique_ptr<ClipperLib::PolyTree>> trees;
+  double removed = 0.0;
+  std::size_t dropped = 0;
+  const Path page = rectangle(0.0, 0.0, out.width, out.height);
+  const auto groups = groups_of(shapes, reach);
+  for (const std::vector<std::size_t>& group : groups) {
+    Paths all;
+    for (std::size_t k : group) all.insert(all.end(), shapes[k].begin(), shapes[k].end());
+    Paths pieces = united(all, ClipperLib::pftNonZero);
+    // The opening removes what is thinner than min_feature (slivers, necks) and rounds
+    // corners to half of it, as a beam of that width would.
+    if (feature > 0.0 && !pieces.empty()) {
+      double before = 0.0, after = 0.0;
+      for (const Path& p : pieces) before += area_mm2(p);
+      pieces =
+          united(offset(offset(pieces, -feature / 2.0), feature / 2.0), ClipperLib::pftNonZero);
+      for (const Path& p : pieces) after += area_mm2(p);
+      removed += std::max(0.0, before - after);
+    }
+    // Pieces closer than the tolerance become one (no beam could cut between them): closed by
+    // half of it, after the opening, which would part them again. Then the kerf, the page.
+    pieces = united(offset(offset(pieces, join), -join), ClipperLib::pftNonZero);
+    pieces = offset(pieces, s.kerf / 2.0);
+    auto tree = std::make_unique<ClipperLib::PolyTree>();
     ClipperLib::Clipper c;
     c.StrictlySimple(true);
     c.AddPaths(pieces, ClipperLib::ptSubject, true);
-    c.AddPath(rectangle(0.0, 0.0, out.width, out.height), ClipperLib::ptClip, true);
-    c.Execute(ClipperLib::ctIntersection, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    c.AddPath(page, ClipperLib::ptClip, true);
+    c.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    // Islands and holes smaller than min_area are dropped (a hole with its islands).
+    auto prune = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
+      auto& kids = node.Childs;
+      kids.erase(std::remove_if(kids.begin(), kids.end(),
+                                [&](ClipperLib::PolyNode* k) {
+                                  const bool small = std::abs(area_mm2(k->Contour)) < s.min_area ||
+                                                     k->Contour.size() < 3;
+                                  dropped += small ? 1 : 0;
+                                  return small;
+                                }),
+                 kids.end());
+      for (ClipperLib::PolyNode* k : kids) self(self, *k);
+    };
+    prune(prune, *tree);
+    trees.push_back(std::move(tree));
   }
-  // Islands and holes smaller than min_area are dropped (a hole with its islands).
-  std::size_t dropped = 0;
-  auto prune = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
-    auto& kids = node.Childs;
-    kids.erase(std::remove_if(kids.begin(), kids.end(),
-                              [&](ClipperLib::PolyNode* k) {
-                                const bool small = std::abs(area_mm2(k->Contour)) < s.min_area ||
-                                                   k->Contour.size() < 3;
-                                dropped += small ? 1 : 0;
-                                return small;
-                              }),
-               kids.end());
-    for (ClipperLib::PolyNode* k : kids) self(self, *k);
-  };
-  prune(prune, tree);
-
+  double total = 0.0;
+  for (const Paths& shape : shapes) {
+    for (const Path& p : shape) total += area_mm2(p);
+  }
+  if (removed > 0.001 * std::max(total, 1.0)) {
+    out.warnings.push_back({"cut-min-feature", "cut: " + format_number(removed, 4) +
+                                                   " mm² thinner than the minimum feature of " +
+                                                   format_number(feature, 4) +
+                                                   " mm removed (slivers, necks, tips)"});
+  }
   if (dropped > 0) {
     out.warnings.push_back({"cut-min-area", "cut: " + std::to_string(dropped) +
                                                 " island(s) or hole(s) under the minimum area of " +
                                                 format_number(s.min_area, 4) + " mm² dropped"});
   }
+  // The pieces of every group, side by side under one root (no Clipper type owns them).
+  ClipperLib::PolyNode root;
+  for (const auto& tree : trees) {
+    for (ClipperLib::PolyNode* k : tree->Childs) root.Childs.push_back(k);
+  }
 
   // In the union's order, for the record, then ordered for the head.
   std::vector<std::vector<Vec2>> unordered;
-  in_tree_order(tree, unordered);
+  in_tree_order(root, unordered);
   out.travel_unordered = travel_of(unordered);
   Vec2 head{0.0, 0.0};
-  emit(tree, head, out.cut);
+  emit(root, head, out.cut);
+  root.Childs.clear();  // the trees own them
   if (s.frame > 0.0) {
     const double f = s.frame;
     Path frame = rectangle(f, f, out.width - f, out.height - f);

@@ -91,6 +91,34 @@ def pathscatter_row(flourish, runs):
           f"{b * 1000:.0f} ms; {a / b:.1f}x faster")
 
 
+EXAMPLES = os.path.join(HERE, "..", "..", "..", "examples")
+
+
+def cut_rows(flourish, runs):
+    """flourish cut on every example (as the README runs them) and on the 10,000-element
+    floral fill: the current binary alone (the cut is new, there is nothing before it)."""
+    cases = []
+    for name in sorted(os.listdir(EXAMPLES)):
+        path = os.path.join(EXAMPLES, name)
+        if name.endswith(".json") and ".settings." not in name:
+            cases.append((name, ["cut", path]))
+        elif name.endswith(".svg"):
+            settings = os.path.join(EXAMPLES, name[:-4] + ".settings.json")
+            cases.append((name, ["cut", path, "--scene", settings]))
+    cases.append(("fill, floral, 3000², r 4–30 (~10,000 elements)",
+                  ["cut", os.path.join(HERE, "fill-floral.json")]))
+    print("\n| cut | time | peak |\n|---|---|---|")
+    total = 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "cut.svg")
+        for name, args in cases:
+            medians, peaks, _ = measure([flourish], args + ["-o", out], None, runs)
+            if name.endswith((".json", ".svg")):
+                total += medians[0]
+            print(f"| {name} | {medians[0] * 1000:.0f} ms | {peaks[0] / 1024:.0f} MB |", flush=True)
+    print(f"| every example, in all | {total * 1000:.0f} ms | |")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("flourish")
@@ -114,6 +142,7 @@ def main():
             print(f"| {name} | " + " | ".join(cells) + " |", flush=True)
     print(f"\n(median of {a.runs} whole-process runs each, interleaved; peak = max RSS)")
     pathscatter_row(a.flourish, a.runs)
+    cut_rows(a.flourish, a.runs)
 
 
 if __name__ == "__main__":
