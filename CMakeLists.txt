@@ -87,9 +87,15 @@ set_target_properties(flourish_render PROPERTIES EXPORT_NAME render OUTPUT_NAME 
 
 # --- cut: outlines for laser and vinyl cutters (Clipper, private) -------------------------
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
-add_library(flourish_cut src/cut/cut.cpp)
+# libdime (BSD-3-Clause) writes DXF; Debian ships no pkg-config file or CMake package for
+# it, so it is linked by name (a static flourish_cut's consumers link -ldime the same way).
+find_library(DIME_LIBRARY dime REQUIRED)
+find_path(DIME_INCLUDE_DIR dime/Model.h REQUIRED)
+add_library(flourish_cut src/cut/cut.cpp src/cut/dxf.cpp)
 add_library(flourish::cut ALIAS flourish_cut)
-target_link_libraries(flourish_cut PUBLIC flourish_svg flourish_scene PRIVATE PkgConfig::POLYCLIPPING)
+target_link_libraries(flourish_cut PUBLIC flourish_svg flourish_scene
+  PRIVATE PkgConfig::POLYCLIPPING dime)
+target_include_directories(flourish_cut SYSTEM PRIVATE ${DIME_INCLUDE_DIR})
 set_target_properties(flourish_cut PROPERTIES EXPORT_NAME cut OUTPUT_NAME flourish_cut)
 
 # --- project: opening scenes and guides, drawing their artwork ---------------------------

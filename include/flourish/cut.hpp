@@ -78,4 +78,11 @@ Cut make_cut(const CutInput& input);
 // #0000ff); no transform, use, text, clip or gradient anywhere. `title` names the design.
 std::string cut_svg(const Cut& cut, const std::string& title);
 
+// The cut as DXF release 12 (AC1009, which every cutter's software reads): the same contours
+// as closed POLYLINEs on layer CUT and the score lines as open ones on SCORE, in millimetres
+// (R12 has no unit header; millimetres are the convention), y up as CAD expects. Numbers have
+// six significant digits (libdime's): a micrometre on a page under 100 mm, 10 on one under a
+// metre. Throws std::runtime_error when libdime cannot write.
+std::string cut_dxf(const Cut& cut);
+
 }  // namespace flourish

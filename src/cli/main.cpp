@@ -387,19 +387,15 @@ flourish::RenderFormat format_of(const std::string& out) {
   throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
 }
 
-// A cut file's type from its extension: only SVG so far.
-void check_cut_output(const std::string& out) {
+// A cut file's type from its extension: SVG or DXF.
+bool is_dxf(const std::string& out) {
   std::string ext = fs::path(out).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".svg") return;
-  if (ext == ".dxf") {
-    throw flourish::InputError(out, "",
-                               "DXF cut files are not written by this version yet; "
-                               "write .svg");
-  }
-  throw flourish::InputError(out, "", "unknown cut file type \"" + ext + "\" (.svg)");
+  if (ext == ".svg" || ext == ".dxf") return ext == ".dxf";
+  throw flourish::InputError(out, "", "unknown cut file type \"" + ext + "\" (.svg or .dxf)");
 }
+void check_cut_output(const std::string& out) { is_dxf(out); }
 
 // What a cut says: its contours and the head's travel.
 std::string cut_summary(const flourish::Cut& cut) {
@@ -425,7 +421,8 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
         out, flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()})));
   }
   for (const std::string& out : cuts) {
-    staged.push_back(std::make_unique<StagedFile>(out, flourish::cut_svg(*cut, drawing.title)));
+    staged.push_back(std::make_unique<StagedFile>(
+        out, is_dxf(out) ? flourish::cut_dxf(*cut) : flourish::cut_svg(*cut, drawing.title)));
   }
   std::string said;
   for (std::size_t i = 0; i < staged.size(); ++i) {
@@ -475,9 +472,10 @@ Command add_render(CLI::App& app) {
   sub->add_option("-o,--output", o->outputs, "Output file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE")
       ->required();
-  sub->add_option("--cut", o->cuts,
-                  "Also write a cut file (.svg) of the same layout, by the scene's cut settings "
-                  "(repeatable)")
+  sub->add_option(
+         "--cut", o->cuts,
+         "Also write a cut file (.svg or .dxf) of the same layout, by the scene's cut settings "
+         "(repeatable)")
       ->type_name("FILE");
   add_dpi_option(sub, o->dpi);
   sub->add_option("--show", o->show,
@@ -498,7 +496,7 @@ Command add_cut(CLI::App& app) {
       "closed outlines of the elements (and the curve's band), unioned so that nothing is cut "
       "twice, in millimetres, by the scene's cut settings. Several -o share one layout.");
   add_input_argument(sub, o->in);
-  sub->add_option("-o,--output", o->cuts, "Cut file, .svg (repeatable)")
+  sub->add_option("-o,--output", o->cuts, "Cut file, .svg or .dxf (repeatable)")
       ->type_name("FILE")
       ->required();
   add_input_options(sub, o->in);

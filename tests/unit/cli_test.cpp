@@ -514,14 +514,18 @@ TEST_F(Cli, CutWritesACutFileOrNone) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read(png).substr(1, 3), "PNG");
   EXPECT_EQ(read(both), file);  // the same layout, the same cut
+  const fs::path dxf = dir_ / "cut.dxf";
+  r = flourish("cut " + quote(scene.string()) + " -o " + quote(dxf.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read(dxf).find("AC1009"), std::string::npos);
 
   fs::path kept = write("kept.svg", "precious");
   for (const std::string& args :
-       {"cut " + quote(scene.string()) + " -o " + quote((dir_ / "x.dxf").string()),
+       {"cut " + quote(scene.string()) + " -o " + quote((dir_ / "x.cdr").string()),
         "cut " + quote(scene.string()) + " -o " + quote(kept.string()) + " -o " +
             quote((dir_ / "x.eps").string()),
         "render " + quote(scene.string()) + " -o " + quote(kept.string()) + " --cut " +
-            quote((dir_ / "x.dxf").string())}) {
+            quote((dir_ / "x.ai").string())}) {
     SCOPED_TRACE(args);
     r = flourish(args);
     EXPECT_EQ(r.status, 2);
@@ -535,7 +539,7 @@ TEST_F(Cli, CutWritesACutFileOrNone) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("/cut/frame"), std::string::npos) << r.err;
   EXPECT_EQ(read(kept), "precious");
-  EXPECT_EQ(stray_files({"bud.svg", "s.json", "w.json", "cut.svg", "out.png", "both.svg",
+  EXPECT_EQ(stray_files({"bud.svg", "s.json", "w.json", "cut.svg", "cut.dxf", "out.png", "both.svg",
                          "kept.svg"}),
             0u);
 }

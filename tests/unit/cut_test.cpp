@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <glm/common.hpp>
 #include <map>
 #include <pugixml.hpp>
@@ -454,6 +456,57 @@ TEST(Cut, MirrorFrameAndScoreDoWhatTheySay) {
   const std::string svg = cut_svg(b, "t");
   expect_cutter_ready(svg, b);
   EXPECT_EQ(read_layers(svg).at("SCORE").size(), 1u);
+}
+
+// The DXF read back by an independent reader (ezdxf, Debian's python3-ezdxf) holds the same
+// contours as the SVG: as many, each closed, on layer CUT, with the same areas within 0.1 %.
+TEST(Cut, TheDxfHoldsWhatTheSvgHolds) {
+  TempDir dir;
+  for (const std::string name : {"garland.json", "figure-a-celtic.json", "zoe.svg"}) {
+    SCOPED_TRACE(name);
+    OpenOptions o;
+    if (name.ends_with(".svg")) o.settings = kExamples / "zoe.settings.json";
+    const Plan plan = Plan::open(kExamples / name, o);
+    const Cut cut = plan.cut(plan.lay_out());
+    const fs::path dxf = dir.write("cut.dxf", cut_dxf(cut));
+    const fs::path out = dir.path() / "contours.txt";
+    const std::string script =
+        "import ezdxf, sys\n"
+        "doc = ezdxf.readfile(sys.argv[1])\n"
+        "with open(sys.argv[2], 'w') as f:\n"
+        "    f.write(doc.dxfversion + '\\n')\n"
+        "    for e in doc.modelspace():\n"
+        "        pts = [(p[0], p[1]) for p in e.points()]\n"
+        "        a = sum(pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] *"
+        " pts[i][1] for i in range(len(pts))) / 2\n"
+        "        f.write('%s %s %d %d %.9f\\n' % (e.dxftype(), e.dxf.layer, e.is_closed,"
+        " len(pts), a))\n";
+    const fs::path py = dir.write("read.py", script);
+    const std::string command =
+        "/usr/bin/python3 " + py.string() + " " + dxf.string() + " " + out.string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << "python3-ezdxf is needed (scripts/deps)";
+    std::ifstream in(out);
+    std::string version;
+    std::getline(in, version);
+    EXPECT_EQ(version, "AC1009");
+    std::vector<double> areas;
+    for (std::string type, layer; in >> type >> layer;) {
+      int closed = 0;
+      std::size_t points = 0;
+      double area = 0.0;
+      in >> closed >> points >> area;
+      EXPECT_EQ(type, "POLYLINE");
+      if (layer != "CUT") continue;
+      EXPECT_EQ(closed, 1);
+      areas.push_back(area);
+    }
+    ASSERT_EQ(areas.size(), cut.cut.size());
+    for (std::size_t k = 0; k < areas.size(); ++k) {
+      // y points up in the DXF: the same contour turns the other way.
+      const double svg_area = -signed_area(cut.cut[k]);
+      EXPECT_NEAR(areas[k], svg_area, 0.001 * std::abs(svg_area) + 1e-4) << "contour " << k;
+    }
+  }
 }
 
 TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
