@@ -40,8 +40,10 @@ Vec2 to_mm(const IntPoint& p) {
 
 double area_mm2(const Path& path) { return ClipperLib::Area(path) / (kPerMm * kPerMm); }
 
-// The union of `paths` (any orientation, by `rule`): polygons that may touch at a vertex
-// (only the final pass is made strictly simple, which costs more).
+// The union of `paths` (any orientation, by `rule`). Never asked to be strictly simple:
+// Clipper 6 does that in time quadratic in a polygon's points (minutes for a lace of
+// thousands of elements); the joining of what is closer than the tolerance leaves no
+// vertex touching another in its place.
 Paths united(const Paths& paths, ClipperLib::PolyFillType rule) {
   ClipperLib::Clipper c;
   c.AddPaths(paths, ClipperLib::ptSubject, true);
@@ -296,6 +298,127 @@ std::vector<std::vector<std::size_t>> groups_of(const std::vector<Paths>& shapes
   return groups;
 }
 
+// A strip `width` wide from a to b, reaching half its width past each end (into the pieces it
+// joins).
+Path strip(Vec2 a, Vec2 b, double width) {
+  Vec2 d = b - a;
+  const double len = std::hypot(d.x, d.y);
+  d = len > 0.0 ? d / len : Vec2{1.0, 0.0};
+  const Vec2 n{-d.y * width / 2.0, d.x * width / 2.0};
+  a -= d * (width / 2.0);
+  b += d * (width / 2.0);
+  Path out{to_int(a + n), to_int(b + n), to_int(b - n), to_int(a - n)};
+  // Turning as the pieces' outer contours do, so that it adds to them in the nonzero union.
+  if (!ClipperLib::Orientation(out)) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+// Lace: every piece under `tree` (an outer contour with its holes, at any depth) joined into
+// one by strips `width` wide, each along the shortest way between two pieces' points (taken
+// at most a quarter of a millimetre apart along their contours): Borůvka's spanning tree,
+// each group of joined pieces joining the group nearest to it, round after round, so that
+// the ornament hangs together by the shortest bridges. Returns the union.
+Paths bridged(const ClipperLib::PolyTree& tree, double width) {
+  Paths all;
+  std::vector<Vec2> points;        // every piece's points
+  std::vector<std::size_t> owner;  // the piece of each point
+  std::size_t pieces = 0;
+  for (const ClipperLib::PolyNode* n = tree.GetFirst(); n != nullptr; n = n->GetNext()) {
+    all.push_back(n->Contour);
+    if (n->IsHole()) continue;
+    auto take = [&](const Path& contour) {
+      Vec2 last{std::numeric_limits<double>::infinity(), 0.0};
+      for (const IntPoint& ip : contour) {
+        const Vec2 p = to_mm(ip);
+        if (std::hypot(p.x - last.x, p.y - last.y) < 0.25) continue;
+        points.push_back(p);
+        owner.push_back(pieces);
+        last = p;
+      }
+    };
+    take(n->Contour);
+    for (const ClipperLib::PolyNode* h : n->Childs) take(h->Contour);
+    ++pieces;
+  }
+  if (pieces < 2) return all;
+
+  // The points in cells of a millimetre.
+  constexpr double kCell = 1.0;
+  auto cell_of = [](double v) { return static_cast<std::int64_t>(std::floor(v / kCell)); };
+  auto key = [](std::int64_t x, std::int64_t y) {
+    return (static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint32_t>(x);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+  std::int64_t x0 = std::numeric_limits<std::int64_t>::max(),
+               x1 = std::numeric_limits<std::int64_t>::min();
+  std::int64_t y0 = x0, y1 = x1;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::int64_t cx = cell_of(points[k].x), cy = cell_of(points[k].y);
+    grid[key(cx, cy)].push_back(k);
+    x0 = std::min(x0, cx), x1 = std::max(x1, cx), y0 = std::min(y0, cy), y1 = std::max(y1, cy);
+  }
+  const std::int64_t rings = std::max(x1 - x0, y1 - y0) + 1;
+
+  std::vector<std::size_t> parent(pieces);
+  for (std::size_t k = 0; k < pieces; ++k) parent[k] = k;
+  auto find = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  struct Way {
+    double d2 = std::numeric_limits<double>::infinity();
+    std::size_t from = 0, to = 0;  // points
+  };
+  for (std::size_t groups = pieces; groups > 1;) {
+    // Each group's nearest point of another group, searched ring by ring of cells round each
+    // of its points, no farther than the best found for the group so far.
+    std::unordered_map<std::size_t, Way> best;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::size_t g = find(owner[k]);
+      Way& w = best[g];
+      const Vec2 p = points[k];
+      const std::int64_t cx = cell_of(p.x), cy = cell_of(p.y);
+      for (std::int64_t r = 0; r <= rings; ++r) {
+        // Cells of ring r are at least (r - 1) cells away.
+        const double near = std::max<double>(0.0, static_cast<double>(r - 1)) * kCell;
+        if (near * near >= w.d2) break;
+        for (std::int64_t y = cy - r; y <= cy + r; ++y) {
+          const bool edge_row = y == cy - r || y == cy + r;
+          for (std::int64_t x = cx - r; x <= cx + r; x += edge_row ? 1 : 2 * r) {
+            const auto it = grid.find(key(x, y));
+            if (it != grid.end()) {
+              for (std::size_t j : it->second) {
+                if (find(owner[j]) == g) continue;
+                const double d2 = (points[j].x - p.x) * (points[j].x - p.x) +
+                                  (points[j].y - p.y) * (points[j].y - p.y);
+                if (d2 < w.d2) w = {d2, k, j};
+              }
+            }
+            if (r == 0) break;
+          }
+        }
+      }
+    }
+    // Each group joins its nearest; the shortest ways first, so that no cycle forms.
+    std::vector<Way> ways;
+    for (const auto& [g, w] : best) {
+      if (std::isfinite(w.d2)) ways.push_back(w);
+    }
+    std::sort(ways.begin(), ways.end(), [](const Way& a, const Way& b) { return a.d2 < b.d2; });
+    std::size_t joined = 0;
+    for (const Way& w : ways) {
+      const std::size_t a = find(owner[w.from]), b = find(owner[w.to]);
+      if (a == b) continue;
+      parent[a] = b;
+      all.push_back(strip(points[w.from], points[w.to], width));
+      ++joined;
+    }
+    if (joined == 0) break;
+    groups -= joined;
+  }
+  return united(all, ClipperLib::pftNonZero);
+}
+
 Path rectangle(double x0, double y0, double x1, double y1) {
   return {to_int({x0, y0}), to_int({x1, y0}), to_int({x1, y1}), to_int({x0, y1})};
 }
@@ -304,10 +427,10 @@ Path rectangle(double x0, double y0, double x1, double y1) {
 
 Cut make_cut(const CutInput& in) {
   const CutSettings& s = in.settings;
-  if (s.mode != CutMode::pieces) {
+  if (s.mode == CutMode::stencil) {
     throw InputError(in.name, "/cut/mode",
-                     std::string("\"") + (s.mode == CutMode::lace ? "lace" : "stencil") +
-                         "\" is not made by this version of flourish yet; use \"pieces\"");
+                     "\"stencil\" is not made by this version of flourish yet; use \"pieces\" "
+                     "or \"lace\"");
   }
   if (s.target == CutTarget::vinyl || s.engrave_detail || s.weed_box) {
     throw InputError(in.name,
@@ -397,6 +520,21 @@ Cut make_cut(const CutInput& in) {
   std::size_t dropped = 0;
   const Path page = rectangle(0.0, 0.0, out.width, out.height);
   const auto groups = groups_of(shapes, reach);
+  Paths laced;  // lace: every group's pieces, cleaned
+  // Islands and holes smaller than min_area are dropped (a hole with its islands).
+  auto prune = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
+    auto& kids = node.Childs;
+    kids.erase(std::remove_if(kids.begin(), kids.end(),
+                              [&](ClipperLib::PolyNode* k) {
+                                const bool small = std::abs(area_mm2(k->Contour)) < s.min_area ||
+                                                   k->Contour.size() < 3;
+                                dropped += small ? 1 : 0;
+                                return small;
+                              }),
+               kids.end());
+    for (ClipperLib::PolyNode* k : kids) self(self, *k);
+  };
+
   for (const std::vector<std::size_t>& group : groups) {
     Paths all;
     for (std::size_t k : group) all.insert(all.end(), shapes[k].begin(), shapes[k].end());
@@ -414,26 +552,36 @@ Cut make_cut(const CutInput& in) {
     // Pieces closer than the tolerance become one (no beam could cut between them): closed by
     // half of it, after the opening, which would part them again. Then the kerf, the page.
     pieces = united(offset(offset(pieces, join), -join), ClipperLib::pftNonZero);
+    if (s.mode == CutMode::lace) {  // joined into one piece below, then grown by the kerf
+      laced.insert(laced.end(), pieces.begin(), pieces.end());
+      continue;
+    }
     pieces = offset(pieces, s.kerf / 2.0);
     auto tree = std::make_unique<ClipperLib::PolyTree>();
     ClipperLib::Clipper c;
-    c.StrictlySimple(true);
     c.AddPaths(pieces, ClipperLib::ptSubject, true);
     c.AddPath(page, ClipperLib::ptClip, true);
     c.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    // Islands and holes smaller than min_area are dropped (a hole with its islands).
-    auto prune = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
-      auto& kids = node.Childs;
-      kids.erase(std::remove_if(kids.begin(), kids.end(),
-                                [&](ClipperLib::PolyNode* k) {
-                                  const bool small = std::abs(area_mm2(k->Contour)) < s.min_area ||
-                                                     k->Contour.size() < 3;
-                                  dropped += small ? 1 : 0;
-                                  return small;
-                                }),
-                 kids.end());
-      for (ClipperLib::PolyNode* k : kids) self(self, *k);
-    };
+    prune(prune, *tree);
+    trees.push_back(std::move(tree));
+  }
+  if (s.mode == CutMode::lace && !laced.empty()) {
+    // The pieces inside the page, small islands dropped, then bridged into one and grown.
+    ClipperLib::PolyTree inside;
+    ClipperLib::Clipper c;
+    c.AddPaths(laced, ClipperLib::ptSubject, true);
+    c.AddPath(page, ClipperLib::ptClip, true);
+    c.Execute(ClipperLib::ctIntersection, inside, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    prune(prune, inside);
+    // Joined within the tolerance again: a bridge may pass that close to a piece.
+    Paths whole =
+        united(offset(offset(bridged(inside, s.bridge), join), -join), ClipperLib::pftNonZero);
+    whole = offset(whole, s.kerf / 2.0);
+    auto tree = std::make_unique<ClipperLib::PolyTree>();
+    ClipperLib::Clipper last;
+    last.AddPaths(whole, ClipperLib::ptSubject, true);
+    last.AddPath(page, ClipperLib::ptClip, true);
+    last.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     prune(prune, *tree);
     trees.push_back(std::move(tree));
   }

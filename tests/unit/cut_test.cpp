@@ -513,7 +513,7 @@ TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
   TempDir dir;
   for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
            {R"({"frame": 70})", "/cut/frame"},
-           {R"({"mode": "lace"})", "/cut/mode"},
+           {R"({"mode": "stencil"})", "/cut/mode"},
            {R"({"target": "vinyl"})", "/cut/target"}}) {
     SCOPED_TRACE(settings);
     const Plan plan = Plan::open(scene_of(dir, kBlob, settings));
@@ -552,6 +552,57 @@ TEST(Cut, SettingsSurviveASaveAndALoad) {
   s.cut.mirror = true;
   s.cut.score_curve = true;
   EXPECT_EQ(parse_scene(scene_to_json(s), "s.json"), s);
+}
+
+// Lace: the band and every element one piece, hung together by bridges: exactly one contour
+// lies outside all others, and the file is as a cutter takes it.
+TEST(Cut, LaceIsOnePieceInEveryExample) {
+  for (const auto& [name, opened] : example_plans()) {
+    SCOPED_TRACE(name);
+    Scene scene = opened.scene();
+    scene.cut.mode = CutMode::lace;
+    const Project& project = opened.project();
+    const std::string settings = project.settings_name;
+    const Plan plan =
+        Plan::from_scene(scene, name, settings.empty() ? project.dir : project.settings_dir);
+    const Cut cut = plan.cut(plan.lay_out());
+    std::size_t outer = 0;
+    for (std::size_t i = 0; i < cut.cut.size(); ++i) {
+      bool inside_another = false;
+      for (std::size_t j = 0; j < cut.cut.size() && !inside_another; ++j) {
+        inside_another = j != i && inside(cut.cut[i][0], cut.cut[j]) &&
+                         std::abs(signed_area(cut.cut[i])) < std::abs(signed_area(cut.cut[j]));
+      }
+      outer += inside_another ? 0 : 1;
+    }
+    EXPECT_EQ(outer, 1u);
+    expect_cutter_ready(cut_svg(cut, name), cut);
+  }
+}
+
+// A bridge is cut.bridge wide: two blobs far apart, joined, add about its width times the
+// gap between them.
+TEST(Cut, ALaceBridgeIsAsWideAsAsked) {
+  TempDir dir;
+  const std::string two =
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+      "<rect x='0' y='40' width='20' height='20'/><rect x='80' y='40' width='20' height='20'/>"
+      "</svg>";
+  auto area = [&](const std::string& settings) {
+    const Plan plan = Plan::open(scene_of(dir, two, settings));
+    const Cut cut = plan.cut(plan.lay_out());
+    double a = 0.0;
+    for (const auto& c : cut.cut) a += signed_area(c);
+    return std::pair{std::abs(a), cut.cut.size()};
+  };
+  const auto [apart, pieces] = area(R"({"curve": false, "min_feature": 0})");
+  const auto [one, contours] = area(R"({"curve": false, "min_feature": 0, "mode": "lace",
+                                        "bridge": 2})");
+  EXPECT_GT(pieces, 4u);
+  EXPECT_EQ(contours, 1u);
+  // Each of the pieces - 1 bridges is 2 mm wide; within a motif the rectangles are 60 % of its
+  // box apart, and motifs are 8 to 24 mm, so a bridge adds at least 2 x 4.8 mm.
+  EXPECT_GT(one - apart, (pieces - 1) * 2.0 * 4.0);
 }
 
 }  // namespace
