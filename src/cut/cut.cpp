@@ -427,11 +427,6 @@ Path rectangle(double x0, double y0, double x1, double y1) {
 
 Cut make_cut(const CutInput& in) {
   const CutSettings& s = in.settings;
-  if (s.mode == CutMode::stencil) {
-    throw InputError(in.name, "/cut/mode",
-                     "\"stencil\" is not made by this version of flourish yet; use \"pieces\" "
-                     "or \"lace\"");
-  }
   if (s.target == CutTarget::vinyl || s.engrave_detail || s.weed_box) {
     throw InputError(in.name,
                      s.target == CutTarget::vinyl ? "/cut/target"
@@ -442,7 +437,8 @@ Cut make_cut(const CutInput& in) {
   Cut out;
   out.width = in.width * in.mm_per_unit;
   out.height = in.height * in.mm_per_unit;
-  if (2.0 * s.frame >= std::min(out.width, out.height) && s.frame > 0.0) {
+  const double edge = s.frame + (s.mode == CutMode::stencil ? 2.0 * s.bridge : 0.0);
+  if (2.0 * edge >= std::min(out.width, out.height) && edge > 0.0) {
     throw InputError(in.name, "/cut/frame",
                      "a frame " + format_number(s.frame, 6) +
                          " mm inside the edge does not fit a " + format_number(out.width, 6) +
@@ -518,7 +514,12 @@ Cut make_cut(const CutInput& in) {
   std::vector<std::unique_ptr<ClipperLib::PolyTree>> trees;
   double removed = 0.0;
   std::size_t dropped = 0;
-  const Path page = rectangle(0.0, 0.0, out.width, out.height);
+  // The page on the micrometre grid, its far edges rounded down: nothing reaches past it.
+  const Path page = [&] {
+    const auto w = static_cast<ClipperLib::cInt>(std::floor(out.width * kPerMm));
+    const auto h = static_cast<ClipperLib::cInt>(std::floor(out.height * kPerMm));
+    return Path{{0, 0}, {w, 0}, {w, h}, {0, h}};
+  }();
   const auto groups = groups_of(shapes, reach);
   Paths laced;  // lace: every group's pieces, cleaned
   // Islands and holes smaller than min_area are dropped (a hole with its islands).
@@ -552,7 +553,7 @@ Cut make_cut(const CutInput& in) {
     // Pieces closer than the tolerance become one (no beam could cut between them): closed by
     // half of it, after the opening, which would part them again. Then the kerf, the page.
     pieces = united(offset(offset(pieces, join), -join), ClipperLib::pftNonZero);
-    if (s.mode == CutMode::lace) {  // joined into one piece below, then grown by the kerf
+    if (s.mode != CutMode::pieces) {  // joined into one piece below, then grown by the kerf
       laced.insert(laced.end(), pieces.begin(), pieces.end());
       continue;
     }
@@ -562,6 +563,41 @@ Cut make_cut(const CutInput& in) {
     c.AddPaths(pieces, ClipperLib::ptSubject, true);
     c.AddPath(page, ClipperLib::ptClip, true);
     c.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    prune(prune, *tree);
+    trees.push_back(std::move(tree));
+  }
+  if (s.mode == CutMode::stencil) {
+    // The sheet (the page, or the frame), the ornament cut out of it a margin of two bridge
+    // widths inside its edge; what would fall out of a hole (the middle of an O) hangs by
+    // bridges from the sheet round it: the sheet's parts are laced into one.
+    const double f = s.frame;
+    const Path sheet = f > 0.0 ? rectangle(f, f, out.width - f, out.height - f) : page;
+    const double m = f + 2.0 * s.bridge;
+    const Path inner = rectangle(m, m, out.width - m, out.height - m);
+    Paths holes;
+    {
+      ClipperLib::Clipper c;
+      c.AddPaths(laced, ClipperLib::ptSubject, true);
+      c.AddPath(inner, ClipperLib::ptClip, true);
+      c.Execute(ClipperLib::ctIntersection, holes, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    }
+    ClipperLib::PolyTree material;
+    {
+      ClipperLib::Clipper c;
+      c.AddPath(sheet, ClipperLib::ptSubject, true);
+      c.AddPaths(holes, ClipperLib::ptClip, true);
+      c.Execute(ClipperLib::ctDifference, material, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    }
+    prune(prune, material);
+    Paths whole =
+        united(offset(offset(bridged(material, s.bridge), join), -join), ClipperLib::pftNonZero);
+    // The kerf: the sheet is the piece kept, so it grows (its holes shrink).
+    whole = offset(whole, s.kerf / 2.0);
+    auto tree = std::make_unique<ClipperLib::PolyTree>();
+    ClipperLib::Clipper last;
+    last.AddPaths(whole, ClipperLib::ptSubject, true);
+    last.AddPath(page, ClipperLib::ptClip, true);
+    last.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     prune(prune, *tree);
     trees.push_back(std::move(tree));
   }
@@ -612,8 +648,8 @@ Cut make_cut(const CutInput& in) {
   out.travel_unordered = travel_of(unordered);
   Vec2 head{0.0, 0.0};
   emit(root, head, out.cut);
-  root.Childs.clear();  // the trees own them
-  if (s.frame > 0.0) {
+  root.Childs.clear();                                // the trees own them
+  if (s.frame > 0.0 && s.mode != CutMode::stencil) {  // a stencil's sheet is the frame
     const double f = s.frame;
     Path frame = rectangle(f, f, out.width - f, out.height - f);
     out.cut.push_back(started_near(frame, head));

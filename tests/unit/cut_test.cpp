@@ -513,7 +513,7 @@ TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
   TempDir dir;
   for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
            {R"({"frame": 70})", "/cut/frame"},
-           {R"({"mode": "stencil"})", "/cut/mode"},
+           {R"({"engrave_detail": true})", "/cut/engrave_detail"},
            {R"({"target": "vinyl"})", "/cut/target"}}) {
     SCOPED_TRACE(settings);
     const Plan plan = Plan::open(scene_of(dir, kBlob, settings));
@@ -576,6 +576,39 @@ TEST(Cut, LaceIsOnePieceInEveryExample) {
       outer += inside_another ? 0 : 1;
     }
     EXPECT_EQ(outer, 1u);
+    expect_cutter_ready(cut_svg(cut, name), cut);
+  }
+}
+
+// Stencil: one sheet with the ornament as holes in it, and nothing that falls out: every
+// contour but the sheet's edge lies inside the sheet and inside nothing else.
+TEST(Cut, AStencilIsOneSheetWithHolesAndNoLooseIsland) {
+  for (const auto& [name, opened] : example_plans()) {
+    SCOPED_TRACE(name);
+    Scene scene = opened.scene();
+    scene.cut.mode = CutMode::stencil;
+    const Project& project = opened.project();
+    const Plan plan = Plan::from_scene(
+        scene, name, project.settings_name.empty() ? project.dir : project.settings_dir);
+    const Cut cut = plan.cut(plan.lay_out());
+    ASSERT_GT(cut.cut.size(), 10u);
+    std::size_t sheets = 0;
+    for (std::size_t i = 0; i < cut.cut.size(); ++i) {
+      std::size_t around = 0;
+      for (std::size_t j = 0; j < cut.cut.size(); ++j) {
+        around += j != i && inside(cut.cut[i][0], cut.cut[j]) &&
+                          std::abs(signed_area(cut.cut[i])) < std::abs(signed_area(cut.cut[j]))
+                      ? 1
+                      : 0;
+      }
+      if (around == 0) ++sheets;
+      EXPECT_LE(around, 1u) << "contour " << i << " is an island in a hole";
+    }
+    EXPECT_EQ(sheets, 1u);
+    // The sheet is the page's edge, cut last.
+    const auto& edge = cut.cut.back();
+    EXPECT_NEAR(std::abs(signed_area(edge)), cut.width * cut.height,
+                0.001 * 2.0 * (cut.width + cut.height));  // its corners on the micrometre grid
     expect_cutter_ready(cut_svg(cut, name), cut);
   }
 }
