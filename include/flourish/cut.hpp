@@ -64,8 +64,19 @@ struct Cut {
   // ordered: what the nearest-neighbour order saves.
   double travel_unordered = 0.0;
   double travel = 0.0;
+  // For a vinyl cutter: how far (mm) each contour's path runs on past its start, over its
+  // first edges, so that the blade's cut closes (0: paths end where they start, as a laser
+  // wants).
+  double overlap = 0.0;
   Warnings warnings;  // codes cut-*: text not cut, slivers removed, islands dropped
 };
+
+// A vinyl cut's overlap: half a millimetre, the length vinyl cutters' own "overcut" uses.
+inline constexpr double kVinylOverlap = 0.5;
+
+// The points of `contour` (closed) from its first onwards for `length` mm: the tail a vinyl
+// path runs on by (the last point on an edge, where the length ends).
+std::vector<Vec2> overlap_tail(const std::vector<Vec2>& contour, double length);
 
 // The cut of `input` in its settings' mode. Throws InputError (naming the motif) for a motif
 // whose geometry cannot be outlined, and for settings the page cannot hold (a frame wider
@@ -73,9 +84,11 @@ struct Cut {
 Cut make_cut(const CutInput& input);
 
 // The cut as an SVG for a cutter's software: width and height in mm with a viewBox of the
-// same numbers; only layer groups at the top (ENGRAVE, SCORE, CUT, in that order), each path
-// unfilled with a hairline stroke of 0.025 mm in the layer's pure colour (CUT #ff0000, SCORE
-// #0000ff); no transform, use, text, clip or gradient anywhere. `title` names the design.
+// same numbers; each contour closed by Z, or, with an overlap, run on past its start (the
+// blade closes its cut) without Z; only layer groups at the top (ENGRAVE, SCORE, CUT, in that
+// order), each path unfilled with a hairline stroke of 0.025 mm in the layer's pure colour (CUT
+// #ff0000, SCORE #0000ff); no transform, use, text, clip or gradient anywhere. `title` names the
+// design.
 std::string cut_svg(const Cut& cut, const std::string& title);
 
 // The cut as DXF release 12 (AC1009, which every cutter's software reads): the same contours

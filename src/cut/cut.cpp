@@ -427,12 +427,8 @@ Path rectangle(double x0, double y0, double x1, double y1) {
 
 Cut make_cut(const CutInput& in) {
   const CutSettings& s = in.settings;
-  if (s.target == CutTarget::vinyl || s.engrave_detail || s.weed_box) {
-    throw InputError(in.name,
-                     s.target == CutTarget::vinyl ? "/cut/target"
-                     : s.engrave_detail           ? "/cut/engrave_detail"
-                                                  : "/cut/weed_box",
-                     "not made by this version of flourish yet");
+  if (s.engrave_detail) {
+    throw InputError(in.name, "/cut/engrave_detail", "not made by this version of flourish yet");
   }
   Cut out;
   out.width = in.width * in.mm_per_unit;
@@ -654,7 +650,23 @@ Cut make_cut(const CutInput& in) {
     Path frame = rectangle(f, f, out.width - f, out.height - f);
     out.cut.push_back(started_near(frame, head));
   }
+  if (s.weed_box && !out.cut.empty()) {
+    // A rectangle round the design, 3 mm out (within the page), cut last: the vinyl outside
+    // it peels away in one piece, and weeding starts from its edge.
+    constexpr double kFar = std::numeric_limits<double>::infinity();
+    Box all{{kFar, kFar}, {-kFar, -kFar}};
+    for (const auto& c : out.cut) {
+      for (Vec2 v : c) all.lo = glm::min(all.lo, v), all.hi = glm::max(all.hi, v);
+    }
+    constexpr double kWeedMargin = 3.0;
+    const Path box =
+        rectangle(std::max(0.0, all.lo.x - kWeedMargin), std::max(0.0, all.lo.y - kWeedMargin),
+                  std::min(std::floor(out.width * kPerMm) / kPerMm, all.hi.x + kWeedMargin),
+                  std::min(std::floor(out.height * kPerMm) / kPerMm, all.hi.y + kWeedMargin));
+    out.cut.push_back(started_near(box, head));
+  }
   out.travel = travel_of(out.cut);
+  if (s.target == CutTarget::vinyl) out.overlap = kVinylOverlap;
 
   if (s.mirror) {
     for (auto* layer : {&out.cut, &out.score}) {
@@ -664,6 +676,22 @@ Cut make_cut(const CutInput& in) {
     }
   }
   return out;
+}
+
+std::vector<Vec2> overlap_tail(const std::vector<Vec2>& contour, double length) {
+  std::vector<Vec2> tail;
+  double left = length;
+  for (std::size_t k = 0; k < contour.size() && left > 0.0; ++k) {
+    const Vec2 a = contour[k], b = contour[(k + 1) % contour.size()];
+    const double edge = std::hypot(b.x - a.x, b.y - a.y);
+    if (edge >= left) {
+      tail.push_back(a + (b - a) * (left / edge));
+      break;
+    }
+    tail.push_back(b);
+    left -= edge;
+  }
+  return tail;
 }
 
 std::string cut_svg(const Cut& cut, const std::string& title) {
@@ -690,7 +718,14 @@ std::string cut_svg(const Cut& cut, const std::string& title) {
       for (std::size_t k = 0; k < p.size(); ++k) {
         s += (k == 0 ? "" : k == 1 ? " L" : " ") + num(p[k].x) + "," + num(p[k].y);
       }
-      s += closed ? " Z\"/>\n" : "\"/>\n";
+      if (closed && cut.overlap > 0.0) {
+        // Back to the start and on along the first edges: no Z, the blade runs on.
+        s += " " + num(p[0].x) + "," + num(p[0].y);
+        for (Vec2 v : overlap_tail(p, cut.overlap)) s += " " + num(v.x) + "," + num(v.y);
+        s += "\"/>\n";
+      } else {
+        s += closed ? " Z\"/>\n" : "\"/>\n";
+      }
     }
     s += "  </g>\n";
   };

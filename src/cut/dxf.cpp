@@ -83,6 +83,16 @@ std::string cut_dxf(const Cut& cut) {
     if (points.size() >= 2) add_polyline(*entities, score, points, false);
   }
   for (const auto& contour : cut.cut) {
+    if (cut.overlap > 0.0) {
+      // Vinyl: an open polyline back to the start and on past it, the blade's overlap.
+      std::vector<Vec2> run = contour;
+      run.push_back(contour.front());
+      const std::vector<Vec2> tail = overlap_tail(contour, cut.overlap);
+      run.insert(run.end(), tail.begin(), tail.end());
+      const auto points = as_written(run, cut.height, false);
+      if (points.size() >= 4) add_polyline(*entities, cutting, points, false);
+      continue;
+    }
     const auto points = as_written(contour, cut.height, true);
     if (points.size() >= 3) add_polyline(*entities, cutting, points, true);
   }

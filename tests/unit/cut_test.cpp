@@ -514,7 +514,7 @@ TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
   for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
            {R"({"frame": 70})", "/cut/frame"},
            {R"({"engrave_detail": true})", "/cut/engrave_detail"},
-           {R"({"target": "vinyl"})", "/cut/target"}}) {
+           {R"({"mode": "stencil", "frame": 60})", "/cut/frame"}}) {
     SCOPED_TRACE(settings);
     const Plan plan = Plan::open(scene_of(dir, kBlob, settings));
     try {
@@ -611,6 +611,43 @@ TEST(Cut, AStencilIsOneSheetWithHolesAndNoLooseIsland) {
                 0.001 * 2.0 * (cut.width + cut.height));  // its corners on the micrometre grid
     expect_cutter_ready(cut_svg(cut, name), cut);
   }
+}
+
+// For a vinyl cutter each path runs on half a millimetre past its start, along its first
+// edge, so that the blade's cut closes; the weeding box comes last, round everything; slivers
+// under a millimetre go (vinyl's minimum feature).
+TEST(Cut, VinylPathsOverlapTheirStartAndAWeedingBoxHoldsTheDesign) {
+  TempDir dir;
+  const Plan plan =
+      Plan::open(scene_of(dir, kBlob, R"({"curve": false, "target": "vinyl", "weed_box": true})"));
+  const Cut cut = plan.cut(plan.lay_out());
+  EXPECT_EQ(plan.scene().cut.feature(), 1.0);
+  ASSERT_GT(cut.cut.size(), 3u);
+  const std::string svg = cut_svg(cut, "vinyl");
+  const auto paths = read_layers(svg).at("CUT");
+  ASSERT_EQ(paths.size(), cut.cut.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const Contour& c = paths[i];
+    EXPECT_FALSE(c.closed);  // no Z: it runs on instead
+    const std::size_t n = cut.cut[i].size();
+    ASSERT_GE(c.points.size(), n + 2);
+    // Back at the start, then 0.5 mm along the way it began.
+    EXPECT_NEAR(c.points[n].x, c.points[0].x, 1e-9);
+    EXPECT_NEAR(c.points[n].y, c.points[0].y, 1e-9);
+    double run = 0.0;
+    for (std::size_t k = n; k + 1 < c.points.size(); ++k) {
+      run += std::hypot(c.points[k + 1].x - c.points[k].x, c.points[k + 1].y - c.points[k].y);
+    }
+    EXPECT_NEAR(run, kVinylOverlap, 0.002);
+  }
+  const auto& box = cut.cut.back();
+  ASSERT_EQ(box.size(), 4u);
+  for (std::size_t i = 0; i + 1 < cut.cut.size(); ++i) {
+    for (Vec2 v : cut.cut[i]) EXPECT_TRUE(inside(v, box));
+  }
+  // The DXF: open polylines that end past their start.
+  const std::string dxf = cut_dxf(cut);
+  EXPECT_EQ(dxf.find("\n 70\n     1\n"), std::string::npos);  // no closed flag on a polyline
 }
 
 // A bridge is cut.bridge wide: two blobs far apart, joined, add about its width times the
