@@ -68,7 +68,8 @@ struct Cut {
   // first edges, so that the blade's cut closes (0: paths end where they start, as a laser
   // wants).
   double overlap = 0.0;
-  Warnings warnings;  // codes cut-*: text not cut, slivers removed, islands dropped
+  bool mirrored = false;  // cut.mirror: left and right exchanged
+  Warnings warnings;      // codes cut-*: text not cut, slivers removed, islands dropped
 };
 
 // A vinyl cut's overlap: half a millimetre, the length vinyl cutters' own "overcut" uses.

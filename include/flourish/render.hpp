@@ -53,6 +53,9 @@ struct Drawing {
   std::vector<std::vector<Vec2>> no_draw;  // the scene's no-draw polygons
   Show show;
   std::string title;  // the PDF's title
+  // Lines drawn over everything in PNG and PDF, in canvas units: a cut's contours over the
+  // ornament, as a person checks a cut file before cutting (flourish cut -o proof.png).
+  std::vector<std::vector<Vec2>> cut_lines;
 };
 
 struct RenderOptions {

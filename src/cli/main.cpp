@@ -387,15 +387,34 @@ flourish::RenderFormat format_of(const std::string& out) {
   throw flourish::InputError(out, "", "unknown output type \"" + ext + "\" (.svg, .pdf or .png)");
 }
 
-// A cut file's type from its extension: SVG or DXF.
-bool is_dxf(const std::string& out) {
+// A cut file's type from its extension: SVG or DXF, or a PNG proof (the ornament with the
+// cut's lines over it).
+enum class CutFile { svg, dxf, png };
+CutFile cut_file_of(const std::string& out) {
   std::string ext = fs::path(out).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".svg" || ext == ".dxf") return ext == ".dxf";
-  throw flourish::InputError(out, "", "unknown cut file type \"" + ext + "\" (.svg or .dxf)");
+  if (ext == ".svg") return CutFile::svg;
+  if (ext == ".dxf") return CutFile::dxf;
+  if (ext == ".png") return CutFile::png;
+  throw flourish::InputError(
+      out, "", "unknown cut file type \"" + ext + "\" (.svg, .dxf, or .png for a proof)");
 }
-void check_cut_output(const std::string& out) { is_dxf(out); }
+void check_cut_output(const std::string& out) { cut_file_of(out); }
+
+// The drawing with the cut's contours over it, back in canvas units.
+flourish::Drawing proof_of(const flourish::Drawing& drawing, const flourish::Cut& cut) {
+  flourish::Drawing d = drawing;
+  const double per_mm = cut.width > 0.0 ? drawing.width / cut.width : 1.0;
+  for (const auto& contour : cut.cut) {
+    std::vector<flourish::Vec2> line;
+    for (flourish::Vec2 v : contour) {
+      line.push_back({(cut.mirrored ? cut.width - v.x : v.x) * per_mm, v.y * per_mm});
+    }
+    d.cut_lines.push_back(std::move(line));
+  }
+  return d;
+}
 
 // What a cut says: its contours and the head's travel.
 std::string cut_summary(const flourish::Cut& cut) {
@@ -421,8 +440,19 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
         out, flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()})));
   }
   for (const std::string& out : cuts) {
-    staged.push_back(std::make_unique<StagedFile>(
-        out, is_dxf(out) ? flourish::cut_dxf(*cut) : flourish::cut_svg(*cut, drawing.title)));
+    std::string bytes;
+    switch (cut_file_of(out)) {
+      case CutFile::dxf:
+        bytes = flourish::cut_dxf(*cut);
+        break;
+      case CutFile::png:
+        bytes =
+            flourish::render(proof_of(drawing, *cut), flourish::RenderFormat::png, {.dpi = dpi});
+        break;
+      default:
+        bytes = flourish::cut_svg(*cut, drawing.title);
+    }
+    staged.push_back(std::make_unique<StagedFile>(out, std::move(bytes)));
   }
   std::string said;
   for (std::size_t i = 0; i < staged.size(); ++i) {
@@ -472,10 +502,10 @@ Command add_render(CLI::App& app) {
   sub->add_option("-o,--output", o->outputs, "Output file, .svg, .pdf or .png (repeatable)")
       ->type_name("FILE")
       ->required();
-  sub->add_option(
-         "--cut", o->cuts,
-         "Also write a cut file (.svg or .dxf) of the same layout, by the scene's cut settings "
-         "(repeatable)")
+  sub->add_option("--cut", o->cuts,
+                  "Also write a cut file (.svg or .dxf, or .png: a proof, the cut's lines over the "
+                  "drawing) of the same layout, by the scene's cut settings "
+                  "(repeatable)")
       ->type_name("FILE");
   add_dpi_option(sub, o->dpi);
   sub->add_option("--show", o->show,
@@ -496,9 +526,12 @@ Command add_cut(CLI::App& app) {
       "closed outlines of the elements (and the curve's band), unioned so that nothing is cut "
       "twice, in millimetres, by the scene's cut settings. Several -o share one layout.");
   add_input_argument(sub, o->in);
-  sub->add_option("-o,--output", o->cuts, "Cut file, .svg or .dxf (repeatable)")
+  sub->add_option("-o,--output", o->cuts,
+                  "Cut file, .svg or .dxf, or .png for a proof: the ornament with the cut's "
+                  "lines over it (repeatable)")
       ->type_name("FILE")
       ->required();
+  add_dpi_option(sub, o->dpi);
   add_input_options(sub, o->in);
   return {sub, [o] { return run_render(*o); }};
 }

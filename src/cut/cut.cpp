@@ -650,7 +650,7 @@ Cut make_cut(const CutInput& in) {
     Path frame = rectangle(f, f, out.width - f, out.height - f);
     out.cut.push_back(started_near(frame, head));
   }
-  if (s.weed_box && !out.cut.empty()) {
+  if (s.weed_box && s.mode != CutMode::stencil && !out.cut.empty()) {  // a stencil has its sheet
     // A rectangle round the design, 3 mm out (within the page), cut last: the vinyl outside
     // it peels away in one piece, and weeding starts from its edge.
     constexpr double kFar = std::numeric_limits<double>::infinity();
@@ -668,6 +668,7 @@ Cut make_cut(const CutInput& in) {
   out.travel = travel_of(out.cut);
   if (s.target == CutTarget::vinyl) out.overlap = kVinylOverlap;
 
+  out.mirrored = s.mirror;
   if (s.mirror) {
     for (auto* layer : {&out.cut, &out.score}) {
       for (auto& c : *layer) {

@@ -400,6 +400,19 @@ void draw(const Drawing& d, cairo_t* cr, Progress& progress, bool group) {
   for (const LayerInfo& layer : kLayers) {
     if (flourish::shown(d.show, layer)) draw_layer(d, layer.layer, cr, motifs, progress, group);
   }
+  if (!d.cut_lines.empty()) {
+    // Red lines a 900th of the canvas's diagonal wide (0.3 mm on A4), closed, over everything.
+    cairo_set_line_width(cr, std::hypot(d.width, d.height) / 900.0);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (const auto& line : d.cut_lines) {
+      if (line.empty()) continue;
+      cairo_move_to(cr, line[0].x, line[0].y);
+      for (std::size_t k = 1; k < line.size(); ++k) cairo_line_to(cr, line[k].x, line[k].y);
+      cairo_close_path(cr);
+    }
+    cairo_set_source_rgb(cr, 0.9, 0.0, 0.0);
+    cairo_stroke(cr);
+  }
   check(cr);
 }
 

@@ -155,9 +155,19 @@ void expect_cutter_ready(const std::string& svg, const Cut& cut) {
                 std::string("fill:none;stroke:") + colour + ";stroke-width:0.025");
     }
   }
-  const auto paths = read_layers(svg);
-  const std::vector<Contour>& cuts = paths.at("CUT");
+  auto paths = read_layers(svg);
+  std::vector<Contour>& cuts = paths.at("CUT");
   ASSERT_EQ(cuts.size(), cut.cut.size());
+  if (cut.overlap > 0.0) {
+    // Vinyl: each path runs on past its start (checked in its own test); the contour is what
+    // comes before.
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      ASSERT_FALSE(cuts[i].closed);
+      ASSERT_GT(cuts[i].points.size(), cut.cut[i].size());
+      cuts[i].points.resize(cut.cut[i].size());
+      cuts[i].closed = true;
+    }
+  }
   // 5. Closed, no zero-length segment, no two contours within 0.01 mm of each other; 7. all
   // inside the page.
   for (const Contour& c : cuts) {
@@ -228,7 +238,7 @@ TEST(Cut, EveryExampleGivesAFileACutterTakesAsItIs) {
     SCOPED_TRACE(name);
     const SceneLayout laid_out = plan.lay_out();
     const Cut cut = plan.cut(laid_out);
-    EXPECT_GT(cut.cut.size(), 10u);
+    EXPECT_GE(cut.cut.size(), plan.scene().cut.mode == CutMode::lace ? 1u : 10u);
     expect_cutter_ready(cut_svg(cut, name), cut);
     EXPECT_LE(cut.travel, cut.travel_unordered + 1e-9);
     ++checked;
