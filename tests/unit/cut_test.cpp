@@ -4,6 +4,7 @@
 
 #include <cairo.h>
 #include <gtest/gtest.h>
+#include <librsvg/rsvg.h>
 
 #include <algorithm>
 #include <cmath>
@@ -316,6 +317,109 @@ double ink_of_drawing(Drawing d, double dpi, int& w, int& h) {
   cairo_surface_destroy(white);
   cairo_surface_destroy(black);
   return ink;
+}
+
+// Per pixel, how much of it the drawing's ink covers (0 to 1), by the two renders as above.
+std::vector<double> coverage_of_drawing(Drawing d, double dpi, int& w, int& h) {
+  d.background = "#ffffff";
+  cairo_surface_t* white = png_surface(render(d, RenderFormat::png, {.dpi = dpi}));
+  d.background = "#000000";
+  cairo_surface_t* black = png_surface(render(d, RenderFormat::png, {.dpi = dpi}));
+  w = cairo_image_surface_get_width(white);
+  h = cairo_image_surface_get_height(white);
+  const int stride = cairo_image_surface_get_stride(white);
+  std::vector<double> out(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    const auto* a =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(white) + y * stride);
+    const auto* b =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(black) + y * stride);
+    for (int x = 0; x < w; ++x) {
+      double through = 0.0;
+      for (int shift : {0, 8, 16}) {
+        through +=
+            (static_cast<int>((a[x] >> shift) & 0xff) - static_cast<int>((b[x] >> shift) & 0xff)) /
+            255.0;
+      }
+      out[static_cast<std::size_t>(y) * w + x] = std::clamp(1.0 - through / 3.0, 0.0, 1.0);
+    }
+  }
+  cairo_surface_destroy(white);
+  cairo_surface_destroy(black);
+  return out;
+}
+
+// The cut file as a viewer reads it: librsvg draws it (its mm size, viewBox and paths as
+// written) at 1 px per 0.1 mm, with its CUT contours filled (one path, even-odd, so that holes
+// stay open) instead of stroked; red coverage per pixel.
+std::vector<double> coverage_of_cut_file(const std::string& svg, int w, int h) {
+  std::string d;
+  static const std::regex path(
+      R"re(<path style="fill:none;stroke:#ff0000;stroke-width:0.025" d="([^"]*)"/>)re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator();
+       ++it) {
+    d += (*it)[1].str() + " ";
+  }
+  std::string filled = std::regex_replace(svg, path, "");
+  const std::string layer = "inkscape:label=\"CUT\" inkscape:groupmode=\"layer\">";
+  const std::size_t at = filled.find(layer);
+  EXPECT_NE(at, std::string::npos);
+  filled.insert(at + layer.size(),
+                "<path style=\"fill:#ff0000;fill-rule:evenodd;stroke:none\" d=\"" + d + "\"/>");
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(s);
+  GError* error = nullptr;
+  RsvgHandle* handle = rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(filled.data()),
+                                                 filled.size(), &error);
+  EXPECT_NE(handle, nullptr) << (error ? error->message : "");
+  const RsvgRectangle viewport{0, 0, static_cast<double>(w), static_cast<double>(h)};
+  EXPECT_TRUE(rsvg_handle_render_document(handle, cr, &viewport, &error));
+  g_object_unref(handle);
+  cairo_destroy(cr);
+  cairo_surface_flush(s);
+  std::vector<double> out(static_cast<std::size_t>(w) * h);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < h; ++y) {
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s) + y * stride);
+    for (int x = 0; x < w; ++x) out[static_cast<std::size_t>(y) * w + x] = (row[x] >> 24) / 255.0;
+  }
+  cairo_surface_destroy(s);
+  return out;
+}
+
+// The cut file drawn by librsvg at 1 px per 0.1 mm lies on the ornament drawn at the same
+// size: the ink outside what the red outline encloses, and what it encloses beyond the ink,
+// are each under half a percent of the ink (1.5 % for elements a millimetre across).
+TEST(Cut, TheCutFileDrawnByLibrsvgEnclosesTheInk) {
+  for (const std::string name : {"garland.json", "laser-lace.json", "balanced-border.json"}) {
+    SCOPED_TRACE(name);
+    Scene scene = load_scene(kExamples / name);
+    scene.cut.mode = CutMode::pieces;
+    scene.cut.min_feature = 0.0;
+    scene.cut.min_area = 0.0;
+    scene.cut.kerf = 0.0;
+    scene.cut.curve = false;
+    const Plan plan = Plan::from_scene(scene, name, kExamples);
+    const SceneLayout laid_out = plan.lay_out();
+    Drawing d = plan.drawing(laid_out);
+    d.show.curve = false;
+    int w = 0, h = 0;
+    const std::vector<double> ink = coverage_of_drawing(d, 254.0, w, h);
+    const std::vector<double> cut = coverage_of_cut_file(cut_svg(plan.cut(laid_out), name), w, h);
+    double total = 0.0, outside = 0.0, beyond = 0.0;
+    for (std::size_t k = 0; k < ink.size(); ++k) {
+      total += ink[k];
+      outside += std::max(0.0, ink[k] - cut[k]);
+      beyond += std::max(0.0, cut[k] - ink[k]);
+    }
+    ASSERT_GT(total, 1000.0);
+    // Chords within 0.01 mm of the curves lie inside them where they bulge: on elements a
+    // millimetre across (the border's smallest) that is up to a percent of their ink.
+    const double tolerance = name == "balanced-border.json" ? 0.015 : 0.005;
+    EXPECT_LT(outside / total, tolerance);
+    EXPECT_LT(beyond / total, tolerance);
+  }
 }
 
 // The outline is the elements' union: the area the cut encloses is the area their ink covers,
