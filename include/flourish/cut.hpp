@@ -60,6 +60,9 @@ struct Cut {
   double height = 0.0;
   std::vector<std::vector<Vec2>> cut;
   std::vector<std::vector<Vec2>> score;
+  // engrave_detail: regions to engrave, each its outer contour and its holes (filled even-odd):
+  // the elements' inner detail, inside the pieces.
+  std::vector<std::vector<std::vector<Vec2>>> engrave;
   // The head's travel between contours (mm), in the order the union gave them and as
   // ordered: what the nearest-neighbour order saves.
   double travel_unordered = 0.0;

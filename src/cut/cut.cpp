@@ -68,6 +68,7 @@ Paths offset(const Paths& paths, double delta_mm) {
 // units per box unit), flattened so that the largest element of it is within kTolerance.
 struct MotifOutline {
   Paths paths;
+  Paths detail;  // what is painted over other paint of another colour, still to be seen
   double per_unit = 1.0;
 };
 
@@ -93,13 +94,25 @@ ClipperLib::EndType end_of(svg::LineCap c) {
   }
 }
 
-MotifOutline outline_motif(const CutMotif& motif, double largest_mm_per_unit, Warnings& warnings) {
+// The difference a - b, or the intersection, of two sets of oriented regions.
+Paths clipped(const Paths& a, const Paths& b, ClipperLib::ClipType type) {
+  ClipperLib::Clipper c;
+  c.AddPaths(a, ClipperLib::ptSubject, true);
+  c.AddPaths(b, ClipperLib::ptClip, true);
+  Paths out;
+  c.Execute(type, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return out;
+}
+
+MotifOutline outline_motif(const CutMotif& motif, double largest_mm_per_unit, bool detail,
+                           Warnings& warnings) {
   MotifOutline out;
   // Clipper units per box unit such that a box unit of the largest element is kPerMm per mm.
   out.per_unit = std::max(largest_mm_per_unit, 1e-9) * kPerMm;
   const double box_scale = motif.to_box.scale();
   const double tolerance = kTolerance / std::max(largest_mm_per_unit * box_scale, 1e-12);
   Paths all;
+  std::vector<std::pair<Paths, std::string>> painted;  // each fill and stroke, in paint order
   std::size_t text = 0;
   for (const svg::Item& item : motif.geometry.items) {
     if (item.tag == "text" || item.tag == "image") {
@@ -126,7 +139,9 @@ MotifOutline outline_motif(const CutMotif& motif, double largest_mm_per_unit, Wa
     if (item.filled()) {
       const auto rule = item.fill_rule == svg::FillRule::evenodd ? ClipperLib::pftEvenOdd
                                                                  : ClipperLib::pftNonZero;
-      for (const Path& region : united(lines, rule)) all.push_back(region);
+      Paths region = united(lines, rule);
+      all.insert(all.end(), region.begin(), region.end());
+      if (detail) painted.emplace_back(std::move(region), item.fill);
     }
     if (item.stroked()) {
       ClipperLib::ClipperOffset o(std::max(2.0, item.miter_limit), 0.25);
@@ -139,8 +154,32 @@ MotifOutline outline_motif(const CutMotif& motif, double largest_mm_per_unit, Wa
       Paths band;
       o.Execute(band, 0.5 * item.stroke_width * box_scale * out.per_unit);
       all.insert(all.end(), band.begin(), band.end());
+      if (detail) painted.emplace_back(united(band, ClipperLib::pftNonZero), item.stroke);
     }
   }
+  // The detail to engrave: each paint's part that is seen (nothing later covers it) and lies
+  // over earlier paint of another colour (a leaf's veins, a flower's heart; not a petal over
+  // a petal of its own colour).
+  Paths covered;
+  for (std::size_t k = painted.size(); k-- > 0;) {
+    const auto& [region, paint] = painted[k];
+    Paths beneath;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (painted[j].second != paint) {
+        beneath.insert(beneath.end(), painted[j].first.begin(), painted[j].first.end());
+      }
+    }
+    if (!beneath.empty()) {
+      const Paths seen =
+          covered.empty() ? region : clipped(region, covered, ClipperLib::ctDifference);
+      const Paths over =
+          clipped(seen, united(beneath, ClipperLib::pftNonZero), ClipperLib::ctIntersection);
+      out.detail.insert(out.detail.end(), over.begin(), over.end());
+    }
+    covered.insert(covered.end(), region.begin(), region.end());
+    covered = united(covered, ClipperLib::pftNonZero);
+  }
+  out.detail = united(out.detail, ClipperLib::pftNonZero);
   if (text > 0) {
     warnings.push_back({"cut-motif-text", motif.name + ": " + std::to_string(text) +
                                               " text or image element(s) not cut (convert "
@@ -427,9 +466,7 @@ Path rectangle(double x0, double y0, double x1, double y1) {
 
 Cut make_cut(const CutInput& in) {
   const CutSettings& s = in.settings;
-  if (s.engrave_detail) {
-    throw InputError(in.name, "/cut/engrave_detail", "not made by this version of flourish yet");
-  }
+
   Cut out;
   out.width = in.width * in.mm_per_unit;
   out.height = in.height * in.mm_per_unit;
@@ -450,12 +487,15 @@ Cut make_cut(const CutInput& in) {
   }
   std::vector<MotifOutline> outlines(in.motifs.size());
   for (std::size_t k = 0; k < in.motifs.size(); ++k) {
-    if (largest[k] > 0.0) outlines[k] = outline_motif(in.motifs[k], largest[k], out.warnings);
+    if (largest[k] > 0.0) {
+      outlines[k] = outline_motif(in.motifs[k], largest[k], s.engrave_detail, out.warnings);
+    }
   }
 
   // Every element's outline on the page, a flipped one turned back to positive; each a shape
   // of its own, so that only shapes near each other are united together.
   std::vector<Paths> shapes;
+  Paths details;  // engrave_detail: every element's detail, placed
   for (const CutElement& e : in.elements) {
     if (e.motif >= outlines.size()) continue;
     const MotifOutline& o = outlines[e.motif];
@@ -472,6 +512,17 @@ Cut make_cut(const CutInput& in) {
       }
       if (mirrored) std::reverse(placed.begin(), placed.end());
       shape.push_back(std::move(placed));
+    }
+    for (const Path& p : o.detail) {
+      Path placed;
+      placed.reserve(p.size());
+      for (const IntPoint& ip : p) {
+        const Vec2 box{static_cast<double>(ip.X) / o.per_unit,
+                       static_cast<double>(ip.Y) / o.per_unit};
+        placed.push_back(to_int(t.apply(box) * in.mm_per_unit));
+      }
+      if (mirrored) std::reverse(placed.begin(), placed.end());
+      details.push_back(std::move(placed));
     }
   }
   // The curves' bands, and their centre lines to score.
@@ -632,6 +683,30 @@ Cut make_cut(const CutInput& in) {
                                                 " island(s) or hole(s) under the minimum area of " +
                                                 format_number(s.min_area, 4) + " mm² dropped"});
   }
+  if (!details.empty()) {
+    // Engraved where material stays: the detail inside the cut's pieces (none in a hole).
+    Paths material;
+    for (const auto& tree : trees) {
+      Paths closed;
+      ClipperLib::ClosedPathsFromPolyTree(*tree, closed);
+      material.insert(material.end(), closed.begin(), closed.end());
+    }
+    ClipperLib::PolyTree engraved;
+    ClipperLib::Clipper c;
+    c.AddPaths(united(details, ClipperLib::pftNonZero), ClipperLib::ptSubject, true);
+    c.AddPaths(material, ClipperLib::ptClip, true);
+    c.Execute(ClipperLib::ctIntersection, engraved, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    for (const ClipperLib::PolyNode* n = engraved.GetFirst(); n != nullptr; n = n->GetNext()) {
+      if (n->IsHole() || std::abs(area_mm2(n->Contour)) < 0.01) continue;
+      std::vector<std::vector<Vec2>> region;
+      region.push_back(started_near(n->Contour, {0.0, 0.0}));
+      for (const ClipperLib::PolyNode* h : n->Childs) {
+        if (std::abs(area_mm2(h->Contour)) >= 0.01)
+          region.push_back(started_near(h->Contour, {0.0, 0.0}));
+      }
+      out.engrave.push_back(std::move(region));
+    }
+  }
   // The pieces of every group, side by side under one root (no Clipper type owns them).
   ClipperLib::PolyNode root;
   for (const auto& tree : trees) {
@@ -672,6 +747,11 @@ Cut make_cut(const CutInput& in) {
   if (s.mirror) {
     for (auto* layer : {&out.cut, &out.score}) {
       for (auto& c : *layer) {
+        for (Vec2& v : c) v.x = out.width - v.x;
+      }
+    }
+    for (auto& region : out.engrave) {
+      for (auto& c : region) {
         for (Vec2& v : c) v.x = out.width - v.x;
       }
     }
@@ -730,7 +810,20 @@ std::string cut_svg(const Cut& cut, const std::string& title) {
     }
     s += "  </g>\n";
   };
-  layer("ENGRAVE", "#000000", {}, true);
+  s += "  <g id=\"ENGRAVE\" inkscape:label=\"ENGRAVE\" inkscape:groupmode=\"layer\">\n";
+  for (const auto& region : cut.engrave) {
+    s += "    <path style=\"fill:#000000;fill-rule:evenodd;stroke:none\" d=\"";
+    for (const auto& c : region) {
+      s += "M";
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        s += (k == 0 ? "" : k == 1 ? " L" : " ") + num(c[k].x) + "," + num(c[k].y);
+      }
+      s += " Z ";
+    }
+    s.pop_back();
+    s += "\"/>\n";
+  }
+  s += "  </g>\n";
   layer("SCORE", "#0000ff", cut.score, false);
   layer("CUT", "#ff0000", cut.cut, true);
   s += "</svg>\n";

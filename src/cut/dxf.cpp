@@ -77,7 +77,12 @@ std::string cut_dxf(const Cut& cut) {
   const dimeLayer* engrave = model.addLayer("ENGRAVE");
   const dimeLayer* score = model.addLayer("SCORE");
   const dimeLayer* cutting = model.addLayer("CUT");
-  (void)engrave;  // ENGRAVE holds nothing yet (cut.engrave_detail is refused)
+  for (const auto& region : cut.engrave) {
+    for (const auto& contour : region) {
+      const auto points = as_written(contour, cut.height, true);
+      if (points.size() >= 3) add_polyline(*entities, engrave, points, true);
+    }
+  }
   for (const auto& line : cut.score) {
     const auto points = as_written(line, cut.height, false);
     if (points.size() >= 2) add_polyline(*entities, score, points, false);

@@ -627,7 +627,6 @@ TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
   TempDir dir;
   for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
            {R"({"frame": 70})", "/cut/frame"},
-           {R"({"engrave_detail": true})", "/cut/engrave_detail"},
            {R"({"mode": "stencil", "frame": 60})", "/cut/frame"}}) {
     SCOPED_TRACE(settings);
     const Plan plan = Plan::open(scene_of(dir, kBlob, settings));
@@ -787,6 +786,35 @@ TEST(Cut, ALaceBridgeIsAsWideAsAsked) {
   // Each of the pieces - 1 bridges is 2 mm wide; within a motif the rectangles are 60 % of its
   // box apart, and motifs are 8 to 24 mm, so a bridge adds at least 2 x 4.8 mm.
   EXPECT_GT(one - apart, (pieces - 1) * 2.0 * 4.0);
+}
+
+// engrave_detail: what is painted over other paint of another colour (the leaves' veins, the
+// flowers' hearts) is filled black on ENGRAVE, inside the pieces; a motif of one colour has
+// none.
+TEST(Cut, EngravedDetailIsTheInnerPaintInsideThePieces) {
+  Scene scene = load_scene(kExamples / "garland.json");
+  scene.cut.engrave_detail = true;
+  const Plan plan = Plan::from_scene(scene, "garland.json", kExamples);
+  const Cut cut = plan.cut(plan.lay_out());
+  ASSERT_GT(cut.engrave.size(), 40u);
+  double engraved = 0.0, pieces = 0.0;
+  for (const auto& region : cut.engrave) {
+    for (const auto& c : region) engraved += std::abs(signed_area(c)) * (&c == &region[0] ? 1 : -1);
+    // Inside a piece: its first point lies inside some contour of the cut.
+    EXPECT_TRUE(std::any_of(cut.cut.begin(), cut.cut.end(),
+                            [&](const std::vector<Vec2>& c) { return inside(region[0][0], c); }));
+  }
+  for (const auto& c : cut.cut) pieces += std::abs(signed_area(c));
+  EXPECT_GT(engraved, 0.05 * pieces);
+  EXPECT_LT(engraved, 0.6 * pieces);
+  const std::string svg = cut_svg(cut, "g");
+  expect_cutter_ready(svg, cut);
+  EXPECT_EQ(read_layers(svg).at("ENGRAVE").size(), cut.engrave.size());
+  EXPECT_NE(svg.find("fill:#000000;fill-rule:evenodd;stroke:none"), std::string::npos);
+
+  TempDir dir;
+  const Plan plain = Plan::open(scene_of(dir, kBlob, R"({"engrave_detail": true})"));
+  EXPECT_TRUE(plain.cut(plain.lay_out()).engrave.empty());
 }
 
 }  // namespace
