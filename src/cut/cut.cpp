@@ -52,7 +52,8 @@ Paths united(const Paths& paths, ClipperLib::PolyFillType rule) {
   return out;
 }
 
-// Paths grown (or shrunk, delta < 0) by delta, corners rounded.
+// Paths grown (or shrunk, delta < 0) by delta, corners rounded: a union, as Clipper's offset
+// unites what it makes.
 Paths offset(const Paths& paths, double delta_mm) {
   if (delta_mm == 0.0 || paths.empty()) return paths;
   ClipperLib::ClipperOffset o;
@@ -592,14 +593,13 @@ Cut make_cut(const CutInput& in) {
     if (feature > 0.0 && !pieces.empty()) {
       double before = 0.0, after = 0.0;
       for (const Path& p : pieces) before += area_mm2(p);
-      pieces =
-          united(offset(offset(pieces, -feature / 2.0), feature / 2.0), ClipperLib::pftNonZero);
+      pieces = offset(offset(pieces, -feature / 2.0), feature / 2.0);
       for (const Path& p : pieces) after += area_mm2(p);
       removed += std::max(0.0, before - after);
     }
     // Pieces closer than the tolerance become one (no beam could cut between them): closed by
     // half of it, after the opening, which would part them again. Then the kerf, the page.
-    pieces = united(offset(offset(pieces, join), -join), ClipperLib::pftNonZero);
+    pieces = offset(offset(pieces, join), -join);
     if (s.mode != CutMode::pieces) {  // joined into one piece below, then grown by the kerf
       laced.insert(laced.end(), pieces.begin(), pieces.end());
       continue;
