@@ -561,6 +561,7 @@ Cut make_cut(const CutInput& in) {
   const double reach = join + s.kerf / 2.0 + 0.01;
   std::vector<std::unique_ptr<ClipperLib::PolyTree>> trees;
   double removed = 0.0;
+  std::size_t trimmed = 0;  // pieces the opening took something from
   std::size_t dropped = 0;
   // The page on the micrometre grid, its far edges rounded down: nothing reaches past it.
   const Path page = [&] {
@@ -596,6 +597,8 @@ Cut make_cut(const CutInput& in) {
       pieces = offset(offset(pieces, -feature / 2.0), feature / 2.0);
       for (const Path& p : pieces) after += area_mm2(p);
       removed += std::max(0.0, before - after);
+      // More than a square micrometre per millimetre of the group's size: not rounding.
+      if (before - after > 1e-3 * std::max(1.0, std::sqrt(before))) ++trimmed;
     }
     // Pieces closer than the tolerance become one (no beam could cut between them): closed by
     // half of it, after the opening, which would part them again. Then the kerf, the page.
@@ -673,10 +676,11 @@ Cut make_cut(const CutInput& in) {
     for (const Path& p : shape) total += area_mm2(p);
   }
   if (removed > 0.001 * std::max(total, 1.0)) {
-    out.warnings.push_back({"cut-min-feature", "cut: " + format_number(removed, 4) +
-                                                   " mm² thinner than the minimum feature of " +
-                                                   format_number(feature, 4) +
-                                                   " mm removed (slivers, necks, tips)"});
+    out.warnings.push_back(
+        {"cut-min-feature", "cut: " + format_number(removed, 4) + " mm² in " +
+                                std::to_string(trimmed) +
+                                " piece(s) thinner than the minimum feature of " +
+                                format_number(feature, 4) + " mm removed (slivers, necks, tips)"});
   }
   if (dropped > 0) {
     out.warnings.push_back({"cut-min-area", "cut: " + std::to_string(dropped) +
