@@ -233,6 +233,54 @@ void expect_cutter_ready(const std::string& svg, const Cut& cut) {
   }
 }
 
+// Rule 8: the DXF read back by an independent reader (ezdxf, Debian's python3-ezdxf) holds
+// the same contours as the SVG: as many, on layer CUT, closed (a vinyl cut's run on past their
+// start instead), with the same areas within 0.1 % (y points up there: they turn the other
+// way).
+void expect_dxf_holds(const Cut& cut) {
+  TempDir dir;
+  const fs::path dxf = dir.write("cut.dxf", cut_dxf(cut));
+  const fs::path out = dir.path() / "contours.txt";
+  // Each entity on a line: type, layer, closed, its point count, then its points.
+  const std::string script =
+      "import ezdxf, sys\n"
+      "doc = ezdxf.readfile(sys.argv[1])\n"
+      "with open(sys.argv[2], 'w') as f:\n"
+      "    f.write(doc.dxfversion + '\\n')\n"
+      "    for e in doc.modelspace():\n"
+      "        pts = [(p[0], p[1]) for p in e.points()]\n"
+      "        f.write('%s %s %d %d ' % (e.dxftype(), e.dxf.layer, e.is_closed, len(pts)))\n"
+      "        f.write(' '.join('%.6f %.6f' % p for p in pts) + '\\n')\n";
+  const fs::path py = dir.write("read.py", script);
+  const std::string command =
+      "/usr/bin/python3 " + py.string() + " " + dxf.string() + " " + out.string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << "python3-ezdxf is needed (scripts/deps)";
+  std::ifstream in(out);
+  std::string version;
+  std::getline(in, version);
+  EXPECT_EQ(version, "AC1009");
+  std::vector<std::vector<Vec2>> contours;
+  for (std::string type, layer; in >> type >> layer;) {
+    int closed = 0;
+    std::size_t count = 0;
+    in >> closed >> count;
+    std::vector<Vec2> points(count);
+    for (Vec2& p : points) in >> p.x >> p.y;
+    EXPECT_EQ(type, "POLYLINE");
+    if (layer != "CUT") continue;
+    EXPECT_EQ(closed, cut.overlap > 0.0 ? 0 : 1);
+    contours.push_back(std::move(points));
+  }
+  ASSERT_EQ(contours.size(), cut.cut.size());
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    // A vinyl path's run-on past its start is not part of the contour.
+    std::vector<Vec2> c = contours[k];
+    if (cut.overlap > 0.0 && c.size() > cut.cut[k].size()) c.resize(cut.cut[k].size());
+    const double svg_area = -signed_area(cut.cut[k]);
+    EXPECT_NEAR(signed_area(c), svg_area, 0.001 * std::abs(svg_area) + 1e-4) << "contour " << k;
+  }
+}
+
 TEST(Cut, EveryExampleGivesAFileACutterTakesAsItIs) {
   int checked = 0;
   for (const auto& [name, plan] : example_plans()) {
@@ -241,6 +289,7 @@ TEST(Cut, EveryExampleGivesAFileACutterTakesAsItIs) {
     const Cut cut = plan.cut(laid_out);
     EXPECT_GE(cut.cut.size(), plan.scene().cut.mode == CutMode::lace ? 1u : 10u);
     expect_cutter_ready(cut_svg(cut, name), cut);
+    expect_dxf_holds(cut);
     EXPECT_LE(cut.travel, cut.travel_unordered + 1e-9);
     ++checked;
   }
@@ -572,57 +621,6 @@ TEST(Cut, MirrorFrameAndScoreDoWhatTheySay) {
   EXPECT_EQ(read_layers(svg).at("SCORE").size(), 1u);
 }
 
-// The DXF read back by an independent reader (ezdxf, Debian's python3-ezdxf) holds the same
-// contours as the SVG: as many, each closed, on layer CUT, with the same areas within 0.1 %.
-TEST(Cut, TheDxfHoldsWhatTheSvgHolds) {
-  TempDir dir;
-  for (const std::string name : {"garland.json", "figure-a-celtic.json", "zoe.svg"}) {
-    SCOPED_TRACE(name);
-    OpenOptions o;
-    if (name.ends_with(".svg")) o.settings = kExamples / "zoe.settings.json";
-    const Plan plan = Plan::open(kExamples / name, o);
-    const Cut cut = plan.cut(plan.lay_out());
-    const fs::path dxf = dir.write("cut.dxf", cut_dxf(cut));
-    const fs::path out = dir.path() / "contours.txt";
-    const std::string script =
-        "import ezdxf, sys\n"
-        "doc = ezdxf.readfile(sys.argv[1])\n"
-        "with open(sys.argv[2], 'w') as f:\n"
-        "    f.write(doc.dxfversion + '\\n')\n"
-        "    for e in doc.modelspace():\n"
-        "        pts = [(p[0], p[1]) for p in e.points()]\n"
-        "        a = sum(pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] *"
-        " pts[i][1] for i in range(len(pts))) / 2\n"
-        "        f.write('%s %s %d %d %.9f\\n' % (e.dxftype(), e.dxf.layer, e.is_closed,"
-        " len(pts), a))\n";
-    const fs::path py = dir.write("read.py", script);
-    const std::string command =
-        "/usr/bin/python3 " + py.string() + " " + dxf.string() + " " + out.string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << "python3-ezdxf is needed (scripts/deps)";
-    std::ifstream in(out);
-    std::string version;
-    std::getline(in, version);
-    EXPECT_EQ(version, "AC1009");
-    std::vector<double> areas;
-    for (std::string type, layer; in >> type >> layer;) {
-      int closed = 0;
-      std::size_t points = 0;
-      double area = 0.0;
-      in >> closed >> points >> area;
-      EXPECT_EQ(type, "POLYLINE");
-      if (layer != "CUT") continue;
-      EXPECT_EQ(closed, 1);
-      areas.push_back(area);
-    }
-    ASSERT_EQ(areas.size(), cut.cut.size());
-    for (std::size_t k = 0; k < areas.size(); ++k) {
-      // y points up in the DXF: the same contour turns the other way.
-      const double svg_area = -signed_area(cut.cut[k]);
-      EXPECT_NEAR(areas[k], svg_area, 0.001 * std::abs(svg_area) + 1e-4) << "contour " << k;
-    }
-  }
-}
-
 TEST(Cut, SettingsItCannotMakeAreRefusedNamingTheKey) {
   TempDir dir;
   for (const auto& [settings, pointer] : std::vector<std::pair<std::string, std::string>>{
@@ -690,6 +688,7 @@ TEST(Cut, LaceIsOnePieceInEveryExample) {
     }
     EXPECT_EQ(outer, 1u);
     expect_cutter_ready(cut_svg(cut, name), cut);
+    expect_dxf_holds(cut);
   }
 }
 
@@ -723,6 +722,7 @@ TEST(Cut, AStencilIsOneSheetWithHolesAndNoLooseIsland) {
     EXPECT_NEAR(std::abs(signed_area(edge)), cut.width * cut.height,
                 0.001 * 2.0 * (cut.width + cut.height));  // its corners on the micrometre grid
     expect_cutter_ready(cut_svg(cut, name), cut);
+    expect_dxf_holds(cut);
   }
 }
 
