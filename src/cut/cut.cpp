@@ -584,6 +584,16 @@ Cut make_cut(const CutInput& in) {
                kids.end());
     for (ClipperLib::PolyNode* k : kids) self(self, *k);
   };
+  // Paths clipped to the page as a tree of contours, islands and holes under min_area dropped.
+  auto on_page = [&](const Paths& paths) {
+    auto tree = std::make_unique<ClipperLib::PolyTree>();
+    ClipperLib::Clipper c;
+    c.AddPaths(paths, ClipperLib::ptSubject, true);
+    c.AddPath(page, ClipperLib::ptClip, true);
+    c.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    prune(prune, *tree);
+    return tree;
+  };
 
   for (const std::vector<std::size_t>& group : groups) {
     Paths all;
@@ -607,15 +617,16 @@ Cut make_cut(const CutInput& in) {
       laced.insert(laced.end(), pieces.begin(), pieces.end());
       continue;
     }
-    pieces = offset(pieces, s.kerf / 2.0);
-    auto tree = std::make_unique<ClipperLib::PolyTree>();
-    ClipperLib::Clipper c;
-    c.AddPaths(pieces, ClipperLib::ptSubject, true);
-    c.AddPath(page, ClipperLib::ptClip, true);
-    c.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    prune(prune, *tree);
-    trees.push_back(std::move(tree));
+    trees.push_back(on_page(offset(pieces, s.kerf / 2.0)));
   }
+  // Lace and stencil: the parts (small islands dropped) bridged into one, joined within the
+  // tolerance again (a bridge may pass that close to a part), grown by the kerf (for a
+  // stencil the sheet is the piece kept: its holes shrink), clipped to the page.
+  auto hang_together = [&](ClipperLib::PolyTree& parts) {
+    prune(prune, parts);
+    const Paths whole = offset(offset(offset(bridged(parts, s.bridge), join), -join), s.kerf / 2.0);
+    trees.push_back(on_page(whole));
+  };
   if (s.mode == CutMode::stencil) {
     // The sheet (the page, or the frame), the ornament cut out of it a margin of two bridge
     // widths inside its edge; what would fall out of a hole (the middle of an O) hangs by
@@ -638,38 +649,16 @@ Cut make_cut(const CutInput& in) {
       c.AddPaths(holes, ClipperLib::ptClip, true);
       c.Execute(ClipperLib::ctDifference, material, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     }
-    prune(prune, material);
-    Paths whole =
-        united(offset(offset(bridged(material, s.bridge), join), -join), ClipperLib::pftNonZero);
-    // The kerf: the sheet is the piece kept, so it grows (its holes shrink).
-    whole = offset(whole, s.kerf / 2.0);
-    auto tree = std::make_unique<ClipperLib::PolyTree>();
-    ClipperLib::Clipper last;
-    last.AddPaths(whole, ClipperLib::ptSubject, true);
-    last.AddPath(page, ClipperLib::ptClip, true);
-    last.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    prune(prune, *tree);
-    trees.push_back(std::move(tree));
+    hang_together(material);
   }
   if (s.mode == CutMode::lace && !laced.empty()) {
-    // The pieces inside the page, small islands dropped, then bridged into one and grown.
+    // The pieces inside the page, then bridged into one.
     ClipperLib::PolyTree inside;
     ClipperLib::Clipper c;
     c.AddPaths(laced, ClipperLib::ptSubject, true);
     c.AddPath(page, ClipperLib::ptClip, true);
     c.Execute(ClipperLib::ctIntersection, inside, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    prune(prune, inside);
-    // Joined within the tolerance again: a bridge may pass that close to a piece.
-    Paths whole =
-        united(offset(offset(bridged(inside, s.bridge), join), -join), ClipperLib::pftNonZero);
-    whole = offset(whole, s.kerf / 2.0);
-    auto tree = std::make_unique<ClipperLib::PolyTree>();
-    ClipperLib::Clipper last;
-    last.AddPaths(whole, ClipperLib::ptSubject, true);
-    last.AddPath(page, ClipperLib::ptClip, true);
-    last.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    prune(prune, *tree);
-    trees.push_back(std::move(tree));
+    hang_together(inside);
   }
   double total = 0.0;
   for (const Paths& shape : shapes) {

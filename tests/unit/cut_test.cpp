@@ -12,6 +12,7 @@
 #include <fstream>
 #include <glm/common.hpp>
 #include <map>
+#include <numeric>
 #include <pugixml.hpp>
 #include <regex>
 #include <set>
@@ -339,35 +340,6 @@ cairo_surface_t* png_surface(const std::string& png) {
       &reader);
 }
 
-double ink_of_drawing(Drawing d, double dpi, int& w, int& h) {
-  d.background = "#ffffff";
-  cairo_surface_t* white = png_surface(render(d, RenderFormat::png, {.dpi = dpi}));
-  d.background = "#000000";
-  cairo_surface_t* black = png_surface(render(d, RenderFormat::png, {.dpi = dpi}));
-  w = cairo_image_surface_get_width(white);
-  h = cairo_image_surface_get_height(white);
-  const int stride = cairo_image_surface_get_stride(white);
-  const unsigned char* a = cairo_image_surface_get_data(white);
-  const unsigned char* b = cairo_image_surface_get_data(black);
-  double ink = 0.0;
-  for (int y = 0; y < h; ++y) {
-    const auto* on_white = reinterpret_cast<const std::uint32_t*>(a + y * stride);
-    const auto* on_black = reinterpret_cast<const std::uint32_t*>(b + y * stride);
-    for (int x = 0; x < w; ++x) {
-      double through = 0.0;  // 1 - coverage, by the mean of the three channels
-      for (int shift : {0, 8, 16}) {
-        through += static_cast<double>(((on_white[x] >> shift) & 0xff) -
-                                       static_cast<int>((on_black[x] >> shift) & 0xff)) /
-                   255.0;
-      }
-      ink += std::clamp(1.0 - through / 3.0, 0.0, 1.0);
-    }
-  }
-  cairo_surface_destroy(white);
-  cairo_surface_destroy(black);
-  return ink;
-}
-
 // Per pixel, how much of it the drawing's ink covers (0 to 1), by the two renders as above.
 std::vector<double> coverage_of_drawing(Drawing d, double dpi, int& w, int& h) {
   d.background = "#ffffff";
@@ -396,6 +368,11 @@ std::vector<double> coverage_of_drawing(Drawing d, double dpi, int& w, int& h) {
   cairo_surface_destroy(white);
   cairo_surface_destroy(black);
   return out;
+}
+
+double ink_of_drawing(const Drawing& d, double dpi, int& w, int& h) {
+  const std::vector<double> coverage = coverage_of_drawing(d, dpi, w, h);
+  return std::accumulate(coverage.begin(), coverage.end(), 0.0);
 }
 
 // The cut file as a viewer reads it: librsvg draws it (its mm size, viewBox and paths as
