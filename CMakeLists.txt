@@ -34,7 +34,8 @@ add_library(flourish_core
   src/core/balance.cpp
   src/core/mapping.cpp
   src/core/layout.cpp
-  src/core/validate.cpp)
+  src/core/validate.cpp
+  src/core/error.cpp)
 add_library(flourish::core ALIAS flourish_core)
 target_include_directories(flourish_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <optional>
 #include <set>
 
 namespace flourish::detail {
@@ -33,85 +34,132 @@ std::string parse_reason(std::string what) {
   return what;
 }
 
-// Tracks where the parser is, to name duplicate keys and bound the nesting depth.
-class PathTracker {
+// Builds the document from nlohmann's SAX events, in time and memory linear in the text
+// (nlohmann's callback parser searches an array's elements after each object it closes, which
+// is quadratic in their number), naming duplicate keys and bounding the nesting depth and
+// the number of values.
+class DocumentBuilder {
  public:
-  PathTracker(const std::string& file) : file_(file) {}
+  using Event = nlohmann::json_sax<Json>;
+  DocumentBuilder(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
-  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, Json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        if (frames_.size() >= kMaxJsonDepth) {
-          throw InputError(file_, pointer(),
-                           "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        }
-        frames_.push_back({.object = event == Event::object_start});
-        break;
-      case Event::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second) {
-          throw InputError(file_, pointer(), "duplicate key '" + frame.key + "'");
-        }
-        break;
-      }
-      case Event::object_end:
-      case Event::array_end:
-        frames_.pop_back();
-        element_done();
-        break;
-      case Event::value:
-        element_done();
-        break;
+  bool null() { return add(Json(nullptr)); }
+  bool boolean(bool v) { return add(Json(v)); }
+  bool number_integer(Json::number_integer_t v) { return add(Json(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return add(Json(v)); }
+  bool number_float(Json::number_float_t v, const std::string&) { return add(Json(v)); }
+  bool string(Json::string_t& v) { return add(Json(std::move(v))); }
+  bool binary(Json::binary_t& v) { return add(Json(Json::binary_t(std::move(v)))); }
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool key(Json::string_t& k) {
+    Frame& frame = frames_.back();
+    if (!frame.keys.insert(k).second) {
+      throw InputError(file_, pointer_with(k), "duplicate key '" + shown_key(k) + "'");
     }
+    frame.key = std::move(k);
     return true;
   }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& e) {
+    if (e.id == 406) {
+      // A number beyond a double ("1e400"): at the start of its own literal.
+      const std::size_t start = position >= token.size() ? position - token.size() + 1 : 1;
+      throw InputError(file_, line_and_column(text_, start),
+                       "number " + shown_key(token) + " is too large");
+    }
+    throw InputError(file_, line_and_column(text_, position), parse_reason(e.what()));
+  }
+
+  Json result() { return std::move(root_); }
 
  private:
   struct Frame {
-    bool object = false;
+    Json* value = nullptr;
     std::string key{};      // objects: the key being read
     std::size_t index = 0;  // arrays: the element being read
     std::set<std::string> keys{};
   };
-  void element_done() {
-    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+
+  // Places `v` where the parser is and returns where it now lives.
+  Json* place(Json&& v) {
+    if (++values_ > kMaxJsonValues) {
+      throw InputError(file_, pointer_with({}),
+                       "more than " + std::to_string(kMaxJsonValues) + " values");
+    }
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& frame = frames_.back();
+    if (frame.value->is_array()) {
+      ++frame.index;
+      return &frame.value->get_ref<Json::array_t&>().emplace_back(std::move(v));
+    }
+    // Keys are already known to be new: appended without the ordered map's linear search.
+    auto& members =
+        static_cast<Json::object_t::Container&>(frame.value->get_ref<Json::object_t&>());
+    return &members.emplace_back(frame.key, std::move(v)).second;
   }
-  std::string pointer() const {
+  bool add(Json&& v) {
+    place(std::move(v));
+    return true;
+  }
+  bool open(Json&& container) {
+    if (frames_.size() >= kMaxJsonDepth) {
+      throw InputError(file_, pointer_with({}),
+                       "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+    Json* at = place(std::move(container));
+    frames_.push_back({.value = at});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+  // The pointer of the value being read (with `key` as the innermost object's key when given).
+  std::string pointer_with(std::optional<std::string_view> key) const {
     std::string p;
-    for (const Frame& f : frames_) p = f.object ? pointer_to(p, f.key) : pointer_to(p, f.index);
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      const bool last = i + 1 == frames_.size();
+      if (f.value->is_object()) {
+        p = pointer_to(p, last && key ? *key : std::string_view(f.key));
+      } else {
+        p = pointer_to(p, f.index);
+      }
+    }
     return p;
   }
 
+  std::string_view text_;
   const std::string& file_;
+  Json root_;
   std::vector<Frame> frames_;
+  std::size_t values_ = 0;
 };
 
 }  // namespace
 
 Json parse_json(std::string_view text, const std::string& name) {
-  PathTracker tracker(name);
+  DocumentBuilder builder(text, name);
   try {
-    return Json::parse(text.begin(), text.end(), std::ref(tracker));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(name, line_and_column(text, e.byte), parse_reason(e.what()));
-  } catch (const nlohmann::json::out_of_range& e) {
-    // Number overflow ("1e400"): nlohmann gives no position, so find the literal.
-    std::string what = e.what(), where, literal;
-    if (auto open = what.find('\''); open != std::string::npos) {
-      literal = what.substr(open + 1, what.find('\'', open + 1) - open - 1);
-      if (auto at = text.find(literal); at != std::string_view::npos) {
-        where = line_and_column(text, at + 1);
-      }
-    }
-    throw InputError(
-        name, where,
-        literal.empty() ? "a number is too large" : "number " + literal + " is too large");
+    Json::sax_parse(text.begin(), text.end(), &builder);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(name, "", std::string("unreadable JSON: ") + e.what());
   }
+  return builder.result();
+}
+
+std::string shown_key(std::string_view key) {
+  constexpr std::size_t kShown = 40;
+  if (key.size() <= kShown) return std::string(key);
+  std::size_t cut = kShown;
+  while (cut > 0 && (static_cast<unsigned char>(key[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(key.substr(0, cut)) + "... (" + std::to_string(key.size()) + " bytes)";
 }
 
 std::string pointer_to(const std::string& pointer, std::string_view key) {
@@ -157,7 +205,12 @@ std::string describe(const Json& value) {
 }
 
 std::size_t JsonReader::edit_distance(std::string_view a, std::string_view b) {
-  // Levenshtein distance, case-insensitive, one row at a time.
+  // Levenshtein distance, case-insensitive, one row at a time; past kFar only a bound (the
+  // difference in length), so that a long key costs no more than a short one.
+  constexpr std::size_t kFar = 16;
+  if (a.size() > b.size() + kFar || b.size() > a.size() + kFar) {
+    return a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
+  }
   auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -197,7 +250,7 @@ void JsonReader::object(const Json& value, const std::string& pointer,
   if (!value.is_object()) fail(pointer, "expected an object, got " + describe(value));
   for (const auto& [key, member] : value.items()) {
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    std::string reason = "unknown key '" + key + "'";
+    std::string reason = "unknown key '" + shown_key(key) + "'";
     if (auto near = nearest_key(key, known); !near.empty()) {
       reason += " (did you mean '" + std::string(near) + "'?)";
     }

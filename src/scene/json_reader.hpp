@@ -26,10 +26,15 @@ namespace flourish::detail {
 // one written.
 using Json = nlohmann::ordered_json;
 
-// Parses JSON text, rejecting duplicate keys and nesting deeper than kMaxJsonDepth. Syntax
-// errors are reported as "line L:C".
+// Parses JSON text, rejecting duplicate keys, nesting deeper than kMaxJsonDepth and more than
+// kMaxJsonValues values (numbers, strings, arrays, ...: 2.6 million points; the document at most
+// about 500 MB in memory), in time linear in the text. Syntax errors are reported as "line L:C".
 inline constexpr std::size_t kMaxJsonDepth = 64;
+inline constexpr std::size_t kMaxJsonValues = 8000000;
 Json parse_json(std::string_view text, const std::string& name);
+
+// A key or literal as a message quotes it: at most 40 bytes, then "... (N bytes)".
+std::string shown_key(std::string_view key);
 
 // `pointer` extended by one object key or array index (RFC 6901 escaping).
 std::string pointer_to(const std::string& pointer, std::string_view key);
