@@ -65,7 +65,8 @@ add_library(flourish_svg
   src/svg/guide.cpp
   src/svg/layers.cpp
   src/svg/svg_xml.cpp
-  src/svg/colours.cpp)
+  src/svg/colours.cpp
+  src/svg/references.cpp)
 add_library(flourish::svg ALIAS flourish_svg)
 target_link_libraries(flourish_svg PUBLIC flourish_core PRIVATE pugixml::pugixml ZLIB::ZLIB)
 set_target_properties(flourish_svg PROPERTIES EXPORT_NAME svg OUTPUT_NAME flourish_svg)

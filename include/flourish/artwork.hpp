@@ -18,6 +18,8 @@ struct Artwork {
   std::string svg;   // the document (re-serialized by flourish: no DOCTYPE, no entities)
   // The folder it may read images from (librsvg reads nothing outside it); empty: none.
   std::filesystem::path base_dir;
+  // The files it names that librsvg may open (svg::referenced_files), checked.
+  std::vector<std::filesystem::path> references{};
   // The document is drawn into the viewport [0, width] x [0, height] (its viewBox fitted
   // as SVG says), then mapped onto the canvas by `to_canvas`.
   double width = 0.0;

@@ -70,6 +70,14 @@ struct RenderOptions {
 // std::runtime_error when Cairo cannot make the surface (memory).
 std::string render(const Drawing& drawing, RenderFormat format, const RenderOptions& options);
 
+// Keeps the messages that librsvg, Pango and GLib log (a font Cairo cannot scale, a CSS rule
+// librsvg skips) off stderr for the rest of the process: those drawing artwork become layout
+// warnings, the rest are dropped. It sets GLib's log writer, which a process may set once,
+// so a program with its own GLib log writer does not call it (its messages then go there).
+// Without it the library still keeps the messages GLib logs through its older, per-domain
+// handlers for those libraries' domains.
+void keep_library_logs();
+
 // How an element of `motif` sits on a proxy of radius r with fit contain: standing on its
 // anchor at the proxy's edge towards the curve (the circle of Motif::stand on the proxy, so
 // the anchor touches the curve), unless centring it makes it larger by more than

@@ -216,6 +216,15 @@ std::string circles_document(const std::vector<Circle>& circles, double line_wid
 std::string normalized_svg(std::string_view text, const std::string& name,
                            const ReadOptions& options = {});
 
+// The files librsvg may open when it draws `text` (`name` in messages) from the folder
+// `base_dir`: what its href attributes, url() references and CSS @import rules name, and
+// what those documents and style sheets name in turn, at any depth, as far as they lie in
+// `base_dir` (librsvg opens nothing outside it). Throws InputError when one exists and is not
+// a regular file (a named pipe would stall the drawing), or beyond 100 documents or 10,000
+// files named.
+std::vector<std::filesystem::path> referenced_files(std::string_view text, const std::string& name,
+                                                    const std::filesystem::path& base_dir);
+
 // The document with every paint colour inverted (255 - each channel, alpha kept): in
 // presentation attributes (fill, stroke, stop-color, flood-color, lighting-color, color),
 // style attributes and <style> sheets, paint fallbacks after url(); the initial black fill

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "flourish/error.hpp"
+#include "flourish/limits.hpp"
 #include "flourish/plan.hpp"
 
 namespace {
@@ -76,17 +79,16 @@ class StagedFile {
     }
     const fs::file_status status = fs::status(path_, ec);
     if (fs::exists(status) && !fs::is_regular_file(status)) {
-      if (fs::is_directory(status))
-        throw std::runtime_error("cannot write " + name() + ": it is a folder");
-      direct_ = true;
+      open_direct(status);
       return;
     }
     const mode_t mode = fs::exists(status) ? static_cast<mode_t>(status.permissions()) : 0666;
     const fs::path dir = path_.parent_path().empty() ? fs::path(".") : path_.parent_path();
     int fd = -1;
     for (int attempt = 0; fd < 0; ++attempt) {
-      temp_ = dir / ("." + path_.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
-                     std::to_string(attempt));
+      // Beside the target, within a name's 255 bytes whatever the target's length.
+      temp_ = dir / ("." + path_.filename().string().substr(0, 200) + ".tmp" +
+                     std::to_string(getpid()) + "-" + std::to_string(attempt));
       fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
       if (fd < 0 && (errno != EEXIST || attempt > 100)) throw_errno("cannot write " + name());
     }
@@ -109,10 +111,14 @@ class StagedFile {
   StagedFile& operator=(const StagedFile&) = delete;
   ~StagedFile() { discard(); }
 
+  // Whether commit() writes straight to the target (a pipe, a device), which may fail
+  // half-way, rather than renaming a finished file over it.
+  bool direct() const { return direct_target_; }
+
   void commit() {
-    if (direct_) {
-      const int fd = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
-      if (fd < 0) throw_errno("cannot write " + name());
+    if (direct()) {
+      const int fd = direct_;
+      direct_ = -1;
       write_all(fd, text_, [&] {
         int saved = errno;
         ::close(fd);
@@ -131,11 +137,41 @@ class StagedFile {
   void discard() {
     if (!temp_.empty()) ::unlink(temp_.c_str());
     temp_.clear();
+    if (direct_ >= 0) ::close(direct_);
+    direct_ = -1;
+  }
+  // A target that is not a regular file: a character device (/dev/null, a terminal) or a
+  // pipe some program reads (`-o /dev/stdout | ...`) is opened now, without waiting, and
+  // written at commit; a pipe nobody reads, a socket or anything else is refused at once.
+  void open_direct(const fs::file_status& status) {
+    switch (status.type()) {
+      case fs::file_type::directory:
+        throw flourish::InputError(name(), "", "is a folder: name a file to write");
+      case fs::file_type::character:
+      case fs::file_type::fifo:
+        break;
+      default:
+        throw flourish::InputError(name(), "",
+                                   "cannot be written: not a file, a pipe or a terminal");
+    }
+    direct_target_ = true;
+    direct_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (direct_ < 0 && errno == ENXIO) {
+      throw flourish::InputError(name(), "",
+                                 "is a named pipe (FIFO) that no program reads: nothing written");
+    }
+    if (direct_ < 0) throw_errno("cannot write " + name());
+    const int flags = ::fcntl(direct_, F_GETFL);
+    if (flags < 0 || ::fcntl(direct_, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+      discard();
+      throw_errno("cannot write " + name());
+    }
   }
 
   fs::path requested_, path_, temp_;
   std::string text_;
-  bool direct_ = false;
+  bool direct_target_ = false;  // written directly, not renamed
+  int direct_ = -1;             // the open target, until commit()
 };
 
 void write_file_atomically(const fs::path& requested, const std::string& text) {
@@ -229,11 +265,41 @@ void refuse_input_as_output(const InputOptions& in, const std::string& output) {
   refuse_read_files(named, output);
 }
 
+// A number option's check, in the words of the scene file's messages: a finite number in
+// `range` ("expected a number from 1 to 10000, got nan"), read as the scene reader reads
+// numbers, whatever the locale.
+CLI::Validator number_in(const flourish::Range& range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        double v = 0.0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, v);
+        if (error == std::errc() && stop == end && std::isfinite(v) && range.holds(v)) return {};
+        return "expected " + flourish::expectation(range) + ", got " +
+               flourish::printable(text, 40);
+      },
+      "");
+}
+
+// A whole number from 0 to 2^64 - 1, written in digits, as the scene's "seed".
+CLI::Validator unsigned_whole() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, v);
+        if (error == std::errc() && stop == end && !text.empty()) return {};
+        return "expected a whole number from 0 to 18446744073709551615, got " +
+               flourish::printable(text, 40);
+      },
+      "");
+}
+
 // --dpi, for the commands that draw PNGs.
 void add_dpi_option(CLI::App* sub, double& dpi) {
   sub->add_option("--dpi", dpi, "PNG pixels per inch (default 96)")
       ->type_name("N")
-      ->check(CLI::Range(1.0, 10000.0));
+      ->check(number_in({.lo = 1, .hi = 10000}));
 }
 
 // --language: the languages SVG <switch> elements choose by; never the process's locale.
@@ -264,7 +330,9 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
                   "Settings for a guide drawing: a scene file whose canvas, curves and no-draw "
                   "polygons the guide replaces")
       ->type_name("FILE");
-  sub->add_option("--seed", o.seed, "Random seed, replacing the scene's")->type_name("N");
+  sub->add_option("--seed", o.seed, "Random seed, replacing the scene's")
+      ->type_name("N")
+      ->check(unsigned_whole());
   sub->add_option("--style", o.style,
                   "Draw with this style instead of the scene's: its motifs, and its colours and "
                   "inversion where the scene gives none; a built-in name (see flourish styles) "
@@ -274,7 +342,7 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
                   "Canvas units per cell of the artwork mask (imported artwork, a guide's "
                   "drawing); default 1")
       ->type_name("UNITS")
-      ->check(CLI::PositiveNumber);
+      ->check(number_in({.lo = 0, .hi = flourish::kMaxCoordinate, .lo_open = true}));
   sub->add_flag("--strict", o.strict,
                 "Treat warnings about the SVG input (unsupported elements skipped) as errors");
   add_language_option(sub, o);
@@ -436,8 +504,14 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
   for (const std::string& out : outputs) {
     const flourish::RenderFormat format = format_of(out);
     ProgressLine progress(out);
-    staged.push_back(std::make_unique<StagedFile>(
-        out, flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()})));
+    std::string bytes;
+    try {
+      bytes = flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()});
+    } catch (const flourish::InputError& e) {
+      if (!e.file().empty()) throw;
+      throw flourish::InputError(out, e.where(), e.reason());  // "a PNG ... is too large"
+    }
+    staged.push_back(std::make_unique<StagedFile>(out, std::move(bytes)));
   }
   for (const std::string& out : cuts) {
     std::string bytes;
@@ -454,10 +528,15 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
     }
     staged.push_back(std::make_unique<StagedFile>(out, std::move(bytes)));
   }
+  // Pipes and devices first, which may fail on the way (a full disk behind /dev/full):
+  // then no file has been replaced yet. Renames last, which do not fail but for the machine.
   std::string said;
-  for (std::size_t i = 0; i < staged.size(); ++i) {
-    staged[i]->commit();
-    said += "wrote " + (i < outputs.size() ? outputs[i] : cuts[i - outputs.size()]) + "\n";
+  for (const bool direct : {true, false}) {
+    for (std::size_t i = 0; i < staged.size(); ++i) {
+      if (staged[i]->direct() != direct) continue;
+      staged[i]->commit();
+      said += "wrote " + (i < outputs.size() ? outputs[i] : cuts[i - outputs.size()]) + "\n";
+    }
   }
   return said;
 }
@@ -645,6 +724,7 @@ void choose_motif_library() {
 
 int main(int argc, char** argv) {
   choose_motif_library();
+  flourish::keep_library_logs();  // flourish's own one line, never GLib's
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};
   app.set_version_flag("--version", std::string("flourish ") + FLOURISH_VERSION);
   app.require_subcommand(1);

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <fstream>
 #include <glm/geometric.hpp>
+#include <map>
 #include <numbers>
 #include <system_error>
 
+#include "../io/read_file.hpp"
 #include "flourish/error.hpp"
 #include "flourish/guide.hpp"
 #include "flourish/motif.hpp"
@@ -113,6 +115,7 @@ namespace {
 // The first non-blank byte of a file, to tell an SVG from JSON by content ('<' for gzip
 // data, a compressed SVG).
 char first_char(const fs::path& path) {
+  if (!io::not_a_regular_file(path).empty()) return 0;  // refused when read, never waited on
   std::ifstream in(path, std::ios::binary);
   char c = 0;
   if (in.peek() == 0x1f) return '<';
@@ -173,6 +176,8 @@ void add_imports(Project& project, const OpenOptions& options) {
   const bool settings = !project.settings_name.empty();
   const std::string& scene_name = settings ? project.settings_name : project.name;
   const fs::path& scene_dir = settings ? project.settings_dir : project.dir;
+  const svg::ReadOptions reading{.strict = options.strict, .language = options.language};
+  std::map<std::string, Artwork> read;
   for (std::size_t i = 0; i < scene.imports.size(); ++i) {
     const Import& im = scene.imports[i];
     const std::string where = "/imports/" + std::to_string(i) + "/file";
@@ -182,24 +187,33 @@ void add_imports(Project& project, const OpenOptions& options) {
           scene_name, where,
           "\"" + im.file + "\" is outside the scene's folder, which is all flourish reads");
     }
+    if (std::string why = io::not_a_regular_file(file); !why.empty()) {
+      throw InputError(scene_name, where, file.string() + " " + why);
+    }
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
       throw InputError(scene_name, where, "no such file: " + file.string());
     }
-    const std::string text = svg::read_svg_text(file);
-    const svg::ReadOptions read{.strict = options.strict, .language = options.language};
-    const svg::Document doc = svg::read_svg(text, file.string(), read);
-    if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
-      throw InputError(file.string(), "",
-                       "the artwork has no size: give its root a viewBox, or a width and height");
+    // A file imported many times is read, checked and measured once.
+    auto known = read.find(file.lexically_normal().string());
+    if (known == read.end()) {
+      const std::string text = svg::read_svg_text(file);
+      const svg::Document doc = svg::read_svg(text, file.string(), reading);
+      if (!(doc.width_px > 0.0 && doc.height_px > 0.0)) {
+        throw InputError(file.string(), "",
+                         "the artwork has no size: give its root a viewBox, or a width and height");
+      }
+      for (const Warning& w : doc.warnings) project.warnings.push_back(w);
+      Artwork art;
+      art.name = file.string();
+      art.svg = svg::normalized_svg(text, art.name, reading);
+      art.base_dir = file.parent_path();
+      art.references = svg::referenced_files(art.svg, art.name, art.base_dir);
+      art.width = doc.width_px;
+      art.height = doc.height_px;
+      known = read.emplace(file.lexically_normal().string(), std::move(art)).first;
     }
-    for (const Warning& w : doc.warnings) project.warnings.push_back(w);
-    Artwork art;
-    art.name = file.string();
-    art.svg = svg::normalized_svg(text, art.name, read);
-    art.base_dir = file.parent_path();
-    art.width = doc.width_px;
-    art.height = doc.height_px;
+    Artwork art = known->second;
     const double r = im.rotate * std::numbers::pi / 180.0;
     const svg::Affine place{1, 0, 0, 1, im.at.x, im.at.y};
     const svg::Affine turn{std::cos(r), std::sin(r), -std::sin(r), std::cos(r), 0, 0};
@@ -290,6 +304,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
     art.name = p.name;
     art.svg = guide.artwork_svg;
     art.base_dir = p.dir.empty() ? fs::path(".") : p.dir;
+    art.references = svg::referenced_files(art.svg, art.name, art.base_dir);
     art.width = doc.width;
     art.height = doc.height;
     p.artworks.insert(p.artworks.begin(), std::move(art));
@@ -419,13 +434,21 @@ std::vector<fs::path> files_read(const Project& project, const SceneLayout& resu
   std::vector<fs::path> files;
   if (project.kind != InputKind::default_scene) files.emplace_back(project.name);
   if (!project.settings_name.empty()) files.emplace_back(project.settings_name);
-  for (const Artwork& art : project.artworks) files.emplace_back(art.name);
+  for (const Artwork& art : project.artworks) {
+    files.emplace_back(art.name);
+    files.insert(files.end(), art.references.begin(), art.references.end());
+  }
   if (result.style && !result.style->file.empty()) files.push_back(result.style->file);
   for (std::size_t i = 0; i < result.motifs.size(); ++i) {
     if (result.motifs[i].file.empty()) continue;
     try {
-      files.push_back(find_scene_file(result.motifs[i].file, result.motif_dir, result.motif_source,
-                                      "", "motif file", result.motif_root));
+      const fs::path file =
+          find_scene_file(result.motifs[i].file, result.motif_dir, result.motif_source, "",
+                          "motif file", result.motif_root);
+      files.push_back(file);
+      const std::vector<fs::path> named =
+          svg::referenced_files(svg::read_svg_text(file), file.string(), file.parent_path());
+      files.insert(files.end(), named.begin(), named.end());
     } catch (const InputError&) {
       // Missing or refused: drawing it says so; nothing there to overwrite.
     }

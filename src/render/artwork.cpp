@@ -98,7 +98,18 @@ CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double widt
   {
     std::unique_ptr<cairo_t, ContextFree> cr(cairo_create(surface.get()));
     cairo_scale(cr.get(), 1.0 / cell, 1.0 / cell);
-    for (const Artwork& art : artworks) detail::draw_svg(art, cr.get());
+    detail::take_library_messages();  // what came before is not these documents'
+    for (const Artwork& art : artworks) {
+      detail::draw_svg(art, cr.get());
+      const std::vector<std::string> said = detail::take_library_messages();
+      if (!said.empty()) {
+        warnings.push_back(
+            {"artwork-drawing", art.name + ": drawing it, " + printable(said.front(), 300) +
+                                    (said.size() > 1 ? " (and " + std::to_string(said.size() - 1) +
+                                                           " more such messages)"
+                                                     : "")});
+      }
+    }
   }
   cairo_surface_flush(surface.get());
   const unsigned char* data = cairo_image_surface_get_data(surface.get());

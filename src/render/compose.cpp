@@ -17,6 +17,7 @@
 #include "flourish/render.hpp"
 #include "flourish/svg.hpp"
 #include "render_detail.hpp"
+#include "rsvg_library.hpp"
 
 namespace flourish {
 namespace {
@@ -613,5 +614,7 @@ double element_ink(const Motif& m, Fit fit) {
   const double s = contain_fit(m, 1.0).scale;
   return m.coverage * m.width * m.height * s * s;
 }
+
+void keep_library_logs() { detail::keep_structured_logs(); }
 
 }  // namespace flourish

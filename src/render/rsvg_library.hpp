@@ -7,6 +7,9 @@
 
 #include <librsvg/rsvg.h>
 
+#include <string>
+#include <vector>
+
 namespace flourish::detail {
 
 struct RsvgLibrary {
@@ -24,5 +27,13 @@ struct RsvgLibrary {
 // The library, loaded on the first call (thread-safe). Throws std::runtime_error saying
 // what is missing when librsvg cannot be loaded.
 const RsvgLibrary& rsvg_library();
+
+// Asks the loading to set GLib's structured log writer too (keep_library_logs()); only
+// before the first rsvg_library() call has any effect.
+void keep_structured_logs();
+
+// The messages librsvg, Pango and GLib logged on this thread since the last call ("Pango:
+// failed to create cairo scaled font ..."), at most 20: they never reach stderr.
+std::vector<std::string> take_library_messages();
 
 }  // namespace flourish::detail

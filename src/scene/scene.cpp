@@ -12,6 +12,7 @@
 #include <mutex>
 #include <system_error>
 
+#include "../io/read_file.hpp"
 #include "flourish/error.hpp"
 #include "scene_detail.hpp"
 
@@ -118,21 +119,26 @@ fs::path find_scene_file(const std::string& file, const fs::path& scene_dir,
   const fs::path named = file;
   std::vector<fs::path> candidates{named.is_absolute() ? named : scene_dir / named};
   if (named.is_relative()) candidates.push_back(library / named);
-  std::error_code ec;
+  // A place outside both folders is refused without looking at it, so that the message
+  // does not tell whether something exists there.
+  std::vector<fs::path> inside;
   for (const fs::path& c : candidates) {
-    if (!fs::exists(c, ec)) continue;
-    if (!is_within(c, allowed) && !is_within(c, library)) {
-      throw InputError(
-          scene_name, where,
-          "the " + what + " " + c.string() + " is outside " +
-              (allowed_dir.empty() || allowed_dir == scene_dir ? std::string("the scene's folder")
-                                                               : allowed.string()) +
-              " and the motif library, which is all flourish reads");
-    }
-    return c;
+    if (is_within(c, allowed) || is_within(c, library)) inside.push_back(c);
+  }
+  if (inside.empty()) {
+    throw InputError(
+        scene_name, where,
+        "the " + what + " (" + candidates.front().string() + ") is outside " +
+            (allowed_dir.empty() || allowed_dir == scene_dir ? std::string("the scene's folder")
+                                                             : allowed.string()) +
+            " and the motif library, which is all flourish reads");
+  }
+  std::error_code ec;
+  for (const fs::path& c : inside) {
+    if (fs::exists(c, ec)) return c;
   }
   std::string looked;
-  for (const fs::path& c : candidates) looked += (looked.empty() ? "" : ", ") + c.string();
+  for (const fs::path& c : inside) looked += (looked.empty() ? "" : ", ") + c.string();
   throw InputError(scene_name, where, what + " not found (looked for " + looked + ")");
 }
 
@@ -168,26 +174,9 @@ fs::path motif_library_dir() {
 }
 
 std::string detail::read_text_file(const fs::path& path, const std::string& name) {
-  std::error_code ec;
-  fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw InputError(name, "", "no such file");
-  if (ec) throw InputError(name, "", "cannot be read: " + ec.message());
-  if (fs::is_directory(status)) throw InputError(name, "", "is a folder, not a file");
-  const std::string too_large =
-      "the file is larger than " + std::to_string(kMaxSceneBytes >> 20) + " MB";
-  if (fs::is_regular_file(status)) {
-    auto size = fs::file_size(path, ec);
-    if (!ec && size > kMaxSceneBytes) throw InputError(name, "", too_large);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, "", std::string("cannot be read: ") + std::strerror(errno));
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxSceneBytes) throw InputError(name, "", too_large);
-  }
-  if (in.bad()) throw InputError(name, "", "cannot be read: read error");
+  std::string text = io::read_regular_file(
+      path, name, kMaxSceneBytes,
+      "the file is larger than " + std::to_string(kMaxSceneBytes >> 20) + " MB");
   if (const auto nul = text.find('\0'); nul != std::string::npos) {
     throw InputError(name, "byte " + std::to_string(nul), "a NUL byte: this is not a text file");
   }

@@ -2,6 +2,7 @@
 // symbols, transforms, units and the style cascade, producing svg::Document.
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <unordered_set>
 
 #include "flourish/error.hpp"
+#include "flourish/limits.hpp"
 #include "flourish/svg.hpp"
 #include "svg_detail.hpp"
 #include "svg_xml.hpp"
@@ -30,6 +32,7 @@ constexpr std::size_t kMaxVisits = 5000000;    // elements drawn, counting each 
 constexpr std::size_t kMaxUses = 500000;       // use instances, as librsvg allows
 constexpr std::size_t kMaxDocumentBytes = std::size_t{512} << 20;
 constexpr std::size_t kMaxWork = 200000000;  // attribute bytes and style rules looked at
+constexpr double kMaxFontSize = 1000000.0;   // px: text librsvg can lay out
 
 std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r\n\f");
@@ -57,6 +60,7 @@ struct Style {
   double miter_limit = 4.0;
   double fill_opacity = 1.0;
   bool visible = true;
+  double font_size = 12.0;  // computed, in px (librsvg's medium)
   // Not inherited:
   double opacity = 1.0;  // product through the ancestors, applied to items
 };
@@ -227,6 +231,7 @@ class Reader {
     // The root's own presentation attributes and style are the first in the cascade.
     Style style;
     if (!cascade(root, style)) return out;
+    check_all_text(root, style.font_size, 1);
     const Affine to_canvas{1, 0, 0, 1, -out.origin.x, -out.origin.y};
     walk_children(root, to_canvas, style, kNoGroup, 1);
     return out;
@@ -312,7 +317,11 @@ class Reader {
       fail(node, std::string("attribute ") + attr + ": unknown unit \"" + unit +
                      "\" (px, mm, cm, in, pt, pc, em, ex or %)");
     }
-    return *n * scale;
+    const double v = *n * scale;
+    if (!std::isfinite(v)) {
+      fail(node, std::string("attribute ") + attr + ": the length \"" + t + "\" is too large");
+    }
+    return v;
   }
 
   double attr_length(const pugi::xml_node& node, const char* attr, Axis axis, double fallback) {
@@ -405,7 +414,9 @@ class Reader {
                                          "fill-opacity",
                                          "opacity",
                                          "display",
-                                         "visibility"};
+                                         "visibility",
+                                         "font-size",
+                                         "font"};
     for (const char* p : kProps) {
       if (const auto a = node.attribute(p)) out.emplace_back(p, trim(a.value()));
     }
@@ -415,13 +426,19 @@ class Reader {
       std::vector<std::string> classes;
       std::stringstream cs(node.attribute("class").value());
       for (std::string c; cs >> c;) classes.push_back(c);
+      std::sort(classes.begin(), classes.end());  // each rule's classes found by halving
       std::vector<const CssRule*> hits;
       for (const CssRule& r : rules_) {
+        work_ += 1 + r.classes.size();
+        if (work_ > kMaxWork) {
+          fail(node, "the file takes too long to read (a style-sheet fan-out?)");
+        }
         if (!r.tag.empty() && r.tag != tag) continue;
         if (!r.id.empty() && r.id != id) continue;
         bool all = true;
         for (const std::string& c : r.classes) {
-          all = all && std::find(classes.begin(), classes.end(), c) != classes.end();
+          all = all && std::binary_search(classes.begin(), classes.end(), c);
+          if (!all) break;
         }
         if (all) hits.push_back(&r);
       }
@@ -454,6 +471,7 @@ class Reader {
 
   // The style of `node` given its parent's; false when display is none.
   bool cascade(const pugi::xml_node& node, Style& style) {
+    const double parent_font_size = style.font_size;
     style.opacity = 1.0;  // not inherited: the parent's is already in `inherited_opacity`
     bool displayed = true;
     for (const auto& [name, value] : declarations(node)) {
@@ -486,9 +504,106 @@ class Reader {
         displayed = value != "none";
       } else if (name == "visibility") {
         style.visible = value != "hidden" && value != "collapse";
+      } else if (name == "font-size" || name == "font") {
+        if (const auto size = font_size_value(name, value, parent_font_size)) {
+          style.font_size = *size;
+        }
       }
     }
     return displayed;
+  }
+
+  // A font-size declaration's size in px (or the size in a font shorthand), given the
+  // parent's; none when it gives none that librsvg would take.
+  static std::optional<double> font_size_value(std::string_view property, std::string_view value,
+                                               double parent) {
+    std::string v = lower(trim(value));
+    if (property == "font") {  // "italic bold 12px/1.2 serif": the first token with a digit
+      std::stringstream tokens(v);
+      std::string size;
+      for (std::string t; tokens >> t;) {
+        if (!t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '.')) {
+          size = t.substr(0, t.find('/'));
+          break;
+        }
+      }
+      if (size.empty()) return std::nullopt;
+      v = size;
+    }
+    static const std::pair<std::string_view, double> kKeywords[] = {
+        {"xx-small", 12.0 / 1.728}, {"x-small", 12.0 / 1.44}, {"small", 12.0 / 1.2},
+        {"medium", 12.0},           {"large", 12.0 * 1.2},    {"x-large", 12.0 * 1.44},
+        {"xx-large", 12.0 * 1.728}, {"larger", parent * 1.2}, {"smaller", parent / 1.2}};
+    for (const auto& [word, size] : kKeywords) {
+      if (v == word) return size;
+    }
+    std::size_t pos = 0;
+    const auto n = scan_number(v, pos);
+    if (!n || *n < 0.0) return std::nullopt;
+    const std::string unit = trim(std::string_view(v).substr(pos));
+    double scale = 0.0;
+    if (unit.empty() || unit == "px")
+      scale = 1.0;
+    else if (unit == "mm")
+      scale = kCssDpi / 25.4;
+    else if (unit == "cm")
+      scale = kCssDpi / 2.54;
+    else if (unit == "in")
+      scale = kCssDpi;
+    else if (unit == "pt")
+      scale = kCssDpi / 72.0;
+    else if (unit == "pc")
+      scale = kCssDpi / 6.0;
+    else if (unit == "em")
+      scale = parent;
+    else if (unit == "ex")
+      scale = parent / 2.0;
+    else if (unit == "%")
+      scale = parent / 100.0;
+    else
+      return std::nullopt;
+    return *n * scale;
+  }
+
+  // The computed font size of `node` given its parent's.
+  double font_size(const pugi::xml_node& node, double parent) {
+    double size = parent;
+    for (const auto& [name, value] : declarations(node)) {
+      if (name != "font-size" && name != "font") continue;
+      if (const auto v = font_size_value(name, value, parent)) size = *v;
+    }
+    return size;
+  }
+
+  // librsvg (2.54) ends the process, a Rust panic, when it lays out text larger than Pango
+  // can hold (about 2,097,152 px): such text is refused before librsvg sees it. `size` is
+  // the computed font size of `node`, a text element or one inside one.
+  void check_text(const pugi::xml_node& node, double size, int depth) {
+    if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
+    if (!(size <= kMaxFontSize)) {
+      fail(node, "font-size of " + format_number(size, 6) +
+                     " px: librsvg cannot draw text larger than 1,000,000 px");
+    }
+    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+      if (child.type() == pugi::node_element) {
+        check_text(child, font_size(child, size), depth + 1);
+      }
+    }
+  }
+
+  // Every text element of the document, wherever it is (in defs, a pattern, a marker), at
+  // the font size its ancestors give it: those drawn through a use are checked as drawn.
+  void check_all_text(const pugi::xml_node& node, double size, int depth) {
+    if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
+    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+      if (child.type() != pugi::node_element) continue;
+      const double child_size = font_size(child, size);
+      if (xml::local_name(child) == "text") {
+        check_text(child, child_size, depth + 1);
+      } else {
+        check_all_text(child, child_size, depth + 1);
+      }
+    }
   }
 
   void walk_children(const pugi::xml_node& parent, const Affine& m, const Style& style,
@@ -621,6 +736,7 @@ class Reader {
     item.opacity = style.opacity * style.fill_opacity;
     const std::size_t item_bytes =
         sizeof(Item) + item.id.size() + item.tag.size() + item.fill.size() + item.stroke.size();
+    if (tag == "text") check_text(node, style.font_size, depth);
     if (tag == "text" || tag == "image") {
       if (style.visible) {
         account(item_bytes, node);

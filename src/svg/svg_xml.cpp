@@ -8,6 +8,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "../io/read_file.hpp"
 #include "flourish/error.hpp"
 #include "flourish/svg.hpp"
 
@@ -192,19 +193,8 @@ std::string serialize(const pugi::xml_document& doc) {
 }
 
 std::string read_file(const std::filesystem::path& path, const std::string& name) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(name, "", "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, "", "cannot open the file");
-  std::string text;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxSvgBytes) throw InputError(name, "", "the file is larger than 64 MB");
-  }
-  if (in.bad()) throw InputError(name, "", "cannot read the file");
-  return svg_text(std::move(text), name);
+  return svg_text(io::read_regular_file(path, name, kMaxSvgBytes, "the file is larger than 64 MB"),
+                  name);
 }
 
 }  // namespace flourish::svg::xml

@@ -96,11 +96,17 @@ void expect_within(const Outcome& o, const Bounds& bounds) {
   if (!kSanitized) EXPECT_LE(o.peak_mb, bounds.memory_mb) << o.err;
 }
 
-// A refusal: exit 2 and one line of stderr holding `says`, within `bounds`.
+// A refusal: exit 2 and one error line, the last of stderr (after any warnings), holding
+// `says`, within `bounds`.
 void expect_refused(const Outcome& o, const std::string& says, const Bounds& bounds) {
   EXPECT_EQ(o.status, 2) << o.err;
-  EXPECT_NE(o.err.find(says), std::string::npos) << o.err;
-  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  const std::size_t error = o.err.find("error: ");
+  ASSERT_NE(error, std::string::npos) << o.err;
+  EXPECT_TRUE(error == 0 || o.err[error - 1] == '\n') << o.err;
+  const std::string line = o.err.substr(error);
+  EXPECT_NE(line.find(says), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << o.err;
+  EXPECT_EQ(line.back(), '\n') << o.err;
   expect_within(o, bounds);
 }
 
@@ -172,6 +178,227 @@ TEST(Hostile, ANumberTooLargeIsPlacedAtItsOwnColumn) {
   dir.write("big.json", R"({"flourish":1,"note":"1e400","seed":1e400})");
   const Outcome o = run(dir.path(), {"check", "big.json"}, {});
   expect_refused(o, "big.json: line 1:37: number 1e400 is too large", {});
+}
+
+// --- Files --------------------------------------------------------------------------------
+
+const std::string kCurve = R"("curves":[{"points":[[100,300],[700,300]]}])";
+const std::string kGuideStart =
+    R"(<svg xmlns="http://www.w3.org/2000/svg" width="400" height="300">)"
+    R"(<g id="curves"><path d="M 20 150 C 100 50 300 250 380 150" stroke="black" fill="none"/></g>)";
+
+void make_fifo(const TempDir& dir, const std::string& name) {
+  ASSERT_EQ(::mkfifo((dir.path() / name).c_str(), 0644), 0) << name;
+}
+
+// A named pipe in any place an input is read is refused at once, by name: never waited on.
+TEST(Hostile, NamedPipesAreRefusedWhereverAFileIsRead) {
+  TempDir dir;
+  for (const char* name : {"pipe.json", "pipe.svg", "pipe.png", "pipe.css", "pipe"}) {
+    make_fifo(dir, name);
+  }
+  dir.write("scene.json", "{\"flourish\":1," + kCurve + "}");
+  dir.write("styled.json", "{\"flourish\":1," + kCurve + ",\"style\":\"pipe.json\"}");
+  dir.write("motif.json", "{\"flourish\":1," + kCurve +
+                              R"(,"motifs":{"list":[{"file":"pipe.svg","min":4,"max":30}]}})");
+  dir.write("import.json", "{\"flourish\":1," + kCurve + R"(,"imports":[{"file":"pipe.svg"}]})");
+  dir.write("image.svg", kGuideStart + R"(<image href="pipe.png" width="50" height="50"/></svg>)");
+  dir.write(
+      "css.svg",
+      kGuideStart + R"(<style>@import url("pipe.css");</style><rect width="9" height="9"/></svg>)");
+  dir.write("nested.svg",
+            kGuideStart + R"(<image href="image.svg" width="50" height="50"/></svg>)");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"check", "pipe"}, "pipe: is a named pipe (FIFO), not a file"},
+      {{"layout", "pipe.json"}, "pipe.json: is a named pipe (FIFO), not a file"},
+      {{"layout", "pipe.svg"}, "pipe.svg: is a named pipe (FIFO), not a file"},
+      {{"layout", "image.svg", "--scene", "pipe.json"}, "pipe.json: is a named pipe"},
+      {{"layout", "scene.json", "--style", "pipe.json"}, "pipe.json: is a named pipe"},
+      {{"layout", "styled.json"}, "pipe.json: is a named pipe"},
+      {{"render", "motif.json", "-o", "out.svg"}, "motif pipe.svg: is a named pipe"},
+      {{"layout", "import.json"}, "/imports/0/file: pipe.svg is a named pipe"},
+      {{"layout", "image.svg"}, "image.svg: it names \"pipe.png\", which is a named pipe"},
+      {{"layout", "css.svg"}, "css.svg: it names \"pipe.css\", which is a named pipe"},
+      {{"layout", "nested.svg"}, "image.svg: it names \"pipe.png\", which is a named pipe"},
+      {{"render", "scene.json", "-o", "pipe.png"},
+       "pipe.png: is a named pipe (FIFO) that no "
+       "program reads: nothing written"},
+  };
+  for (const auto& [args, says] : cases) {
+    SCOPED_TRACE(args[0] + " " + args[1]);
+    expect_refused(run(dir.path(), args, {.cpu_seconds = 2}), says, {.cpu_seconds = 2});
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out.svg"));
+}
+
+// Several outputs change together or not at all: a full disk behind one leaves the others.
+TEST(Hostile, AFailedOutputReplacesNoOther) {
+  TempDir dir;
+  dir.write("scene.json", "{\"flourish\":1," + kCurve + "}");
+  dir.write("keep.svg", "old");
+  fs::create_symlink("/dev/full", dir.path() / "full.svg");
+  const Outcome o =
+      run(dir.path(), {"render", "scene.json", "-o", "keep.svg", "-o", "full.svg"}, {});
+  EXPECT_EQ(o.status, 1) << o.err;
+  EXPECT_NE(o.err.find("cannot write full.svg: No space left on device"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(read(dir.path() / "keep.svg"), "old");
+}
+
+// Every file a run reads, at any depth (an image a guide's artwork shows, one an imported
+// drawing shows), is protected from its outputs as the scene is.
+TEST(Hostile, FilesReadThroughArtworkAreNeverOverwritten) {
+  TempDir dir;
+  const std::string png = read(fs::path(FLOURISH_SOURCE_DIR) / "docs/gallery/figure-a-celtic.png");
+  ASSERT_FALSE(png.empty());
+  dir.write("pic.png", png);
+  dir.write("art/inner.png", png);
+  dir.write("guide.svg", kGuideStart + R"(<image href="pic.png" width="50" height="50"/></svg>)");
+  dir.write("art/drawing.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="50" height="50">)"
+                               R"(<image href="inner.png" width="50" height="50"/></svg>)");
+  dir.write("import.json",
+            "{\"flourish\":1," + kCurve + R"(,"imports":[{"file":"art/drawing.svg"}]})");
+  Outcome o = run(dir.path(), {"render", "guide.svg", "-o", "pic.png"}, {});
+  expect_refused(o, "pic.png: is a file this run reads", {});
+  o = run(dir.path(), {"render", "import.json", "-o", "art/inner.png"}, {});
+  expect_refused(o, "art/inner.png: is a file this run reads", {});
+  o = run(dir.path(), {"layout", "guide.svg", "-o", "pic.png"}, {});
+  expect_refused(o, "pic.png: is a file this run reads", {});
+  EXPECT_EQ(read(dir.path() / "pic.png"), png);
+  EXPECT_EQ(read(dir.path() / "art/inner.png"), png);
+}
+
+TEST(Hostile, ALongOutputNameIsWritten) {
+  TempDir dir;
+  dir.write("scene.json", "{\"flourish\":1," + kCurve + "}");
+  const std::string name = std::string(240, 'a') + ".svg";  // 244 bytes: a legal name
+  const Outcome o = run(dir.path(), {"render", "scene.json", "-o", name}, {});
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_TRUE(fs::exists(dir.path() / name));
+}
+
+// Outside the scene's folder is refused the same whether something is there or not.
+TEST(Hostile, OutsideTheFolderSaysNothingOfWhatIsThere) {
+  TempDir dir;
+  dir.write("a.json", "{\"flourish\":1," + kCurve +
+                          R"(,"motifs":{"list":[{"file":"/etc/passwd","min":4,"max":30}]}})");
+  dir.write("b.json", "{\"flourish\":1," + kCurve +
+                          R"(,"motifs":{"list":[{"file":"/etc/no-such-file","min":4,"max":30}]}})");
+  const Outcome a = run(dir.path(), {"render", "a.json", "-o", "a.svg"}, {});
+  const Outcome b = run(dir.path(), {"render", "b.json", "-o", "b.svg"}, {});
+  expect_refused(a, "motif file \"/etc/passwd\" (/etc/passwd) is outside the scene's folder", {});
+  expect_refused(b, "motif file \"/etc/no-such-file\" (/etc/no-such-file) is outside the scene's",
+                 {});
+}
+
+// --- The command line ---------------------------------------------------------------------
+
+TEST(Hostile, OptionsHoldTheScenesRanges) {
+  TempDir dir;
+  dir.write("scene.json", "{\"flourish\":1," + kCurve + "}");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"layout", "scene.json", "--seed", "-1"}, "--seed: expected a whole number from 0 to "},
+      {{"layout", "scene.json", "--seed", "12345678901234567890123"}, "--seed: expected a whole"},
+      {{"render", "scene.json", "-o", "x.png", "--dpi", "nan"},
+       "--dpi: expected a number from 1 to 10000, got nan"},
+      {{"layout", "scene.json", "--artwork-cell", "nan"}, "--artwork-cell: expected a number > 0"},
+      {{"layout", "scene.json", "--artwork-cell", "inf"}, "--artwork-cell: expected a number > 0"},
+  };
+  for (const auto& [args, says] : cases) {
+    SCOPED_TRACE(args[2] + " " + args[3]);
+    expect_refused(run(dir.path(), args, {}), says, {});
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
+}
+
+// --- Messages and values --------------------------------------------------------------------
+
+TEST(Hostile, ValuesBeyondWhatCanBeDrawnAreNamed) {
+  TempDir dir;
+  dir.write("huge.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="1e308in" height="1in">)"
+                        R"(<circle cx="5" cy="5" r="4"/></svg>)");
+  dir.write("motif.json", "{\"flourish\":1," + kCurve +
+                              R"(,"motifs":{"list":[{"file":"huge.svg","min":4,"max":30}]}})");
+  Outcome o = run(dir.path(), {"render", "motif.json", "-o", "x.svg"}, {});
+  expect_refused(
+      o, "huge.svg: line 1:2 <svg>: attribute width: the length \"1e308in\" is too large", {});
+  dir.write("big.json",
+            "{\"flourish\":1,\"canvas\":{\"width\":100000,\"height\":100000}," + kCurve + "}");
+  o = run(dir.path(), {"render", "big.json", "-o", "x.png"}, {});
+  expect_refused(o, "x.png: a PNG of 100000 x 100000 pixels is too large", {});
+  EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
+}
+
+// librsvg ends the process on text past Pango's size range: such text is refused first.
+TEST(Hostile, TextTooLargeToDrawIsRefusedNotCrashed) {
+  TempDir dir;
+  dir.write("big.svg", kGuideStart + R"(<g font-size="1000"><text x="9" y="9" font-size="3000em">)"
+                                     R"(Hi</text></g></svg>)");
+  dir.write("use.svg", kGuideStart + R"(<defs><text id="t" font-size="1em">Hi</text></defs>)"
+                                     R"(<g style="font-size:5e6px"><use href="#t"/></g></svg>)");
+  expect_refused(run(dir.path(), {"layout", "big.svg"}, {}),
+                 "<text>: font-size of 3000000 px: librsvg cannot draw text larger", {});
+  expect_refused(run(dir.path(), {"layout", "use.svg"}, {}), "font-size of 5000000 px", {});
+}
+
+// What librsvg and Pango log never reaches stderr: flourish's own one line, or nothing.
+TEST(Hostile, LibraryLogsStayOffStderr) {
+  TempDir dir;
+  dir.write("font.svg", kGuideStart + R"(<text x="9" y="90" font-size="1000000">Hi</text></svg>)");
+  const Outcome o = run(dir.path(), {"render", "font.svg", "-o", "x.png", "--dpi", "10"}, {});
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.err.find("Pango-"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("(process:"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("warning: font.svg: drawing it, Pango: failed to create cairo scaled font"),
+            std::string::npos)
+      << o.err;
+}
+
+// --- Time and memory from small inputs -------------------------------------------------------
+
+// 1,000 rules of 1,000 classes each, matched against elements carrying them all.
+TEST(Hostile, StyleSheetMatchingIsBounded) {
+  TempDir dir;
+  auto make = [&](int rects) -> std::vector<std::string> {
+    std::string classes, selector;
+    for (int i = 0; i < 1000; ++i) {
+      classes += " c" + std::to_string(i);
+      selector += ".c" + std::to_string(i);
+    }
+    std::string svg = kGuideStart + "<style>";
+    for (int i = 0; i < 1000; ++i) svg += selector + "{fill:red}\n";
+    svg += "</style>";
+    for (int i = 0; i < rects; ++i) {
+      svg += "<rect class=\"" + classes + "\" x=\"" + std::to_string(i % 300) +
+             "\" y=\"10\" width=\"5\" height=\"5\"/>";
+    }
+    const std::string name = "css" + std::to_string(rects) + ".svg";
+    dir.write(name, svg + "</svg>");
+    return {"check", name};
+  };
+  expect_linear(dir, make, 10, {.cpu_seconds = 4});
+}
+
+// One drawing imported 1,000 times is read and checked once.
+TEST(Hostile, AnImportRepeatedIsReadOnce) {
+  TempDir dir;
+  std::string art = R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">)";
+  for (int i = 0; i < 200; ++i) {
+    art += "<circle cx=\"" + std::to_string(10 + i % 80) + "\" cy=\"" + std::to_string(10 + i / 3) +
+           "\" r=\"2\"/>";
+  }
+  dir.write("art.svg", art + "</svg>");
+  auto make = [&](int n) -> std::vector<std::string> {
+    std::string imports;
+    for (int i = 0; i < n; ++i) {
+      imports += std::string(i ? "," : "") + R"({"file":"art.svg","at":[)" +
+                 std::to_string(i % 700) + "," + std::to_string(i % 500) + "]}";
+    }
+    const std::string name = "imports" + std::to_string(n) + ".json";
+    dir.write(name, "{\"flourish\":1," + kCurve + ",\"imports\":[" + imports + "]}");
+    return {"layout", name};
+  };
+  expect_linear(dir, make, 500, {.cpu_seconds = 6});
 }
 
 }  // namespace
