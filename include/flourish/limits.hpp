@@ -58,6 +58,9 @@ inline constexpr std::size_t kMaxImports = 1000;
 inline constexpr std::size_t kMaxMotifs = 1000;
 inline constexpr double kMaxSamples = 100000.0;
 inline constexpr double kMaxCandidateTrials = 20000000.0;
+// The no-draw regions' index in the layout's grid: at most this many entries (each edge in the
+// rows it spans, each region in the cells it holds; about 4 bytes each).
+inline constexpr double kMaxPolygonWork = 30000000.0;
 // The artwork raster a layout takes: at most this many cells.
 inline constexpr double kMaxRasterCells = 400000000.0;
 

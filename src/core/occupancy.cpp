@@ -30,13 +30,14 @@
 #include "distance.hpp"
 #include "flourish/error.hpp"
 #include "flourish/limits.hpp"
+#include "grid.hpp"
 
 namespace flourish {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kRunLength = 16;
-constexpr std::size_t kMaxBuckets = std::size_t{1} << 22;
+constexpr std::size_t kMaxBuckets = static_cast<std::size_t>(detail::kMaxGridBuckets);
 
 using detail::segment_distance;
 
@@ -598,19 +599,9 @@ void OccupancyGrid::add_circle(Vec2 center, double radius) {
 
 namespace {
 
-// Even-odd parity of q by a ray to +x, half-open in y so that vertices count once.
-bool ray_parity(Vec2 q, const std::vector<Vec2>& poly) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Vec2 a = poly[i], b = poly[j];
-    if ((a.y > q.y) != (b.y > q.y) && a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y) > q.x) in = !in;
-  }
-  return in;
-}
-
-// Reference points sit off the centre by odd fractions, so that round coordinates typed by a
-// person do not land on them; when an edge does pass through one, it moves.
-constexpr double kReferenceOffset[2] = {0.0731, 0.0419};
+// Reference points sit off the centre (detail::kReferenceOffset); when an edge does pass
+// through one, it moves.
+using detail::kReferenceOffset;
 
 }  // namespace
 
@@ -663,18 +654,68 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
           if (!clear) break;
         }
         if (clear || attempt > 64) {
+          // The earlier polygons that hold the point change only where one of their edges
+          // lies between the old point and the new, both in this bucket and clear of them:
+          // those edges are in the bucket's list (as polygons_holding finds them too).
+          const Vec2 from = m.reference[bi];
+          std::vector<std::uint32_t> flipped;
+          for (std::uint32_t entry : m.buckets[bi]) {
+            if ((entry & 1u) != 0) continue;
+            const auto& run = m.runs[entry >> 1];
+            if (run.polygon < 0 || run.polygon >= static_cast<std::int32_t>(k)) continue;
+            for (std::uint32_t v = run.first; v < run.last; ++v) {
+              if (crosses(from, q, m.points[v], m.points[v + 1])) {
+                flipped.push_back(static_cast<std::uint32_t>(run.polygon));
+              }
+            }
+          }
+          if (!flipped.empty()) {
+            std::sort(flipped.begin(), flipped.end());
+            auto& list = m.centre_inside[bi];
+            std::vector<std::uint32_t> now;
+            // An edge counted twice (in two runs, or crossed twice) flips back.
+            std::vector<std::uint32_t> odd;
+            for (std::size_t f = 0; f < flipped.size();) {
+              std::size_t g = f;
+              while (g < flipped.size() && flipped[g] == flipped[f]) ++g;
+              if ((g - f) % 2 == 1) odd.push_back(flipped[f]);
+              f = g;
+            }
+            std::set_symmetric_difference(list.begin(), list.end(), odd.begin(), odd.end(),
+                                          std::back_inserter(now));
+            list = std::move(now);
+          }
           m.reference[bi] = q;
           break;
         }
       }
       m.nudged[bi] = 1;
-      auto& list = m.centre_inside[bi];
-      list.clear();
-      for (std::uint32_t p = 0; p < k; ++p) {
-        if (ray_parity(m.reference[bi], m.polygons[p])) list.push_back(p);
-      }
     });
   }
+  // This polygon's even-odd parity at a nudged point: a ray of its own to +x, half-open in y
+  // so that vertices count once, against only the edges that meet its row of buckets
+  // (indexed once, when first needed).
+  std::vector<std::vector<std::uint32_t>> band;
+  auto parity_at = [&](Vec2 q) {
+    if (band.empty()) {
+      band.resize(static_cast<std::size_t>(m.ny));
+      for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
+        const int j0 = m.bucket_y(std::min(ring[e].y, ring[e + 1].y));
+        const int j1 = m.bucket_y(std::max(ring[e].y, ring[e + 1].y));
+        for (int j = j0; j <= j1; ++j) {
+          band[static_cast<std::size_t>(j)].push_back(static_cast<std::uint32_t>(e));
+        }
+      }
+    }
+    bool in = false;
+    for (std::uint32_t e : band[static_cast<std::size_t>(m.bucket_y(q.y))]) {
+      const Vec2 a = ring[e + 1], b = ring[e];
+      if ((a.y > q.y) != (b.y > q.y) && a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y) > q.x) {
+        in = !in;
+      }
+    }
+    return in;
+  };
   // Parity of this polygon at each reference point: a sweep along each row's reference line
   // for the points still where they started, a ray of their own for the nudged ones.
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.ny));
@@ -707,7 +748,7 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
       const std::size_t bi = static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i);
       bool inside;
       if (m.nudged[bi]) {
-        inside = ray_parity(m.reference[bi], poly);
+        inside = parity_at(m.reference[bi]);
       } else {
         while (next < xs.size() && xs[next] <= m.reference[bi].x) ++next;
         inside = (xs.size() - next) % 2 == 1;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "flourish/layout.hpp"
+#include "grid.hpp"
 #include "tolerance.hpp"
 
 namespace flourish {
@@ -17,13 +18,6 @@ namespace {
 
 constexpr double kMinStep = 1.0 / 16.0;  // smallest jump: the result is within this of exact
 constexpr int kMaxIterations = 4096;
-
-// Buckets near half the farthest a query looks (the largest radius plus the gap), never so
-// small that tiny proxies crowd the index nor so many that an empty canvas costs memory.
-double bucket_size(const LayoutInput& input) {
-  return std::max({(input.max_radius + input.seeding.gap) / 2.0, input.min_radius * 4.0,
-                   std::hypot(input.width, input.height) / 1024.0});
-}
 
 }  // namespace
 
@@ -47,14 +41,14 @@ void sample_curves(const LayoutInput& input, std::vector<SampledCurve>& out) {
 }
 
 OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled) {
-  OccupancyGrid grid(input.width, input.height, bucket_size(input));
+  OccupancyGrid grid(input.width, input.height, detail::grid_bucket_size(input));
   make_grid(input, sampled, grid);
   return grid;
 }
 
 void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                OccupancyGrid& grid) {
-  grid.reset(input.width, input.height, bucket_size(input));
+  grid.reset(input.width, input.height, detail::grid_bucket_size(input));
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     if (input.curves[i].obstacle)
       grid.add_polyline(sampled[i].polyline, input.curves[i].half_width);

@@ -9,6 +9,7 @@
 
 #include "flourish/layout.hpp"
 #include "flourish/limits.hpp"
+#include "grid.hpp"
 
 namespace flourish {
 
@@ -191,6 +192,69 @@ std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_len
   return std::nullopt;
 }
 
+// The work of the occupancy grid's polygon index: each edge is entered in every row of the
+// grid it spans, and each polygon in every bucket whose reference point it holds. Both are
+// counted (the second row by row, from the edges' crossings, never bucket by bucket) and held
+// to kMaxPolygonWork, so that overlapping regions at a fine grid are refused, not hours.
+std::optional<InputProblem> polygon_work(const LayoutInput& in) {
+  if (in.no_draw.empty()) return std::nullopt;
+  double bucket = detail::grid_bucket_size(in);
+  while (std::ceil(in.width / bucket) * std::ceil(in.height / bucket) > detail::kMaxGridBuckets) {
+    bucket *= 2.0;
+  }
+  const int nx = std::max(1, static_cast<int>(std::ceil(in.width / bucket)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(in.height / bucket)));
+  const double row_offset = 0.5 + detail::kReferenceOffset[1];
+  const double column_offset = 0.5 + detail::kReferenceOffset[0];
+  auto row_of = [&](double y) {
+    return std::clamp(std::floor(y / bucket - row_offset), -1.0, double(ny));
+  };
+  auto refuse = [&](double work) {
+    return InputProblem{
+        "/no_draw", "the no-draw regions would take " + format_number(std::round(work)) +
+                        " cells of the layout's grid (their edges' rows, and the cells each holds, "
+                        "counted once a region); at most " +
+                        format_number(kMaxPolygonWork) +
+                        ": use fewer or smaller overlapping regions, or larger radii (the grid's "
+                        "cells are " +
+                        format_number(bucket, 3) + " units)"};
+  };
+  double work = 0.0;
+  for (const std::vector<Vec2>& poly : in.no_draw) {
+    for (std::size_t e = 0; e < poly.size(); ++e) {
+      const Vec2 a = poly[e], b = poly[(e + 1) % poly.size()];
+      work += 1.0 + std::abs(row_of(a.y) - row_of(b.y));
+    }
+  }
+  if (work > kMaxPolygonWork) return refuse(work);
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(ny));
+  for (const std::vector<Vec2>& poly : in.no_draw) {
+    for (auto& r : rows) r.clear();
+    for (std::size_t e = 0; e < poly.size(); ++e) {
+      const Vec2 a = poly[e], b = poly[(e + 1) % poly.size()];
+      const int j0 =
+          static_cast<int>(std::max(0.0, std::ceil(std::min(a.y, b.y) / bucket - row_offset)));
+      const int j1 = static_cast<int>(
+          std::min(double(ny - 1), std::floor(std::max(a.y, b.y) / bucket - row_offset)));
+      for (int j = j0; j <= j1; ++j) {
+        const double yc = (j + row_offset) * bucket;
+        if ((a.y > yc) == (b.y > yc)) continue;
+        rows[static_cast<std::size_t>(j)].push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+      }
+    }
+    for (auto& xs : rows) {
+      std::sort(xs.begin(), xs.end());
+      for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const double i0 = std::max(0.0, std::ceil(xs[k] / bucket - column_offset));
+        const double i1 = std::min(double(nx - 1), std::floor(xs[k + 1] / bucket - column_offset));
+        if (i1 >= i0) work += i1 - i0 + 1.0;
+      }
+    }
+    if (work > kMaxPolygonWork) return refuse(work);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<InputProblem> range_problem(const Range& range, double value,
@@ -261,7 +325,8 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
           p, "expected an ink coverage from 0 to 1000000, got " + format_number(m.ink)};
     }
   }
-  return check_work(in.seeding, length);
+  if (auto e = check_work(in.seeding, length)) return e;
+  return polygon_work(in);
 }
 
 }  // namespace flourish

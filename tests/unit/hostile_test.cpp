@@ -93,7 +93,9 @@ Outcome run(const fs::path& dir, const std::vector<std::string>& args, const Bou
 // Checks the time and memory of `o` against `bounds`.
 void expect_within(const Outcome& o, const Bounds& bounds) {
   EXPECT_LE(o.cpu, bounds.cpu_seconds * kSlowdown) << o.err;
-  if (!kSanitized) EXPECT_LE(o.peak_mb, bounds.memory_mb) << o.err;
+  if (!kSanitized) {
+    EXPECT_LE(o.peak_mb, bounds.memory_mb) << o.err;
+  }
 }
 
 // A refusal: exit 2 and one error line, the last of stderr (after any warnings), holding
@@ -399,6 +401,67 @@ TEST(Hostile, AnImportRepeatedIsReadOnce) {
     return {"layout", name};
   };
   expect_linear(dir, make, 500, {.cpu_seconds = 6});
+}
+
+std::string polygon_json(const std::vector<std::pair<double, double>>& points) {
+  std::string out = "{\"polygon\":[";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out += (i ? ",[" : "[") + std::to_string(points[i].first) + "," +
+           std::to_string(points[i].second) + "]";
+  }
+  return out + "]}";
+}
+
+std::string fine_scene(const std::vector<std::string>& no_draw) {
+  std::string list;
+  for (const std::string& p : no_draw) list += (list.empty() ? "" : ",") + p;
+  return R"({"flourish":1,"canvas":{"width":1000,"height":1000},)"
+         R"("curves":[{"points":[[100,500],[900,500]]}],"seeding":{"mode":"scatter",)"
+         R"("scatter_count":1},"radius":{"min":0.1,"max":0.2},"no_draw":[)" +
+         list + "]}";
+}
+
+// Canvas-covering regions at a fine grid: each holds every cell. Many are refused at once,
+// naming the limit; a few are laid out in time and memory in proportion.
+TEST(Hostile, OverlappingNoDrawRegionsAreBounded) {
+  TempDir dir;
+  const std::string cover = polygon_json({{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}});
+  dir.write("many.json", fine_scene(std::vector<std::string>(1000, cover)));
+  expect_refused(run(dir.path(), {"layout", "many.json"}, {}),
+                 "many.json: /no_draw: the no-draw regions would take", {.cpu_seconds = 0.5});
+  auto make = [&](int n) -> std::vector<std::string> {
+    const std::string name = "cover" + std::to_string(n) + ".json";
+    dir.write(name, fine_scene(std::vector<std::string>(static_cast<std::size_t>(n), cover)));
+    return {"layout", name};
+  };
+  expect_linear(dir, make, 12, {.cpu_seconds = 3, .memory_mb = 1024});
+}
+
+// A zigzag whose edges run along the grid's rows of reference points, with three circles of
+// 10,000 points under it: every point it passes moves, and is measured against its row alone.
+TEST(Hostile, EdgesThroughTheGridsReferencePointsAreCheap) {
+  TempDir dir;
+  const double bucket = std::hypot(1000.0, 1000.0) / 1024.0;
+  auto circle = [](double r) {
+    std::vector<std::pair<double, double>> pts;
+    for (int k = 0; k < 10000; ++k) {
+      const double t = 2.0 * M_PI * k / 10000.0;
+      pts.push_back({500 + r * std::cos(t), 500 + r * std::sin(t)});
+    }
+    return polygon_json(pts);
+  };
+  auto make = [&](int rows) -> std::vector<std::string> {
+    std::vector<std::pair<double, double>> zigzag;
+    for (int j = 0; j < rows; ++j) {
+      const double y = (j + 0.5419) * bucket;
+      zigzag.push_back({j % 2 ? 999.5 : 0.5, y});
+      zigzag.push_back({j % 2 ? 0.5 : 999.5, y});
+    }
+    const std::string name = "zigzag" + std::to_string(rows) + ".json";
+    dir.write(name, fine_scene({circle(490), circle(300), circle(100), polygon_json(zigzag)}));
+    return {"layout", name};
+  };
+  expect_linear(dir, make, 300, {.cpu_seconds = 3});
 }
 
 }  // namespace

@@ -143,6 +143,52 @@ TEST(Occupancy, MatchesBruteForceOnRandomScenesForAnyBucketSize) {
   }
 }
 
+// Edges laid through the buckets' reference points (which then move) of polygons that
+// overlap, nest and come in either order: the inside of each stays exact, where the points
+// moved too.
+TEST(Occupancy, PolygonsThroughTheReferencePointsKeepTheirInsides) {
+  const double bucket = 10.0;
+  auto ref_x = [&](int i) { return (i + 0.5731) * bucket; };
+  auto ref_y = [&](int j) { return (j + 0.5419) * bucket; };
+  Scene s{300, 200, {}, {}, {}};
+  // A zigzag whose horizontal edges run along rows of reference points.
+  std::vector<Vec2> zigzag;
+  for (int j = 1; j < 18; ++j) {
+    const bool right = j % 2 == 1;
+    zigzag.push_back({right ? 2.0 : 298.0, ref_y(j)});
+    zigzag.push_back({right ? 298.0 : 2.0, ref_y(j)});
+  }
+  // Rectangles with edges on reference rows and columns, one inside another.
+  auto rect = [](double x0, double y0, double x1, double y1) {
+    return std::vector<Vec2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  };
+  s.polygons.push_back(rect(ref_x(3), ref_y(2), ref_x(20), ref_y(15)));
+  s.polygons.push_back(zigzag);
+  s.polygons.push_back(rect(ref_x(5), ref_y(4), ref_x(9), ref_y(11)));
+  s.polygons.push_back({{ref_x(1), ref_y(1)}, {ref_x(25), ref_y(17)}, {ref_x(25), ref_y(1)}});
+  s.polygons.push_back(rect(ref_x(0), ref_y(6), ref_x(29), ref_y(9)));
+  // Through the points where the first rectangle's top edge moved its row's reference points
+  // (the first step of the grid's spiral), so that they move again, back across that edge.
+  const double moved =
+      0.5 + (0.05 + 0.4 * std::fmod(0.618033988749895, 1.0)) * std::sin(2.399963229728653);
+  s.polygons.push_back(rect(ref_x(1), (2 + moved) * bucket, ref_x(24), ref_y(13)));
+  OccupancyGrid g(s.w, s.h, bucket);
+  for (const auto& poly : s.polygons) g.add_polygon(poly);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double tol = 1e-9 * s.w;
+  for (int q = 0; q < 4000; ++q) {
+    const Vec2 p{U(rng) * s.w, U(rng) * s.h};
+    EXPECT_NEAR(g.clearance(p), brute(s, p), tol) << p.x << ", " << p.y;
+  }
+  for (int i = 0; i < 30; ++i) {  // beside each reference point, where they would have been
+    for (int j = 0; j < 20; ++j) {
+      const Vec2 p{ref_x(i) + 0.37, ref_y(j) - 0.29};
+      EXPECT_NEAR(g.clearance(p), brute(s, p), tol) << i << ", " << j;
+    }
+  }
+}
+
 TEST(Occupancy, GrowthMatchesBisectionOnClearance) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> U(0.0, 1.0);
