@@ -157,9 +157,10 @@ Document load_svg(const std::filesystem::path& path, const ReadOptions& options 
 std::string read_svg_text(const std::filesystem::path& path);
 // Whether bytes are gzip data (they start 1f 8b).
 bool is_gzip(std::string_view bytes);
-// The SVG text of bytes in memory: themselves, or decompressed when they are gzip. Throws
-// InputError naming `name` for corrupt or truncated data, or data that inflates past
-// kMaxSvgBytes (a gzip bomb).
+// The SVG text of bytes in memory, in UTF-8: decompressed when they are gzip, converted from
+// UTF-16 (told by its byte-order mark) or ISO-8859-1 (told by the XML declaration). Throws
+// InputError naming `name` for corrupt or truncated data, data that inflates past
+// kMaxSvgBytes (a gzip bomb), or another declared encoding.
 std::string svg_text(std::string bytes, const std::string& name);
 
 // One layer of a composed drawing: an SVG document (as Cairo writes them) to become a layer.

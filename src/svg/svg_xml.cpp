@@ -3,8 +3,11 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <system_error>
 
@@ -13,6 +16,35 @@
 #include "flourish/svg.hpp"
 
 namespace flourish::svg::xml {
+
+namespace {
+
+// The length of the UTF-8 sequence at text[i], or 0 when the bytes there are not one.
+std::size_t utf8_sequence(std::string_view text, std::size_t i) {
+  const auto b = static_cast<unsigned char>(text[i]);
+  if (b < 0x80) return 1;
+  std::size_t n = 0;
+  if (b >= 0xC2 && b <= 0xDF)
+    n = 2;
+  else if (b >= 0xE0 && b <= 0xEF)
+    n = 3;
+  else if (b >= 0xF0 && b <= 0xF4)
+    n = 4;
+  else
+    return 0;
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return 0;
+  }
+  const auto c = static_cast<unsigned char>(text[i + 1]);
+  if ((b == 0xE0 && c < 0xA0) || (b == 0xED && c > 0x9F) || (b == 0xF0 && c < 0x90) ||
+      (b == 0xF4 && c > 0x8F)) {
+    return 0;  // overlong, a surrogate, or past U+10FFFF
+  }
+  return n;
+}
+
+}  // namespace
 
 Parsed parse(std::string_view text, const std::string& name) {
   if (text.find('\0') != std::string_view::npos) {
@@ -29,6 +61,35 @@ Parsed parse(std::string_view text, const std::string& name) {
   }
   if (!out.doc.document_element()) {
     throw InputError(name, "", "no root element: not an SVG file");
+  }
+  // What pugixml lets pass and an XML reader (librsvg's) refuses, said here at its place.
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence(text, i);
+    if (n == 0) {
+      throw InputError(name, line_column(text, i),
+                       "bytes that are not UTF-8: declare the file's encoding (UTF-8, UTF-16 or "
+                       "ISO-8859-1) in its first line");
+    }
+    i += n;
+  }
+  for (pugi::xml_node node = out.doc.document_element(); node;) {
+    const pugi::xml_attribute first = node.first_attribute();
+    if (first && first.next_attribute()) {
+      std::set<std::string_view> names;
+      for (const pugi::xml_attribute& a : node.attributes()) {
+        if (!names.insert(a.name()).second) {
+          throw InputError(
+              name, line_column(text, static_cast<std::size_t>(node.offset_debug())),
+              "<" + std::string(node.name()) + ">: attribute " + a.name() + " given twice");
+        }
+      }
+    }
+    if (pugi::xml_node child = node.first_child(); child) {
+      node = child;
+      continue;
+    }
+    while (node && !node.next_sibling()) node = node.parent();
+    if (node) node = node.next_sibling();
   }
   return out;
 }
@@ -206,8 +267,95 @@ bool is_gzip(std::string_view bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
+namespace {
+
+void append_utf8(std::string& out, std::uint32_t cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+// UTF-16 text (after its byte-order mark) as UTF-8.
+std::string from_utf16(std::string_view bytes, bool big_endian, const std::string& name) {
+  std::string out;
+  out.reserve(bytes.size());
+  auto unit = [&](std::size_t i) -> std::uint32_t {
+    const auto a = static_cast<unsigned char>(bytes[i]),
+               b = static_cast<unsigned char>(bytes[i + 1]);
+    return big_endian ? (a << 8) | b : (b << 8) | a;
+  };
+  for (std::size_t i = 0; i + 1 < bytes.size(); i += 2) {
+    std::uint32_t cp = unit(i);
+    if (cp >= 0xD800 && cp <= 0xDBFF && i + 3 < bytes.size()) {
+      const std::uint32_t low = unit(i + 2);
+      if (low >= 0xDC00 && low <= 0xDFFF) {
+        cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+        i += 2;
+      }
+    }
+    if (cp >= 0xD800 && cp <= 0xDFFF) {
+      throw InputError(name, "byte " + std::to_string(i), "broken UTF-16 (a lone surrogate)");
+    }
+    append_utf8(out, cp);
+  }
+  return out;
+}
+
+// The encoding an XML declaration at the start names, in lower case; empty when none.
+std::string declared_encoding(std::string_view text) {
+  if (!text.starts_with("<?xml")) return {};
+  const std::size_t end = text.find("?>");
+  const std::string_view decl = text.substr(0, end == std::string_view::npos ? 200 : end);
+  const std::size_t at = decl.find("encoding");
+  if (at == std::string_view::npos) return {};
+  const std::size_t open = decl.find_first_of("\"'", at);
+  if (open == std::string_view::npos) return {};
+  const std::size_t close = decl.find(decl[open], open + 1);
+  if (close == std::string_view::npos) return {};
+  std::string e(decl.substr(open + 1, close - open - 1));
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// Text in UTF-8, as the readers and librsvg (given flourish's rewritten document, which
+// declares nothing) take it: UTF-16 by its byte-order mark and ISO-8859-1 (or ASCII) by its
+// declaration are converted; another declared encoding is refused.
+std::string as_utf8(std::string text, const std::string& name) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  if (text.size() >= 2 &&
+      ((byte(0) == 0xFF && byte(1) == 0xFE) || (byte(0) == 0xFE && byte(1) == 0xFF))) {
+    return from_utf16(std::string_view(text).substr(2), byte(0) == 0xFE, name);
+  }
+  const std::string encoding = declared_encoding(text);
+  if (encoding.empty() || encoding == "utf-8" || encoding == "utf8") return text;
+  if (encoding == "iso-8859-1" || encoding == "latin1" || encoding == "latin-1" ||
+      encoding == "iso_8859-1" || encoding == "us-ascii" || encoding == "ascii") {
+    std::string out;
+    out.reserve(text.size() + text.size() / 8);
+    for (char c : text) append_utf8(out, static_cast<unsigned char>(c));
+    return out;
+  }
+  throw InputError(name, "line 1",
+                   "the file is in the encoding \"" + printable(encoding, 40) +
+                       "\", which flourish does not read (UTF-8, UTF-16 or ISO-8859-1)");
+}
+
+}  // namespace
+
 std::string svg_text(std::string bytes, const std::string& name) {
-  if (!is_gzip(bytes)) return bytes;
+  if (!is_gzip(bytes)) return as_utf8(std::move(bytes), name);
   // zlib's inflate with gzip framing (windowBits 15 + 16), output bounded as a plain file's
   // size is: a small file that inflates past the limit (a gzip bomb) stops at the limit.
   z_stream z{};
@@ -257,7 +405,7 @@ std::string svg_text(std::string bytes, const std::string& name) {
   if (is_gzip(out)) {
     throw InputError(name, "", "the file is compressed twice (gzip inside gzip): not an SVG file");
   }
-  return out;
+  return as_utf8(std::move(out), name);
 }
 
 std::string normalized_svg(std::string_view text, const std::string& name,

@@ -331,6 +331,28 @@ TEST(Hostile, ValuesBeyondWhatCanBeDrawnAreNamed) {
   EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
 }
 
+// A drawing in ISO-8859-1 or UTF-16 (as older tools write them) is read and drawn; a place
+// in it is named in the file as written, not in flourish's rewrite of it.
+TEST(Hostile, DrawingsInOtherEncodingsAreReadAtTheirOwnPlaces) {
+  TempDir dir;
+  dir.write("latin1.svg", "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" + kGuideStart +
+                              "<text x=\"9\" y=\"90\">Zo\xeb</text></svg>");
+  std::string utf16 = "\xff\xfe";  // UTF-16LE: its byte-order mark, then each byte and a zero
+  for (char c : kGuideStart + "<circle cx=\"50\" cy=\"50\" r=\"9\"/></svg>") {
+    utf16 += c;
+    utf16 += '\0';
+  }
+  dir.write("utf16.svg", utf16);
+  Outcome o = run(dir.path(), {"render", "latin1.svg", "-o", "a.png"}, {});
+  EXPECT_EQ(o.status, 0) << o.err;
+  o = run(dir.path(), {"render", "utf16.svg", "-o", "b.png"}, {});
+  EXPECT_EQ(o.status, 0) << o.err;
+  dir.write("twice.svg",
+            kGuideStart + "\n\n<rect x=\"1\" x=\"2\" width=\"5\" height=\"5\"/></svg>");
+  expect_refused(run(dir.path(), {"layout", "twice.svg"}, {}),
+                 "twice.svg: line 3:2: <rect>: attribute x given twice", {});
+}
+
 // librsvg ends the process on text past Pango's size range: such text is refused first.
 TEST(Hostile, TextTooLargeToDrawIsRefusedNotCrashed) {
   TempDir dir;
