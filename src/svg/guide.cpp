@@ -17,6 +17,7 @@
 #include <cctype>
 
 #include "flourish/error.hpp"
+#include "flourish/limits.hpp"
 #include "svg_detail.hpp"
 #include "svg_xml.hpp"
 
@@ -108,6 +109,12 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
         continue;
       }
       for (const Subpath& sub : item.path) {
+        // The scene's limit for one curve, said here before the curve is copied.
+        if (sub.segments.size() >= kMaxCurvePoints * 100) {
+          throw InputError(name, "line " + std::to_string(item.line),
+                           "a curve of more than " + std::to_string(kMaxCurvePoints * 100) +
+                               " segments (the scene's limit for one curve)");
+        }
         GuideCurve c;
         c.id = item.id;
         c.line = item.line;
