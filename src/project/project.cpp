@@ -629,6 +629,20 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
     line("  seeding " + std::string(kModes[static_cast<int>(s.seeding.mode)]) + ", radius " +
          number(s.min_radius) + " to " + number(s.max_radius) + ", style " + s.style);
   }
+  // How near the input is to the hard limits a person meets first.
+  std::string limits = "  limits: " + std::to_string(s.curves.size()) + " of " +
+                       std::to_string(kMaxCurves) + " curves";
+  if (s.seeding.mode == SeedingMode::curve && s.seeding.sample_distance > 0.0) {
+    const double samples = length / s.seeding.sample_distance * (s.seeding.interpolate ? 2.0 : 1.0);
+    limits += ", about " + number(std::round(samples)) + " of " + number(kMaxSamples) + " samples";
+  }
+  limits += ", " + std::to_string(s.no_draw.size()) + " of " + std::to_string(kMaxPolygons) +
+            " no-draw polygons";
+  if (p.kind != InputKind::guide) {
+    limits +=
+        ", " + std::to_string(s.imports.size()) + " of " + std::to_string(kMaxImports) + " imports";
+  }
+  line(limits + " (every limit: docs/scene.md, \"Limits\")");
   for (const Warning& w : p.warnings) line("  warning: " + w.message);
   return out;
 }
