@@ -54,8 +54,9 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-// Runs flourish `args` in `dir` with an empty motif library.
-Outcome run(const fs::path& dir, const std::vector<std::string>& args, const Bounds& bounds) {
+// Runs flourish `args` in `dir` with an empty motif library, or the built-in one.
+Outcome run(const fs::path& dir, const std::vector<std::string>& args, const Bounds& bounds,
+            bool builtin_motifs = false) {
   const fs::path err_file = dir / ".stderr";
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -68,7 +69,9 @@ Outcome run(const fs::path& dir, const std::vector<std::string>& args, const Bou
       limit = {bytes, bytes};
       ::setrlimit(RLIMIT_AS, &limit);
     }
-    ::setenv("FLOURISH_MOTIFS", (dir / ".no-motifs").c_str(), 1);
+    const fs::path library =
+        builtin_motifs ? fs::path(FLOURISH_SOURCE_DIR) / "motifs" : dir / ".no-motifs";
+    ::setenv("FLOURISH_MOTIFS", library.c_str(), 1);
     if (!std::freopen("/dev/null", "w", stdout) || !std::freopen(err_file.c_str(), "w", stderr)) {
       _exit(127);
     }
@@ -114,9 +117,9 @@ void expect_refused(const Outcome& o, const std::string& says, const Bounds& bou
 
 // Doubling the input (make(n) then make(2n)) at most about doubles the CPU time.
 void expect_linear(const TempDir& dir, const std::function<std::vector<std::string>(int)>& make,
-                   int n, const Bounds& bounds) {
-  const Outcome small = run(dir.path(), make(n), bounds);
-  const Outcome large = run(dir.path(), make(2 * n), bounds);
+                   int n, const Bounds& bounds, bool builtin_motifs = false) {
+  const Outcome small = run(dir.path(), make(n), bounds, builtin_motifs);
+  const Outcome large = run(dir.path(), make(2 * n), bounds, builtin_motifs);
   expect_within(large, bounds);
   EXPECT_EQ(small.status, large.status) << large.err;
   // Quadratic work would take four times as long; 20 ms allow for the start-up.
@@ -484,6 +487,39 @@ TEST(Hostile, EdgesThroughTheGridsReferencePointsAreCheap) {
     return {"layout", name};
   };
   expect_linear(dir, make, 300, {.cpu_seconds = 3});
+}
+
+// A guide whose curve is 4.9 million segments of 0.0001 (54 MB): refused at the scene's limit
+// for one curve before the curve is copied.
+TEST(Hostile, AGuideCurveOfMillionsOfSegmentsIsRefusedEarly) {
+  TempDir dir;
+  std::string d = "M 0 0";
+  d.reserve(4900000 * 11 + 16);
+  for (int i = 0; i < 4900000; ++i) d += " l 0.0001 0";
+  dir.write("tiny.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="800" height="500">)"
+                        R"(<g id="curves"><path stroke="black" fill="none" d=")" +
+                            d + R"("/></g></svg>)");
+  const Bounds bounds{.cpu_seconds = 12, .memory_mb = 1100};
+  expect_refused(run(dir.path(), {"layout", "tiny.svg"}, bounds),
+                 "tiny.svg: line 1: a curve of more than 1000000 segments", bounds);
+}
+
+// Drawing many elements to SVG and PDF takes time in proportion to them.
+TEST(Hostile, DrawingManyElementsIsLinear) {
+  TempDir dir;
+  auto make = [&](int n, const char* out) -> std::vector<std::string> {
+    const std::string name = "fill" + std::to_string(n) + ".json";
+    dir.write(name, R"({"flourish":1,"canvas":{"width":3000,"height":3000},)"
+                    R"("seeding":{"mode":"scatter","scatter_count":)" +
+                        std::to_string(n) + R"(},"radius":{"min":3,"max":6}})");
+    return {"render", name, "-o", out};
+  };
+  expect_linear(
+      dir, [&](int n) { return make(n, "out.svg"); }, 10000, {.cpu_seconds = 6}, true);
+  expect_linear(
+      dir, [&](int n) { return make(n, "out.pdf"); }, 10000, {.cpu_seconds = 6}, true);
+  // The elements were drawn: the PDF holds the motifs' forms.
+  EXPECT_GT(fs::file_size(dir.path() / "out.pdf"), 100000u);
 }
 
 }  // namespace
