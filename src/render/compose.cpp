@@ -386,6 +386,12 @@ void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surfa
 }
 
 void check(cairo_t* cr) {
+  if (cairo_status(cr) == CAIRO_STATUS_INVALID_MATRIX) {
+    // A canvas of 1e-300 units: its map to the page cannot be inverted in doubles.
+    throw InputError("", "",
+                     "cannot be drawn: its canvas is too small (or too large) for Cairo to map "
+                     "onto the page");
+  }
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(std::string("drawing failed: ") +
                              cairo_status_to_string(cairo_status(cr)));

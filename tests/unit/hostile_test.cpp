@@ -332,6 +332,11 @@ TEST(Hostile, ValuesBeyondWhatCanBeDrawnAreNamed) {
   o = run(dir.path(), {"render", "big.json", "-o", "x.png"}, {});
   expect_refused(o, "x.png: a PNG of 100000 x 100000 pixels is too large", {});
   EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
+  dir.write("tiny.json", R"({"flourish":1,"canvas":{"width":1e-300,"height":1e-300},)"
+                         R"("seeding":{"mode":"scatter"},"radius":{"min":1e-302,"max":1e-301}})");
+  o = run(dir.path(), {"render", "tiny.json", "-o", "x.pdf"}, {});
+  expect_refused(o, "x.pdf: cannot be drawn: its canvas is too small", {});
+  EXPECT_FALSE(fs::exists(dir.path() / "x.pdf"));
 }
 
 // A drawing in ISO-8859-1 or UTF-16 (as older tools write them) is read and drawn; a place
