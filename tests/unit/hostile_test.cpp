@@ -334,7 +334,7 @@ TEST(Hostile, ValuesBeyondWhatCanBeDrawnAreNamed) {
   EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
   dir.write("tiny.json", R"({"flourish":1,"canvas":{"width":1e-300,"height":1e-300},)"
                          R"("seeding":{"mode":"scatter"},"radius":{"min":1e-302,"max":1e-301}})");
-  o = run(dir.path(), {"render", "tiny.json", "-o", "x.pdf"}, {});
+  o = run(dir.path(), {"render", "tiny.json", "-o", "x.pdf"}, {}, true);
   expect_refused(o, "x.pdf: cannot be drawn: its canvas is too small", {});
   EXPECT_FALSE(fs::exists(dir.path() / "x.pdf"));
 }
