@@ -755,7 +755,20 @@ class Reader {
     segments_ += segs;
     if (segments_ > kMaxPathSegments) fail(node, "more than 5,000,000 path segments in the file");
     account(item_bytes + segs * sizeof(Segment), node);
-    item.path = transformed(*shape, m);
+    if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
+      item.path = std::move(scratch_);
+      scratch_.clear();
+      for (Subpath& sub : item.path) {
+        sub.start = m.apply(sub.start);
+        for (Segment& seg : sub.segments) {
+          seg.c1 = m.apply(seg.c1);
+          seg.c2 = m.apply(seg.c2);
+          seg.to = m.apply(seg.to);
+        }
+      }
+    } else {
+      item.path = transformed(*shape, m);
+    }
     doc_out_->items.push_back(std::move(item));
   }
 
@@ -892,6 +905,10 @@ class Reader {
   // The element's own geometry in its user units (parsed once however often a use draws
   // it); null for an element flourish does not draw; an empty path when it has no area or
   // length (zero size). Percentages make a shape depend on its viewport: those are not kept.
+  // The shape of `node` in its own units. A shape drawn once is parsed into scratch_ (its
+  // item takes it, transformed in place: a path of millions of segments is held once, not
+  // twice); one drawn again (through a use) is parsed a second time and kept for every
+  // further use. Shapes with percentages depend on the viewport: never kept.
   const Path* geometry(const pugi::xml_node& node, const std::string& tag) {
     const void* key = node.internal_object();
     if (const auto it = shapes_.find(key); it != shapes_.end()) return &it->second;
@@ -901,7 +918,7 @@ class Reader {
     for (const pugi::xml_attribute a : node.attributes()) {
       relative = relative || std::string_view(a.value()).find('%') != std::string_view::npos;
     }
-    if (relative) {
+    if (relative || drawn_once_.insert(key).second) {
       scratch_ = std::move(*shape);
       return &scratch_;
     }
@@ -910,7 +927,7 @@ class Reader {
 
   std::optional<Path> parse_geometry(const pugi::xml_node& node, const std::string& tag) {
     if (tag == "path") {
-      const std::string d = node.attribute("d").value();
+      const std::string_view d = node.attribute("d").value();
       try {
         return parse_path_data(d);
       } catch (const PathDataError& e) {
@@ -998,6 +1015,7 @@ class Reader {
   std::vector<CssRule> rules_;
   std::map<std::pair<std::size_t, const void*>, std::size_t> group_nodes_;
   std::unordered_map<const void*, Path> shapes_;
+  std::unordered_set<const void*> drawn_once_;
   Path scratch_;
   xml::Lines lines_;
   std::set<const void*> active_uses_;
