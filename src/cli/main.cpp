@@ -12,6 +12,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -272,8 +273,9 @@ CLI::Validator number_in(const flourish::Range& range) {
   return CLI::Validator(
       [range](std::string& text) -> std::string {
         double v = 0.0;
+        const char* begin = text.data() + (text.starts_with('+') ? 1 : 0);
         const char* end = text.data() + text.size();
-        const auto [stop, error] = std::from_chars(text.data(), end, v);
+        const auto [stop, error] = std::from_chars(begin, end, v);
         if (error == std::errc() && stop == end && std::isfinite(v) && range.holds(v)) return {};
         return "expected " + flourish::expectation(range) + ", got " +
                flourish::printable(text, 40);
@@ -288,7 +290,10 @@ CLI::Validator unsigned_whole() {
         std::uint64_t v = 0;
         const char* end = text.data() + text.size();
         const auto [stop, error] = std::from_chars(text.data(), end, v);
-        if (error == std::errc() && stop == end && !text.empty()) return {};
+        if (error == std::errc() && stop == end && !text.empty()) {
+          text = std::to_string(v);  // decimal, as written ("010" is ten, not CLI11's eight)
+          return {};
+        }
         return "expected a whole number from 0 to 18446744073709551615, got " +
                flourish::printable(text, 40);
       },
@@ -332,7 +337,7 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
       ->type_name("FILE");
   sub->add_option("--seed", o.seed, "Random seed, replacing the scene's")
       ->type_name("N")
-      ->check(unsigned_whole());
+      ->transform(unsigned_whole());
   sub->add_option("--style", o.style,
                   "Draw with this style instead of the scene's: its motifs, and its colours and "
                   "inversion where the scene gives none; a built-in name (see flourish styles) "
@@ -723,6 +728,9 @@ void choose_motif_library() {
 }
 
 int main(int argc, char** argv) {
+  // A reader of -o /dev/stdout that goes away is a failed write (EPIPE), said and cleaned
+  // up after, not the end of the process with temporary files left behind.
+  std::signal(SIGPIPE, SIG_IGN);
   choose_motif_library();
   flourish::keep_library_logs();  // flourish's own one line, never GLib's
   CLI::App app{"flourish: ornament laid out along curves, after Anderson (2007).", "flourish"};

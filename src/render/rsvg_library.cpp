@@ -22,7 +22,13 @@ bool worth_keeping(GLogLevelFlags level) {
   return (level & (G_LOG_LEVEL_CRITICAL | G_LOG_LEVEL_WARNING)) != 0;
 }
 
-void keep_message(const gchar* domain, GLogLevelFlags level, const gchar* message, gpointer) {
+void (*default_handler)(const gchar*, GLogLevelFlags, const gchar*, gpointer) = nullptr;
+
+void keep_message(const gchar* domain, GLogLevelFlags level, const gchar* message, gpointer data) {
+  if ((level & (G_LOG_LEVEL_ERROR | G_LOG_FLAG_FATAL)) != 0) {
+    default_handler(domain, level, message, data);  // the process ends: say why, as GLib does
+    return;
+  }
   if (!worth_keeping(level) || library_messages.size() >= kKeptMessages) return;
   library_messages.push_back(std::string(domain ? domain : "GLib") + ": " +
                              (message ? message : ""));
@@ -49,7 +55,7 @@ GLogWriterOutput keep_structured_message(GLogLevelFlags level, const GLogField* 
     if (key == "GLIB_DOMAIN") domain = static_cast<const char*>(fields[i].value);
     if (key == "MESSAGE") message = static_cast<const char*>(fields[i].value);
   }
-  if (keep_domain(domain) && (level & G_LOG_LEVEL_ERROR) == 0) {
+  if (keep_domain(domain) && (level & (G_LOG_LEVEL_ERROR | G_LOG_FLAG_FATAL)) == 0) {
     if (worth_keeping(level) && library_messages.size() < kKeptMessages) {
       library_messages.push_back(std::string(domain) + ": " + std::string(message));
     }
@@ -90,6 +96,7 @@ RsvgLibrary load() {
   // their own domains are kept, not written to stderr.
   guint (*set_handler)(const gchar*, GLogLevelFlags, GLogFunc, gpointer) = nullptr;
   find(set_handler, "g_log_set_handler");
+  find(default_handler, "g_log_default_handler");
   const auto levels = static_cast<GLogLevelFlags>(G_LOG_LEVEL_MASK | G_LOG_FLAG_RECURSION);
   for (const char* domain : {"librsvg", "Rsvg", "Pango", "GLib", "GLib-GObject", "GLib-GIO",
                              "GdkPixbuf", "Gdk", "HarfBuzz", "Fontconfig"}) {

@@ -129,7 +129,9 @@ class DocumentBuilder {
       if (f.value->is_object()) {
         p = pointer_to(p, last && key ? *key : std::string_view(f.key));
       } else {
-        p = pointer_to(p, f.index);
+        // An array's index counts the elements placed: the one being read, when it is a
+        // container still open below, is the last of them.
+        p = pointer_to(p, last || f.index == 0 ? f.index : f.index - 1);
       }
     }
     return p;

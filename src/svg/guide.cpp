@@ -110,7 +110,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
       }
       for (const Subpath& sub : item.path) {
         // The scene's limit for one curve, said here before the curve is copied.
-        if (sub.segments.size() >= kMaxCurvePoints * 100) {
+        if (sub.segments.size() > kMaxCurvePoints * 100) {
           throw InputError(name, "line " + std::to_string(item.line),
                            "a curve of more than " + std::to_string(kMaxCurvePoints * 100) +
                                " segments (the scene's limit for one curve)");

@@ -259,7 +259,11 @@ class Reader {
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
       if (const pugi::xml_attribute id = child.attribute("id")) ids_.emplace(id.value(), child);
-      if (xml::local_name(child) == "style") parse_stylesheet(style_text(child), rules_);
+      if (xml::local_name(child) == "style") {
+        const std::string sheet = style_text(child);
+        parse_stylesheet(sheet, rules_);
+        sheet_font_sizes(sheet);
+      }
       index(child, depth + 1);
     }
   }
@@ -427,8 +431,22 @@ class Reader {
       std::stringstream cs(node.attribute("class").value());
       for (std::string c; cs >> c;) classes.push_back(c);
       std::sort(classes.begin(), classes.end());  // each rule's classes found by halving
+      classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+      // Only the rules filed under the element's id, one of its classes or its tag, or
+      // under none, can match it.
+      if (rule_index_.empty()) index_rules();
+      std::vector<std::size_t> candidates = rule_index_[""];
+      auto add = [&](const std::string& key) {
+        if (const auto it = rule_index_.find(key); it != rule_index_.end()) {
+          candidates.insert(candidates.end(), it->second.begin(), it->second.end());
+        }
+      };
+      if (!id.empty()) add("#" + id);
+      for (const std::string& c : classes) add("." + c);
+      add(tag);
       std::vector<const CssRule*> hits;
-      for (const CssRule& r : rules_) {
+      for (const std::size_t index : candidates) {
+        const CssRule& r = rules_[index];
         work_ += 1 + r.classes.size();
         if (work_ > kMaxWork) {
           fail(node, "the file takes too long to read (a style-sheet fan-out?)");
@@ -518,11 +536,15 @@ class Reader {
   static std::optional<double> font_size_value(std::string_view property, std::string_view value,
                                                double parent) {
     std::string v = lower(trim(value));
-    if (property == "font") {  // "italic bold 12px/1.2 serif": the first token with a digit
+    if (const auto bang = v.find('!'); bang != std::string::npos) v = trim(v.substr(0, bang));
+    if (property == "font") {  // "italic 700 12px/1.2 serif": the first length (700 a weight)
       std::stringstream tokens(v);
       std::string size;
       for (std::string t; tokens >> t;) {
-        if (!t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '.')) {
+        std::size_t end = 0;
+        if (!scan_number(t, end)) continue;
+        const std::string rest = t.substr(end);
+        if (!rest.empty() && rest[0] != '/') {
           size = t.substr(0, t.find('/'));
           break;
         }
@@ -575,6 +597,38 @@ class Reader {
     return size;
   }
 
+  // The font sizes a drawing's style sheets give, whatever their selectors (the reader
+  // models only some, and !important): the largest absolute one, and the product of the
+  // relative ones that enlarge, so that text is judged by the largest size it could get.
+  double sheet_largest_ = 0.0, sheet_growth_ = 1.0;
+  int sheet_depth_ = 0;
+  void sheet_font_sizes(std::string_view css) {
+    const std::string text = without_css_comments(css);
+    for (std::size_t i = 0; i < text.size();) {
+      const auto open = text.find('{', i);
+      if (open == std::string::npos) break;
+      const std::size_t close = css_block_end(text, open);
+      const std::string body = text.substr(open + 1, std::min(close, text.size()) - open - 1);
+      i = close + 1;
+      if (body.find('{') != std::string::npos) {  // an @media or @supports block: its rules
+        if (++sheet_depth_ <= 16) sheet_font_sizes(body);
+        --sheet_depth_;
+        continue;
+      }
+      for (const auto& [name, value] : parse_declarations(body)) {
+        if (name != "font-size" && name != "font") continue;
+        const auto at1 = font_size_value(name, value, 1.0);
+        const auto at2 = font_size_value(name, value, 2.0);
+        if (!at1 || !at2) continue;
+        if (*at1 == *at2) {
+          sheet_largest_ = std::max(sheet_largest_, *at1);
+        } else if (*at1 > 1.0) {
+          sheet_growth_ = std::min(1e30, sheet_growth_ * *at1);
+        }
+      }
+    }
+  }
+
   // librsvg (2.54) ends the process, a Rust panic, when it lays out text larger than Pango
   // can hold (about 2,097,152 px): such text is refused before librsvg sees it. `size` is
   // the computed font size of `node`, a text element or one inside one.
@@ -582,6 +636,11 @@ class Reader {
     if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
     if (!(size <= kMaxFontSize)) {
       fail(node, "font-size of " + format_number(size, 6) +
+                     " px: librsvg cannot draw text larger than 1,000,000 px");
+    }
+    const double could = std::max(size, sheet_largest_) * sheet_growth_;
+    if (!(could <= kMaxFontSize)) {
+      fail(node, "its style sheets could make this text's font-size " + format_number(could, 6) +
                      " px: librsvg cannot draw text larger than 1,000,000 px");
     }
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
@@ -1013,6 +1072,19 @@ class Reader {
   std::string inkscape_, xlink_;
   std::unordered_map<std::string, pugi::xml_node> ids_;
   std::vector<CssRule> rules_;
+  // Each rule filed once: under "#id" when it names one, else ".class" (its first), else its
+  // tag, else "" (every element).
+  std::unordered_map<std::string, std::vector<std::size_t>> rule_index_;
+  void index_rules() {
+    rule_index_[""];
+    for (std::size_t i = 0; i < rules_.size(); ++i) {
+      const CssRule& r = rules_[i];
+      const std::string key = !r.id.empty()        ? "#" + r.id
+                              : !r.classes.empty() ? "." + r.classes.front()
+                                                   : r.tag;
+      rule_index_[key].push_back(i);
+    }
+  }
   std::map<std::pair<std::size_t, const void*>, std::size_t> group_nodes_;
   std::unordered_map<const void*, Path> shapes_;
   std::unordered_set<const void*> drawn_once_;

@@ -1,7 +1,10 @@
 // The files librsvg may open while drawing a document: what its references name, at any
 // depth, checked before librsvg is given the document.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <string_view>
@@ -22,10 +25,10 @@ namespace fs = std::filesystem;
 constexpr std::size_t kMaxReferencedDocuments = 100;
 constexpr std::size_t kMaxReferencedFiles = 10000;
 
-bool within(const fs::path& path, const fs::path& dir) {
+// Whether `path` lies in `dir` (already canonical), symbolic links followed.
+bool within(const fs::path& path, const fs::path& d) {
   std::error_code ec;
   const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path d = fs::weakly_canonical(fs::absolute(dir.empty() ? "." : dir, ec), ec);
   auto pi = p.begin();
   for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
     if (di->empty()) continue;
@@ -48,10 +51,22 @@ std::string file_of(std::string_view url) {
   if (u.size() >= 2 && (u.front() == '"' || u.front() == '\'') && u.back() == u.front()) {
     u = u.substr(1, u.size() - 2);
   }
+  // As a URL parser reads it (WHATWG, librsvg's): tabs and line breaks dropped, a backslash
+  // a slash, the scheme in any case, "file:", "file://" and "file://localhost/" alike.
+  std::erase_if(u, [](char c) { return c == '\t' || c == '\n' || c == '\r'; });
+  std::replace(u.begin(), u.end(), '\\', '/');
   if (const auto cut = u.find_first_of("#?"); cut != std::string::npos) u.erase(cut);
   if (u.empty()) return {};
-  if (u.rfind("file://", 0) == 0) {
-    u.erase(0, 7);
+  std::string lower = u;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.starts_with("file:")) {
+    u.erase(0, 5);
+    lower.erase(0, 5);
+    if (lower.starts_with("//localhost/")) {
+      u.erase(0, 11);
+    } else if (lower.starts_with("//")) {
+      u.erase(0, 2);
+    }
   } else {
     const auto colon = u.find(':');
     const auto slash = u.find('/');
@@ -75,16 +90,50 @@ std::string file_of(std::string_view url) {
   return decoded;
 }
 
-// The URLs of CSS text: url(...) and @import "..." / @import url(...).
-void css_urls(std::string_view css, std::vector<std::string>& out) {
-  for (std::size_t at = css.find("url("); at != std::string_view::npos;
-       at = css.find("url(", at + 4)) {
+// CSS text with its escapes decoded ("\\2e " a '.', "\\x" an x) and folded to lower case
+// where that is all a search for "url(" and "@import" needs: names are case-insensitive.
+std::string css_plain(std::string_view css) {
+  std::string out;
+  out.reserve(css.size());
+  for (std::size_t i = 0; i < css.size(); ++i) {
+    if (css[i] != '\\' || i + 1 >= css.size()) {
+      out += css[i];
+      continue;
+    }
+    std::size_t j = i + 1, digits = 0;
+    std::uint32_t cp = 0;
+    while (j < css.size() && digits < 6 && std::isxdigit(static_cast<unsigned char>(css[j]))) {
+      cp = cp * 16 + static_cast<std::uint32_t>(std::stoi(std::string(1, css[j]), nullptr, 16));
+      ++j, ++digits;
+    }
+    if (digits == 0) {
+      out += css[j];
+      i = j;
+      continue;
+    }
+    if (j < css.size() && (css[j] == ' ' || css[j] == '\t' || css[j] == '\n')) ++j;
+    out += cp < 0x80 ? static_cast<char>(cp) : '?';
+    i = j - 1;
+  }
+  return out;
+}
+
+// The URLs of CSS text: url(...) and @import "..." / @import url(...), in any case, escapes
+// decoded.
+void css_urls(std::string_view raw, std::vector<std::string>& out) {
+  const std::string plain = css_plain(raw);
+  std::string folded = plain;
+  for (char& c : folded) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string_view css = plain;
+  const std::string_view find_in = folded;
+  auto find = [&](std::string_view what, std::size_t from) { return find_in.find(what, from); };
+  for (std::size_t at = find("url(", 0); at != std::string_view::npos; at = find("url(", at + 4)) {
     const std::size_t end = css.find(')', at + 4);
     if (end == std::string_view::npos) break;
     out.emplace_back(css.substr(at + 4, end - at - 4));
   }
-  for (std::size_t at = css.find("@import"); at != std::string_view::npos;
-       at = css.find("@import", at + 7)) {
+  for (std::size_t at = find("@import", 0); at != std::string_view::npos;
+       at = find("@import", at + 7)) {
     std::size_t i = at + 7;
     while (i < css.size() && (css[i] == ' ' || css[i] == '\t' || css[i] == '\n')) ++i;
     if (i < css.size() && (css[i] == '"' || css[i] == '\'')) {
@@ -96,7 +145,10 @@ void css_urls(std::string_view css, std::vector<std::string>& out) {
 
 class Scanner {
  public:
-  explicit Scanner(fs::path base) : base_(std::move(base)) {}
+  explicit Scanner(const fs::path& base) {
+    std::error_code ec;
+    base_ = fs::weakly_canonical(fs::absolute(base, ec), ec);
+  }
 
   // Checks every file that `text` (a document or a style sheet, `name` in messages, in folder
   // `dir`) names, and looks into those that are documents or style sheets.
@@ -142,7 +194,13 @@ class Scanner {
             css_urls(v, urls);
           }
         }
-        if (xml::local_name(node) == "style") css_urls(node.child_value(), urls);
+        if (xml::local_name(node) == "style") {
+          std::string sheet;  // every text and CDATA child, as a style sheet is read
+          for (pugi::xml_node t = node.first_child(); t; t = t.next_sibling()) {
+            if (t.type() == pugi::node_pcdata || t.type() == pugi::node_cdata) sheet += t.value();
+          }
+          css_urls(sheet, urls);
+        }
       }
       // Document order, without recursion (a deep document is no deep stack).
       if (node.first_child()) {
@@ -156,18 +214,20 @@ class Scanner {
   }
 
   void check(const fs::path& path, const std::string& name, const std::string& shown) {
-    if (!within(path, base_)) return;  // librsvg opens nothing outside the base folder
     if (!seen_.insert(path.string()).second) return;
     if (seen_.size() > kMaxReferencedFiles) {
       throw InputError(name, "",
                        "names more than " + std::to_string(kMaxReferencedFiles) +
                            " files (images, style sheets, documents)");
     }
-    if (std::string why = io::not_a_regular_file(path); !why.empty()) {
+    if (!within(path, base_)) return;  // librsvg opens nothing outside the base folder
+    // Only what would stall a reader is refused: a folder, a missing or unreadable file is
+    // one librsvg fails to load and draws without.
+    struct stat status {};
+    if (::stat(path.c_str(), &status) != 0 || S_ISDIR(status.st_mode)) return;
+    if (std::string why = io::not_regular(status); !why.empty()) {
       throw InputError(name, "", "it names \"" + printable(shown, 200) + "\", which " + why);
     }
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return;  // librsvg draws without it
     files_.push_back(path);
     const std::string ext = [&] {
       std::string e = path.extension().string();
@@ -179,10 +239,14 @@ class Scanner {
                                                ".bmp", ".tif", ".tiff", ".ico"};
     if (kImages.count(ext) != 0) return;  // an image: nothing in it names a file
     const bool css = ext == ".css";
-    std::string head =
-        io::read_regular_file(path, path.string(), kMaxSvgBytes, "the file is larger than 64 MB");
+    std::string head;
+    try {
+      head = io::read_regular_file(path, path.string(), kMaxSvgBytes, "too large");
+    } catch (const InputError&) {
+      return;  // unreadable or too large to be a document librsvg would load
+    }
     const bool document = is_gzip(head) || trim(head.substr(0, 512)).starts_with('<');
-    if (!css && !document) return;  // an image: nothing in it names a file
+    if (!css && !document) return;
     if (++documents_ > kMaxReferencedDocuments) {
       throw InputError(name, "",
                        "names more than " + std::to_string(kMaxReferencedDocuments) +

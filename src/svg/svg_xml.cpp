@@ -347,6 +347,12 @@ std::string as_utf8(std::string text, const std::string& name) {
     for (char c : text) append_utf8(out, static_cast<unsigned char>(c));
     return out;
   }
+  // Bytes all below 0x80 read the same in any encoding that is a superset of ASCII (as
+  // windows-1252 and the ISO-8859 family are): nothing to convert.
+  if (std::all_of(text.begin(), text.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x80; })) {
+    return text;
+  }
   throw InputError(name, "line 1",
                    "the file is in the encoding \"" + printable(encoding, 40) +
                        "\", which flourish does not read (UTF-8, UTF-16 or ISO-8859-1)");

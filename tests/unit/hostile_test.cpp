@@ -118,8 +118,16 @@ void expect_refused(const Outcome& o, const std::string& says, const Bounds& bou
 // Doubling the input (make(n) then make(2n)) at most about doubles the CPU time.
 void expect_linear(const TempDir& dir, const std::function<std::vector<std::string>(int)>& make,
                    int n, const Bounds& bounds, bool builtin_motifs = false) {
-  const Outcome small = run(dir.path(), make(n), bounds, builtin_motifs);
-  const Outcome large = run(dir.path(), make(2 * n), bounds, builtin_motifs);
+  // Each timed twice, the faster kept: a busy machine only ever adds time.
+  auto timed = [&](int size) {
+    const std::vector<std::string> args = make(size);
+    Outcome first = run(dir.path(), args, bounds, builtin_motifs);
+    const Outcome second = run(dir.path(), args, bounds, builtin_motifs);
+    first.cpu = std::min(first.cpu, second.cpu);
+    return first;
+  };
+  const Outcome small = timed(n);
+  const Outcome large = timed(2 * n);
   expect_within(large, bounds);
   EXPECT_EQ(small.status, large.status) << large.err;
   // Quadratic work would take four times as long; 20 ms allow for the start-up.
@@ -234,6 +242,26 @@ TEST(Hostile, NamedPipesAreRefusedWhereverAFileIsRead) {
     expect_refused(run(dir.path(), args, {.cpu_seconds = 2}), says, {.cpu_seconds = 2});
   }
   EXPECT_FALSE(fs::exists(dir.path() / "out.svg"));
+  // The same reference in the forms a URL parser and a CSS reader accept.
+  const std::vector<std::string> spelled{
+      R"(<image href="file:pipe.svg" width="9" height="9"/>)",
+      R"(<image href="FILE://localhost)" + dir.path().string() +
+          R"(/pipe.svg" width="9" height="9"/>)",
+      R"(<image href=".\pipe.svg" width="9" height="9"/>)",
+      R"(<image href="pipe.s&#9;vg" width="9" height="9"/>)",
+      R"(<style>/* a */<![CDATA[@import "pipe.css";]]></style><rect width="5" height="5"/>)",
+      R"(<style>@IMPORT URL(pipe.css);</style><rect width="5" height="5"/>)",
+      R"(<style>@import "pipe\2e css";</style><rect width="5" height="5"/>)"};
+  for (std::size_t i = 0; i < spelled.size(); ++i) {
+    SCOPED_TRACE(spelled[i]);
+    dir.write("spelled.svg", kGuideStart + spelled[i] + "</svg>");
+    expect_refused(run(dir.path(), {"layout", "spelled.svg"}, {}),
+                   "which is a named pipe (FIFO), not a file", {});
+  }
+  // A link to a folder is no file librsvg opens: drawn as ever.
+  fs::create_directories(dir.path() / "sub");
+  dir.write("link.svg", kGuideStart + R"(<a href="sub/"><rect width="5" height="5"/></a></svg>)");
+  EXPECT_EQ(run(dir.path(), {"layout", "link.svg"}, {}).status, 0);
 }
 
 // Several outputs change together or not at all: a full disk behind one leaves the others.
@@ -314,6 +342,14 @@ TEST(Hostile, OptionsHoldTheScenesRanges) {
     expect_refused(run(dir.path(), args, {}), says, {});
   }
   EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
+  // A seed is decimal as written: 010 is ten.
+  dir.write("scatter.json", R"({"flourish":1,"seeding":{"mode":"scatter"}})");
+  run(dir.path(), {"layout", "scatter.json", "--seed", "010", "-o", "a.json"}, {});
+  run(dir.path(), {"layout", "scatter.json", "--seed", "10", "-o", "b.json"}, {});
+  run(dir.path(), {"layout", "scatter.json", "--seed", "8", "-o", "c.json"}, {});
+  EXPECT_TRUE(read(dir.path() / "a.json") == read(dir.path() / "b.json"));
+  EXPECT_FALSE(read(dir.path() / "a.json") == read(dir.path() / "c.json"));
+  EXPECT_FALSE(read(dir.path() / "a.json").empty());
 }
 
 // --- Messages and values --------------------------------------------------------------------
@@ -371,6 +407,19 @@ TEST(Hostile, TextTooLargeToDrawIsRefusedNotCrashed) {
   expect_refused(run(dir.path(), {"layout", "big.svg"}, {}),
                  "<text>: font-size of 3000000 px: librsvg cannot draw text larger", {});
   expect_refused(run(dir.path(), {"layout", "use.svg"}, {}), "font-size of 5000000 px", {});
+  // Selectors the reader does not model, !important and @media are judged by the largest
+  // size their sheets give.
+  for (const char* sheet :
+       {"svg text { font-size: 3000000px }", "text { font-size: 3000000px !important }",
+        "@media all { text { font: bold 3000000px serif } }"}) {
+    SCOPED_TRACE(sheet);
+    dir.write("sheet.svg", kGuideStart + "<style>" + sheet +
+                               R"(</style><text style="font-size:1px">Hi</text></svg>)");
+    expect_refused(run(dir.path(), {"layout", "sheet.svg"}, {}),
+                   "its style sheets could make this text's font-size 3000000 px", {});
+  }
+  dir.write("weight.svg", kGuideStart + R"(<text style="font: 700 2em serif">Hi</text></svg>)");
+  EXPECT_EQ(run(dir.path(), {"layout", "weight.svg"}, {}).status, 0);
 }
 
 // What librsvg and Pango log never reaches stderr: flourish's own one line, or nothing.
@@ -409,6 +458,26 @@ TEST(Hostile, StyleSheetMatchingIsBounded) {
     return {"check", name};
   };
   expect_linear(dir, make, 10, {.cpu_seconds = 4});
+}
+
+// An illustrator's file: 1,300 class rules and 40,000 elements, each of one class, is read
+// in time (only the rules filed under an element's classes are looked at).
+TEST(Hostile, ManyClassRulesAndElementsAreRead) {
+  TempDir dir;
+  auto make = [&](int elements) -> std::vector<std::string> {
+    std::string svg = kGuideStart + "<style>";
+    for (int i = 0; i < 1300; ++i) svg += ".st" + std::to_string(i) + "{fill:#a04040}\n";
+    svg += "</style>";
+    for (int i = 0; i < elements; ++i) {
+      svg += "<rect class=\"st" + std::to_string(i % 1300) + "\" x=\"" + std::to_string(i % 390) +
+             "\" y=\"" + std::to_string((i / 390) % 290) + "\" width=\"2\" height=\"2\"/>";
+    }
+    const std::string name = "classes" + std::to_string(elements) + ".svg";
+    dir.write(name, svg + "</svg>");
+    return {"check", name};
+  };
+  expect_linear(dir, make, 20000, {.cpu_seconds = 4});
+  EXPECT_EQ(run(dir.path(), make(40000), {.cpu_seconds = 4}).status, 0);
 }
 
 // One drawing imported 1,000 times is read and checked once.
