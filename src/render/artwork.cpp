@@ -30,8 +30,11 @@ std::string format_cell(double v) { return format_number(v, 3); }
 
 }  // namespace
 
-void detail::draw_svg(const Artwork& art, cairo_t* cr) {
-  const RsvgLibrary& rsvg = rsvg_library();
+namespace {
+
+// A new handle holding `art`'s document, read.
+RsvgHandle* read_handle(const Artwork& art) {
+  const detail::RsvgLibrary& rsvg = detail::rsvg_library();
   std::unique_ptr<RsvgHandle, GObjectFree> handle(
       rsvg.handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE));
   // CSS's 96 px an inch, as flourish's reader measures lengths (librsvg's default is 90).
@@ -50,13 +53,43 @@ void detail::draw_svg(const Artwork& art, cairo_t* cr) {
     rsvg.clear_error(&error);
     throw InputError(art.name, "", "librsvg cannot read it: " + reason);
   }
+  return handle.release();
+}
+
+}  // namespace
+
+detail::SvgHandles::SvgHandles() = default;
+
+detail::SvgHandles::~SvgHandles() {
+  for (auto& [key, handle] : handles_) rsvg_library().object_unref(handle);
+}
+
+void* detail::SvgHandles::handle(const Artwork& art) {
+  auto key = std::pair{art.svg, art.base_dir.string()};
+  if (const auto it = handles_.find(key); it != handles_.end()) return it->second;
+  RsvgHandle* h = read_handle(art);
+  handles_.emplace(std::move(key), h);
+  return h;
+}
+
+void detail::draw_svg(const Artwork& art, cairo_t* cr, SvgHandles* handles) {
+  const RsvgLibrary& rsvg = rsvg_library();
+  std::unique_ptr<RsvgHandle, GObjectFree> own;
+  RsvgHandle* handle = nullptr;
+  if (handles != nullptr) {
+    handle = static_cast<RsvgHandle*>(handles->handle(art));
+  } else {
+    own.reset(read_handle(art));
+    handle = own.get();
+  }
+  GError* error = nullptr;
   cairo_save(cr);
   const svg::Affine& m = art.to_canvas;
   cairo_matrix_t cm;
   cairo_matrix_init(&cm, m.a, m.b, m.c, m.d, m.e, m.f);
   cairo_transform(cr, &cm);
   const RsvgRectangle viewport{0.0, 0.0, art.width, art.height};
-  if (!rsvg.handle_render_document(handle.get(), cr, &viewport, &error)) {
+  if (!rsvg.handle_render_document(handle, cr, &viewport, &error)) {
     const std::string reason = error ? error->message : "unknown error";
     rsvg.clear_error(&error);
     cairo_restore(cr);
@@ -99,8 +132,9 @@ CoverageMask rasterize_artwork(const std::vector<Artwork>& artworks, double widt
     std::unique_ptr<cairo_t, ContextFree> cr(cairo_create(surface.get()));
     cairo_scale(cr.get(), 1.0 / cell, 1.0 / cell);
     detail::take_library_messages();  // what came before is not these documents'
+    detail::SvgHandles handles;
     for (const Artwork& art : artworks) {
-      detail::draw_svg(art, cr.get());
+      detail::draw_svg(art, cr.get(), &handles);
       const std::vector<std::string> said = detail::take_library_messages();
       if (!said.empty()) {
         warnings.push_back(

@@ -354,7 +354,8 @@ void draw_layer(const Drawing& d, Layer id, cairo_t* cr, const std::vector<Surfa
     return;
   }
   if (id == Layer::artwork) {
-    for (const Artwork& art : d.artworks) detail::draw_svg(art, cr);
+    detail::SvgHandles handles;
+    for (const Artwork& art : d.artworks) detail::draw_svg(art, cr, &handles);
     return;
   }
   if (!d.layout) return;
