@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "flourish/geometry.hpp"
 
@@ -28,9 +27,7 @@ struct Motif {
   std::string name;                // the file, for messages
   std::string svg;                 // the document as librsvg reads it (no DOCTYPE)
   std::filesystem::path base_dir;  // where its own images may be
-  // The files it names that librsvg may open (svg::referenced_files), checked.
-  std::vector<std::filesystem::path> references{};
-  double width = 0.0;  // its box in CSS px: its viewport, the viewBox fitted
+  double width = 0.0;              // its box in CSS px: its viewport, the viewBox fitted
   double height = 0.0;
   Vec2 anchor{};  // in the box
   Vec2 up{0.0, -1.0};

@@ -74,6 +74,8 @@ struct TransformError {
 };
 
 Path transformed(const Path& path, const Affine& m);
+// The same, in place.
+void transform(Path& path, const Affine& m);
 
 // Polylines, one per subpath (a closed one repeats its first point at the end), whose
 // chords are within `tolerance` of the curve (each cubic split evenly, into at most 65,536

@@ -502,29 +502,22 @@ Cut make_cut(const CutInput& in) {
     const MotifOutline& o = outlines[e.motif];
     const svg::Affine& t = e.transform;
     const bool mirrored = t.a * t.d - t.b * t.c < 0.0;
+    // A contour of the motif's box, on the page in millimetres (turned back to its winding
+    // when the element is mirrored).
+    auto place = [&](const Path& p) {
+      Path placed;
+      placed.reserve(p.size());
+      for (const IntPoint& ip : p) {
+        const Vec2 box{static_cast<double>(ip.X) / o.per_unit,
+                       static_cast<double>(ip.Y) / o.per_unit};
+        placed.push_back(to_int(t.apply(box) * in.mm_per_unit));
+      }
+      if (mirrored) std::reverse(placed.begin(), placed.end());
+      return placed;
+    };
     Paths& shape = shapes.emplace_back();
-    for (const Path& p : o.paths) {
-      Path placed;
-      placed.reserve(p.size());
-      for (const IntPoint& ip : p) {
-        const Vec2 box{static_cast<double>(ip.X) / o.per_unit,
-                       static_cast<double>(ip.Y) / o.per_unit};
-        placed.push_back(to_int(t.apply(box) * in.mm_per_unit));
-      }
-      if (mirrored) std::reverse(placed.begin(), placed.end());
-      shape.push_back(std::move(placed));
-    }
-    for (const Path& p : o.detail) {
-      Path placed;
-      placed.reserve(p.size());
-      for (const IntPoint& ip : p) {
-        const Vec2 box{static_cast<double>(ip.X) / o.per_unit,
-                       static_cast<double>(ip.Y) / o.per_unit};
-        placed.push_back(to_int(t.apply(box) * in.mm_per_unit));
-      }
-      if (mirrored) std::reverse(placed.begin(), placed.end());
-      details.push_back(std::move(placed));
-    }
+    for (const Path& p : o.paths) shape.push_back(place(p));
+    for (const Path& p : o.detail) details.push_back(place(p));
   }
   // The curves' bands, and their centre lines to score.
   for (const CutCurve& c : in.curves) {

@@ -63,6 +63,19 @@ inline std::string read_regular_file(const std::filesystem::path& path, const st
   return text;
 }
 
+// Whether `path` lies in the folder `dir`, given in canonical form, symbolic links followed.
+inline bool within_canonical(const std::filesystem::path& path, const std::filesystem::path& dir) {
+  std::error_code ec;
+  const std::filesystem::path p =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  auto pi = p.begin();
+  for (auto di = dir.begin(); di != dir.end(); ++di, ++pi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *di) return false;
+  }
+  return true;
+}
+
 // Whether `path` names something that exists and is not a regular file (a FIFO, a device, a
 // socket, a folder): the reason, else empty. For files another program (librsvg) will open.
 inline std::string not_a_regular_file(const std::filesystem::path& path) {

@@ -117,7 +117,7 @@ Motif measure_motif(std::string_view text, const std::string& name,
   m.name = name;
   m.svg = svg::normalized_svg(text, name, read);
   m.base_dir = base_dir;
-  m.references = svg::referenced_files(m.svg, name, base_dir);
+  svg::referenced_files(m.svg, name, base_dir);  // refuses a pipe before librsvg waits on it
   m.width = doc.width_px;
   m.height = doc.height_px;
   const Vec2 fraction = options.anchor.value_or(Vec2{0.5, 0.5});

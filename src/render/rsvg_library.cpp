@@ -2,7 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <atomic>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -34,12 +36,13 @@ void keep_message(const gchar* domain, GLogLevelFlags level, const gchar* messag
                              (message ? message : ""));
 }
 
+// The log domains of librsvg and the libraries it draws with.
+constexpr const char* kDomains[] = {"librsvg",  "Rsvg",      "Pango", "GLib",     "GLib-GObject",
+                                    "GLib-GIO", "GdkPixbuf", "Gdk",   "HarfBuzz", "Fontconfig"};
+
 bool keep_domain(std::string_view domain) {
-  for (std::string_view d : {"librsvg", "Rsvg", "Pango", "GLib", "GLib-GObject", "GLib-GIO",
-                             "GdkPixbuf", "Gdk", "HarfBuzz", "Fontconfig"}) {
-    if (domain == d) return true;
-  }
-  return false;
+  return std::any_of(std::begin(kDomains), std::end(kDomains),
+                     [&](const char* d) { return domain == d; });
 }
 
 std::atomic<bool> keep_structured{false};
@@ -98,10 +101,7 @@ RsvgLibrary load() {
   find(set_handler, "g_log_set_handler");
   find(default_handler, "g_log_default_handler");
   const auto levels = static_cast<GLogLevelFlags>(G_LOG_LEVEL_MASK | G_LOG_FLAG_RECURSION);
-  for (const char* domain : {"librsvg", "Rsvg", "Pango", "GLib", "GLib-GObject", "GLib-GIO",
-                             "GdkPixbuf", "Gdk", "HarfBuzz", "Fontconfig"}) {
-    set_handler(domain, levels, keep_message, nullptr);
-  }
+  for (const char* domain : kDomains) set_handler(domain, levels, keep_message, nullptr);
   if (keep_structured) {
     void (*set_writer)(GLogWriterFunc, gpointer, GDestroyNotify) = nullptr;
     find(set_writer, "g_log_set_writer_func");

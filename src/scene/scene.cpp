@@ -101,14 +101,8 @@ Scene default_scene() {
 
 bool is_within(const fs::path& path, const fs::path& dir) {
   std::error_code ec;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path d = fs::weakly_canonical(fs::absolute(dir.empty() ? "." : dir, ec), ec);
-  auto pi = p.begin();
-  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
-    if (di->empty()) continue;  // a trailing separator
-    if (pi == p.end() || *pi != *di) return false;
-  }
-  return true;
+  return io::within_canonical(path,
+                              fs::weakly_canonical(fs::absolute(dir.empty() ? "." : dir, ec), ec));
 }
 
 fs::path find_scene_file(const std::string& file, const fs::path& scene_dir,

@@ -117,9 +117,8 @@ Affine parse_transform(std::string_view text) {
   return m;
 }
 
-Path transformed(const Path& path, const Affine& m) {
-  Path out = path;
-  for (Subpath& s : out) {
+void transform(Path& path, const Affine& m) {
+  for (Subpath& s : path) {
     s.start = m.apply(s.start);
     for (Segment& seg : s.segments) {
       seg.c1 = m.apply(seg.c1);
@@ -127,6 +126,11 @@ Path transformed(const Path& path, const Affine& m) {
       seg.to = m.apply(seg.to);
     }
   }
+}
+
+Path transformed(const Path& path, const Affine& m) {
+  Path out = path;
+  transform(out, m);
   return out;
 }
 

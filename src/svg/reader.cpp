@@ -231,7 +231,7 @@ class Reader {
     // The root's own presentation attributes and style are the first in the cascade.
     Style style;
     if (!cascade(root, style)) return out;
-    check_all_text(root, style.font_size, 1);
+    if (has_text_) check_all_text(root, style.font_size, 1);
     const Affine to_canvas{1, 0, 0, 1, -out.origin.x, -out.origin.y};
     walk_children(root, to_canvas, style, kNoGroup, 1);
     return out;
@@ -259,6 +259,7 @@ class Reader {
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
       if (const pugi::xml_attribute id = child.attribute("id")) ids_.emplace(id.value(), child);
+      has_text_ = has_text_ || xml::local_name(child) == "text";
       if (xml::local_name(child) == "style") {
         const std::string sheet = style_text(child);
         parse_stylesheet(sheet, rules_);
@@ -288,6 +289,17 @@ class Reader {
     doc_out_->warnings.push_back({code, text});
   }
 
+  // CSS px a unit of an absolute length holds (none, px, mm, cm, in, pt, pc); none for others.
+  static std::optional<double> absolute_unit(std::string_view unit) {
+    if (unit.empty() || unit == "px") return 1.0;
+    if (unit == "mm") return kCssDpi / 25.4;
+    if (unit == "cm") return kCssDpi / 2.54;
+    if (unit == "in") return kCssDpi;
+    if (unit == "pt") return kCssDpi / 72.0;
+    if (unit == "pc") return kCssDpi / 6.0;
+    return std::nullopt;
+  }
+
   // A length in user units: a number and an optional unit.
   double length(const pugi::xml_node& node, const char* attr, std::string_view text, Axis axis) {
     std::size_t pos = 0;
@@ -296,18 +308,8 @@ class Reader {
     if (!n) fail(node, std::string("attribute ") + attr + ": expected a length, got \"" + t + "\"");
     const std::string unit = lower(trim(std::string_view(t).substr(pos)));
     double scale = 1.0;
-    if (unit.empty() || unit == "px") {
-      scale = 1.0;
-    } else if (unit == "mm") {
-      scale = kCssDpi / 25.4;
-    } else if (unit == "cm") {
-      scale = kCssDpi / 2.54;
-    } else if (unit == "in") {
-      scale = kCssDpi;
-    } else if (unit == "pt") {
-      scale = kCssDpi / 72.0;
-    } else if (unit == "pc") {
-      scale = kCssDpi / 6.0;
+    if (const auto absolute = absolute_unit(unit)) {
+      scale = *absolute;
     } else if (unit == "em") {  // librsvg's default font size, so that both agree
       scale = 12.0;
     } else if (unit == "ex") {
@@ -564,26 +566,17 @@ class Reader {
     if (!n || *n < 0.0) return std::nullopt;
     const std::string unit = trim(std::string_view(v).substr(pos));
     double scale = 0.0;
-    if (unit.empty() || unit == "px")
-      scale = 1.0;
-    else if (unit == "mm")
-      scale = kCssDpi / 25.4;
-    else if (unit == "cm")
-      scale = kCssDpi / 2.54;
-    else if (unit == "in")
-      scale = kCssDpi;
-    else if (unit == "pt")
-      scale = kCssDpi / 72.0;
-    else if (unit == "pc")
-      scale = kCssDpi / 6.0;
-    else if (unit == "em")
+    if (const auto absolute = absolute_unit(unit)) {
+      scale = *absolute;
+    } else if (unit == "em") {
       scale = parent;
-    else if (unit == "ex")
+    } else if (unit == "ex") {
       scale = parent / 2.0;
-    else if (unit == "%")
+    } else if (unit == "%") {
       scale = parent / 100.0;
-    else
+    } else {
       return std::nullopt;
+    }
     return *n * scale;
   }
 
@@ -600,6 +593,7 @@ class Reader {
   // The font sizes a drawing's style sheets give, whatever their selectors (the reader
   // models only some, and !important): the largest absolute one, and the product of the
   // relative ones that enlarge, so that text is judged by the largest size it could get.
+  bool has_text_ = false;  // any <text> in the document (else nothing to check)
   double sheet_largest_ = 0.0, sheet_growth_ = 1.0;
   int sheet_depth_ = 0;
   void sheet_font_sizes(std::string_view css) {
@@ -817,14 +811,7 @@ class Reader {
     if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
       item.path = std::move(scratch_);
       scratch_.clear();
-      for (Subpath& sub : item.path) {
-        sub.start = m.apply(sub.start);
-        for (Segment& seg : sub.segments) {
-          seg.c1 = m.apply(seg.c1);
-          seg.c2 = m.apply(seg.c2);
-          seg.to = m.apply(seg.to);
-        }
-      }
+      transform(item.path, m);
     } else {
       item.path = transformed(*shape, m);
     }

@@ -25,16 +25,12 @@ namespace fs = std::filesystem;
 constexpr std::size_t kMaxReferencedDocuments = 100;
 constexpr std::size_t kMaxReferencedFiles = 10000;
 
-// Whether `path` lies in `dir` (already canonical), symbolic links followed.
-bool within(const fs::path& path, const fs::path& d) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  auto pi = p.begin();
-  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
-    if (di->empty()) continue;
-    if (pi == p.end() || *pi != *di) return false;
-  }
-  return true;
+// The value of a hexadecimal digit, or -1.
+int hex_digit(char c) {
+  return c >= '0' && c <= '9'   ? c - '0'
+         : c >= 'a' && c <= 'f' ? c - 'a' + 10
+         : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                : -1;
 }
 
 std::string trim(std::string_view s) {
@@ -74,14 +70,8 @@ std::string file_of(std::string_view url) {
   }
   std::string decoded;  // %20 and the like, as a URL resolver reads them
   for (std::size_t i = 0; i < u.size(); ++i) {
-    auto hex = [](char c) {
-      return c >= '0' && c <= '9'   ? c - '0'
-             : c >= 'a' && c <= 'f' ? c - 'a' + 10
-             : c >= 'A' && c <= 'F' ? c - 'A' + 10
-                                    : -1;
-    };
-    if (u[i] == '%' && i + 2 < u.size() && hex(u[i + 1]) >= 0 && hex(u[i + 2]) >= 0) {
-      decoded += static_cast<char>(hex(u[i + 1]) * 16 + hex(u[i + 2]));
+    if (u[i] == '%' && i + 2 < u.size() && hex_digit(u[i + 1]) >= 0 && hex_digit(u[i + 2]) >= 0) {
+      decoded += static_cast<char>(hex_digit(u[i + 1]) * 16 + hex_digit(u[i + 2]));
       i += 2;
     } else {
       decoded += u[i];
@@ -102,8 +92,8 @@ std::string css_plain(std::string_view css) {
     }
     std::size_t j = i + 1, digits = 0;
     std::uint32_t cp = 0;
-    while (j < css.size() && digits < 6 && std::isxdigit(static_cast<unsigned char>(css[j]))) {
-      cp = cp * 16 + static_cast<std::uint32_t>(std::stoi(std::string(1, css[j]), nullptr, 16));
+    while (j < css.size() && digits < 6 && hex_digit(css[j]) >= 0) {
+      cp = cp * 16 + static_cast<std::uint32_t>(hex_digit(css[j]));
       ++j, ++digits;
     }
     if (digits == 0) {
@@ -220,7 +210,8 @@ class Scanner {
                        "names more than " + std::to_string(kMaxReferencedFiles) +
                            " files (images, style sheets, documents)");
     }
-    if (!within(path, base_)) return;  // librsvg opens nothing outside the base folder
+    if (!io::within_canonical(path, base_))
+      return;  // librsvg opens nothing outside the base folder
     // Only what would stall a reader is refused: a folder, a missing or unreadable file is
     // one librsvg fails to load and draws without.
     struct stat status {};

@@ -12,39 +12,11 @@
 #include <system_error>
 
 #include "../io/read_file.hpp"
+#include "../io/utf8.hpp"
 #include "flourish/error.hpp"
 #include "flourish/svg.hpp"
 
 namespace flourish::svg::xml {
-
-namespace {
-
-// The length of the UTF-8 sequence at text[i], or 0 when the bytes there are not one.
-std::size_t utf8_sequence(std::string_view text, std::size_t i) {
-  const auto b = static_cast<unsigned char>(text[i]);
-  if (b < 0x80) return 1;
-  std::size_t n = 0;
-  if (b >= 0xC2 && b <= 0xDF)
-    n = 2;
-  else if (b >= 0xE0 && b <= 0xEF)
-    n = 3;
-  else if (b >= 0xF0 && b <= 0xF4)
-    n = 4;
-  else
-    return 0;
-  if (i + n > text.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return 0;
-  }
-  const auto c = static_cast<unsigned char>(text[i + 1]);
-  if ((b == 0xE0 && c < 0xA0) || (b == 0xED && c > 0x9F) || (b == 0xF0 && c < 0x90) ||
-      (b == 0xF4 && c > 0x8F)) {
-    return 0;  // overlong, a surrogate, or past U+10FFFF
-  }
-  return n;
-}
-
-}  // namespace
 
 Parsed parse(std::string_view text, const std::string& name) {
   if (text.find('\0') != std::string_view::npos) {
@@ -64,7 +36,7 @@ Parsed parse(std::string_view text, const std::string& name) {
   }
   // What pugixml lets pass and an XML reader (librsvg's) refuses, said here at its place.
   for (std::size_t i = 0; i < text.size();) {
-    const std::size_t n = utf8_sequence(text, i);
+    const std::size_t n = io::utf8_sequence(text, i);
     if (n == 0) {
       throw InputError(name, line_column(text, i),
                        "bytes that are not UTF-8: declare the file's encoding (UTF-8, UTF-16 or "
