@@ -129,6 +129,7 @@ struct Document {
   std::vector<Item> items;    // visible elements in document order
   std::vector<Group> groups;  // the named groups holding them
   Warnings warnings;          // e.g. unsupported elements skipped (codes svg-*, guide-*)
+  std::size_t crossings = 0;  // the paths' crossings with themselves (kMaxPathCrossings)
 
   // The label of the innermost layer holding `item`, or empty.
   std::string layer_of(const Item& item) const;
@@ -146,6 +147,12 @@ struct ReadOptions {
 inline constexpr std::size_t kMaxSvgBytes = 64u << 20;
 inline constexpr int kMaxSvgDepth = 256;
 inline constexpr std::size_t kMaxPathSegments = 5000000;
+// Crossings of a path with itself, over all the paths of a file (each as often as it is
+// drawn): librsvg has Cairo tessellate every path it draws, which costs about a microsecond
+// a crossing, so that a 150 KB scribble of 10,000 random strokes (11 million crossings) took
+// seconds. A drawing's outlines cross themselves rarely; a 100,000-point random walk
+// crosses itself about 200,000 times.
+inline constexpr std::size_t kMaxPathCrossings = 250000;
 
 // Reads an SVG document's geometry (gzip data is decompressed first). `name` is the file as
 // messages name it.

@@ -295,6 +295,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   s.no_draw.clear();
   for (const svg::GuidePolygon& poly : guide.no_draw) s.no_draw.push_back(poly.points);
   p.artwork_items = guide.artwork_items;
+  p.crossings = guide.document.crossings;
   p.elements = doc.items.size();
   p.width_px = doc.width_px;
   p.height_px = doc.height_px;
@@ -638,7 +639,10 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
   }
   limits += ", " + std::to_string(s.no_draw.size()) + " of " + std::to_string(kMaxPolygons) +
             " no-draw polygons";
-  if (p.kind != InputKind::guide) {
+  if (p.kind == InputKind::guide) {
+    limits += ", " + std::to_string(p.crossings) + " of " + std::to_string(svg::kMaxPathCrossings) +
+              " path crossings";
+  } else {
     limits +=
         ", " + std::to_string(s.imports.size()) + " of " + std::to_string(kMaxImports) + " imports";
   }

@@ -1,9 +1,14 @@
 // Affine maps, transform lists (SVG 1.1 section 7.6), and flattening.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "flourish/svg.hpp"
 #include "svg_detail.hpp"
@@ -170,6 +175,235 @@ std::vector<std::vector<Vec2>> flatten(const Path& path, double tolerance) {
     out.push_back(std::move(line));
   }
   return out;
+}
+
+}  // namespace flourish::svg
+
+namespace flourish::svg {
+namespace {
+
+struct Piece {
+  Vec2 a, b;
+};
+
+// Twice the signed area of (p, q, r): its sign says on which side of pq r lies.
+double orient(Vec2 p, Vec2 q, Vec2 r) {
+  return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+}
+
+// Where two pieces cross properly (each one's ends strictly on either side of the other):
+// touching ends and collinear overlaps are no crossing.
+std::optional<Vec2> crossing(const Piece& s, const Piece& t) {
+  const double d1 = orient(s.a, s.b, t.a), d2 = orient(s.a, s.b, t.b);
+  if (!((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))) return std::nullopt;
+  const double d3 = orient(t.a, t.b, s.a), d4 = orient(t.a, t.b, s.b);
+  if (!((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) return std::nullopt;
+  return s.a + (s.b - s.a) * (d3 / (d3 - d4));
+}
+
+struct Box {
+  Vec2 lo, hi;
+  // Half-open but for the box of everything, whose far edges hold no proper crossing.
+  bool holds(Vec2 p) const { return p.x >= lo.x && p.x < hi.x && p.y >= lo.y && p.y < hi.y; }
+};
+
+// Whether a piece meets a closed box: their boxes overlap and the box's corners are not all
+// strictly on one side of the piece's line.
+bool meets(const Piece& p, const Box& b) {
+  if (std::max(p.a.x, p.b.x) < b.lo.x || std::min(p.a.x, p.b.x) > b.hi.x ||
+      std::max(p.a.y, p.b.y) < b.lo.y || std::min(p.a.y, p.b.y) > b.hi.y) {
+    return false;
+  }
+  const double s0 = orient(p.a, p.b, b.lo), s1 = orient(p.a, p.b, {b.hi.x, b.lo.y}),
+               s2 = orient(p.a, p.b, b.hi), s3 = orient(p.a, p.b, {b.lo.x, b.hi.y});
+  return !((s0 > 0 && s1 > 0 && s2 > 0 && s3 > 0) || (s0 < 0 && s1 < 0 && s2 < 0 && s3 < 0));
+}
+
+struct Counter {
+  const std::vector<Piece>& pieces;
+  std::size_t limit;
+  std::size_t max_work;  // pieces filed and pairs tested, together
+  std::size_t found = 0, filed = 0, tests = 0;
+
+  bool too_much() const { return filed + tests > max_work; }
+  bool done() const { return found >= limit || too_much(); }
+  void give_up() { found = limit; }
+
+  void count(const Box& box, const std::vector<std::uint32_t>& ids, int depth) {
+    constexpr std::size_t kFew = 16;
+    constexpr int kDeepest = 48;
+    if (ids.size() <= kFew || depth == kDeepest) {
+      tests += ids.size() * (ids.size() - 1) / 2;
+      if (too_much()) return give_up();
+      for (std::size_t u = 0; u < ids.size(); ++u) {
+        for (std::size_t v = u + 1; v < ids.size(); ++v) {
+          const std::optional<Vec2> x = crossing(pieces[ids[u]], pieces[ids[v]]);
+          if (x && box.holds(*x) && ++found >= limit) return;
+        }
+      }
+      return;
+    }
+    // Halved across x or y, whichever files fewer pieces twice (long level strokes, a
+    // hatching, are split between rows, not cut into columns).
+    const Vec2 mid = 0.5 * (box.lo + box.hi);
+    auto halves = [&](bool across_x) {
+      std::array<Box, 2> h{box, box};
+      if (across_x) {
+        h[0].hi.x = h[1].lo.x = mid.x;
+      } else {
+        h[0].hi.y = h[1].lo.y = mid.y;
+      }
+      return h;
+    };
+    // Judged by at most 64 of the pieces, evenly spread.
+    std::size_t filed_x = 0, filed_y = 0;
+    const std::array<Box, 2> hx = halves(true), hy = halves(false);
+    const std::size_t stride = std::max<std::size_t>(1, ids.size() / 64);
+    for (std::size_t u = 0; u < ids.size(); u += stride) {
+      const Piece& p = pieces[ids[u]];
+      filed_x += (meets(p, hx[0]) ? 1 : 0) + (meets(p, hx[1]) ? 1 : 0);
+      filed_y += (meets(p, hy[0]) ? 1 : 0) + (meets(p, hy[1]) ? 1 : 0);
+    }
+    std::vector<std::uint32_t> part;
+    for (const Box& half : filed_x <= filed_y ? hx : hy) {
+      part.clear();
+      for (const std::uint32_t k : ids) {
+        if (meets(pieces[k], half)) part.push_back(k);
+      }
+      filed += part.size();
+      if (too_much()) return give_up();
+      if (part.size() < 2) continue;
+      // The half shrunk to its pieces' box (a crossing lies in both pieces' boxes), so that
+      // a cluster of detail is split at once, whatever else the box holds.
+      Box tight{pieces[part[0]].a, pieces[part[0]].a};
+      for (const std::uint32_t k : part) {
+        tight.lo = glm::min(tight.lo, glm::min(pieces[k].a, pieces[k].b));
+        tight.hi = glm::max(tight.hi, glm::max(pieces[k].a, pieces[k].b));
+      }
+      count({glm::max(half.lo, tight.lo), glm::min(half.hi, tight.hi)}, part, depth + 1);
+      if (done()) return;
+    }
+  }
+};
+
+}  // namespace
+
+std::size_t crossings(const Path& path, std::size_t limit) {
+  // The pieces, every subpath closed as a fill closes it.
+  std::vector<Piece> pieces;
+  auto add = [&](Vec2 a, Vec2 b) {
+    if (a != b) pieces.push_back({a, b});
+  };
+  for (const Subpath& sp : path) {
+    Vec2 at = sp.start;
+    for (const Segment& s : sp.segments) {
+      if (s.line) {
+        add(at, s.to);
+      } else {
+        add(at, s.c1), add(s.c1, s.c2), add(s.c2, s.to);
+      }
+      at = s.to;
+    }
+    add(at, sp.start);
+  }
+  const std::size_t n = pieces.size();
+  if (n < 2 || limit == 0) return 0;
+  Box all{pieces[0].a, pieces[0].a};
+  for (const Piece& p : pieces) {
+    all.lo = glm::min(all.lo, glm::min(p.a, p.b));
+    all.hi = glm::max(all.hi, glm::max(p.a, p.b));
+  }
+  if (!std::isfinite(all.lo.x) || !std::isfinite(all.lo.y) || !std::isfinite(all.hi.x) ||
+      !std::isfinite(all.hi.y)) {
+    return 0;
+  }
+  // A grid of about n / 4 cells over the box, shaped as the box is; each piece is filed in
+  // the cells of the rows it spans, between where it enters and leaves each row. A cell of
+  // a few pieces has its pairs tested; a crowded one is halved again and again (Counter).
+  // A crossing is counted in the one cell or box holding it (half-open, so never twice).
+  // Work is bounded by a small multiple of n: past it the pieces crowd so that drawing them
+  // costs as much as `limit` crossings would.
+  Counter counter{pieces, limit, 64 * n + 64000000};
+  const double w = all.hi.x - all.lo.x, h = all.hi.y - all.lo.y;
+  // Cells as wide as a typical piece is long (the median of up to 1,025 of them), so that
+  // most pieces are filed once or twice, and at most about n / 4 of them: long strokes (a
+  // hatching) are left to the halving.
+  std::vector<double> lengths;
+  for (std::size_t k = 0; k < n; k += std::max<std::size_t>(1, n / 1024)) {
+    lengths.push_back(glm::length(pieces[k].b - pieces[k].a));
+  }
+  std::nth_element(lengths.begin(),
+                   lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2),
+                   lengths.end());
+  const double typical = lengths[lengths.size() / 2];
+  const double cells = std::clamp(static_cast<double>(n) / 4.0, 1.0, 4194304.0);
+  double cols = std::clamp(std::ceil(w / typical), 1.0, cells);
+  double rows = std::clamp(std::ceil(h / typical), 1.0, cells);
+  if (cols * rows > cells) {
+    const double shrink = std::sqrt(cols * rows / cells);
+    cols = std::max(1.0, std::floor(cols / shrink));
+    rows = std::max(1.0, std::floor(rows / shrink));
+    if (cols * rows > cells) (cols > rows ? cols : rows) = std::floor(cells / std::min(cols, rows));
+  }
+  const auto nx = static_cast<std::size_t>(cols), ny = static_cast<std::size_t>(rows);
+  const double sx = std::max(w, 1e-300) / static_cast<double>(nx);
+  const double sy = std::max(h, 1e-300) / static_cast<double>(ny);
+  auto column = [&](double x) {
+    return static_cast<std::size_t>(
+        std::clamp(std::floor((x - all.lo.x) / sx), 0.0, static_cast<double>(nx - 1)));
+  };
+  auto row = [&](double y) {
+    return static_cast<std::size_t>(
+        std::clamp(std::floor((y - all.lo.y) / sy), 0.0, static_cast<double>(ny - 1)));
+  };
+  auto file = [&](std::size_t k, auto&& visit) {
+    const Piece& p = pieces[k];
+    const std::size_t r0 = row(std::min(p.a.y, p.b.y)), r1 = row(std::max(p.a.y, p.b.y));
+    const double dy = p.b.y - p.a.y;
+    for (std::size_t r = r0; r <= r1; ++r) {
+      // The piece's x over the row's span of y (its whole x range when it is level).
+      double x0 = std::min(p.a.x, p.b.x), x1 = std::max(p.a.x, p.b.x);
+      if (dy != 0.0) {
+        const double ya = all.lo.y + static_cast<double>(r) * sy, yb = ya + sy;
+        const double ta = std::clamp((ya - p.a.y) / dy, 0.0, 1.0);
+        const double tb = std::clamp((yb - p.a.y) / dy, 0.0, 1.0);
+        const double xa = p.a.x + (p.b.x - p.a.x) * ta, xb = p.a.x + (p.b.x - p.a.x) * tb;
+        x0 = std::max(x0, std::min(xa, xb) - 0.5 * sx);
+        x1 = std::min(x1, std::max(xa, xb) + 0.5 * sx);
+      }
+      const std::size_t c1 = column(x1);
+      for (std::size_t c = column(x0); c <= c1; ++c) visit(r * nx + c);
+    }
+  };
+  std::vector<std::uint32_t> start(nx * ny + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    file(k, [&](std::size_t cell) {
+      ++start[cell + 1];
+      ++counter.filed;
+    });
+    if (counter.filed > 8 * n + 16000000) return limit;  // its memory
+  }
+  for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> filed(counter.filed);
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) {
+      file(k, [&](std::size_t cell) { filed[next[cell]++] = static_cast<std::uint32_t>(k); });
+    }
+  }
+  std::vector<std::uint32_t> ids;
+  for (std::size_t cell = 0; cell < nx * ny && !counter.done(); ++cell) {
+    if (start[cell + 1] - start[cell] < 2) continue;
+    ids.assign(filed.begin() + start[cell], filed.begin() + start[cell + 1]);
+    const double x0 = all.lo.x + static_cast<double>(cell % nx) * sx;
+    const double y0 = all.lo.y + static_cast<double>(cell / nx) * sy;
+    // The cell's box, its far edges the grid's own where it ends the grid (a crossing
+    // there is not proper, so the last column and row hold all they should).
+    Box box{{x0, y0},
+            {cell % nx + 1 == nx ? all.hi.x : x0 + sx, cell / nx + 1 == ny ? all.hi.y : y0 + sy}};
+    counter.count(box, ids, 0);
+  }
+  return std::min(counter.found, limit);
 }
 
 }  // namespace flourish::svg

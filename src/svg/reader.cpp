@@ -232,8 +232,10 @@ class Reader {
     Style style;
     if (!cascade(root, style)) return out;
     if (has_text_) check_all_text(root, style.font_size, 1);
+    charge_referenced(root);
     const Affine to_canvas{1, 0, 0, 1, -out.origin.x, -out.origin.y};
     walk_children(root, to_canvas, style, kNoGroup, 1);
+    out.crossings = crossings_;
     return out;
   }
 
@@ -693,6 +695,59 @@ class Reader {
     if (work_ > kMaxWork) fail(node, "the file takes too long to read (a <use> fan-out?)");
   }
 
+  // A path's crossings with itself, charged each time it is drawn (its count kept for the
+  // next time), against kMaxPathCrossings for the file.
+  void charge_crossings(const pugi::xml_node& node, const Path& shape) {
+    const void* key = node.internal_object();
+    auto it = crossings_of_.find(key);
+    if (it == crossings_of_.end()) {
+      it = crossings_of_.emplace(key, crossings(shape, kMaxPathCrossings + 1)).first;
+    }
+    crossings_ += it->second;
+    if (crossings_ > kMaxPathCrossings) {
+      fail(node,
+           "the file's paths cross themselves more than 250,000 times (librsvg's "
+           "tessellator takes about a microsecond a crossing to draw them)");
+    }
+  }
+
+  // Shapes in the masks, markers and patterns under `root`, which librsvg draws where a mask,
+  // marker or fill names them: not geometry here, but their crossings are charged once (a
+  // path data error there is librsvg's to meet). Clip paths are left out: Cairo rasterises a
+  // clip without tessellating it (10,000 random strokes as a clip: 0.5 s; as a mask: 11 s).
+  void charge_referenced(const pugi::xml_node& root) {
+    static const std::set<std::string_view> kContainers{"mask", "marker", "pattern"};
+    int inside = 0;  // containers open around the node
+    std::vector<bool> opened;
+    for (pugi::xml_node n = root.first_child(); n;) {
+      const bool element = n.type() == pugi::node_element && in_svg_namespace(n);
+      const std::string_view tag = element ? xml::local_name(n) : std::string_view{};
+      const bool container = element && kContainers.contains(tag);
+      if (element && inside > 0 && (tag == "path" || tag == "polygon" || tag == "polyline")) {
+        std::optional<Path> shape;
+        try {
+          shape = parse_geometry(n, std::string(tag));
+        } catch (const InputError&) {
+        }
+        if (shape) charge_crossings(n, *shape);
+      }
+      if (n.first_child()) {  // depth first
+        inside += container ? 1 : 0;
+        opened.push_back(container);
+        n = n.first_child();
+        continue;
+      }
+      while (n != root && !n.next_sibling()) {
+        n = n.parent();
+        if (n == root) break;
+        inside -= opened.back() ? 1 : 0;
+        opened.pop_back();
+      }
+      if (n == root) break;
+      n = n.next_sibling();
+    }
+  }
+
   void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
             std::size_t parent_group, int depth) {
     if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
@@ -808,6 +863,7 @@ class Reader {
     segments_ += segs;
     if (segments_ > kMaxPathSegments) fail(node, "more than 5,000,000 path segments in the file");
     account(item_bytes + segs * sizeof(Segment), node);
+    charge_crossings(node, *shape);
     if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
       item.path = std::move(scratch_);
       scratch_.clear();
@@ -1082,6 +1138,8 @@ class Reader {
   std::unordered_map<std::string, bool> svg_prefixes_;
   Vec2 viewport_{};
   std::size_t segments_ = 0;
+  std::size_t crossings_ = 0;
+  std::unordered_map<const void*, std::size_t> crossings_of_;
   std::size_t visits_ = 0;
   std::size_t uses_ = 0;
   std::size_t bytes_ = 0;

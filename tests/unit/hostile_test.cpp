@@ -502,6 +502,69 @@ TEST(Hostile, AnImportRepeatedIsReadOnce) {
   expect_linear(dir, make, 500, {.cpu_seconds = 6});
 }
 
+// A guide's artwork of `strokes` random strokes in one path, a curve above it, `wrap` around
+// the path ("" or "mask" or "pattern", in <defs>, used by a rect).
+std::string scribble_guide(int strokes, unsigned seed, const std::string& wrap = "") {
+  std::string d = "M 500 500";
+  for (int i = 0; i < strokes; ++i) {
+    seed = seed * 1103515245u + 12345u;
+    const unsigned x = (seed >> 8) % 1000;
+    seed = seed * 1103515245u + 12345u;
+    d += " L " + std::to_string(x) + " " + std::to_string((seed >> 8) % 1000);
+  }
+  const std::string path = R"(<path fill="none" stroke="black" d=")" + d + R"("/>)";
+  std::string art = path;
+  if (!wrap.empty()) {
+    art = "<defs><" + wrap +
+          R"( id="w" width="1000" height="1000" patternUnits="userSpaceOnUse">)" + path + "</" +
+          wrap + "></defs>" + R"(<rect width="1000" height="1000" )" +
+          (wrap == "mask" ? "mask" : "fill") + R"x(="url(#w)"/>)x";
+  }
+  return R"(<svg xmlns="http://www.w3.org/2000/svg" width="1000" height="1000">)"
+         R"(<path id="curve" stroke="red" fill="none" d="M 100 500 C 300 100 700 900 900 500"/>)" +
+         art + "</svg>";
+}
+
+// A scribble of random strokes crosses itself ~n²/9 times, and librsvg has Cairo tessellate
+// every path it draws: 10,000 strokes (150 KB) took seconds. Past the crossings limit it is
+// refused at once, wherever it is drawn from; a long random walk, which crosses itself far
+// less for its size, is laid out in time in proportion.
+TEST(Hostile, APathCrossingItselfTooOftenIsRefused) {
+  TempDir dir;
+  dir.write("scribble.svg", scribble_guide(10000, 1));
+  const Bounds quick{.cpu_seconds = 0.6, .memory_mb = 512};
+  expect_refused(run(dir.path(), {"layout", "scribble.svg"}, quick),
+                 "scribble.svg: line 1:", quick);
+  expect_refused(run(dir.path(), {"layout", "scribble.svg"}, quick),
+                 "paths cross themselves more than 250,000 times", quick);
+  for (const std::string wrap : {"mask", "pattern"}) {
+    dir.write(wrap + ".svg", scribble_guide(3000, 2, wrap));
+    expect_refused(run(dir.path(), {"check", wrap + ".svg"}, quick),
+                   "paths cross themselves more than 250,000 times", quick);
+  }
+  // Under the limit, a scribble is drawn: 1,000 strokes cross about 110,000 times.
+  dir.write("small.svg", scribble_guide(1000, 3));
+  const Outcome small =
+      run(dir.path(), {"render", "small.svg", "-o", "small.png"}, {.cpu_seconds = 3}, true);
+  EXPECT_EQ(small.status, 0) << small.err;
+  auto make = [&](int n) -> std::vector<std::string> {
+    std::string d = "M 500 500";
+    unsigned seed = 7;
+    for (int i = 0; i < n; ++i) {
+      seed = seed * 1103515245u + 12345u;
+      d += " l " + std::to_string(static_cast<int>((seed >> 8) % 11) - 5) + " " +
+           std::to_string(static_cast<int>((seed >> 16) % 11) - 5);
+    }
+    const std::string name = "walk" + std::to_string(n) + ".svg";
+    dir.write(name, R"(<svg xmlns="http://www.w3.org/2000/svg" width="1000" height="1000">)"
+                    R"(<path id="curve" stroke="red" fill="none" d="M 100 500 L 900 500"/>)"
+                    R"(<path fill="none" stroke="black" d=")" +
+                        d + R"("/></svg>)");
+    return {"layout", name};
+  };
+  expect_linear(dir, make, 20000, {.cpu_seconds = 4});
+}
+
 std::string polygon_json(const std::vector<std::pair<double, double>>& points) {
   std::string out = "{\"polygon\":[";
   for (std::size_t i = 0; i < points.size(); ++i) {

@@ -502,3 +502,53 @@ TEST(InvertColours, EveryWayOfGivingAColour) {
 
 }  // namespace
 }  // namespace flourish::svg
+
+namespace flourish::svg {
+namespace {
+
+// How often the file's paths cross themselves, as the reader counts them against
+// kMaxPathCrossings (a bound on librsvg's tessellation work).
+std::size_t crossings_in(const std::string& body) {
+  return read_svg(R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">)" + body +
+                      "</svg>",
+                  "x.svg")
+      .crossings;
+}
+
+TEST(SvgReader, PathCrossingsAreCountedAsDrawn) {
+  const std::string star = R"(d="M 50 0 L 79 90 L 2 35 L 98 35 L 21 90 Z")";
+  EXPECT_EQ(crossings_in("<path " + star + "/>"), 5u);
+  // Affine maps keep the count; touching ends and shared edges are no crossing.
+  EXPECT_EQ(crossings_in(R"x(<path transform="matrix(3 1 -2 0.5 7 9)" )x" + star + "/>"), 5u);
+  EXPECT_EQ(crossings_in(R"(<path d="M 0 0 L 50 0 L 50 50 Z M 50 0 L 100 0 L 50 50 Z"/>)"), 0u);
+  // Two squares overlapping at a corner, in one path: their edges cross twice.
+  EXPECT_EQ(crossings_in(R"(<path d="M 0 0 H 60 V 60 H 0 Z M 40 40 H 100 V 100 H 40 Z"/>)"), 2u);
+  // Separate paths are tessellated apart: no crossing between them.
+  EXPECT_EQ(
+      crossings_in(R"(<path d="M 0 0 H 60 V 60 H 0 Z"/><path d="M 40 40 H 100 V 100 H 40 Z"/>)"),
+      0u);
+  // Each time a path is drawn counts, and so does a mask's or a pattern's, once; a clip
+  // path's does not (Cairo rasterises clips without tessellating them).
+  EXPECT_EQ(
+      crossings_in(R"(<defs><path id="s" )" + star +
+                   R"(/></defs><use href="#s"/><use href="#s" x="5"/><use href="#s" x="9"/>)"),
+      15u);
+  EXPECT_EQ(crossings_in("<mask id='m'><path " + star + "/></mask><pattern id='p'><path " + star +
+                         "/></pattern><clipPath id='c'><path " + star + "/></clipPath>"),
+            10u);
+  // A hatching of long level strokes and a fine zigzag are counted exactly and quickly.
+  std::string hatch = "M 0 0";
+  for (int i = 0; i < 4000; ++i) hatch += " M 0 " + std::to_string(i * 0.025) + " H 100";
+  EXPECT_EQ(crossings_in("<path d=\"" + hatch + "\"/>"), 0u);
+  // 30 strokes down and 30 across, each a subpath (so each lies twice: drawn, and as the
+  // line closing it): every one of their 900 crossings counts four times.
+  std::string grid;
+  for (int i = 0; i < 30; ++i) {
+    const std::string at = std::to_string(1.5 + 3.2 * i);
+    grid += " M " + at + " 0 V 100 M 0 " + at + " H 100";
+  }
+  EXPECT_EQ(crossings_in("<path d=\"" + grid + "\"/>"), 3600u);
+}
+
+}  // namespace
+}  // namespace flourish::svg
