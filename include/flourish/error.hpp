@@ -45,4 +45,11 @@ class InputError : public std::runtime_error {
   std::string file_, where_, reason_;
 };
 
+// An input refused for the work or memory reading or drawing it would take (a limit of
+// docs/scene.md, "Limits": nesting, fan-out, size, crossings) rather than for being malformed.
+class LimitError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 }  // namespace flourish

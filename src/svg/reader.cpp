@@ -190,7 +190,7 @@ class Reader {
 
   Document read() {
     if (text_.size() > kMaxSvgBytes) {
-      throw InputError(name_, "", "the file is larger than 64 MB");
+      throw LimitError(name_, "", "the file is larger than 64 MB");
     }
     xml::Parsed parsed = xml::parse(text_, name_);
     doc_ = std::move(parsed.doc);
@@ -256,7 +256,7 @@ class Reader {
   // Ids to elements, and the style sheets, before the walk.
   void index(const pugi::xml_node& node, int depth) {
     if (depth > kMaxSvgDepth) {
-      fail(node, "elements nested more than 256 deep");
+      fail_limit(node, "elements nested more than 256 deep");
     }
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
@@ -273,6 +273,10 @@ class Reader {
 
   [[noreturn]] void fail(const pugi::xml_node& node, const std::string& reason) const {
     throw InputError(name_, lines_.where(node) + element_label(node), reason);
+  }
+  // The same for a limit passed (LimitError).
+  [[noreturn]] void fail_limit(const pugi::xml_node& node, const std::string& reason) const {
+    throw LimitError(name_, lines_.where(node) + element_label(node), reason);
   }
 
   std::string element_label(const pugi::xml_node& node) const {
@@ -453,7 +457,7 @@ class Reader {
         const CssRule& r = rules_[index];
         work_ += 1 + r.classes.size();
         if (work_ > kMaxWork) {
-          fail(node, "the file takes too long to read (a style-sheet fan-out?)");
+          fail_limit(node, "the file takes too long to read (a style-sheet fan-out?)");
         }
         if (!r.tag.empty() && r.tag != tag) continue;
         if (!r.id.empty() && r.id != id) continue;
@@ -471,7 +475,7 @@ class Reader {
       for (const CssRule* r : hits) {
         work_ += r->declarations->size();
         if (work_ > kMaxWork)
-          fail(node, "the file takes too long to read (a style-sheet fan-out?)");
+          fail_limit(node, "the file takes too long to read (a style-sheet fan-out?)");
         out.insert(out.end(), r->declarations->begin(), r->declarations->end());
       }
     }
@@ -629,15 +633,16 @@ class Reader {
   // can hold (about 2,097,152 px): such text is refused before librsvg sees it. `size` is
   // the computed font size of `node`, a text element or one inside one.
   void check_text(const pugi::xml_node& node, double size, int depth) {
-    if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
+    if (depth > kMaxSvgDepth) fail_limit(node, "elements nested more than 256 deep");
     if (!(size <= kMaxFontSize)) {
-      fail(node, "font-size of " + format_number(size, 6) +
-                     " px: librsvg cannot draw text larger than 1,000,000 px");
+      fail_limit(node, "font-size of " + format_number(size, 6) +
+                           " px: librsvg cannot draw text larger than 1,000,000 px");
     }
     const double could = std::max(size, sheet_largest_) * sheet_growth_;
     if (!(could <= kMaxFontSize)) {
-      fail(node, "its style sheets could make this text's font-size " + format_number(could, 6) +
-                     " px: librsvg cannot draw text larger than 1,000,000 px");
+      fail_limit(node, "its style sheets could make this text's font-size " +
+                           format_number(could, 6) +
+                           " px: librsvg cannot draw text larger than 1,000,000 px");
     }
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() == pugi::node_element) {
@@ -649,7 +654,7 @@ class Reader {
   // Every text element of the document, wherever it is (in defs, a pattern, a marker), at
   // the font size its ancestors give it: those drawn through a use are checked as drawn.
   void check_all_text(const pugi::xml_node& node, double size, int depth) {
-    if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
+    if (depth > kMaxSvgDepth) fail_limit(node, "elements nested more than 256 deep");
     for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
       if (child.type() != pugi::node_element) continue;
       const double child_size = font_size(child, size);
@@ -685,14 +690,14 @@ class Reader {
   void account(std::size_t bytes, const pugi::xml_node& node) {
     bytes_ += bytes;
     if (bytes_ > kMaxDocumentBytes) {
-      fail(node, "the file expands to more than 512 MB of geometry (through <use>?)");
+      fail_limit(node, "the file expands to more than 512 MB of geometry (through <use>?)");
     }
   }
   void work(const pugi::xml_node& node) {
     std::size_t units = 1 + rules_.size();
     for (const pugi::xml_attribute a : node.attributes()) units += std::strlen(a.value());
     work_ += units;
-    if (work_ > kMaxWork) fail(node, "the file takes too long to read (a <use> fan-out?)");
+    if (work_ > kMaxWork) fail_limit(node, "the file takes too long to read (a <use> fan-out?)");
   }
 
   // A path's crossings with itself, charged each time it is drawn (its count kept for the
@@ -705,9 +710,9 @@ class Reader {
     }
     crossings_ += it->second;
     if (crossings_ > kMaxPathCrossings) {
-      fail(node,
-           "the file's paths cross themselves more than 250,000 times (librsvg's "
-           "tessellator takes about a microsecond a crossing to draw them)");
+      fail_limit(node,
+                 "the file's paths cross themselves more than 250,000 times (librsvg's "
+                 "tessellator takes about a microsecond a crossing to draw them)");
     }
   }
 
@@ -750,9 +755,9 @@ class Reader {
 
   void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
             std::size_t parent_group, int depth) {
-    if (depth > kMaxSvgDepth) fail(node, "elements nested more than 256 deep");
+    if (depth > kMaxSvgDepth) fail_limit(node, "elements nested more than 256 deep");
     if (++visits_ > kMaxVisits) {
-      fail(node, "the file draws more than 5,000,000 elements (through <use>)");
+      fail_limit(node, "the file draws more than 5,000,000 elements (through <use>)");
     }
     work(node);
     // Elements of other vocabularies (sodipodi:namedview, inkscape:..., metadata content).
@@ -861,7 +866,8 @@ class Reader {
     std::size_t segs = 0;
     for (const Subpath& sp : *shape) segs += sp.segments.size() + 1;
     segments_ += segs;
-    if (segments_ > kMaxPathSegments) fail(node, "more than 5,000,000 path segments in the file");
+    if (segments_ > kMaxPathSegments)
+      fail_limit(node, "more than 5,000,000 path segments in the file");
     account(item_bytes + segs * sizeof(Segment), node);
     charge_crossings(node, *shape);
     if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
@@ -917,7 +923,7 @@ class Reader {
       fail(node, "<use> refers to an element holding it (\"" + ref + "\"): a cycle");
     }
     if (++uses_ > kMaxUses) {
-      fail(node, "the file draws more than 500,000 elements through <use> (librsvg's limit)");
+      fail_limit(node, "the file draws more than 500,000 elements through <use> (librsvg's limit)");
     }
     active_uses_.insert(node.internal_object());
     const double x = attr_length(node, "x", Axis::x, 0.0), y = attr_length(node, "y", Axis::y, 0.0);

@@ -141,8 +141,10 @@ class Scanner {
   }
 
   // Checks every file that `text` (a document or a style sheet, `name` in messages, in folder
-  // `dir`) names, and looks into those that are documents or style sheets.
-  void scan(std::string_view text, const std::string& name, const fs::path& dir, bool css) {
+  // `dir`) names, and looks into those that are documents or style sheets; `top` for the
+  // document the caller has read itself.
+  void scan(std::string_view text, const std::string& name, const fs::path& dir, bool css,
+            bool top = false) {
     std::vector<std::string> urls;
     if (css) {
       css_urls(text, urls);
@@ -150,6 +152,8 @@ class Scanner {
       std::string plain;
       try {
         plain = svg_text(std::string(text), name);
+      } catch (const LimitError&) {
+        throw;  // librsvg would inflate a gzip bomb
       } catch (const InputError&) {
         return;  // not readable as SVG: librsvg will not draw from it either
       }
@@ -158,6 +162,17 @@ class Scanner {
         parsed = xml::parse(plain, name);
       } catch (const InputError&) {
         return;
+      }
+      // A document the drawing shows (an <image> of an SVG) is drawn by librsvg as the
+      // drawing is: held to the reader's limits (crossings, fan-out, text size), though
+      // what is only malformed in it is librsvg's to meet.
+      if (!top) {
+        try {
+          read_svg(plain, name);
+        } catch (const LimitError&) {
+          throw;
+        } catch (const InputError&) {
+        }
       }
       collect(parsed.doc, urls);
     }
@@ -257,7 +272,7 @@ class Scanner {
 std::vector<fs::path> referenced_files(std::string_view text, const std::string& name,
                                        const fs::path& base_dir) {
   Scanner scanner(base_dir.empty() ? fs::path(".") : base_dir);
-  scanner.scan(text, name, base_dir.empty() ? fs::path(".") : base_dir, false);
+  scanner.scan(text, name, base_dir.empty() ? fs::path(".") : base_dir, false, true);
   return std::move(scanner).files();
 }
 

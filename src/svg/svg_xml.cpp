@@ -360,7 +360,7 @@ std::string svg_text(std::string bytes, const std::string& name) {
     out.append(chunk.data(), chunk.size() - z.avail_out);
     if (out.size() > kMaxSvgBytes) {
       inflateEnd(&z);
-      throw InputError(name, "",
+      throw LimitError(name, "",
                        "the compressed file inflates to more than 64 MB, the limit of an SVG "
                        "file (a gzip bomb?)");
     }

@@ -542,6 +542,12 @@ TEST(Hostile, APathCrossingItselfTooOftenIsRefused) {
     expect_refused(run(dir.path(), {"check", wrap + ".svg"}, quick),
                    "paths cross themselves more than 250,000 times", quick);
   }
+  // An SVG the guide shows as an <image> is drawn by librsvg as the guide is: held to the
+  // same limit, and named.
+  dir.write("framed.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="1000" height="1000">)"
+                          R"(<path id="curve" stroke="red" fill="none" d="M 100 500 H 900"/>)"
+                          R"(<image href="scribble.svg" width="1000" height="1000"/></svg>)");
+  expect_refused(run(dir.path(), {"layout", "framed.svg"}, quick), "scribble.svg: line 1:", quick);
   // Under the limit, a scribble is drawn: 1,000 strokes cross about 110,000 times.
   dir.write("small.svg", scribble_guide(1000, 3));
   const Outcome small =
