@@ -95,13 +95,18 @@ ClipperLib::EndType end_of(svg::LineCap c) {
   }
 }
 
-// The difference a - b, or the intersection, of two sets of oriented regions.
-Paths clipped(const Paths& a, const Paths& b, ClipperLib::ClipType type) {
+// The difference a - b, or the intersection, of two sets of oriented regions, into paths or
+// into a tree of contours and their holes.
+template <typename Out>
+void clip_into(const Paths& a, const Paths& b, ClipperLib::ClipType type, Out& out) {
   ClipperLib::Clipper c;
   c.AddPaths(a, ClipperLib::ptSubject, true);
   c.AddPaths(b, ClipperLib::ptClip, true);
-  Paths out;
   c.Execute(type, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+}
+Paths clipped(const Paths& a, const Paths& b, ClipperLib::ClipType type) {
+  Paths out;
+  clip_into(a, b, type, out);
   return out;
 }
 
@@ -580,10 +585,7 @@ Cut make_cut(const CutInput& in) {
   // Paths clipped to the page as a tree of contours, islands and holes under min_area dropped.
   auto on_page = [&](const Paths& paths) {
     auto tree = std::make_unique<ClipperLib::PolyTree>();
-    ClipperLib::Clipper c;
-    c.AddPaths(paths, ClipperLib::ptSubject, true);
-    c.AddPath(page, ClipperLib::ptClip, true);
-    c.Execute(ClipperLib::ctIntersection, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clip_into(paths, {page}, ClipperLib::ctIntersection, *tree);
     prune(prune, *tree);
     return tree;
   };
@@ -628,29 +630,15 @@ Cut make_cut(const CutInput& in) {
     const Path sheet = f > 0.0 ? rectangle(f, f, out.width - f, out.height - f) : page;
     const double m = f + 2.0 * s.bridge;
     const Path inner = rectangle(m, m, out.width - m, out.height - m);
-    Paths holes;
-    {
-      ClipperLib::Clipper c;
-      c.AddPaths(laced, ClipperLib::ptSubject, true);
-      c.AddPath(inner, ClipperLib::ptClip, true);
-      c.Execute(ClipperLib::ctIntersection, holes, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    }
     ClipperLib::PolyTree material;
-    {
-      ClipperLib::Clipper c;
-      c.AddPath(sheet, ClipperLib::ptSubject, true);
-      c.AddPaths(holes, ClipperLib::ptClip, true);
-      c.Execute(ClipperLib::ctDifference, material, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    }
+    clip_into({sheet}, clipped(laced, {inner}, ClipperLib::ctIntersection),
+              ClipperLib::ctDifference, material);
     hang_together(material);
   }
   if (s.mode == CutMode::lace && !laced.empty()) {
     // The pieces inside the page, then bridged into one.
     ClipperLib::PolyTree inside;
-    ClipperLib::Clipper c;
-    c.AddPaths(laced, ClipperLib::ptSubject, true);
-    c.AddPath(page, ClipperLib::ptClip, true);
-    c.Execute(ClipperLib::ctIntersection, inside, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clip_into(laced, {page}, ClipperLib::ctIntersection, inside);
     hang_together(inside);
   }
   double total = 0.0;
@@ -678,10 +666,8 @@ Cut make_cut(const CutInput& in) {
       material.insert(material.end(), closed.begin(), closed.end());
     }
     ClipperLib::PolyTree engraved;
-    ClipperLib::Clipper c;
-    c.AddPaths(united(details, ClipperLib::pftNonZero), ClipperLib::ptSubject, true);
-    c.AddPaths(material, ClipperLib::ptClip, true);
-    c.Execute(ClipperLib::ctIntersection, engraved, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clip_into(united(details, ClipperLib::pftNonZero), material, ClipperLib::ctIntersection,
+              engraved);
     for (const ClipperLib::PolyNode* n = engraved.GetFirst(); n != nullptr; n = n->GetNext()) {
       if (n->IsHole() || std::abs(area_mm2(n->Contour)) < 0.01) continue;
       std::vector<std::vector<Vec2>> region;

@@ -156,12 +156,18 @@ Json parse_json(std::string_view text, const std::string& name) {
   return builder.result();
 }
 
-std::string shown_key(std::string_view key) {
-  constexpr std::size_t kShown = 40;
-  if (key.size() <= kShown) return std::string(key);
+// The first 40 bytes of `text` or fewer, cut where a UTF-8 sequence starts.
+constexpr std::size_t kShown = 40;
+std::string_view shown_part(std::string_view text) {
+  if (text.size() <= kShown) return text;
   std::size_t cut = kShown;
-  while (cut > 0 && (static_cast<unsigned char>(key[cut]) & 0xC0) == 0x80) --cut;
-  return std::string(key.substr(0, cut)) + "... (" + std::to_string(key.size()) + " bytes)";
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut);
+}
+
+std::string shown_key(std::string_view key) {
+  if (key.size() <= kShown) return std::string(key);
+  return std::string(shown_part(key)) + "... (" + std::to_string(key.size()) + " bytes)";
 }
 
 std::string pointer_to(const std::string& pointer, std::string_view key) {
@@ -183,16 +189,11 @@ std::string pointer_to(const std::string& pointer, std::size_t index) {
 }
 
 std::string describe(const Json& value) {
-  constexpr std::size_t kShown = 40;
   switch (value.type()) {
     case Json::value_t::string: {
-      std::string s = value.get<std::string>();
-      if (s.size() > kShown) {
-        std::size_t cut = kShown;
-        while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
-        s = s.substr(0, cut) + "...";
-      }
-      return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
+      const std::string& s = value.get_ref<const std::string&>();
+      const std::string shown = std::string(shown_part(s)) + (s.size() > kShown ? "..." : "");
+      return Json(shown).dump(-1, ' ', false, Json::error_handler_t::replace);
     }
     case Json::value_t::array: {
       std::size_t n = value.size();
