@@ -182,8 +182,12 @@ std::vector<std::vector<Vec2>> flatten(const Path& path, double tolerance) {
 namespace flourish::svg {
 namespace {
 
+// A straight piece, in floats: half the memory of a path's own doubles for a count that
+// needs no more (a path of millions of segments is counted beside itself).
 struct Piece {
-  Vec2 a, b;
+  glm::vec2 fa, fb;
+  Vec2 a() const { return Vec2(fa); }
+  Vec2 b() const { return Vec2(fb); }
 };
 
 // Twice the signed area of (p, q, r): its sign says on which side of pq r lies.
@@ -194,11 +198,11 @@ double orient(Vec2 p, Vec2 q, Vec2 r) {
 // Where two pieces cross properly (each one's ends strictly on either side of the other):
 // touching ends and collinear overlaps are no crossing.
 std::optional<Vec2> crossing(const Piece& s, const Piece& t) {
-  const double d1 = orient(s.a, s.b, t.a), d2 = orient(s.a, s.b, t.b);
+  const double d1 = orient(s.a(), s.b(), t.a()), d2 = orient(s.a(), s.b(), t.b());
   if (!((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))) return std::nullopt;
-  const double d3 = orient(t.a, t.b, s.a), d4 = orient(t.a, t.b, s.b);
+  const double d3 = orient(t.a(), t.b(), s.a()), d4 = orient(t.a(), t.b(), s.b());
   if (!((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) return std::nullopt;
-  return s.a + (s.b - s.a) * (d3 / (d3 - d4));
+  return s.a() + (s.b() - s.a()) * (d3 / (d3 - d4));
 }
 
 struct Box {
@@ -210,12 +214,12 @@ struct Box {
 // Whether a piece meets a closed box: their boxes overlap and the box's corners are not all
 // strictly on one side of the piece's line.
 bool meets(const Piece& p, const Box& b) {
-  if (std::max(p.a.x, p.b.x) < b.lo.x || std::min(p.a.x, p.b.x) > b.hi.x ||
-      std::max(p.a.y, p.b.y) < b.lo.y || std::min(p.a.y, p.b.y) > b.hi.y) {
+  if (std::max(p.a().x, p.b().x) < b.lo.x || std::min(p.a().x, p.b().x) > b.hi.x ||
+      std::max(p.a().y, p.b().y) < b.lo.y || std::min(p.a().y, p.b().y) > b.hi.y) {
     return false;
   }
-  const double s0 = orient(p.a, p.b, b.lo), s1 = orient(p.a, p.b, {b.hi.x, b.lo.y}),
-               s2 = orient(p.a, p.b, b.hi), s3 = orient(p.a, p.b, {b.lo.x, b.hi.y});
+  const double s0 = orient(p.a(), p.b(), b.lo), s1 = orient(p.a(), p.b(), {b.hi.x, b.lo.y}),
+               s2 = orient(p.a(), p.b(), b.hi), s3 = orient(p.a(), p.b(), {b.lo.x, b.hi.y});
   return !((s0 > 0 && s1 > 0 && s2 > 0 && s3 > 0) || (s0 < 0 && s1 < 0 && s2 < 0 && s3 < 0));
 }
 
@@ -275,10 +279,10 @@ struct Counter {
       if (part.size() < 2) continue;
       // The half shrunk to its pieces' box (a crossing lies in both pieces' boxes), so that
       // a cluster of detail is split at once, whatever else the box holds.
-      Box tight{pieces[part[0]].a, pieces[part[0]].a};
+      Box tight{pieces[part[0]].a(), pieces[part[0]].a()};
       for (const std::uint32_t k : part) {
-        tight.lo = glm::min(tight.lo, glm::min(pieces[k].a, pieces[k].b));
-        tight.hi = glm::max(tight.hi, glm::max(pieces[k].a, pieces[k].b));
+        tight.lo = glm::min(tight.lo, glm::min(pieces[k].a(), pieces[k].b()));
+        tight.hi = glm::max(tight.hi, glm::max(pieces[k].a(), pieces[k].b()));
       }
       count({glm::max(half.lo, tight.lo), glm::min(half.hi, tight.hi)}, part, depth + 1);
       if (done()) return;
@@ -292,7 +296,8 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   // The pieces, every subpath closed as a fill closes it.
   std::vector<Piece> pieces;
   auto add = [&](Vec2 a, Vec2 b) {
-    if (a != b) pieces.push_back({a, b});
+    const glm::vec2 fa(a), fb(b);
+    if (fa != fb) pieces.push_back({fa, fb});
   };
   for (const Subpath& sp : path) {
     Vec2 at = sp.start;
@@ -308,10 +313,10 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   }
   const std::size_t n = pieces.size();
   if (n < 2 || limit == 0) return 0;
-  Box all{pieces[0].a, pieces[0].a};
+  Box all{pieces[0].a(), pieces[0].a()};
   for (const Piece& p : pieces) {
-    all.lo = glm::min(all.lo, glm::min(p.a, p.b));
-    all.hi = glm::max(all.hi, glm::max(p.a, p.b));
+    all.lo = glm::min(all.lo, glm::min(p.a(), p.b()));
+    all.hi = glm::max(all.hi, glm::max(p.a(), p.b()));
   }
   if (!std::isfinite(all.lo.x) || !std::isfinite(all.lo.y) || !std::isfinite(all.hi.x) ||
       !std::isfinite(all.hi.y)) {
@@ -330,7 +335,7 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   // hatching) are left to the halving.
   std::vector<double> lengths;
   for (std::size_t k = 0; k < n; k += std::max<std::size_t>(1, n / 1024)) {
-    lengths.push_back(glm::length(pieces[k].b - pieces[k].a));
+    lengths.push_back(glm::length(pieces[k].b() - pieces[k].a()));
   }
   std::nth_element(lengths.begin(),
                    lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2),
@@ -358,16 +363,17 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   };
   auto file = [&](std::size_t k, auto&& visit) {
     const Piece& p = pieces[k];
-    const std::size_t r0 = row(std::min(p.a.y, p.b.y)), r1 = row(std::max(p.a.y, p.b.y));
-    const double dy = p.b.y - p.a.y;
+    const std::size_t r0 = row(std::min(p.a().y, p.b().y)), r1 = row(std::max(p.a().y, p.b().y));
+    const double dy = p.b().y - p.a().y;
     for (std::size_t r = r0; r <= r1; ++r) {
       // The piece's x over the row's span of y (its whole x range when it is level).
-      double x0 = std::min(p.a.x, p.b.x), x1 = std::max(p.a.x, p.b.x);
+      double x0 = std::min(p.a().x, p.b().x), x1 = std::max(p.a().x, p.b().x);
       if (dy != 0.0) {
         const double ya = all.lo.y + static_cast<double>(r) * sy, yb = ya + sy;
-        const double ta = std::clamp((ya - p.a.y) / dy, 0.0, 1.0);
-        const double tb = std::clamp((yb - p.a.y) / dy, 0.0, 1.0);
-        const double xa = p.a.x + (p.b.x - p.a.x) * ta, xb = p.a.x + (p.b.x - p.a.x) * tb;
+        const double ta = std::clamp((ya - p.a().y) / dy, 0.0, 1.0);
+        const double tb = std::clamp((yb - p.a().y) / dy, 0.0, 1.0);
+        const double xa = p.a().x + (p.b().x - p.a().x) * ta,
+                     xb = p.a().x + (p.b().x - p.a().x) * tb;
         x0 = std::max(x0, std::min(xa, xb) - 0.5 * sx);
         x1 = std::min(x1, std::max(xa, xb) + 0.5 * sx);
       }

@@ -191,7 +191,14 @@ Path parse_path_data(std::string_view d) {
   };
   auto add = [&](const Segment& s) {
     if (++segments > kMaxPathSegments) in.fail("more than 5,000,000 path segments");
-    sub().segments.push_back(s);
+    std::vector<Segment>& v = sub().segments;
+    if (v.size() == v.capacity() && v.size() >= 4096) {
+      // A long subpath: room at once for as many more as the rest of the text holds at 8
+      // bytes a segment, so that it is not copied as it grows (a copy briefly holds it twice;
+      // room reserved and never written takes no memory).
+      v.reserve(v.size() + std::max(v.size(), (d.size() - in.pos()) / 8));
+    }
+    v.push_back(s);
     current = s.to;
   };
   // A drawing command after Z starts a new subpath at the closed one's start.
