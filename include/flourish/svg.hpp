@@ -62,6 +62,7 @@ Path parse_path_data(std::string_view d);
 struct PathDataError {
   std::size_t index = 0;  // character index into the path data
   std::string reason;
+  bool limit = false;  // refused for its size (kMaxPathSegments), not as malformed
 };
 
 // Parses a transform list ("translate(10 20) rotate(45, 5, 5) ..."); the maps compose from

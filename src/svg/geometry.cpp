@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -182,8 +183,10 @@ std::vector<std::vector<Vec2>> flatten(const Path& path, double tolerance) {
 namespace flourish::svg {
 namespace {
 
-// A straight piece, in floats: half the memory of a path's own doubles for a count that
-// needs no more (a path of millions of segments is counted beside itself).
+// A straight piece, in floats, in the path's box mapped onto [0, 1) by a power of two (exact
+// for coordinates of up to 24 bits, finite for any): half the memory of a path's own
+// doubles, for a count that needs no more (a path of millions of segments is counted beside
+// itself). Orientations of floats are exact in doubles.
 struct Piece {
   glm::vec2 fa, fb;
   Vec2 a() const { return Vec2(fa); }
@@ -211,9 +214,12 @@ struct Box {
   bool holds(Vec2 p) const { return p.x >= lo.x && p.x < hi.x && p.y >= lo.y && p.y < hi.y; }
 };
 
-// Whether a piece meets a closed box: their boxes overlap and the box's corners are not all
-// strictly on one side of the piece's line.
-bool meets(const Piece& p, const Box& b) {
+// Whether a piece meets a box widened by a margin (so that a piece through a crossing on the
+// box's edge is filed there too, whatever the rounding): their boxes overlap and the box's
+// corners are not all strictly on one side of the piece's line.
+constexpr double kMargin = 1e-6;  // of the path's box, which is [0, 1)
+bool meets(const Piece& p, const Box& box) {
+  const Box b{box.lo - kMargin, box.hi + kMargin};
   if (std::max(p.a().x, p.b().x) < b.lo.x || std::min(p.a().x, p.b().x) > b.hi.x ||
       std::max(p.a().y, p.b().y) < b.lo.y || std::min(p.a().y, p.b().y) > b.hi.y) {
     return false;
@@ -226,27 +232,34 @@ bool meets(const Piece& p, const Box& b) {
 struct Counter {
   const std::vector<Piece>& pieces;
   std::size_t limit;
-  std::size_t max_work;  // pieces filed and pairs tested, together
-  std::size_t found = 0, filed = 0, tests = 0;
+  std::size_t& work;  // pieces filed and pairs tested that may still be done
+  std::size_t found = 0;
 
-  bool too_much() const { return filed + tests > max_work; }
+  bool spend(std::size_t units) {
+    if (units > work) {
+      work = 0;
+      return false;
+    }
+    work -= units;
+    return true;
+  }
+  bool too_much() const { return work == 0; }
   bool done() const { return found >= limit || too_much(); }
   void give_up() { found = limit; }
 
   void count(const Box& box, const std::vector<std::uint32_t>& ids, int depth) {
     constexpr std::size_t kFew = 16;
     constexpr int kDeepest = 48;
-    if (ids.size() <= kFew || depth == kDeepest) {
-      tests += ids.size() * (ids.size() - 1) / 2;
-      if (too_much()) return give_up();
+    auto test_all = [&] {
+      if (!spend(ids.size() * (ids.size() - 1) / 2)) return give_up();
       for (std::size_t u = 0; u < ids.size(); ++u) {
         for (std::size_t v = u + 1; v < ids.size(); ++v) {
           const std::optional<Vec2> x = crossing(pieces[ids[u]], pieces[ids[v]]);
           if (x && box.holds(*x) && ++found >= limit) return;
         }
       }
-      return;
-    }
+    };
+    if (ids.size() <= kFew || depth == kDeepest) return test_all();
     // Halved across x or y, whichever files fewer pieces twice (long level strokes, a
     // hatching, are split between rows, not cut into columns).
     const Vec2 mid = 0.5 * (box.lo + box.hi);
@@ -268,35 +281,43 @@ struct Counter {
       filed_x += (meets(p, hx[0]) ? 1 : 0) + (meets(p, hx[1]) ? 1 : 0);
       filed_y += (meets(p, hy[0]) ? 1 : 0) + (meets(p, hy[1]) ? 1 : 0);
     }
-    std::vector<std::uint32_t> part;
-    for (const Box& half : filed_x <= filed_y ? hx : hy) {
-      part.clear();
+    const std::array<Box, 2>& chosen = filed_x <= filed_y ? hx : hy;
+    std::array<std::vector<std::uint32_t>, 2> parts;
+    for (std::size_t h = 0; h < 2; ++h) {
       for (const std::uint32_t k : ids) {
-        if (meets(pieces[k], half)) part.push_back(k);
+        if (meets(pieces[k], chosen[h])) parts[h].push_back(k);
       }
-      filed += part.size();
-      if (too_much()) return give_up();
-      if (part.size() < 2) continue;
-      // The half shrunk to its pieces' box (a crossing lies in both pieces' boxes), so that
-      // a cluster of detail is split at once, whatever else the box holds.
-      Box tight{pieces[part[0]].a(), pieces[part[0]].a()};
-      for (const std::uint32_t k : part) {
-        tight.lo = glm::min(tight.lo, glm::min(pieces[k].a(), pieces[k].b()));
-        tight.hi = glm::max(tight.hi, glm::max(pieces[k].a(), pieces[k].b()));
-      }
-      count({glm::max(half.lo, tight.lo), glm::min(half.hi, tight.hi)}, part, depth + 1);
-      if (done()) return;
+      if (!spend(parts[h].size())) return give_up();
+    }
+    // Pieces that halving does not part (lying on one another, or all through one point)
+    // are tested as they are.
+    if (parts[0].size() == ids.size() && parts[1].size() == ids.size()) return test_all();
+    for (std::size_t h = 0; h < 2 && !done(); ++h) {
+      if (parts[h].size() >= 2) count(chosen[h], parts[h], depth + 1);
     }
   }
 };
 
 }  // namespace
 
-std::size_t crossings(const Path& path, std::size_t limit) {
+std::size_t crossings(const Path& path, std::size_t limit, std::size_t& work) {
+  // The path's box, which its pieces are mapped into.
+  Vec2 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+  for (const Subpath& sp : path) {
+    lo = glm::min(lo, sp.start), hi = glm::max(hi, sp.start);
+    for (const Segment& s : sp.segments) {
+      lo = glm::min(lo, glm::min(s.to, glm::min(s.c1, s.c2)));
+      hi = glm::max(hi, glm::max(s.to, glm::max(s.c1, s.c2)));
+    }
+  }
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  if (!(extent > 0.0)) return 0;                                  // a point, or nothing
+  if (!std::isfinite(extent)) return limit;                       // beyond any count
+  const double scale = std::ldexp(1.0, -std::ilogb(extent) - 1);  // extent * scale in [0.5, 1)
   // The pieces, every subpath closed as a fill closes it.
   std::vector<Piece> pieces;
   auto add = [&](Vec2 a, Vec2 b) {
-    const glm::vec2 fa(a), fb(b);
+    const glm::vec2 fa((a - lo) * scale), fb((b - lo) * scale);
     if (fa != fb) pieces.push_back({fa, fb});
   };
   for (const Subpath& sp : path) {
@@ -318,17 +339,13 @@ std::size_t crossings(const Path& path, std::size_t limit) {
     all.lo = glm::min(all.lo, glm::min(p.a(), p.b()));
     all.hi = glm::max(all.hi, glm::max(p.a(), p.b()));
   }
-  if (!std::isfinite(all.lo.x) || !std::isfinite(all.lo.y) || !std::isfinite(all.hi.x) ||
-      !std::isfinite(all.hi.y)) {
-    return 0;
-  }
-  // A grid of about n / 4 cells over the box, shaped as the box is; each piece is filed in
-  // the cells of the rows it spans, between where it enters and leaves each row. A cell of
-  // a few pieces has its pairs tested; a crowded one is halved again and again (Counter).
-  // A crossing is counted in the one cell or box holding it (half-open, so never twice).
-  // Work is bounded by a small multiple of n: past it the pieces crowd so that drawing them
-  // costs as much as `limit` crossings would.
-  Counter counter{pieces, limit, 64 * n + 64000000};
+  // A grid over the box; each piece is filed in the cells of the rows it spans, between
+  // where it enters and leaves each row (with a margin). A cell of a few pieces has its
+  // pairs tested; a crowded one is halved again and again (Counter). A crossing is counted
+  // in the one cell or box holding it (half-open, every edge computed one way, so never
+  // twice). Work is drawn from `work`: when it runs out, the pieces crowd so that drawing
+  // them costs as much as `limit` crossings would.
+  Counter counter{pieces, limit, work};
   const double w = all.hi.x - all.lo.x, h = all.hi.y - all.lo.y;
   // Cells as wide as a typical piece is long (the median of up to 1,025 of them), so that
   // most pieces are filed once or twice, and at most about n / 4 of them: long strokes (a
@@ -340,7 +357,7 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   std::nth_element(lengths.begin(),
                    lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2),
                    lengths.end());
-  const double typical = lengths[lengths.size() / 2];
+  const double typical = std::max(lengths[lengths.size() / 2], 1e-6);
   const double cells = std::clamp(static_cast<double>(n) / 4.0, 1.0, 4194304.0);
   double cols = std::clamp(std::ceil(w / typical), 1.0, cells);
   double rows = std::clamp(std::ceil(h / typical), 1.0, cells);
@@ -351,8 +368,14 @@ std::size_t crossings(const Path& path, std::size_t limit) {
     if (cols * rows > cells) (cols > rows ? cols : rows) = std::floor(cells / std::min(cols, rows));
   }
   const auto nx = static_cast<std::size_t>(cols), ny = static_cast<std::size_t>(rows);
-  const double sx = std::max(w, 1e-300) / static_cast<double>(nx);
-  const double sy = std::max(h, 1e-300) / static_cast<double>(ny);
+  const double sx = std::max(w, 1e-12) / static_cast<double>(nx);
+  const double sy = std::max(h, 1e-12) / static_cast<double>(ny);
+  auto edge_x = [&](std::size_t c) {
+    return c >= nx ? all.hi.x : all.lo.x + static_cast<double>(c) * sx;
+  };
+  auto edge_y = [&](std::size_t r) {
+    return r >= ny ? all.hi.y : all.lo.y + static_cast<double>(r) * sy;
+  };
   auto column = [&](double x) {
     return static_cast<std::size_t>(
         std::clamp(std::floor((x - all.lo.x) / sx), 0.0, static_cast<double>(nx - 1)));
@@ -363,13 +386,14 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   };
   auto file = [&](std::size_t k, auto&& visit) {
     const Piece& p = pieces[k];
-    const std::size_t r0 = row(std::min(p.a().y, p.b().y)), r1 = row(std::max(p.a().y, p.b().y));
+    const std::size_t r0 = row(std::min(p.a().y, p.b().y) - kMargin);
+    const std::size_t r1 = row(std::max(p.a().y, p.b().y) + kMargin);
     const double dy = p.b().y - p.a().y;
     for (std::size_t r = r0; r <= r1; ++r) {
       // The piece's x over the row's span of y (its whole x range when it is level).
       double x0 = std::min(p.a().x, p.b().x), x1 = std::max(p.a().x, p.b().x);
       if (dy != 0.0) {
-        const double ya = all.lo.y + static_cast<double>(r) * sy, yb = ya + sy;
+        const double ya = edge_y(r), yb = edge_y(r + 1);
         const double ta = std::clamp((ya - p.a().y) / dy, 0.0, 1.0);
         const double tb = std::clamp((yb - p.a().y) / dy, 0.0, 1.0);
         const double xa = p.a().x + (p.b().x - p.a().x) * ta,
@@ -377,20 +401,22 @@ std::size_t crossings(const Path& path, std::size_t limit) {
         x0 = std::max(x0, std::min(xa, xb) - 0.5 * sx);
         x1 = std::min(x1, std::max(xa, xb) + 0.5 * sx);
       }
-      const std::size_t c1 = column(x1);
-      for (std::size_t c = column(x0); c <= c1; ++c) visit(r * nx + c);
+      const std::size_t c1 = column(x1 + kMargin);
+      for (std::size_t c = column(x0 - kMargin); c <= c1; ++c) visit(r * nx + c);
     }
   };
   std::vector<std::uint32_t> start(nx * ny + 1, 0);
+  std::size_t filings = 0;
   for (std::size_t k = 0; k < n; ++k) {
     file(k, [&](std::size_t cell) {
       ++start[cell + 1];
-      ++counter.filed;
+      ++filings;
     });
-    if (counter.filed > 8 * n + 16000000) return limit;  // its memory
+    if (filings > 8 * n + 16000000) return limit;  // its memory
   }
+  if (!counter.spend(filings)) return limit;
   for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
-  std::vector<std::uint32_t> filed(counter.filed);
+  std::vector<std::uint32_t> filed(filings);
   {
     std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
     for (std::size_t k = 0; k < n; ++k) {
@@ -401,13 +427,9 @@ std::size_t crossings(const Path& path, std::size_t limit) {
   for (std::size_t cell = 0; cell < nx * ny && !counter.done(); ++cell) {
     if (start[cell + 1] - start[cell] < 2) continue;
     ids.assign(filed.begin() + start[cell], filed.begin() + start[cell + 1]);
-    const double x0 = all.lo.x + static_cast<double>(cell % nx) * sx;
-    const double y0 = all.lo.y + static_cast<double>(cell / nx) * sy;
-    // The cell's box, its far edges the grid's own where it ends the grid (a crossing
-    // there is not proper, so the last column and row hold all they should).
-    Box box{{x0, y0},
-            {cell % nx + 1 == nx ? all.hi.x : x0 + sx, cell / nx + 1 == ny ? all.hi.y : y0 + sy}};
-    counter.count(box, ids, 0);
+    const std::size_t c = cell % nx, r = cell / nx;
+    // The last column and row end at the box's far edge, which holds no proper crossing.
+    counter.count(Box{{edge_x(c), edge_y(r)}, {edge_x(c + 1), edge_y(r + 1)}}, ids, 0);
   }
   return std::min(counter.found, limit);
 }

@@ -64,6 +64,9 @@ class Scanner {
   }
 
   [[noreturn]] void fail(const std::string& reason) const { throw PathDataError{pos_, reason}; }
+  [[noreturn]] void fail_limit(const std::string& reason) const {
+    throw PathDataError{pos_, reason, true};
+  }
 
  private:
   std::string_view text_;
@@ -185,17 +188,19 @@ Path parse_path_data(std::string_view d) {
   Vec2 last_cubic{}, last_quad{};  // reflected controls for S and T
   char previous = 0;               // the previous command, upper case
   std::size_t segments = 0;
+  bool reserved = false;
   auto sub = [&]() -> Subpath& {
     if (path.empty()) in.fail("path data must begin with a moveto (M or m)");
     return path.back();
   };
   auto add = [&](const Segment& s) {
-    if (++segments > kMaxPathSegments) in.fail("more than 5,000,000 path segments");
+    if (++segments > kMaxPathSegments) in.fail_limit("more than 5,000,000 path segments");
     std::vector<Segment>& v = sub().segments;
-    if (v.size() == v.capacity() && v.size() >= 4096) {
-      // A long subpath: room at once for as many more as the rest of the text holds at 8
-      // bytes a segment, so that it is not copied as it grows (a copy briefly holds it twice;
-      // room reserved and never written takes no memory).
+    if (!reserved && v.size() == v.capacity() && v.size() >= 4096) {
+      // The first long subpath: room at once for as many more as the rest of the text holds
+      // at 8 bytes a segment, so that it is not copied as it grows (a copy briefly holds it
+      // twice; room reserved and never written takes no memory). Once a path.
+      reserved = true;
       v.reserve(v.size() + std::max(v.size(), (d.size() - in.pos()) / 8));
     }
     v.push_back(s);
@@ -310,7 +315,7 @@ Path parse_path_data(std::string_view d) {
           const std::size_t before = sub().segments.size();
           arc_to(sub(), current, rx, ry, angle, large, sweep, to);
           segments += sub().segments.size() - before;
-          if (segments > kMaxPathSegments) in.fail("more than 5,000,000 path segments");
+          if (segments > kMaxPathSegments) in.fail_limit("more than 5,000,000 path segments");
           current = to;
           break;
         }

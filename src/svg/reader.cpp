@@ -706,7 +706,14 @@ class Reader {
     const void* key = node.internal_object();
     auto it = crossings_of_.find(key);
     if (it == crossings_of_.end()) {
-      it = crossings_of_.emplace(key, crossings(shape, kMaxPathCrossings + 1)).first;
+      it =
+          crossings_of_.emplace(key, crossings(shape, kMaxPathCrossings + 1, crossing_work_)).first;
+      if (crossing_work_ == 0) {
+        fail_limit(node,
+                   "the file's paths crowd on one another so that librsvg's tessellator would "
+                   "take too long to draw them (counting their crossings took more than "
+                   "256,000,000 steps)");
+      }
     }
     crossings_ += it->second;
     if (crossings_ > kMaxPathCrossings) {
@@ -1039,7 +1046,10 @@ class Reader {
       try {
         return parse_path_data(d);
       } catch (const PathDataError& e) {
-        fail(node, "attribute d, character " + std::to_string(e.index) + ": " + e.reason);
+        const std::string reason =
+            "attribute d, character " + std::to_string(e.index) + ": " + e.reason;
+        if (e.limit) fail_limit(node, reason);
+        fail(node, reason);
       }
     }
     if (tag == "rect") {
@@ -1145,6 +1155,7 @@ class Reader {
   Vec2 viewport_{};
   std::size_t segments_ = 0;
   std::size_t crossings_ = 0;
+  std::size_t crossing_work_ = 256000000;  // pieces filed and pairs tested, for the file
   std::unordered_map<const void*, std::size_t> crossings_of_;
   std::size_t visits_ = 0;
   std::size_t uses_ = 0;

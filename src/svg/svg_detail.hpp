@@ -29,11 +29,11 @@ std::size_t css_block_end(std::string_view text, std::size_t open);
 std::optional<double> scan_number(std::string_view text, std::size_t& pos);
 
 // How often the pieces of `path` cross one another (its subpaths together, each closed as a
-// fill closes it, a curve by its control polygon), counted up to `limit`; `limit` also when
-// counting would take more than a small multiple of its size in work (pieces crowded into
-// a few places). Affine maps keep the count. It bounds the work of a sweep-line
-// tessellator such as Cairo's, which librsvg runs on every path it draws (for its extents):
-// a path of n pieces crossing k times costs about (n + k) log n.
-std::size_t crossings(const Path& path, std::size_t limit);
+// fill closes it, a curve by its control polygon), counted up to `limit`. The work done
+// (pieces filed, pairs tested) is taken from `work`; when it runs out (pieces crowded into a
+// few places), `limit` and `work` 0. Affine maps keep the count. It bounds the work of a
+// sweep-line tessellator such as Cairo's, which librsvg runs on every path it draws (for
+// its extents): a path of n pieces crossing k times costs about (n + k) log n.
+std::size_t crossings(const Path& path, std::size_t limit, std::size_t& work);
 
 }  // namespace flourish::svg

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
@@ -548,6 +549,59 @@ TEST(SvgReader, PathCrossingsAreCountedAsDrawn) {
     grid += " M " + at + " 0 V 100 M 0 " + at + " H 100";
   }
   EXPECT_EQ(crossings_in("<path d=\"" + grid + "\"/>"), 3600u);
+  // Strokes lying on one another cross nowhere, however many; a scribble far out is counted.
+  std::string overlap = "M 0 0";
+  for (int i = 0; i < 200; ++i) overlap += i % 2 ? " L 0 0" : " L 100 0";
+  EXPECT_EQ(crossings_in("<path d=\"" + overlap + "\"/>"), 0u);
+  EXPECT_EQ(crossings_in(R"(<path d="M 1e30 0 L 3e30 2e30 L 3e30 0 L 1e30 2e30 Z"/>)"), 1u);
+}
+
+// Against a count of every pair, exact in integers, on random walks over a small lattice:
+// crossings on the grid's cell edges and on the halving lines, touching ends, pieces on one
+// another and several subpaths (each closed) are all met.
+TEST(SvgReader, PathCrossingsMatchACountOfEveryPair) {
+  unsigned seed = 12345;
+  auto next = [&](int n) {
+    seed = seed * 1103515245u + 12345u;
+    return static_cast<int>((seed >> 8) % static_cast<unsigned>(n));
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    const int side = 4 + next(30), count = 2 + next(120), subpaths = 1 + next(3);
+    std::vector<std::vector<std::array<long long, 2>>> walks(subpaths);
+    std::string d;
+    for (auto& walk : walks) {
+      for (int i = 0; i < count / subpaths + 1; ++i) walk.push_back({next(side), next(side)});
+      d += " M " + std::to_string(walk[0][0]) + " " + std::to_string(walk[0][1]);
+      for (std::size_t i = 1; i < walk.size(); ++i) {
+        d += " L " + std::to_string(walk[i][0]) + " " + std::to_string(walk[i][1]);
+      }
+    }
+    using Piece = std::array<std::array<long long, 2>, 2>;
+    std::vector<Piece> pieces;
+    for (const auto& walk : walks) {
+      for (std::size_t i = 0; i < walk.size(); ++i) {
+        const auto& a = walk[i];
+        const auto& b = walk[(i + 1) % walk.size()];
+        if (a != b) pieces.push_back({a, b});
+      }
+    }
+    auto orient = [](const std::array<long long, 2>& p, const std::array<long long, 2>& q,
+                     const std::array<long long, 2>& r) {
+      const long long v = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+      return (v > 0) - (v < 0);
+    };
+    std::size_t expected = 0;
+    for (std::size_t u = 0; u < pieces.size(); ++u) {
+      for (std::size_t v = u + 1; v < pieces.size(); ++v) {
+        const Piece &s = pieces[u], &t = pieces[v];
+        if (orient(s[0], s[1], t[0]) * orient(s[0], s[1], t[1]) < 0 &&
+            orient(t[0], t[1], s[0]) * orient(t[0], t[1], s[1]) < 0) {
+          ++expected;
+        }
+      }
+    }
+    ASSERT_EQ(crossings_in("<path d=\"" + d + "\"/>"), expected) << d;
+  }
 }
 
 }  // namespace
