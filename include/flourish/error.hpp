@@ -45,8 +45,9 @@ class InputError : public std::runtime_error {
   std::string file_, where_, reason_;
 };
 
-// An input refused for the work or memory reading or drawing it would take (a limit of
-// docs/scene.md, "Limits": nesting, fan-out, size, crossings) rather than for being malformed.
+// An SVG refused by the reader for the work or memory reading or drawing it would take (its
+// size, nesting, a use or style-sheet fan-out, path segments or crossings, text too large
+// for librsvg) rather than for being malformed. The scene's limits are plain InputErrors.
 class LimitError : public InputError {
  public:
   using InputError::InputError;

@@ -178,9 +178,6 @@ std::vector<std::vector<Vec2>> flatten(const Path& path, double tolerance) {
   return out;
 }
 
-}  // namespace flourish::svg
-
-namespace flourish::svg {
 namespace {
 
 // A straight piece, in floats, in the path's box mapped onto [0, 1) by a power of two (exact
@@ -412,7 +409,10 @@ std::size_t crossings(const Path& path, std::size_t limit, std::size_t& work) {
       ++start[cell + 1];
       ++filings;
     });
-    if (filings > 8 * n + 16000000) return limit;  // its memory
+    if (filings > 8 * n + 16000000) {  // its memory: as crowded as work running out
+      work = 0;
+      return limit;
+    }
   }
   if (!counter.spend(filings)) return limit;
   for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];

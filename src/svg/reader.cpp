@@ -31,8 +31,9 @@ constexpr double kKappa = 0.5522847498307936;  // cubic control distance of a qu
 constexpr std::size_t kMaxVisits = 5000000;    // elements drawn, counting each use
 constexpr std::size_t kMaxUses = 500000;       // use instances, as librsvg allows
 constexpr std::size_t kMaxDocumentBytes = std::size_t{512} << 20;
-constexpr std::size_t kMaxWork = 200000000;  // attribute bytes and style rules looked at
-constexpr double kMaxFontSize = 1000000.0;   // px: text librsvg can lay out
+constexpr std::size_t kMaxWork = 200000000;          // attribute bytes and style rules looked at
+constexpr std::size_t kMaxCrossingWork = 256000000;  // pieces filed, pairs tested (crossings)
+constexpr double kMaxFontSize = 1000000.0;           // px: text librsvg can lay out
 
 std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r\n\f");
@@ -712,7 +713,7 @@ class Reader {
         fail_limit(node,
                    "the file's paths crowd on one another so that librsvg's tessellator would "
                    "take too long to draw them (counting their crossings took more than "
-                   "256,000,000 steps)");
+                   "256,000,000 steps)");  // kMaxCrossingWork
       }
     }
     crossings_ += it->second;
@@ -723,40 +724,28 @@ class Reader {
     }
   }
 
-  // Shapes in the masks, markers and patterns under `root`, which librsvg draws where a mask,
+  // Shapes in the masks, markers and patterns under `node`, which librsvg draws where a mask,
   // marker or fill names them: not geometry here, but their crossings are charged once (a
   // path data error there is librsvg's to meet). Clip paths are left out: Cairo rasterises a
   // clip without tessellating it (10,000 random strokes as a clip: 0.5 s; as a mask: 11 s).
-  void charge_referenced(const pugi::xml_node& root) {
+  void charge_referenced(const pugi::xml_node& node, bool inside = false) {
     static const std::set<std::string_view> kContainers{"mask", "marker", "pattern"};
-    int inside = 0;  // containers open around the node
-    std::vector<bool> opened;
-    for (pugi::xml_node n = root.first_child(); n;) {
-      const bool element = n.type() == pugi::node_element && in_svg_namespace(n);
-      const std::string_view tag = element ? xml::local_name(n) : std::string_view{};
-      const bool container = element && kContainers.contains(tag);
-      if (element && inside > 0 && (tag == "path" || tag == "polygon" || tag == "polyline")) {
+    // Depth first (index() has bounded the depth).
+    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+      if (child.type() != pugi::node_element) continue;
+      const bool svg = in_svg_namespace(child);
+      const std::string tag(svg ? xml::local_name(child) : std::string_view{});
+      if (inside && (tag == "path" || tag == "polygon" || tag == "polyline")) {
         std::optional<Path> shape;
         try {
-          shape = parse_geometry(n, std::string(tag));
+          shape = parse_geometry(child, tag);
+        } catch (const LimitError&) {
+          throw;
         } catch (const InputError&) {
         }
-        if (shape) charge_crossings(n, *shape);
+        if (shape) charge_crossings(child, *shape);
       }
-      if (n.first_child()) {  // depth first
-        inside += container ? 1 : 0;
-        opened.push_back(container);
-        n = n.first_child();
-        continue;
-      }
-      while (n != root && !n.next_sibling()) {
-        n = n.parent();
-        if (n == root) break;
-        inside -= opened.back() ? 1 : 0;
-        opened.pop_back();
-      }
-      if (n == root) break;
-      n = n.next_sibling();
+      charge_referenced(child, inside || kContainers.contains(tag));
     }
   }
 
@@ -1155,7 +1144,7 @@ class Reader {
   Vec2 viewport_{};
   std::size_t segments_ = 0;
   std::size_t crossings_ = 0;
-  std::size_t crossing_work_ = 256000000;  // pieces filed and pairs tested, for the file
+  std::size_t crossing_work_ = kMaxCrossingWork;
   std::unordered_map<const void*, std::size_t> crossings_of_;
   std::size_t visits_ = 0;
   std::size_t uses_ = 0;

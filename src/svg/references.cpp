@@ -33,6 +33,13 @@ int hex_digit(char c) {
                                 : -1;
 }
 
+// `s` in lower case (ASCII: URL schemes and CSS names are).
+std::string lowered(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
 std::string trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   while (!s.empty() && space(s.front())) s.remove_prefix(1);
@@ -53,8 +60,7 @@ std::string file_of(std::string_view url) {
   std::replace(u.begin(), u.end(), '\\', '/');
   if (const auto cut = u.find_first_of("#?"); cut != std::string::npos) u.erase(cut);
   if (u.empty()) return {};
-  std::string lower = u;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string lower = lowered(u);
   if (lower.starts_with("file:")) {
     u.erase(0, 5);
     lower.erase(0, 5);
@@ -80,8 +86,8 @@ std::string file_of(std::string_view url) {
   return decoded;
 }
 
-// CSS text with its escapes decoded ("\\2e " a '.', "\\x" an x) and folded to lower case
-// where that is all a search for "url(" and "@import" needs: names are case-insensitive.
+// CSS text with its escapes decoded ("\\2e " a '.', "\\x" an x), as a search for "url(" and
+// "@import" needs it.
 std::string css_plain(std::string_view css) {
   std::string out;
   out.reserve(css.size());
@@ -112,8 +118,7 @@ std::string css_plain(std::string_view css) {
 // decoded.
 void css_urls(std::string_view raw, std::vector<std::string>& out) {
   const std::string plain = css_plain(raw);
-  std::string folded = plain;
-  for (char& c : folded) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string folded = lowered(plain);
   const std::string_view css = plain;
   const std::string_view find_in = folded;
   auto find = [&](std::string_view what, std::size_t from) { return find_in.find(what, from); };
@@ -235,12 +240,7 @@ class Scanner {
       throw InputError(name, "", "it names \"" + printable(shown, 200) + "\", which " + why);
     }
     files_.push_back(path);
-    const std::string ext = [&] {
-      std::string e = path.extension().string();
-      std::transform(e.begin(), e.end(), e.begin(),
-                     [](unsigned char c) { return std::tolower(c); });
-      return e;
-    }();
+    const std::string ext = lowered(path.extension().string());
     static const std::set<std::string> kImages{".png", ".jpg", ".jpeg", ".gif", ".webp",
                                                ".bmp", ".tif", ".tiff", ".ico"};
     if (kImages.count(ext) != 0) return;  // an image: nothing in it names a file
