@@ -173,17 +173,31 @@ bool is_gzip(std::string_view bytes);
 // kMaxSvgBytes (a gzip bomb), or another declared encoding.
 std::string svg_text(std::string bytes, const std::string& name);
 
-// One layer of a composed drawing: an SVG document (as Cairo writes them) to become a layer.
+// A layer written as two pieces of XML text, for layers of many elements (which a document
+// tree would hold at tens of times their size): its definitions, and what it draws. Every id
+// they hold starts with their layer's layer_prefix().
+struct LayerPieces {
+  std::string defs;
+  std::string body;
+};
+
+// One layer of a composed drawing: an SVG document (as Cairo writes them), or, when `svg` is
+// empty, `pieces`.
 struct LayerDocument {
   std::string label;
   bool visible = true;
   std::string svg;
+  LayerPieces pieces{};
 };
 
-// One SVG of the layers in order: the first document's size and viewBox; each document's
-// drawing in a <g inkscape:groupmode="layer" inkscape:label="..."> (style="display:none"
-// when not visible); their defs merged, every id given its layer's prefix so none collide.
-// `title` becomes the document's <title>.
+// The prefix merge_layers gives every id of the layer at `index`: "l2-".
+std::string layer_prefix(std::size_t index);
+
+// One SVG of the layers in order: the first layer's size and viewBox (the first must be a
+// document); each layer's drawing in a <g inkscape:groupmode="layer" inkscape:label="...">
+// (style="display:none" when not visible); their defs merged, every id of a document given
+// its layer's prefix so none collide. `title` becomes the document's <title>. Pieces are
+// copied as they are, once: the time and memory are linear in the output.
 std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title);
 
 // One copy of a motif in a drawing: which motif, and the SVG matrix(a b c d e f) that takes
@@ -193,7 +207,7 @@ struct Instance {
   std::array<double, 6> matrix{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
 };
 
-// A motif as instances_document takes it: its name, what it draws (an SVG document as Cairo
+// A motif as instances_layer takes it: its name, what it draws (an SVG document as Cairo
 // writes it; empty for a motif no instance uses) and its box, 0 0 width height.
 struct MotifDocument {
   std::string name;
@@ -201,24 +215,26 @@ struct MotifDocument {
   double width = 0.0, height = 0.0;
 };
 
-// A layer document (for merge_layers) holding each motif once, in its <defs>, as a group
-// (labelled with the motif's name, clipped to its box) of what its document draws, and a
+// A layer holding each motif once, in its defs, as a group (`prefix` "motif" and its index;
+// labelled with the motif's name, clipped to its box) of what its document draws, and a
 // <use> of it for every instance, in order, clipped to the canvas (0 0 width height): the
-// file says each motif once however many elements show it.
-std::string instances_document(const std::vector<MotifDocument>& motifs,
-                               const std::vector<Instance>& instances, double width, double height);
+// file says each motif once however many elements show it. `prefix` is the layer's
+// layer_prefix().
+LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
+                            const std::vector<Instance>& instances, double width, double height,
+                            const std::string& prefix);
 
 struct Circle {
   Vec2 centre{};
   double radius = 0.0;
 };
 
-// A layer document of circles, each stroked `line_width` wide with a dot of 1.5 line widths
-// at its centre, in `colour` ("rgb(...)") at `opacity`, clipped to the canvas (0 0 width
-// height): the proxies as the buffer window shows them, as <circle> elements.
-std::string circles_document(const std::vector<Circle>& circles, double line_width,
-                             const std::string& colour, double opacity, double width,
-                             double height);
+// A layer of circles, each stroked `line_width` wide with a dot of 1.5 line widths at its
+// centre, in `colour` ("rgb(...)") at `opacity`, clipped to the canvas (0 0 width height):
+// the proxies as the buffer window shows them, as <circle> elements.
+LayerPieces circles_layer(const std::vector<Circle>& circles, double line_width,
+                          const std::string& colour, double opacity, double width, double height,
+                          const std::string& prefix);
 
 // The document as pugixml writes it back: well-formed, without its DOCTYPE (so that no
 // entity is ever declared, let alone expanded, when librsvg reads it), every <switch>

@@ -446,11 +446,12 @@ std::string cairo_svg(double width, double height, cairo_svg_unit_t unit, Paint&
 }
 
 // The elements layer: each motif drawn once (by librsvg, into Cairo's SVG; clipped to its
-// box by instances_document, as PDF and PNG clip it) and a <use> of it per element. Painting the
-// elements through Cairo instead wrote the same <use>s, but Cairo's page analysis made that
-// quadratic in the number of elements (see paint_grouped), and grouping would have hidden the
-// elements in nested definitions where a designer cannot select them.
-std::string elements_svg(const Drawing& d, double scale, Progress& progress) {
+// box by instances_layer, as PDF and PNG clip it) and a <use> of it per element, written as
+// text. Painting the elements through Cairo instead wrote the same <use>s, but Cairo's page
+// analysis made that quadratic in the number of elements (see paint_grouped), and grouping
+// would have hidden the elements in nested definitions where a designer cannot select them.
+svg::LayerPieces elements_svg(const Drawing& d, double scale, const std::string& prefix,
+                              Progress& progress) {
   std::vector<bool> used(d.motifs.size(), false);
   std::vector<svg::Instance> instances;
   instances.reserve(d.layout->proxies.size());
@@ -474,13 +475,13 @@ std::string elements_svg(const Drawing& d, double scale, Progress& progress) {
                            [&](cairo_t* cr) { detail::draw_svg(motif_artwork(d, m), cr); }),
                  m.width, m.height};
   }
-  return svg::instances_document(motifs, instances, d.width * scale, d.height * scale);
+  return svg::instances_layer(motifs, instances, d.width * scale, d.height * scale, prefix);
 }
 
-// Each layer, shown or not, an SVG document of its own, then the documents made one with a
-// layer group each (svg::merge_layers). Cairo draws every layer but two: the elements
-// (elements_svg) and the proxies, written as <circle>s, which Cairo would write as four
-// Bezier segments each at five times the size.
+// Each layer, shown or not, a layer of one SVG (svg::merge_layers). Cairo draws every layer
+// but two, which are written as text: the elements (elements_svg) and the proxies, as
+// <circle>s, which Cairo would write as four Bezier segments each at five times the size.
+// Both hold an element per proxy; as text, a million of them take seconds, not minutes.
 std::string render_svg(const Drawing& d, Progress& progress) {
   // Cairo writes the surface's size with the document unit's name as given, so the size is
   // given in that unit: the SVG is w mm wide for an mm canvas, its user unit a mm.
@@ -489,19 +490,22 @@ std::string render_svg(const Drawing& d, Progress& progress) {
   std::vector<svg::LayerDocument> layers;
   for (const LayerInfo& layer : kLayers) {
     const Layer id = layer.layer;
-    std::string text;
+    svg::LayerDocument doc;
+    doc.label = layer.label;
+    doc.visible = flourish::shown(d.show, layer);
+    const std::string prefix = svg::layer_prefix(layers.size());
     if (d.layout && id == Layer::elements) {
-      text = elements_svg(d, scale, progress);
+      doc.pieces = elements_svg(d, scale, prefix, progress);
     } else if (d.layout && id == Layer::proxies) {
       std::vector<svg::Circle> circles;
       circles.reserve(d.layout->proxies.size());
       for (const Proxy& p : d.layout->proxies) {
         circles.push_back({p.center * scale, p.radius * scale});
       }
-      text = svg::circles_document(circles, hairline(d) * scale, "rgb(0%,55%,25%)", 0.9,
-                                   d.width * scale, d.height * scale);
+      doc.pieces = svg::circles_layer(circles, hairline(d) * scale, "rgb(0%,55%,25%)", 0.9,
+                                      d.width * scale, d.height * scale, prefix);
     } else {
-      text =
+      doc.svg =
           cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit), [&](cairo_t* cr) {
             cairo_scale(cr, scale, d.height_pt * per_pt / d.height);
             cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
@@ -509,7 +513,7 @@ std::string render_svg(const Drawing& d, Progress& progress) {
             draw_layer(d, id, cr, {}, progress, false);
           });
     }
-    layers.push_back({std::string(layer.label), flourish::shown(d.show, layer), std::move(text)});
+    layers.push_back(std::move(doc));
   }
   return svg::merge_layers(layers, d.title);
 }

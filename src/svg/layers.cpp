@@ -86,10 +86,43 @@ pugi::xml_node svg_root(pugi::xml_document& out) {
   return root;
 }
 
+// An element and what it holds, as saved() writes them, without the XML declaration.
+std::string printed(const pugi::xml_node& node) {
+  std::ostringstream text;
+  node.print(text, "", pugi::format_raw);
+  return text.str();
+}
+
 std::string saved(const pugi::xml_document& doc) {
   std::ostringstream text;
   doc.save(text, "", pugi::format_raw);
   return text.str();
+}
+
+// Text written apart from a document tree (a layer's pieces) stands in it as a comment
+// "piece K" until the tree is saved (saved_with). pugixml keeps no comment of what it
+// parses (parse_default), so these are the only comments a saved tree holds.
+constexpr std::string_view kPieceMark = "<!--piece ";
+
+void mark_piece(pugi::xml_node parent, std::size_t k) {
+  parent.append_child(pugi::node_comment).set_value(("piece " + std::to_string(k)).c_str());
+}
+
+// Saved `text`, each of its piece marks replaced by its piece of text.
+std::string spliced(const std::string& text, const std::vector<const std::string*>& pieces) {
+  std::size_t size = text.size();
+  for (const std::string* p : pieces) size += p->size();
+  std::string out;
+  out.reserve(size);
+  std::size_t i = 0;
+  for (std::size_t at; (at = text.find(kPieceMark, i)) != std::string::npos;) {
+    const std::size_t k = std::stoul(text.substr(at + kPieceMark.size()));
+    out.append(text, i, at - i);
+    out += *pieces.at(k);
+    i = text.find("-->", at) + 3;
+  }
+  out.append(text, i);
+  return out;
 }
 
 // Numbers as a drawing needs them: seven significant digits, a hundredth of a micrometre on
@@ -120,40 +153,6 @@ std::string layer_id(const std::string& label) {
   return id;
 }
 
-}  // namespace
-
-std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title) {
-  pugi::xml_document out;
-  pugi::xml_node root = svg_root(out);
-  root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
-  if (!title.empty()) root.append_child("title").text() = title.c_str();
-  pugi::xml_node defs = root.append_child("defs");
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    const LayerDocument& layer = layers[k];
-    xml::Parsed parsed = xml::parse(layer.svg, "layer " + layer.label);
-    const pugi::xml_node doc = parsed.doc.document_element();
-    if (k == 0) {
-      for (const char* a : {"width", "height", "viewBox"}) {
-        if (const pugi::xml_attribute v = doc.attribute(a)) root.append_attribute(a) = v.value();
-      }
-    }
-    std::string prefix = "l";  // (appended in steps: GCC 12 warns falsely on "l" + ... + "-")
-    prefix += std::to_string(k);
-    prefix += '-';
-    pugi::xml_node group = root.append_child("g");
-    group.append_attribute("id") = layer_id(layer.label).c_str();
-    group.append_attribute("inkscape:groupmode") = "layer";
-    group.append_attribute("inkscape:label") = layer.label.c_str();
-    if (!layer.visible) group.append_attribute("style") = "display:none";
-    take_document(doc, prefix, defs, group);
-  }
-  return saved(out);
-}
-
-}  // namespace flourish::svg
-
-namespace flourish::svg {
-
 // A clip path of the rectangle 0 0 width height, as `id`, in `defs`.
 void clip_rectangle(pugi::xml_node defs, const std::string& id, double width, double height) {
   pugi::xml_node clip = defs.append_child("clipPath");
@@ -163,18 +162,76 @@ void clip_rectangle(pugi::xml_node defs, const std::string& id, double width, do
   rect.append_attribute("height") = number(height).c_str();
 }
 
-std::string instances_document(const std::vector<MotifDocument>& motifs,
-                               const std::vector<Instance>& instances, double width,
-                               double height) {
+// The children of `node` saved one after another.
+std::string saved_children(const pugi::xml_node& node) {
+  std::string out;
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) out += printed(c);
+  return out;
+}
+
+// An element's attribute `name`="number", written as pugixml would write it.
+void append_number(std::string& out, std::string_view name, double v) {
+  out += ' ';
+  out += name;
+  out += "=\"";
+  out += number(v);
+  out += '"';
+}
+
+}  // namespace
+
+std::string layer_prefix(std::size_t index) {
+  std::string prefix = "l";  // (appended in steps: GCC 12 warns falsely on "l" + ... + "-")
+  prefix += std::to_string(index);
+  prefix += '-';
+  return prefix;
+}
+
+std::string merge_layers(const std::vector<LayerDocument>& layers, const std::string& title) {
   pugi::xml_document out;
   pugi::xml_node root = svg_root(out);
   root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
+  if (!title.empty()) root.append_child("title").text() = title.c_str();
   pugi::xml_node defs = root.append_child("defs");
+  std::vector<const std::string*> pieces;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const LayerDocument& layer = layers[k];
+    pugi::xml_node group = root.append_child("g");
+    group.append_attribute("id") = layer_id(layer.label).c_str();
+    group.append_attribute("inkscape:groupmode") = "layer";
+    group.append_attribute("inkscape:label") = layer.label.c_str();
+    if (!layer.visible) group.append_attribute("style") = "display:none";
+    if (layer.svg.empty()) {
+      mark_piece(defs, pieces.size());
+      pieces.push_back(&layer.pieces.defs);
+      mark_piece(group, pieces.size());
+      pieces.push_back(&layer.pieces.body);
+      continue;
+    }
+    xml::Parsed parsed = xml::parse(layer.svg, "layer " + layer.label);
+    const pugi::xml_node doc = parsed.doc.document_element();
+    if (k == 0) {
+      for (const char* a : {"width", "height", "viewBox"}) {
+        if (const pugi::xml_attribute v = doc.attribute(a)) root.append_attribute(a) = v.value();
+      }
+    }
+    take_document(doc, layer_prefix(k), defs, group);
+  }
+  return spliced(saved(out), pieces);
+}
+
+LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
+                            const std::vector<Instance>& instances, double width, double height,
+                            const std::string& prefix) {
+  pugi::xml_document tree;
+  pugi::xml_node defs = tree.append_child("defs");
+  std::vector<std::string> hrefs(motifs.size());
   for (std::size_t k = 0; k < motifs.size(); ++k) {
     const MotifDocument& m = motifs[k];
     if (m.svg.empty()) continue;
-    const std::string id = "motif" + std::to_string(k);
-    xml::Parsed parsed = xml::parse(m.svg, id);
+    const std::string id = prefix + "motif" + std::to_string(k);
+    hrefs[k] = "<use xlink:href=\"#" + id + "\" transform=\"matrix(";
+    xml::Parsed parsed = xml::parse(m.svg, "motif " + m.name);
     // Cairo leaves out a clip as large as its page, so the box is clipped here, as PDF and
     // PNG clip each motif to its box.
     clip_rectangle(defs, id + "-box", m.width, m.height);
@@ -184,53 +241,57 @@ std::string instances_document(const std::vector<MotifDocument>& motifs,
     group.append_attribute("clip-path") = ("url(#" + id + "-box)").c_str();
     take_document(parsed.doc.document_element(), id + "-", defs, group);
   }
-  clip_rectangle(defs, "canvas", width, height);
-  pugi::xml_node body = root.append_child("g");
-  body.append_attribute("clip-path") = "url(#canvas)";
-  std::string transform;
+  clip_rectangle(defs, prefix + "canvas", width, height);
+  LayerPieces out{saved_children(defs), {}};
+
+  std::string& body = out.body;
+  body.reserve(instances.size() * 96 + 64);
+  body += "<g clip-path=\"url(#" + prefix + "canvas)\">";
   for (const Instance& e : instances) {
-    pugi::xml_node use = body.append_child("use");
-    use.append_attribute("xlink:href") = ("#motif" + std::to_string(e.motif)).c_str();
-    transform = "matrix(";
+    body += hrefs.at(e.motif);
     for (std::size_t i = 0; i < e.matrix.size(); ++i) {
-      if (i > 0) transform += ',';
-      transform += number(e.matrix[i]);
+      if (i > 0) body += ',';
+      body += number(e.matrix[i]);
     }
-    transform += ')';
-    use.append_attribute("transform") = transform.c_str();
+    body += ")\"/>";
   }
-  return saved(out);
+  body += "</g>";
+  return out;
 }
 
-std::string circles_document(const std::vector<Circle>& circles, double line_width,
-                             const std::string& colour, double opacity, double width,
-                             double height) {
-  pugi::xml_document out;
-  pugi::xml_node root = svg_root(out);
-  clip_rectangle(root.append_child("defs"), "canvas", width, height);
-  pugi::xml_node body = root.append_child("g");
-  body.append_attribute("clip-path") = "url(#canvas)";
+LayerPieces circles_layer(const std::vector<Circle>& circles, double line_width,
+                          const std::string& colour, double opacity, double width, double height,
+                          const std::string& prefix) {
+  pugi::xml_document tree;
+  pugi::xml_node defs = tree.append_child("defs");
+  clip_rectangle(defs, prefix + "canvas", width, height);
+  pugi::xml_node body = tree.append_child("g");
+  body.append_attribute("clip-path") = ("url(#" + prefix + "canvas)").c_str();
   pugi::xml_node rings = body.append_child("g");
   rings.append_attribute("style") =
       ("fill:none;stroke:" + colour + ";stroke-opacity:" + number(opacity) +
        ";stroke-width:" + number(line_width))
           .c_str();
+  mark_piece(rings, 0);
   pugi::xml_node dots = body.append_child("g");
   dots.append_attribute("style") =
       ("fill:" + colour + ";fill-opacity:" + number(opacity) + ";stroke:none").c_str();
-  const std::string dot = number(1.5 * line_width);
+  mark_piece(dots, 1);
+
+  std::string ring_text, dot_text;
+  ring_text.reserve(circles.size() * 48);
+  dot_text.reserve(circles.size() * 48);
+  const double dot = 1.5 * line_width;
   for (const Circle& c : circles) {
-    const std::string cx = number(c.centre.x), cy = number(c.centre.y);
-    pugi::xml_node ring = rings.append_child("circle");
-    ring.append_attribute("cx") = cx.c_str();
-    ring.append_attribute("cy") = cy.c_str();
-    ring.append_attribute("r") = number(c.radius).c_str();
-    pugi::xml_node centre = dots.append_child("circle");
-    centre.append_attribute("cx") = cx.c_str();
-    centre.append_attribute("cy") = cy.c_str();
-    centre.append_attribute("r") = dot.c_str();
+    for (auto [text, r] : {std::pair{&ring_text, c.radius}, std::pair{&dot_text, dot}}) {
+      *text += "<circle";
+      append_number(*text, "cx", c.centre.x);
+      append_number(*text, "cy", c.centre.y);
+      append_number(*text, "r", r);
+      *text += "/>";
+    }
   }
-  return saved(out);
+  return {saved_children(defs), spliced(printed(body), {&ring_text, &dot_text})};
 }
 
 }  // namespace flourish::svg

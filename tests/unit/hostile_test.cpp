@@ -665,4 +665,27 @@ TEST(Hostile, DrawingManyElementsIsLinear) {
   EXPECT_GT(fs::file_size(dir.path() / "out.pdf"), 100000u);
 }
 
+// An SVG of 200,000 elements (a <use> and two <circle>s each, 40 MB) is written as text:
+// its peak memory is a small multiple of the file, not a document tree's tens of times.
+TEST(Hostile, ManyElementsToSvgTakeMemoryInProportionToTheFile) {
+  TempDir dir;
+  dir.write("many.json", R"({"flourish":1,"canvas":{"width":20000,"height":20000},)"
+                         R"("seeding":{"mode":"scatter","scatter_count":200000},)"
+                         R"("radius":{"min":3,"max":6}})");
+  const Bounds bounds{.cpu_seconds = 4, .memory_mb = 300};
+  const Outcome o = run(dir.path(), {"render", "many.json", "-o", "many.svg"}, bounds, true);
+  ASSERT_EQ(o.status, 0) << o.err;
+  expect_within(o, bounds);
+  const std::string svg = read(dir.path() / "many.svg");
+  std::size_t uses = 0;
+  for (std::size_t at = svg.find("<use "); at != std::string::npos;
+       at = svg.find("<use ", at + 1)) {
+    ++uses;
+  }
+  EXPECT_GT(uses, 150000u);
+  if (!kSanitized) {
+    EXPECT_LE(o.peak_mb, 5.0 * static_cast<double>(svg.size()) / (1 << 20));
+  }
+}
+
 }  // namespace
