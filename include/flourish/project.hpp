@@ -48,6 +48,7 @@ struct Project {
   std::size_t artwork_items = 0;  // a guide's artwork elements
   std::size_t text_items = 0;     // ... of which text
   std::size_t crossings = 0;      // a guide's paths' crossings with themselves
+  std::size_t referenced = 0;     // ... and what its markers, masks and patterns draw
   std::size_t elements = 0;       // an SVG's visible elements, all told
   double width_px = 0.0;          // an SVG's physical size in CSS px
   double height_px = 0.0;

@@ -127,10 +127,11 @@ struct Document {
   double height = 0;
   double width_px = 0;  // the physical size in CSS px (96 per inch)
   double height_px = 0;
-  std::vector<Item> items;    // visible elements in document order
-  std::vector<Group> groups;  // the named groups holding them
-  Warnings warnings;          // e.g. unsupported elements skipped (codes svg-*, guide-*)
-  std::size_t crossings = 0;  // the paths' crossings with themselves (kMaxPathCrossings)
+  std::vector<Item> items;     // visible elements in document order
+  std::vector<Group> groups;   // the named groups holding them
+  Warnings warnings;           // e.g. unsupported elements skipped (codes svg-*, guide-*)
+  std::size_t crossings = 0;   // the paths' crossings with themselves (kMaxPathCrossings)
+  std::size_t referenced = 0;  // what markers, masks, patterns... draw (kMaxReferencedWork)
 
   // The label of the innermost layer holding `item`, or empty.
   std::string layer_of(const Item& item) const;
@@ -154,6 +155,11 @@ inline constexpr std::size_t kMaxPathSegments = 5000000;
 // seconds. A drawing's outlines cross themselves rarely; a 100,000-point random walk
 // crosses itself about 200,000 times.
 inline constexpr std::size_t kMaxPathCrossings = 250000;
+// Elements and path segments of masks, markers, patterns, gradients and clip paths, counted
+// each time librsvg draws them (a marker at every vertex that names it), over a file. One
+// takes about 2 microseconds to draw to PNG, 8 to PDF and 12 to SVG: a 230 KB file of a
+// 2,000-segment marker on a 20,000-point polyline took 67 s.
+inline constexpr std::size_t kMaxReferencedWork = 1000000;
 
 // Reads an SVG document's geometry (gzip data is decompressed first). `name` is the file as
 // messages name it.

@@ -296,6 +296,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   for (const svg::GuidePolygon& poly : guide.no_draw) s.no_draw.push_back(poly.points);
   p.artwork_items = guide.artwork_items;
   p.crossings = guide.document.crossings;
+  p.referenced = guide.document.referenced;
   p.elements = doc.items.size();
   p.width_px = doc.width_px;
   p.height_px = doc.height_px;
@@ -641,7 +642,8 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
             " no-draw polygons";
   if (p.kind == InputKind::guide) {
     limits += ", " + std::to_string(p.crossings) + " of " + std::to_string(svg::kMaxPathCrossings) +
-              " path crossings";
+              " path crossings, " + std::to_string(p.referenced) + " of " +
+              std::to_string(svg::kMaxReferencedWork) + " elements drawn by reference";
   } else {
     limits +=
         ", " + std::to_string(s.imports.size()) + " of " + std::to_string(kMaxImports) + " imports";

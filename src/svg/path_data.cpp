@@ -181,9 +181,11 @@ std::optional<double> scan_number(std::string_view text, std::size_t& pos) {
   return value;
 }
 
-Path parse_path_data(std::string_view d) {
+namespace {
+
+// Parses `d` into `path`, which holds what was read when it throws.
+void parse_into(std::string_view d, Path& path) {
   Scanner in(d);
-  Path path;
   Vec2 current{}, start{};
   Vec2 last_cubic{}, last_quad{};  // reflected controls for S and T
   char previous = 0;               // the previous command, upper case
@@ -325,6 +327,23 @@ Path parse_path_data(std::string_view d) {
       previous = up;
       first = false;
     } while (in.at_number());
+  }
+}
+
+}  // namespace
+
+Path parse_path_data(std::string_view d) {
+  Path path;
+  parse_into(d, path);
+  return path;
+}
+
+Path parse_path_prefix(std::string_view d) {
+  Path path;
+  try {
+    parse_into(d, path);
+  } catch (const PathDataError&) {
+    // What was read: at the segment limit, all of it that a drawing could hold.
   }
   return path;
 }

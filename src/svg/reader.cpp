@@ -33,7 +33,10 @@ constexpr std::size_t kMaxUses = 500000;       // use instances, as librsvg allo
 constexpr std::size_t kMaxDocumentBytes = std::size_t{512} << 20;
 constexpr std::size_t kMaxWork = 200000000;          // attribute bytes and style rules looked at
 constexpr std::size_t kMaxCrossingWork = 256000000;  // pieces filed, pairs tested (crossings)
-constexpr double kMaxFontSize = 1000000.0;           // px: text librsvg can lay out
+
+const std::set<std::string_view> kShapes{"path", "rect",     "circle", "ellipse",
+                                         "line", "polyline", "polygon"};
+constexpr double kMaxFontSize = 1000000.0;  // px: text librsvg can lay out
 
 std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r\n\f");
@@ -61,9 +64,11 @@ struct Style {
   double miter_limit = 4.0;
   double fill_opacity = 1.0;
   bool visible = true;
-  double font_size = 12.0;  // computed, in px (librsvg's medium)
+  double font_size = 12.0;                           // computed, in px (librsvg's medium)
+  std::string marker_start, marker_mid, marker_end;  // "url(#id)", or empty
   // Not inherited:
   double opacity = 1.0;  // product through the ancestors, applied to items
+  std::string mask, clip_path;
 };
 
 struct CssRule {
@@ -233,10 +238,12 @@ class Reader {
     Style style;
     if (!cascade(root, style)) return out;
     if (has_text_) check_all_text(root, style.font_size, 1);
-    charge_referenced(root);
+    charge_reference(root, style.mask, 1.0);
+    charge_reference(root, style.clip_path, 1.0, true);
     const Affine to_canvas{1, 0, 0, 1, -out.origin.x, -out.origin.y};
     walk_children(root, to_canvas, style, kNoGroup, 1);
     out.crossings = crossings_;
+    out.referenced = static_cast<std::size_t>(referenced_work_);
     return out;
   }
 
@@ -429,7 +436,12 @@ class Reader {
                                          "display",
                                          "visibility",
                                          "font-size",
-                                         "font"};
+                                         "font",
+                                         "marker-start",
+                                         "marker-mid",
+                                         "marker-end",
+                                         "mask",
+                                         "clip-path"};
     for (const char* p : kProps) {
       if (const auto a = node.attribute(p)) out.emplace_back(p, trim(a.value()));
     }
@@ -500,6 +512,8 @@ class Reader {
   bool cascade(const pugi::xml_node& node, Style& style) {
     const double parent_font_size = style.font_size;
     style.opacity = 1.0;  // not inherited: the parent's is already in `inherited_opacity`
+    style.mask.clear();
+    style.clip_path.clear();
     bool displayed = true;
     for (const auto& [name, value] : declarations(node)) {
       if (value == "inherit") continue;
@@ -535,6 +549,17 @@ class Reader {
         if (const auto size = font_size_value(name, value, parent_font_size)) {
           style.font_size = *size;
         }
+      } else if (name == "marker-start" || name == "marker") {
+        style.marker_start = value;
+        if (name == "marker") style.marker_mid = style.marker_end = value;
+      } else if (name == "marker-mid") {
+        style.marker_mid = value;
+      } else if (name == "marker-end") {
+        style.marker_end = value;
+      } else if (name == "mask") {
+        style.mask = value;
+      } else if (name == "clip-path") {
+        style.clip_path = value;
       }
     }
     return displayed;
@@ -701,9 +726,8 @@ class Reader {
     if (work_ > kMaxWork) fail_limit(node, "the file takes too long to read (a <use> fan-out?)");
   }
 
-  // A path's crossings with itself, charged each time it is drawn (its count kept for the
-  // next time), against kMaxPathCrossings for the file.
-  void charge_crossings(const pugi::xml_node& node, const Path& shape) {
+  // A path's crossings with itself, counted once (and kept).
+  std::size_t crossings_of(const pugi::xml_node& node, const Path& shape) {
     const void* key = node.internal_object();
     auto it = crossings_of_.find(key);
     if (it == crossings_of_.end()) {
@@ -716,7 +740,13 @@ class Reader {
                    "256,000,000 steps)");  // kMaxCrossingWork
       }
     }
-    crossings_ += it->second;
+    return it->second;
+  }
+
+  // Crossings drawn, against kMaxPathCrossings for the file.
+  void add_crossings(const pugi::xml_node& node, double n) {
+    crossings_ = static_cast<std::size_t>(
+        std::min(static_cast<double>(crossings_) + n, 2.0 * kMaxPathCrossings));
     if (crossings_ > kMaxPathCrossings) {
       fail_limit(node,
                  "the file's paths cross themselves more than 250,000 times (librsvg's "
@@ -724,29 +754,133 @@ class Reader {
     }
   }
 
-  // Shapes in the masks, markers and patterns under `node`, which librsvg draws where a mask,
-  // marker or fill names them: not geometry here, but their crossings are charged once (a
-  // path data error there is librsvg's to meet). Clip paths are left out: Cairo rasterises a
-  // clip without tessellating it (10,000 random strokes as a clip: 0.5 s; as a mask: 11 s).
-  void charge_referenced(const pugi::xml_node& node, bool inside = false) {
-    static const std::set<std::string_view> kContainers{"mask", "marker", "pattern"};
-    // Depth first (index() has bounded the depth).
-    for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
-      if (child.type() != pugi::node_element) continue;
-      const bool svg = in_svg_namespace(child);
-      const std::string tag(svg ? xml::local_name(child) : std::string_view{});
-      if (inside && (tag == "path" || tag == "polygon" || tag == "polyline")) {
-        std::optional<Path> shape;
-        try {
-          shape = parse_geometry(child, tag);
-        } catch (const LimitError&) {
-          throw;
-        } catch (const InputError&) {
-        }
-        if (shape) charge_crossings(child, *shape);
-      }
-      charge_referenced(child, inside || kContainers.contains(tag));
+  // What librsvg draws each time it draws an element that a property names (a marker, mask,
+  // pattern, gradient or clip path) with what it holds: elements and path segments (units),
+  // crossings, and the shapes and their vertices, to which markers and paints set on it
+  // apply.
+  struct Drawn {
+    double units = 0.0, crossings = 0.0, shapes = 0.0, vertices = 0.0;
+    // `o` drawn `times` over; its crossings count unless it clips (Cairo rasterises a clip
+    // without tessellating it: 10,000 random strokes as a clip took 0.5 s, as a mask 11 s).
+    void add(const Drawn& o, double times, bool clip = false) {
+      units += times * o.units;
+      if (!clip) crossings += times * o.crossings;
     }
+  };
+
+  // The element a reference ("url(#id)", "url(#id) red", or "#id" for an href) names.
+  pugi::xml_node referenced(std::string_view value) const {
+    std::size_t at = value.find("url(#");
+    std::size_t end = std::string_view::npos;
+    if (at != std::string_view::npos) {
+      at += 5;
+      end = value.find(')', at);
+      if (end == std::string_view::npos) return {};
+    } else if (value.starts_with("#")) {
+      at = 1;
+      end = value.size();
+    } else {
+      return {};
+    }
+    std::string id(value.substr(at, end - at));
+    // url(#"id") and url('#id') are CSS too.
+    std::erase_if(id, [](char c) { return c == '"' || c == '\'' || c == ' '; });
+    const auto it = ids_.find(id);
+    return it == ids_.end() ? pugi::xml_node{} : it->second;
+  }
+
+  // The cost of drawing `node` once, counted once for each element (a reference drawn again
+  // costs nothing to count). A cycle of references counts as nothing more (librsvg draws
+  // none of it).
+  Drawn cost_of(const pugi::xml_node& node, int depth) {
+    const void* key = node.internal_object();
+    if (const auto it = costs_.find(key); it != costs_.end()) return it->second;
+    if (depth > kMaxSvgDepth) fail_limit(node, "references nested more than 256 deep");
+    if (!costing_.insert(key).second) return {};
+    work(node);
+    Drawn d{1.0, 0.0, 0.0, 0.0};
+    const bool svg = in_svg_namespace(node);
+    const std::string tag(svg ? xml::local_name(node) : std::string_view{});
+    if (svg && kShapes.contains(tag)) {
+      std::optional<Path> shape;
+      try {
+        shape = parse_geometry(node, tag);
+      } catch (const LimitError&) {
+        throw;
+      } catch (const InputError&) {
+        // librsvg draws path data up to its first error: so much is counted.
+        if (tag == "path") shape = parse_path_prefix(node.attribute("d").value());
+      }
+      if (shape) {
+        double segs = 0.0;
+        for (const Subpath& sp : *shape) segs += static_cast<double>(sp.segments.size() + 1);
+        d.units += segs;
+        d.vertices += segs;
+        d.shapes += 1.0;
+        d.crossings += static_cast<double>(crossings_of(node, *shape));
+      }
+    }
+    if (svg) {
+      const bool server = tag == "pattern" || tag == "linearGradient" || tag == "radialGradient";
+      if (tag == "use" || (server && !node.find_child([](const pugi::xml_node& c) {
+            return c.type() == pugi::node_element;
+          }))) {
+        pugi::xml_attribute href = node.attribute((xlink_ + ":href").c_str());
+        if (!href) href = node.attribute("href");
+        if (const pugi::xml_node target = referenced(trim(href.value()))) {
+          const Drawn t = cost_of(target, depth + 1);
+          d.add(t, 1.0);
+          d.shapes += t.shapes;
+          d.vertices += t.vertices;
+        }
+      }
+    }
+    for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+      if (c.type() != pugi::node_element) continue;
+      const Drawn child = cost_of(c, depth + 1);
+      d.add(child, 1.0);
+      d.shapes += child.shapes;
+      d.vertices += child.vertices;
+    }
+    if (svg) {
+      // What this element's properties name, for every shape (or vertex) they apply to.
+      const Drawn here = d;
+      for (const auto& [name, value] : declarations(node)) {
+        double times = 0.0;
+        if (name == "fill" || name == "stroke" || name == "marker-start" || name == "marker-end") {
+          times = std::max(here.shapes, 1.0);
+        } else if (name == "marker" || name == "marker-mid") {
+          times = here.vertices + (name == "marker" ? 2.0 * here.shapes : 0.0);
+        } else if (name == "mask" || name == "clip-path") {
+          times = 1.0;
+        }
+        if (times == 0.0) continue;
+        if (const pugi::xml_node target = referenced(value)) {
+          d.add(cost_of(target, depth + 1), times, name == "clip-path");
+        }
+      }
+    }
+    costing_.erase(key);
+    costs_.emplace(key, d);
+    return d;
+  }
+
+  // Drawing what `value` names (a property of `node`) `times` over, against the file's limits;
+  // `clip` when it is a clip path (whose crossings do not count, see Drawn::add).
+  void charge_reference(const pugi::xml_node& node, std::string_view value, double times,
+                        bool clip = false) {
+    if (value.empty() || times <= 0.0) return;
+    const pugi::xml_node target = referenced(value);
+    if (!target) return;
+    const Drawn d = cost_of(target, 1);
+    referenced_work_ += times * d.units;
+    if (referenced_work_ > static_cast<double>(kMaxReferencedWork)) {
+      fail_limit(node,
+                 "the file's markers, masks, patterns and clip paths draw more than 1,000,000 "
+                 "elements and path segments (librsvg draws one each time it is named: a "
+                 "marker at every vertex)");  // kMaxReferencedWork
+    }
+    if (!clip) add_crossings(node, times * d.crossings);
   }
 
   void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
@@ -796,6 +930,8 @@ class Reader {
     const double inherited_opacity = parent_style.opacity;
     if (!cascade(node, style)) return;
     style.opacity *= inherited_opacity;
+    charge_reference(node, style.mask, 1.0);
+    charge_reference(node, style.clip_path, 1.0, true);
     Affine m = parent_m * own_transform(node);
 
     std::size_t group = parent_group;
@@ -845,7 +981,11 @@ class Reader {
     item.opacity = style.opacity * style.fill_opacity;
     const std::size_t item_bytes =
         sizeof(Item) + item.id.size() + item.tag.size() + item.fill.size() + item.stroke.size();
-    if (tag == "text") check_text(node, style.font_size, depth);
+    if (tag == "text") {
+      check_text(node, style.font_size, depth);
+      charge_reference(node, style.fill, 1.0);
+      charge_reference(node, style.stroke, 1.0);
+    }
     if (tag == "text" || tag == "image") {
       if (style.visible) {
         account(item_bytes, node);
@@ -865,7 +1005,15 @@ class Reader {
     if (segments_ > kMaxPathSegments)
       fail_limit(node, "more than 5,000,000 path segments in the file");
     account(item_bytes + segs * sizeof(Segment), node);
-    charge_crossings(node, *shape);
+    add_crossings(node, static_cast<double>(crossings_of(node, *shape)));
+    charge_reference(node, style.fill, 1.0);
+    charge_reference(node, style.stroke, 1.0);
+    if (tag == "path" || tag == "line" || tag == "polyline" || tag == "polygon") {
+      charge_reference(node, style.marker_start, 1.0);
+      charge_reference(node, style.marker_end, 1.0);
+      // At every vertex but the path's first and last.
+      charge_reference(node, style.marker_mid, static_cast<double>(segs) - 2.0);
+    }
     if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
       item.path = std::move(scratch_);
       scratch_.clear();
@@ -1146,6 +1294,9 @@ class Reader {
   std::size_t crossings_ = 0;
   std::size_t crossing_work_ = kMaxCrossingWork;
   std::unordered_map<const void*, std::size_t> crossings_of_;
+  std::unordered_map<const void*, Drawn> costs_;  // cost_of, for each element counted
+  std::unordered_set<const void*> costing_;       // the elements being counted
+  double referenced_work_ = 0.0;                  // against kMaxReferencedWork
   std::size_t visits_ = 0;
   std::size_t uses_ = 0;
   std::size_t bytes_ = 0;

@@ -28,6 +28,10 @@ std::size_t css_block_end(std::string_view text, std::size_t open);
 // moving `pos` past it; none (and `pos` unmoved) when there is none or it is not finite.
 std::optional<double> scan_number(std::string_view text, std::size_t& pos);
 
+// The path that `d` draws up to its first error, as SVG renderers draw it (librsvg too):
+// all of it when it has none. Never throws.
+Path parse_path_prefix(std::string_view d);
+
 // How often the pieces of `path` cross one another (its subpaths together, each closed as a
 // fill closes it, a curve by its control polygon), counted up to `limit`. The work done
 // (pieces filed, pairs tested) is taken from `work`; when it runs out (pieces crowded into a

@@ -435,6 +435,24 @@ TEST(Hostile, LibraryLogsStayOffStderr) {
       << o.err;
 }
 
+// The largest canvas, drawn with every layer to PDF and PNG, as pixman once complained of
+// it ("*** BUG *** In pixman_region32_init_rect"): nothing but flourish's own lines.
+TEST(Hostile, TheLargestCanvasDrawsWithoutLibraryComplaints) {
+  TempDir dir;
+  dir.write("huge.json", R"({"flourish":1,"canvas":{"width":100000,"height":100000},)"
+                         R"("curves":[{"points":[[10,10],[50000,90000],[99990,99990]]}],)"
+                         R"("no_draw":[{"polygon":[[0,0],[50000,0],[0,50000]]}]})");
+  const Outcome o = run(dir.path(),
+                        {"render", "huge.json", "--show",
+                         "elements,curve,no-draw,proxies,normals,control-points,grid", "-o",
+                         "huge.pdf", "-o", "huge.png", "--dpi", "2"},
+                        {.cpu_seconds = 20}, true);
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.err.find("BUG"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("pixman"), std::string::npos) << o.err;
+  EXPECT_GT(fs::file_size(dir.path() / "huge.pdf"), 10000u);
+}
+
 // --- Time and memory from small inputs -------------------------------------------------------
 
 // 1,000 rules of 1,000 classes each, matched against elements carrying them all.
@@ -569,6 +587,55 @@ TEST(Hostile, APathCrossingItselfTooOftenIsRefused) {
     return {"layout", name};
   };
   expect_linear(dir, make, 20000, {.cpu_seconds = 4});
+}
+
+// A marker, a mask or a pattern is drawn each time it is named, a marker at every vertex:
+// a 2,000-segment marker on a 20,000-point polyline (230 KB) took librsvg 67 s to draw.
+TEST(Hostile, MarkersAndPatternsDrawnManyTimesAreRefused) {
+  TempDir dir;
+  auto guide = [](const std::string& defs, const std::string& body) {
+    return R"(<svg xmlns="http://www.w3.org/2000/svg" width="800" height="500"><defs>)" + defs +
+           R"(</defs><path id="curve" stroke="red" fill="none" d="M 10 10 C 100 100 300 0 700 )"
+           R"(400"/>)" +
+           body + "</svg>";
+  };
+  std::string zigzag = "M 0 0";
+  for (int i = 1; i < 2000; ++i)
+    zigzag += " L " + std::to_string(i * 0.001) + " " + (i % 2 ? "1" : "0");
+  std::string points;
+  for (int i = 0; i < 20000; ++i) points += std::to_string(i * 0.04) + (i % 2 ? ",105 " : ",100 ");
+  dir.write("marker.svg", guide(R"(<marker id="m"><path stroke="black" fill="none" d=")" + zigzag +
+                                    R"("/></marker>)",
+                                R"x(<g style="marker-mid: url(#m)"><polyline fill="none" )x"
+                                R"(stroke="red" points=")" +
+                                    points + R"("/></g>)"));
+  const Bounds quick{.cpu_seconds = 0.6, .memory_mb = 512};
+  const std::string says = "draw more than 1,000,000 elements and path segments";
+  expect_refused(run(dir.path(), {"render", "marker.svg", "-o", "m.png"}, quick),
+                 "marker.svg: line 1:", quick);
+  expect_refused(run(dir.path(), {"check", "marker.svg"}, quick), says, quick);
+  EXPECT_FALSE(fs::exists(dir.path() / "m.png"));
+  // A pattern of 100 strokes filling 20,000 rectangles; with 100 of them it is drawn.
+  std::string strokes;
+  for (int i = 0; i < 100; ++i) {
+    strokes += R"(<path stroke="black" d="M 0 )" + std::to_string(i * 0.1) + R"( H 10"/>)";
+  }
+  auto rects = [](int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) {
+      out += R"x(<rect width="7" height="7" fill="url(#p)" x=")x" + std::to_string(i % 100 * 8) +
+             R"(" y=")" + std::to_string(i / 100 * 5 % 500) + R"("/>)";
+    }
+    return out;
+  };
+  const std::string pattern =
+      R"(<pattern id="p" width="10" height="10" patternUnits="userSpaceOnUse">)" + strokes +
+      "</pattern>";
+  dir.write("hatched.svg", guide(pattern, rects(20000)));
+  expect_refused(run(dir.path(), {"render", "hatched.svg", "-o", "h.png"}, quick), says, quick);
+  dir.write("few.svg", guide(pattern, rects(100)));
+  const Outcome few = run(dir.path(), {"render", "few.svg", "-o", "few.png"}, {.cpu_seconds = 3});
+  EXPECT_EQ(few.status, 0) << few.err;
 }
 
 std::string polygon_json(const std::vector<std::pair<double, double>>& points) {

@@ -528,15 +528,28 @@ TEST(SvgReader, PathCrossingsAreCountedAsDrawn) {
   EXPECT_EQ(
       crossings_in(R"(<path d="M 0 0 H 60 V 60 H 0 Z"/><path d="M 40 40 H 100 V 100 H 40 Z"/>)"),
       0u);
-  // Each time a path is drawn counts, and so does a mask's or a pattern's, once; a clip
-  // path's does not (Cairo rasterises clips without tessellating them).
+  // Each time a path is drawn counts, and so does a mask's, a pattern's or a marker's each
+  // time it is drawn (a marker-mid at every vertex but the ends); a clip path's does not
+  // (Cairo rasterises clips without tessellating them), nor what nothing draws.
   EXPECT_EQ(
       crossings_in(R"(<defs><path id="s" )" + star +
                    R"(/></defs><use href="#s"/><use href="#s" x="5"/><use href="#s" x="9"/>)"),
       15u);
-  EXPECT_EQ(crossings_in("<mask id='m'><path " + star + "/></mask><pattern id='p'><path " + star +
-                         "/></pattern><clipPath id='c'><path " + star + "/></clipPath>"),
-            10u);
+  const std::string defs = "<defs><mask id='m'><path " + star + "/></mask><pattern id='p'><path " +
+                           star + "/></pattern><clipPath id='c'><path " + star +
+                           "/></clipPath><marker id='k'><path " + star + "/></marker></defs>";
+  EXPECT_EQ(crossings_in(defs), 0u);
+  EXPECT_EQ(crossings_in(defs + R"x(<rect width="9" height="9" mask="url(#m)"/>)x"
+                                R"x(<g style="mask: url(#m)"><rect width="9" height="9"/></g>)x"
+                                R"x(<rect width="9" height="9" fill="url(#p)"/>)x"
+                                R"x(<rect width="9" height="9" clip-path="url(#c)"/>)x"),
+            15u);
+  EXPECT_EQ(crossings_in(defs + R"x(<g marker-mid="url(#k)">)x"
+                                R"x(<polyline points="0,0 1,1 2,1.5 3,1.5 4,1 5,0"/></g>)x"),
+            20u);
+  // A pattern's own drawing may be another's (href), counted as drawn.
+  EXPECT_EQ(crossings_in(defs + R"x(<pattern id="q" href="#p"/><circle r="5" fill="url(#q)"/>)x"),
+            5u);
   // A hatching of long level strokes and a fine zigzag are counted exactly and quickly.
   std::string hatch = "M 0 0";
   for (int i = 0; i < 4000; ++i) hatch += " M 0 " + std::to_string(i * 0.025) + " H 100";
