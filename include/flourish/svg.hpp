@@ -143,6 +143,10 @@ struct ReadOptions {
   // tags as systemLanguage writes them ("fr", "fr-CA, en"). Never the process's locale, so
   // that a file reads the same wherever it is read.
   std::string language = "en";
+  // Read as librsvg draws: path data up to its first error, an element malformed otherwise
+  // skipped, instead of refused (the limits hold all the same). For documents that flourish
+  // only hands to librsvg, such as an SVG shown as an <image>.
+  bool lenient = false;
 };
 
 // Limits beyond which a file is refused (so no file can hang or exhaust the reader).

@@ -695,7 +695,18 @@ class Reader {
   void walk_children(const pugi::xml_node& parent, const Affine& m, const Style& style,
                      std::size_t group, int depth) {
     for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
-      if (child.type() == pugi::node_element) walk(child, m, style, group, depth);
+      if (child.type() != pugi::node_element) continue;
+      if (!options_.lenient) {
+        walk(child, m, style, group, depth);
+        continue;
+      }
+      try {
+        walk(child, m, style, group, depth);
+      } catch (const LimitError&) {
+        throw;
+      } catch (const InputError&) {
+        // librsvg skips what it cannot read; what was read of it stays counted.
+      }
     }
   }
 
@@ -1186,6 +1197,7 @@ class Reader {
         const std::string reason =
             "attribute d, character " + std::to_string(e.index) + ": " + e.reason;
         if (e.limit) fail_limit(node, reason);
+        if (options_.lenient) return parse_path_prefix(d);
         fail(node, reason);
       }
     }

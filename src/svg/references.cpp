@@ -169,11 +169,11 @@ class Scanner {
         return;
       }
       // A document the drawing shows (an <image> of an SVG) is drawn by librsvg as the
-      // drawing is: held to the reader's limits (crossings, fan-out, text size), though
-      // what is only malformed in it is librsvg's to meet.
+      // drawing is: held to the reader's limits (crossings, fan-out, text size), read as
+      // librsvg draws it (what is only malformed in it is librsvg's to meet).
       if (!top) {
         try {
-          read_svg(plain, name);
+          read_svg(plain, name, {.lenient = true});
         } catch (const LimitError&) {
           throw;
         } catch (const InputError&) {

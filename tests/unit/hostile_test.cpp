@@ -566,6 +566,17 @@ TEST(Hostile, APathCrossingItselfTooOftenIsRefused) {
                           R"(<path id="curve" stroke="red" fill="none" d="M 100 500 H 900"/>)"
                           R"(<image href="scribble.svg" width="1000" height="1000"/></svg>)");
   expect_refused(run(dir.path(), {"layout", "framed.svg"}, quick), "scribble.svg: line 1:", quick);
+  // ... even when the scribble's path data ends in an error (librsvg draws it up to there)
+  // and another element of it is malformed (librsvg skips that one).
+  std::string broken = scribble_guide(10000, 1);
+  broken.insert(broken.rfind("\"/>"), " L 5 x");
+  broken.insert(broken.find("<path"), R"(<rect transform="rotate(" width="5" height="5"/>)");
+  dir.write("broken.svg", broken);
+  dir.write("framed2.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="1000" height="1000">)"
+                           R"(<path id="curve" stroke="red" fill="none" d="M 100 500 H 900"/>)"
+                           R"(<image href="broken.svg" width="1000" height="1000"/></svg>)");
+  expect_refused(run(dir.path(), {"layout", "framed2.svg"}, quick),
+                 "paths cross themselves more than 250,000 times", quick);
   // Under the limit, a scribble is drawn: 1,000 strokes cross about 110,000 times.
   dir.write("small.svg", scribble_guide(1000, 3));
   const Outcome small =
