@@ -92,8 +92,9 @@ Drawing drawing_for(const Project& project, const SceneLayout& result,
 std::vector<std::optional<Motif>> measure_motifs(const Project& project, const SceneLayout& result);
 
 // The style --style (OpenOptions::style) names: a built-in name (motif_library_dir()/styles),
-// or a style file's path, read where it is. Throws InputError naming it.
-Style style_option(const std::string& style);
+// or a style file's path, read where it is. Throws InputError naming it, or for a built-in
+// name the library lacks, `source` (the option or command that named it).
+Style style_option(const std::string& style, const std::string& source = "--style");
 
 // Motif i of a style, measured (its file beside the style file, then in the library), and
 // the file alone. Throw InputError naming the style file and /motifs/i/file.
@@ -113,7 +114,8 @@ StyleSheet style_sheet(const Style& style);
 // A few lines for people on what a file holds: for a scene its canvas, curves, no-draw
 // regions, seeding and imports; for an SVG its size, layers, and the curves, no-draw
 // regions and artwork it would give as a guide (or, with none marked, how to mark them).
-// Throws InputError when the file is wrong.
+// Throws InputError when the file is wrong, or when layout, render or cut would refuse it on
+// opening it (a style or motif file missing or malformed, an import that cannot be read).
 std::string describe_input(const std::filesystem::path& input, const OpenOptions& options);
 
 }  // namespace flourish

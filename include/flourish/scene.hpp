@@ -210,6 +210,11 @@ std::string style_to_json(const Style& style);
 std::filesystem::path builtin_style_file(std::string_view name);
 // The built-in style names (the styles/*.json of the motif library), sorted.
 std::vector<std::string> builtin_style_names();
+// The built-in style `name`, loaded. Throws InputError(source, where, ...) when the library
+// has no such style, naming the nearest (a likely typo) and every one it has: the same
+// message for a scene's /style and the command's --style.
+Style load_builtin_style(std::string_view name, const std::string& source,
+                         const std::string& where);
 
 // The style a scene names: a built-in name is motif_library_dir()/styles/<name>.json; a path
 // ending .json resolves against `scene_dir`, then the motif library (find_scene_file). None

@@ -229,7 +229,7 @@ struct MotifDocument {
 // labelled with the motif's name, clipped to its box) of what its document draws, and a
 // <use> of it for every instance, in order, clipped to the canvas (0 0 width height): the
 // file says each motif once however many elements show it. `prefix` is the layer's
-// layer_prefix().
+// layer_prefix(). Throws std::invalid_argument for an instance of a motif with no document.
 LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
                             const std::vector<Instance>& instances, double width, double height,
                             const std::string& prefix);

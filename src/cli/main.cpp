@@ -649,7 +649,7 @@ int run_styles(const StylesOptions& o) {
     print(out + "(in " + flourish::motif_library_dir().string() + ")\n");
     return kExitOk;
   }
-  const flourish::Style style = flourish::style_option(o.style);
+  const flourish::Style style = flourish::style_option(o.style, "styles");
   if (o.outputs.empty()) {
     std::string out = (style.name.empty() ? o.style : style.name) + ": " + style.description + "\n";
     for (std::size_t i = 0; i < style.motifs.size(); ++i) {

@@ -90,23 +90,9 @@ Motif style_motif(const Style& style, std::size_t i) {
   return std::move(*m);
 }
 
-Style style_option(const std::string& style) {
+Style style_option(const std::string& style, const std::string& source) {
   const bool is_path = style.ends_with(".json") || style.find('/') != std::string::npos;
-  if (!is_path) {
-    const fs::path file = builtin_style_file(style);
-    std::error_code ec;
-    if (!fs::exists(file, ec)) {
-      std::string known;
-      for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("style \"" + style + "\"", "",
-                       "no such built-in style" +
-                           (known.empty() ? std::string(" (the motif library at " +
-                                                        motif_library_dir().string() + " has none)")
-                                          : "; the built-in styles are " + known) +
-                           "; or give a style file's path ending .json");
-    }
-    return load_style(file);
-  }
+  if (!is_path) return load_builtin_style(style, source, "");
   return load_style(fs::absolute(style));
 }
 
@@ -650,6 +636,14 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
   }
   line(limits + " (every limit: docs/scene.md, \"Limits\")");
   for (const Warning& w : p.warnings) line("  warning: " + w.message);
+  // What layout, render and cut would refuse on opening it (its style, motif files,
+  // imports) is refused here too: the same plan is made, without a layout or a drawing. A
+  // drawing with no curves marked is not a guide yet (it may be a motif): nothing to plan.
+  if (p.kind != InputKind::guide || !s.curves.empty()) {
+    const SceneLayout prepared = prepare_project(p, options);
+    if (options.measure_motifs) measure_motifs(p, prepared);
+    for (const Warning& w : prepared.layout.warnings) line("  warning: " + w.message);
+  }
   return out;
 }
 

@@ -43,9 +43,6 @@ std::string pointer_to(const std::string& pointer, std::size_t index);
 // A value as a message shows it: numbers and short strings as written, containers by size.
 std::string describe(const Json& value);
 
-// The known key nearest to `key`, when it is close enough to be a likely typo; else empty.
-std::string_view nearest_key(std::string_view key, std::span<const std::string_view> known);
-
 using flourish::Range;
 
 class JsonReader {

@@ -195,6 +195,26 @@ std::vector<std::string> builtin_style_names() {
   return names;
 }
 
+Style load_builtin_style(std::string_view name, const std::string& source,
+                         const std::string& where) {
+  const fs::path file = builtin_style_file(name);
+  std::error_code ec;
+  if (fs::exists(file, ec)) return load_style(file);
+  const std::vector<std::string> names = builtin_style_names();
+  std::string reason = "no such built-in style \"" + std::string(name) + "\"";
+  if (names.empty()) {
+    reason += " (the motif library at " + motif_library_dir().string() + " has none)";
+  } else {
+    const std::vector<std::string_view> known(names.begin(), names.end());
+    if (const std::string_view near = detail::nearest_key(name, known); !near.empty()) {
+      reason += " (did you mean '" + std::string(near) + "'?)";
+    }
+    reason += "; the built-in styles are ";
+    for (std::size_t k = 0; k < names.size(); ++k) reason += (k ? ", " : "") + names[k];
+  }
+  throw InputError(source, where, reason + "; or give a style file's path ending .json");
+}
+
 std::optional<Style> scene_style(const Scene& scene, const std::string& scene_name,
                                  const fs::path& scene_dir) {
   if (!scene.style.ends_with(".json") && !detail::is_style_name(scene.style)) {
@@ -206,10 +226,13 @@ std::optional<Style> scene_style(const Scene& scene, const std::string& scene_na
   if (!detail::is_style_name(scene.style)) {
     return load_style(find_scene_file(scene.style, scene_dir, scene_name, "/style", "style file"));
   }
-  const fs::path file = builtin_style_file(scene.style);
+  // A library without styles (not installed) lays out with one motif and a warning
+  // (effective_motifs); a style the library lacks is a typo, and an error.
   std::error_code ec;
-  if (!fs::exists(file, ec)) return std::nullopt;  // effective_motifs says so
-  return load_style(file);
+  if (!fs::exists(builtin_style_file(scene.style), ec) && builtin_style_names().empty()) {
+    return std::nullopt;
+  }
+  return load_builtin_style(scene.style, scene_name, "/style");
 }
 
 std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,

@@ -3,8 +3,10 @@
 #include <cctype>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
+#include "../io/utf8.hpp"
 #include "flourish/limits.hpp"
 #include "flourish/svg.hpp"
 #include "svg_xml.hpp"
@@ -100,7 +102,7 @@ std::string saved(const pugi::xml_document& doc) {
 }
 
 // Text written apart from a document tree (a layer's pieces) stands in it as a comment
-// "piece K" until the tree is saved (saved_with). pugixml keeps no comment of what it
+// "piece K" until the tree is saved (spliced). pugixml keeps no comment of what it
 // parses (parse_default), so these are the only comments a saved tree holds.
 constexpr std::string_view kPieceMark = "<!--piece ";
 
@@ -110,6 +112,7 @@ void mark_piece(pugi::xml_node parent, std::size_t k) {
 
 // Saved `text`, each of its piece marks replaced by its piece of text.
 std::string spliced(const std::string& text, const std::vector<const std::string*>& pieces) {
+  std::size_t found = 0;
   std::size_t size = text.size();
   for (const std::string* p : pieces) size += p->size();
   std::string out;
@@ -120,7 +123,9 @@ std::string spliced(const std::string& text, const std::vector<const std::string
     out.append(text, i, at - i);
     out += *pieces.at(k);
     i = text.find("-->", at) + 3;
+    ++found;
   }
+  if (found != pieces.size()) throw std::logic_error("spliced: a piece mark is missing");
   out.append(text, i);
   return out;
 }
@@ -145,6 +150,25 @@ void take_document(const pugi::xml_node& doc, const std::string& prefix, pugi::x
       group.append_copy(c);
     }
   }
+}
+
+// Text as XML 1.0 may hold it, for names a drawing carries (a title, a label): a control
+// character or a byte that is not UTF-8 becomes U+FFFD (pugixml writes "&#01;", which no
+// XML reader takes).
+std::string xml_text(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = io::utf8_sequence(s, i);
+    if (n == 0 || (c < 0x20 && c != '\t' && c != '\n' && c != '\r')) {
+      out += "\uFFFD";
+      i += std::max<std::size_t>(n, 1);
+      continue;
+    }
+    out.append(s, i, n);
+    i += n;
+  }
+  return out;
 }
 
 std::string layer_id(const std::string& label) {
@@ -191,7 +215,7 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
   pugi::xml_document out;
   pugi::xml_node root = svg_root(out);
   root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
-  if (!title.empty()) root.append_child("title").text() = title.c_str();
+  if (!title.empty()) root.append_child("title").text() = xml_text(title).c_str();
   pugi::xml_node defs = root.append_child("defs");
   std::vector<const std::string*> pieces;
   for (std::size_t k = 0; k < layers.size(); ++k) {
@@ -199,7 +223,7 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
     pugi::xml_node group = root.append_child("g");
     group.append_attribute("id") = layer_id(layer.label).c_str();
     group.append_attribute("inkscape:groupmode") = "layer";
-    group.append_attribute("inkscape:label") = layer.label.c_str();
+    group.append_attribute("inkscape:label") = xml_text(layer.label).c_str();
     if (!layer.visible) group.append_attribute("style") = "display:none";
     if (layer.svg.empty()) {
       mark_piece(defs, pieces.size());
@@ -237,7 +261,7 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
     clip_rectangle(defs, id + "-box", m.width, m.height);
     pugi::xml_node group = defs.append_child("g");
     group.append_attribute("id") = id.c_str();
-    group.append_attribute("inkscape:label") = m.name.c_str();
+    group.append_attribute("inkscape:label") = xml_text(m.name).c_str();
     group.append_attribute("clip-path") = ("url(#" + id + "-box)").c_str();
     take_document(parsed.doc.document_element(), id + "-", defs, group);
   }
@@ -248,6 +272,9 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
   body.reserve(instances.size() * 96 + 64);
   body += "<g clip-path=\"url(#" + prefix + "canvas)\">";
   for (const Instance& e : instances) {
+    if (hrefs.at(e.motif).empty()) {
+      throw std::invalid_argument("instances_layer: an instance of a motif with no drawing");
+    }
     body += hrefs.at(e.motif);
     for (std::size_t i = 0; i < e.matrix.size(); ++i) {
       if (i > 0) body += ',';

@@ -34,6 +34,11 @@ constexpr std::size_t kMaxDocumentBytes = std::size_t{512} << 20;
 constexpr std::size_t kMaxWork = 200000000;          // attribute bytes and style rules looked at
 constexpr std::size_t kMaxCrossingWork = 256000000;  // pieces filed, pairs tested (crossings)
 
+constexpr double kClipCrossingWeight = 1.0 / 20.0;  // see Reader::Drawn::add
+// librsvg matches every style rule against every element, each class of a rule's selector
+// against each of the element's classes: at about 3.5 ns a comparison, 1,000 rules of 1,000
+// classes against ten elements of those 1,000 classes (10^10) took 35 s. At most this many.
+constexpr double kMaxStyleMatching = 1e9;
 const std::set<std::string_view> kShapes{"path", "rect",     "circle", "ellipse",
                                          "line", "polyline", "polygon"};
 constexpr double kMaxFontSize = 1000000.0;  // px: text librsvg can lay out
@@ -207,9 +212,9 @@ class Reader {
           "the root element is <" + std::string(root.name()) + ">, not <svg>: not an SVG file");
     }
     inkscape_ = xml::prefix_for(root, xml::kInkscapeNs, "inkscape");
-    xlink_ = xml::prefix_for(root, xml::kXlinkNs, "xlink");
     if (const pugi::xml_attribute id = root.attribute("id")) ids_.emplace(id.value(), root);
     index(root, 0);
+    check_style_matching(root);
     walking_.insert(root.internal_object());
 
     Document out;
@@ -261,6 +266,33 @@ class Reader {
     return svg;
   }
 
+  // The number of words (whitespace-separated) in `text`.
+  static std::size_t words(std::string_view text) {
+    std::size_t n = 0;
+    bool in_word = false;
+    for (const char c : text) {
+      const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f';
+      if (!space && !in_word) ++n;
+      in_word = !space;
+    }
+    return n;
+  }
+
+  // librsvg's work in matching the style sheets to the elements, as kMaxStyleMatching counts
+  // it: each rule's classes (at least one) times each element's (at least one).
+  void check_style_matching(const pugi::xml_node& root) const {
+    double rule_classes = 0.0;
+    for (const CssRule& r : rules_)
+      rule_classes += static_cast<double>(std::max<std::size_t>(1, r.classes.size()));
+    if (rule_classes * element_classes_ <= kMaxStyleMatching) return;
+    fail_limit(
+        root,
+        "its style sheets would take librsvg too long to apply: " + std::to_string(rules_.size()) +
+            " selectors of " + format_number(rule_classes) + " classes in all against " +
+            std::to_string(indexed_elements_) + " elements of " + format_number(element_classes_) +
+            " class names, more than 1,000,000,000 comparisons");  // kMaxStyleMatching
+  }
+
   // Ids to elements, and the style sheets, before the walk.
   void index(const pugi::xml_node& node, int depth) {
     if (depth > kMaxSvgDepth) {
@@ -270,6 +302,9 @@ class Reader {
       if (child.type() != pugi::node_element) continue;
       if (const pugi::xml_attribute id = child.attribute("id")) ids_.emplace(id.value(), child);
       has_text_ = has_text_ || xml::local_name(child) == "text";
+      ++indexed_elements_;
+      element_classes_ +=
+          static_cast<double>(std::max<std::size_t>(1, words(child.attribute("class").value())));
       if (xml::local_name(child) == "style") {
         const std::string sheet = style_text(child);
         parse_stylesheet(sheet, rules_);
@@ -766,52 +801,136 @@ class Reader {
   }
 
   // What librsvg draws each time it draws an element that a property names (a marker, mask,
-  // pattern, gradient or clip path) with what it holds: elements and path segments (units),
-  // crossings, and the shapes and their vertices, to which markers and paints set on it
-  // apply.
+  // pattern, gradient or clip path) with what it holds: elements and path segments (units)
+  // and crossings.
   struct Drawn {
-    double units = 0.0, crossings = 0.0, shapes = 0.0, vertices = 0.0;
-    // `o` drawn `times` over; its crossings count unless it clips (Cairo rasterises a clip
-    // without tessellating it: 10,000 random strokes as a clip took 0.5 s, as a mask 11 s).
+    double units = 0.0, crossings = 0.0;
+    // `o` drawn `times` over; as a clip, its crossings count a twentieth (Cairo rasterises
+    // a clip without tessellating it: 10,000 random strokes, 11 million crossings, took
+    // 0.5 s as a clip, 11 s as a mask).
     void add(const Drawn& o, double times, bool clip = false) {
       units += times * o.units;
-      if (!clip) crossings += times * o.crossings;
+      crossings += times * o.crossings * (clip ? kClipCrossingWeight : 1.0);
     }
   };
 
-  // The element a reference ("url(#id)", "url(#id) red", or "#id" for an href) names.
+  // The element a reference names: CSS url(#id) in any case, with spaces or quotes inside
+  // ("url( '#id' ) red" too), or an href's "#id".
   pugi::xml_node referenced(std::string_view value) const {
-    std::size_t at = value.find("url(#");
-    std::size_t end = std::string_view::npos;
-    if (at != std::string_view::npos) {
-      at += 5;
-      end = value.find(')', at);
-      if (end == std::string_view::npos) return {};
-    } else if (value.starts_with("#")) {
-      at = 1;
-      end = value.size();
-    } else {
-      return {};
+    std::string v = trim(value);
+    if (v.size() > 4 && lower(v.substr(0, 4)) == "url(") {
+      const std::size_t close = v.find(')');
+      if (close == std::string::npos) return {};
+      v = trim(std::string_view(v).substr(4, close - 4));
+      if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front()) {
+        v = trim(std::string_view(v).substr(1, v.size() - 2));
+      }
     }
-    std::string id(value.substr(at, end - at));
-    // url(#"id") and url('#id') are CSS too.
-    std::erase_if(id, [](char c) { return c == '"' || c == '\'' || c == ' '; });
-    const auto it = ids_.find(id);
+    if (!v.starts_with("#")) return {};
+    const auto it = ids_.find(v.substr(1));
     return it == ids_.end() ? pugi::xml_node{} : it->second;
   }
 
-  // The cost of drawing `node` once, counted once for each element (a reference drawn again
-  // costs nothing to count). A cycle of references counts as nothing more (librsvg draws
-  // none of it).
-  Drawn cost_of(const pugi::xml_node& node, int depth) {
-    const void* key = node.internal_object();
+  // How many elements `node` holds, at any depth.
+  static std::size_t elements_under(const pugi::xml_node& node) {
+    std::size_t n = 0;
+    for (pugi::xml_node c = node.first_child(); c;) {
+      if (c.type() == pugi::node_element) ++n;
+      if (c.first_child()) {
+        c = c.first_child();
+        continue;
+      }
+      while (c && !c.next_sibling() && c != node) c = c.parent();
+      if (!c || c == node) break;
+      c = c.next_sibling();
+    }
+    return n;
+  }
+
+  // An element's href: SVG 2's own, or xlink's under whatever prefix the file declares.
+  static pugi::xml_attribute href_of(const pugi::xml_node& node) {
+    if (const pugi::xml_attribute h = node.attribute("href")) return h;
+    for (const pugi::xml_attribute a : node.attributes()) {
+      if (std::string_view(a.name()).ends_with(":href")) return a;
+    }
+    return {};
+  }
+
+  // What referenced content inherits where it is defined (its ancestors' markers and
+  // paints, as librsvg cascades it).
+  struct Inherited {
+    std::string marker_start, marker_mid, marker_end, fill, stroke;
+    std::string key() const {
+      return marker_start + '\n' + marker_mid + '\n' + marker_end + '\n' + fill + '\n' + stroke;
+    }
+  };
+
+  // `from` updated by `node`'s own declarations.
+  Inherited inherit(const pugi::xml_node& node, Inherited from) {
+    for (const auto& [name, value] : declarations(node)) {
+      if (value == "inherit") continue;
+      if (name == "marker") {
+        from.marker_start = from.marker_mid = from.marker_end = value;
+      } else if (name == "marker-start") {
+        from.marker_start = value;
+      } else if (name == "marker-mid") {
+        from.marker_mid = value;
+      } else if (name == "marker-end") {
+        from.marker_end = value;
+      } else if (name == "fill") {
+        from.fill = value;
+      } else if (name == "stroke") {
+        from.stroke = value;
+      }
+    }
+    return from;
+  }
+
+  // The cost of drawing `target` once, from where it is defined.
+  Drawn cost_of_referenced(const pugi::xml_node& target) {
+    const void* key = target.internal_object();
+    if (const auto it = referenced_costs_.find(key); it != referenced_costs_.end()) {
+      return it->second;
+    }
+    const std::size_t cut_before = cycles_cut_;
+    std::vector<pugi::xml_node> ancestors;
+    for (pugi::xml_node up = target.parent(); up && up.type() == pugi::node_element;
+         up = up.parent()) {
+      ancestors.push_back(up);
+    }
+    Inherited context;
+    for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it)
+      context = inherit(*it, context);
+    const Drawn d = cost_of(target, context, 1);
+    if (cycles_cut_ == cut_before) referenced_costs_.emplace(key, d);
+    return d;
+  }
+
+  // The cost of drawing `node` once with `context` (its parent's), counted once for each
+  // element and context. A reference back to an element being counted (a cycle, which
+  // librsvg refuses to draw) counts nothing, and what was counted while one was cut short
+  // is not kept, so that no count depends on where the cycle was entered.
+  Drawn cost_of(const pugi::xml_node& node, const Inherited& parent, int depth) {
+    const std::pair<const void*, std::string> key{node.internal_object(), parent.key()};
     if (const auto it = costs_.find(key); it != costs_.end()) return it->second;
     if (depth > kMaxSvgDepth) fail_limit(node, "references nested more than 256 deep");
-    if (!costing_.insert(key).second) return {};
+    if (!costing_.insert(node.internal_object()).second) {
+      ++cycles_cut_;
+      return {};
+    }
+    const std::size_t cut_before = cycles_cut_;
     work(node);
-    Drawn d{1.0, 0.0, 0.0, 0.0};
+    Drawn d{1.0, 0.0};
     const bool svg = in_svg_namespace(node);
     const std::string tag(svg ? xml::local_name(node) : std::string_view{});
+    const Inherited here = svg ? inherit(node, parent) : parent;
+    // What this element's marker and paint properties name, drawn `times` over.
+    auto charge = [&](std::string_view value, double times, bool clip = false) {
+      if (times <= 0.0) return;
+      if (const pugi::xml_node target = referenced(value)) {
+        d.add(cost_of_referenced(target), times, clip);
+      }
+    };
     if (svg && kShapes.contains(tag)) {
       std::optional<Path> shape;
       try {
@@ -823,67 +942,55 @@ class Reader {
         if (tag == "path") shape = parse_path_prefix(node.attribute("d").value());
       }
       if (shape) {
-        double segs = 0.0;
-        for (const Subpath& sp : *shape) segs += static_cast<double>(sp.segments.size() + 1);
-        d.units += segs;
-        d.vertices += segs;
-        d.shapes += 1.0;
+        double vertices = 0.0;
+        for (const Subpath& sp : *shape) vertices += static_cast<double>(sp.segments.size() + 1);
+        d.units += vertices;
         d.crossings += static_cast<double>(crossings_of(node, *shape));
+        charge(here.fill, 1.0);
+        charge(here.stroke, 1.0);
+        if (tag != "rect" && tag != "circle" && tag != "ellipse") {
+          // Each marker at most at every vertex (a start and an end marker at every subpath,
+          // even a lone point).
+          for (const std::string* m : {&here.marker_start, &here.marker_mid, &here.marker_end}) {
+            charge(*m, vertices);
+          }
+        }
       }
+    }
+    if (svg && (tag == "text" || tag == "tspan" || tag == "textPath")) {
+      charge(here.fill, 1.0);
+      charge(here.stroke, 1.0);
     }
     if (svg) {
       const bool server = tag == "pattern" || tag == "linearGradient" || tag == "radialGradient";
       if (tag == "use" || (server && !node.find_child([](const pugi::xml_node& c) {
             return c.type() == pugi::node_element;
           }))) {
-        pugi::xml_attribute href = node.attribute((xlink_ + ":href").c_str());
-        if (!href) href = node.attribute("href");
-        if (const pugi::xml_node target = referenced(trim(href.value()))) {
-          const Drawn t = cost_of(target, depth + 1);
-          d.add(t, 1.0);
-          d.shapes += t.shapes;
-          d.vertices += t.vertices;
+        if (const pugi::xml_node target = referenced(trim(href_of(node).value()))) {
+          d.add(cost_of(target, here, depth + 1), 1.0);
         }
+      }
+      for (const auto& [name, value] : declarations(node)) {
+        if (name == "mask") charge(value, 1.0);
+        if (name == "clip-path") charge(value, 1.0, true);
       }
     }
     for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
-      if (c.type() != pugi::node_element) continue;
-      const Drawn child = cost_of(c, depth + 1);
-      d.add(child, 1.0);
-      d.shapes += child.shapes;
-      d.vertices += child.vertices;
+      if (c.type() == pugi::node_element) d.add(cost_of(c, here, depth + 1), 1.0);
     }
-    if (svg) {
-      // What this element's properties name, for every shape (or vertex) they apply to.
-      const Drawn here = d;
-      for (const auto& [name, value] : declarations(node)) {
-        double times = 0.0;
-        if (name == "fill" || name == "stroke" || name == "marker-start" || name == "marker-end") {
-          times = std::max(here.shapes, 1.0);
-        } else if (name == "marker" || name == "marker-mid") {
-          times = here.vertices + (name == "marker" ? 2.0 * here.shapes : 0.0);
-        } else if (name == "mask" || name == "clip-path") {
-          times = 1.0;
-        }
-        if (times == 0.0) continue;
-        if (const pugi::xml_node target = referenced(value)) {
-          d.add(cost_of(target, depth + 1), times, name == "clip-path");
-        }
-      }
-    }
-    costing_.erase(key);
-    costs_.emplace(key, d);
+    costing_.erase(node.internal_object());
+    if (cycles_cut_ == cut_before) costs_.emplace(key, d);
     return d;
   }
 
   // Drawing what `value` names (a property of `node`) `times` over, against the file's limits;
-  // `clip` when it is a clip path (whose crossings do not count, see Drawn::add).
+  // `clip` when it is a clip path (whose crossings count less, see Drawn::add).
   void charge_reference(const pugi::xml_node& node, std::string_view value, double times,
                         bool clip = false) {
     if (value.empty() || times <= 0.0) return;
     const pugi::xml_node target = referenced(value);
     if (!target) return;
-    const Drawn d = cost_of(target, 1);
+    const Drawn d = cost_of_referenced(target);
     referenced_work_ += times * d.units;
     if (referenced_work_ > static_cast<double>(kMaxReferencedWork)) {
       fail_limit(node,
@@ -891,7 +998,7 @@ class Reader {
                  "elements and path segments (librsvg draws one each time it is named: a "
                  "marker at every vertex)");  // kMaxReferencedWork
     }
-    if (!clip) add_crossings(node, times * d.crossings);
+    add_crossings(node, times * d.crossings * (clip ? kClipCrossingWeight : 1.0));
   }
 
   void walk(const pugi::xml_node& node, const Affine& parent_m, const Style& parent_style,
@@ -994,8 +1101,10 @@ class Reader {
         sizeof(Item) + item.id.size() + item.tag.size() + item.fill.size() + item.stroke.size();
     if (tag == "text") {
       check_text(node, style.font_size, depth);
-      charge_reference(node, style.fill, 1.0);
-      charge_reference(node, style.stroke, 1.0);
+      // librsvg paints each span with the text's paint.
+      const double spans = 1.0 + static_cast<double>(elements_under(node));
+      charge_reference(node, style.fill, spans);
+      charge_reference(node, style.stroke, spans);
     }
     if (tag == "text" || tag == "image") {
       if (style.visible) {
@@ -1020,9 +1129,11 @@ class Reader {
     charge_reference(node, style.fill, 1.0);
     charge_reference(node, style.stroke, 1.0);
     if (tag == "path" || tag == "line" || tag == "polyline" || tag == "polygon") {
-      charge_reference(node, style.marker_start, 1.0);
-      charge_reference(node, style.marker_end, 1.0);
-      // At every vertex but the path's first and last.
+      // A start and an end marker at every subpath (librsvg draws them again after a lone
+      // point), a middle one at every vertex but the path's first and last.
+      const auto subpaths = static_cast<double>(shape->size());
+      charge_reference(node, style.marker_start, subpaths);
+      charge_reference(node, style.marker_end, subpaths);
       charge_reference(node, style.marker_mid, static_cast<double>(segs) - 2.0);
     }
     if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
@@ -1054,9 +1165,7 @@ class Reader {
 
   void use(const pugi::xml_node& node, const Affine& m, const Style& style, std::size_t group,
            int depth) {
-    pugi::xml_attribute href = node.attribute((xlink_ + ":href").c_str());
-    if (!href) href = node.attribute("href");
-    const std::string ref = trim(href.value());
+    const std::string ref = trim(href_of(node).value());
     if (ref.empty()) return;
     if (ref[0] != '#') {
       warn(node, "svg-external-reference",
@@ -1277,7 +1386,7 @@ class Reader {
   ReadOptions options_;
   std::vector<std::string> languages_;
   pugi::xml_document doc_;
-  std::string inkscape_, xlink_;
+  std::string inkscape_;
   std::unordered_map<std::string, pugi::xml_node> ids_;
   std::vector<CssRule> rules_;
   // Each rule filed once: under "#id" when it names one, else ".class" (its first), else its
@@ -1306,9 +1415,13 @@ class Reader {
   std::size_t crossings_ = 0;
   std::size_t crossing_work_ = kMaxCrossingWork;
   std::unordered_map<const void*, std::size_t> crossings_of_;
-  std::unordered_map<const void*, Drawn> costs_;  // cost_of, for each element counted
-  std::unordered_set<const void*> costing_;       // the elements being counted
-  double referenced_work_ = 0.0;                  // against kMaxReferencedWork
+  std::map<std::pair<const void*, std::string>, Drawn> costs_;  // cost_of's, kept
+  std::unordered_set<const void*> costing_;                     // the elements being counted
+  std::size_t cycles_cut_ = 0;                                  // references back to one of them
+  std::size_t indexed_elements_ = 0;                            // the document's elements
+  double element_classes_ = 0.0;  // their class names (at least one each)
+  std::unordered_map<const void*, Drawn> referenced_costs_;  // cost_of_referenced's
+  double referenced_work_ = 0.0;                             // against kMaxReferencedWork
   std::size_t visits_ = 0;
   std::size_t uses_ = 0;
   std::size_t bytes_ = 0;

@@ -134,7 +134,8 @@ TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
   EXPECT_EQ(read(sheet).substr(1, 3), "PNG");
   r = flourish("styles nothing -o " + quote((dir_ / "none.png").string()), library);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("no such built-in style; the built-in styles are bare, dots"),
+  EXPECT_NE(r.err.find("error: styles: no such built-in style \"nothing\"; the built-in styles are "
+                       "bare, dots"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "none.png"));
@@ -204,8 +205,20 @@ TEST_F(Cli, StyleOptionReplacesTheScenesStyle) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(
       r.err,
-      "error: style \"waves\": no such built-in style; the built-in styles are bare, dots; or "
+      "error: --style: no such built-in style \"waves\"; the built-in styles are bare, dots; or "
       "give a style file's path ending .json\n");
+  // The same in the scene, as an error, a likely typo named.
+  const fs::path typo =
+      write("typo.json",
+            R"({"flourish": 1, "style": "dost", "curves": [{"points": [[9, 9], [90, 90]]}]})");
+  r = flourish("render " + quote(typo.string()) + " -o " + quote((dir_ / "typo.png").string()),
+               library);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "error: " + typo.string() +
+                ": /style: no such built-in style \"dost\" (did you mean 'dots'?); the "
+                "built-in styles are bare, dots; or give a style file's path ending .json\n");
+  EXPECT_FALSE(fs::exists(dir_ / "typo.png"));
 }
 
 TEST_F(Cli, VersionAndHelp) {

@@ -476,6 +476,13 @@ TEST(Hostile, StyleSheetMatchingIsBounded) {
     return {"check", name};
   };
   expect_linear(dir, make, 10, {.cpu_seconds = 4});
+  // librsvg compares each class of a rule with each of an element's: 10^10 comparisons here,
+  // which took it 35 s to lay out. Refused, by layout as by check.
+  const Bounds quick{.cpu_seconds = 1};
+  expect_refused(run(dir.path(), {"layout", "css10.svg"}, quick),
+                 "its style sheets would take librsvg too long to apply: 1000 selectors of "
+                 "1000000 classes in all against 13 elements of 10003 class names",
+                 quick);
 }
 
 // An illustrator's file: 1,300 class rules and 40,000 elements, each of one class, is read

@@ -16,6 +16,7 @@
 #include "flourish/error.hpp"
 #include "flourish/project.hpp"
 #include "flourish/scene.hpp"
+#include "flourish/svg.hpp"
 #include "temp_dir.hpp"
 
 namespace flourish {
@@ -357,6 +358,29 @@ TEST(Render, SvgHoldsEachMotifOnceAndAUsePerElement) {
   EXPECT_EQ(count(svg, "<use"), n);
   EXPECT_EQ(count(svg, "fill:rgb(63.921571%,23.137255%,29.803923%)"), 1u) << "the bud, once";
   EXPECT_EQ(count(svg, "<circle"), 2 * n) << "each proxy's circle and centre";
+}
+
+// A title or label with a control character or bytes that are not UTF-8 (a file's name can
+// hold both) is written as XML readers take it: such characters become U+FFFD.
+TEST(Render, SvgNamesAreWellFormedXml) {
+  const std::string page = R"(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"/>)";
+  flourish::svg::LayerDocument drawn, written;
+  drawn.label =
+      "a\x01"
+      "b";
+  drawn.svg = page;
+  written.label = "x\xffy";
+  written.pieces = {"", "<g/>"};
+  const std::string svg = flourish::svg::merge_layers({drawn, written}, "t\x02\xc3\xa9\xff.json");
+  EXPECT_EQ(svg.find("&#"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("<title>t\uFFFD\u00e9\uFFFD.json</title>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("inkscape:label=\"a\uFFFDb\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("inkscape:label=\"x\uFFFDy\"><g/></g>"), std::string::npos) << svg;
+  // Read back as XML, both layers whole.
+  RsvgHandle* handle =
+      rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()), svg.size(), nullptr);
+  ASSERT_NE(handle, nullptr) << svg;
+  g_object_unref(handle);
 }
 
 // The PDF drawn back by poppler's pdftoppm (poppler-utils, installed by scripts/deps) is the
