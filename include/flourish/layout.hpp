@@ -39,10 +39,12 @@ struct SeedingOptions {
   bool interpolate = false;
   std::array<int, 2> group_sizes{1, 1};  // [left, right], 0..100, not both 0
   bool swap_sides = false;
-  bool hug_curve = true;   // shrink toward the curve (true) or in place
-  double gap = 0.0;        // space kept between a proxy and anything else, >= 0
-  int scatter_count = 50;  // seeds for scatter/blue_noise; upper bound for fill
-  int candidates = 12;     // best-candidate count for blue_noise
+  bool hug_curve = true;  // shrink toward the curve (true) or in place
+  double gap = 0.0;       // space kept between a proxy and anything else, >= 0
+  // Seeds for scatter/blue_noise; an upper bound for fill (a scene file's fill without one
+  // fills the canvas: 1,000,000).
+  int scatter_count = 50;
+  int candidates = 12;  // best-candidate count for blue_noise
 };
 
 struct MotifRange {

@@ -519,6 +519,12 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
     out.push_back(proxy);
     lower_around(c, proxy, s.room, cap, marginal);
   }
+  if (out.size() == count && c.q.value(c.tree.top()) >= need) {
+    warnings.push_back(Warning{
+        "fill-bound", "fill: stopped at scatter_count = " + std::to_string(count) +
+                          " proxies with room left for more (leave scatter_count out to fill the "
+                          "canvas)"});
+  }
   return out;
 }
 

@@ -263,6 +263,11 @@ class SceneParser {
     }
     if (auto n = JsonReader::member(v, "candidates"))
       o.candidates = r_.whole(*n, p + "/candidates", limits::kCandidates);
+    // A fill with no count given fills the canvas: the count is a bound the person sets
+    // when they want one (50, scatter's default, filled one corner).
+    if (o.mode == SeedingMode::fill && !JsonReader::member(v, "scatter_count")) {
+      o.scatter_count = static_cast<int>(limits::kScatterCount.hi);
+    }
   }
 
   void radius(const Json& v) {

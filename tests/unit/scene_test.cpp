@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdlib>
 #include <filesystem>
@@ -605,6 +606,37 @@ TEST(LayoutInputMapping, InkBalanceAndUndrawnImportsNeedTheProject) {
     EXPECT_EQ(e.where(), "/imports");
     EXPECT_NE(e.reason().find("imported artwork must be drawn first"), std::string::npos);
   }
+}
+
+// A fill with no scatter_count fills the canvas (scatter's 50 filled one corner); one given
+// is a bound, and a fill it stops with room left says so.
+TEST(SceneJson, FillWithItsDefaultsFillsTheCanvas) {
+  TempDir dir;
+  MotifLibrary library(dir.path() / "empty");
+  const std::string canvas = R"({"flourish": 1, "canvas": {"width": 1000, "height": 1000},)";
+  auto covered = [](const SceneLayout& r) {
+    double area = 0.0;
+    for (const Proxy& p : r.layout.proxies) area += 3.14159265 * p.radius * p.radius;
+    return area / 1e6;
+  };
+  const SceneLayout full =
+      lay_out_scene(parse_scene(canvas + R"("seeding": {"mode": "fill"}})", "fill.json"),
+                    "fill.json", dir.path());
+  EXPECT_GT(covered(full), 0.55);
+  // The canvas's four quarters alike.
+  int quarters[4] = {0, 0, 0, 0};
+  for (const Proxy& p : full.layout.proxies) {
+    ++quarters[(p.center.x < 500 ? 0 : 1) + (p.center.y < 500 ? 0 : 2)];
+  }
+  for (int q : quarters) EXPECT_GT(q, static_cast<int>(full.layout.proxies.size()) / 6);
+  for (const Warning& w : full.layout.warnings) EXPECT_NE(w.code, "fill-bound") << w.message;
+
+  const SceneLayout bound = lay_out_scene(
+      parse_scene(canvas + R"("seeding": {"mode": "fill", "scatter_count": 50}})", "fifty.json"),
+      "fifty.json", dir.path());
+  EXPECT_EQ(bound.layout.proxies.size(), 50u);
+  EXPECT_TRUE(std::any_of(bound.layout.warnings.begin(), bound.layout.warnings.end(),
+                          [](const Warning& w) { return w.code == "fill-bound"; }));
 }
 
 TEST(Styles, MissingBuiltInStyleGivesOneMotifAndAWarning) {
