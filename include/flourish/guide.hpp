@@ -34,7 +34,7 @@ struct GuidePolygon {
 };
 
 // Flattening tolerance for no-draw outlines, in document units; the scene's limits on
-// no-draw polygons (docs/scene.md).
+// no-draw polygons (docs/scene-reference.md).
 inline constexpr double kGuideTolerance = 0.05;
 inline constexpr std::size_t kMaxGuidePolygons = 1000;
 inline constexpr std::size_t kMaxGuidePolygonPoints = 10000;

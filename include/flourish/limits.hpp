@@ -1,7 +1,7 @@
-// The ranges of every value a layout takes (SCENE.md's, and the hard limits of docs/scene.md
-// that keep any input from hanging a layout or exhausting memory), written once: the scene
-// validator and the core's own input check both test against these, with the same words.
-// Also the one number formatter of flourish's messages and outputs.
+// The ranges of every value a layout takes (SCENE.md's, and the hard limits of
+// docs/scene-reference.md that keep any input from hanging a layout or exhausting memory), written
+// once: the scene validator and the core's own input check both test against these, with the same
+// words. Also the one number formatter of flourish's messages and outputs.
 #pragma once
 
 #include <cmath>

@@ -155,7 +155,8 @@ std::string scene_to_json(const Scene& scene);
 bool is_within(const std::filesystem::path& path, const std::filesystem::path& dir);
 
 // A file a scene names (a style file, a motif): an absolute path as it is; a relative one in
-// `scene_dir`, then in the motif library. It must lie in `allowed_dir` (default `scene_dir`)
+// `scene_dir`, then in the motif library (which a path may name by its folder: "motifs/floral/
+// bud.svg" is floral/bud.svg there). It must lie in `allowed_dir` (default `scene_dir`)
 // or the library. Throws InputError (`scene_name`, `where`) when it is missing or lies
 // elsewhere; `what` names it in messages.
 std::filesystem::path find_scene_file(const std::string& file,
@@ -185,7 +186,7 @@ std::filesystem::path motif_library_beside(const std::filesystem::path& program)
 
 // A style (thesis 5.2.4, 6.4): a set of motifs with their radius ranges, colour inversion,
 // curve and outline colour and a page colour. The built-in ones are
-// motif_library_dir()/styles/<name>.json; docs/scene.md, "Style files", has the format.
+// motif_library_dir()/styles/<name>.json; docs/scene-reference.md, "Style files", has the format.
 struct Style {
   std::string name;
   std::string description;

@@ -1,6 +1,6 @@
 // Warnings: what a run could not do as asked, and went on without. Each has a stable code, for
 // programs and tests to act on, beside its message, for people (whose wording may change).
-// The codes are listed in docs/scene.md, "Warnings".
+// The codes are listed in docs/scene-reference.md, "Warnings".
 #pragma once
 
 #include <string>

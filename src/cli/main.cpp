@@ -652,13 +652,18 @@ int run_styles(const StylesOptions& o) {
   const flourish::Style style = flourish::style_option(o.style, "styles");
   if (o.outputs.empty()) {
     std::string out = (style.name.empty() ? o.style : style.name) + ": " + style.description + "\n";
+    std::size_t wide = 0;
+    for (const flourish::MotifEntry& m : style.motifs) wide = std::max(wide, m.file.size());
     for (std::size_t i = 0; i < style.motifs.size(); ++i) {
       const flourish::MotifEntry& m = style.motifs[i];
       const flourish::Motif motif = flourish::style_motif(style, i);
       const bool stands = flourish::contain_fit(motif, 1.0).standing;
       std::ostringstream line;
-      line << "  " << m.file << "  radius " << m.min << "\u2013" << m.max
-           << (m.enabled ? "" : " (disabled)") << (stands ? ", stands on its anchor" : ", centred");
+      // The radii are the scene's own units (its canvas's), as a scene's radius.min and max.
+      line << "  " << m.file << std::string(wide + 2 - m.file.size(), ' ') << "radius "
+           << flourish::format_number(m.min) << "\u2013" << flourish::format_number(m.max)
+           << " canvas units" << (m.enabled ? "" : " (disabled)")
+           << (stands ? ", stands on its anchor" : ", centred");
       if (!flourish::anchor_near_ink(motif)) {
         line << " (its anchor lies outside its ink's box: the element will not touch the curve)";
       }

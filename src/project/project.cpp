@@ -634,7 +634,7 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
     limits +=
         ", " + std::to_string(s.imports.size()) + " of " + std::to_string(kMaxImports) + " imports";
   }
-  line(limits + " (every limit: docs/scene.md, \"Limits\")");
+  line(limits + " (every limit: docs/scene-reference.md, \"Limits\")");
   for (const Warning& w : p.warnings) line("  warning: " + w.message);
   // What layout, render and cut would refuse on opening it (its style, motif files,
   // imports) is refused here too: the same plan is made, without a layout or a drawing. A

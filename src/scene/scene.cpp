@@ -112,7 +112,15 @@ fs::path find_scene_file(const std::string& file, const fs::path& scene_dir,
   const fs::path& allowed = allowed_dir.empty() ? scene_dir : allowed_dir;
   const fs::path named = file;
   std::vector<fs::path> candidates{named.is_absolute() ? named : scene_dir / named};
-  if (named.is_relative()) candidates.push_back(library / named);
+  if (named.is_relative()) {
+    candidates.push_back(library / named);
+    // "motifs/floral/bud.svg", as SCENE.md's example writes it: the library by its own name.
+    if (auto first = named.begin(); first != named.end() && *first == "motifs") {
+      fs::path rest;
+      for (auto it = std::next(first); it != named.end(); ++it) rest /= *it;
+      if (!rest.empty()) candidates.push_back(library / rest);
+    }
+  }
   // A place outside both folders is refused without looking at it, so that the message
   // does not tell whether something exists there.
   std::vector<fs::path> inside;

@@ -1,7 +1,7 @@
 // Scene JSON (SCENE.md, version 1): the validating reader and the canonical writer, and the
 // motif list of style files. The reader checks, in a fixed order, the version, then each
 // object's keys, then its values, and throws at the first problem; a scene it returns meets
-// every range of SCENE.md and docs/scene.md, so a layout of it cannot fail or run away.
+// every range of SCENE.md and docs/scene-reference.md, so a layout of it cannot fail or run away.
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -119,11 +119,12 @@ TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
                        library.string() + ")\n");
   r = flourish("styles dots", library);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350, centred\n");
+  EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350 canvas units, centred\n");
   // bare's dot is anchored at its bottom edge, below its ink: it stands, with a gap.
   r = flourish("styles bare", library);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("dots/dot.svg  radius 1\u20139, stands on its anchor (its anchor lies "
+  EXPECT_NE(r.out.find("dots/dot.svg  radius 1\u20139 canvas units, stands on its anchor (its "
+                       "anchor lies "
                        "outside its ink's box"),
             std::string::npos)
       << r.out;

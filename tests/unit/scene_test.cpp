@@ -1,4 +1,4 @@
-// The scene layer: JSON round trips, every validation rule of SCENE.md and docs/scene.md,
+// The scene layer: JSON round trips, every validation rule of SCENE.md and docs/scene-reference.md,
 // the default scene, style lookup and the mapping to LayoutInput.
 #include "flourish/scene.hpp"
 
@@ -637,6 +637,24 @@ TEST(SceneJson, FillWithItsDefaultsFillsTheCanvas) {
   EXPECT_EQ(bound.layout.proxies.size(), 50u);
   EXPECT_TRUE(std::any_of(bound.layout.warnings.begin(), bound.layout.warnings.end(),
                           [](const Warning& w) { return w.code == "fill-bound"; }));
+}
+
+// A file named "motifs/floral/bud.svg", as SCENE.md's example names it, is the library's
+// floral/bud.svg (the library by its own name); the scene's folder comes first.
+TEST(SceneFiles, TheLibraryMayBeNamedByItsFolder) {
+  TempDir dir;
+  dir.write("motifs/floral/bud.svg", "<svg/>");
+  dir.write("scene/here.svg", "<svg/>");
+  MotifLibrary library(dir.path() / "motifs");
+  const fs::path scene_dir = dir.path() / "scene";
+  EXPECT_EQ(find_scene_file("motifs/floral/bud.svg", scene_dir, "s.json", "/motifs", "motif file"),
+            dir.path() / "motifs" / "floral" / "bud.svg");
+  EXPECT_EQ(find_scene_file("floral/bud.svg", scene_dir, "s.json", "/motifs", "motif file"),
+            dir.path() / "motifs" / "floral" / "bud.svg");
+  EXPECT_EQ(find_scene_file("here.svg", scene_dir, "s.json", "/motifs", "motif file"),
+            scene_dir / "here.svg");
+  EXPECT_THROW(find_scene_file("motifs/../../x.svg", scene_dir, "s.json", "/m", "motif file"),
+               InputError);
 }
 
 TEST(Styles, MissingBuiltInStyleGivesOneMotifAndAWarning) {
