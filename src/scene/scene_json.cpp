@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <glm/geometric.hpp>
 #include <span>
 #include <utility>
@@ -151,11 +152,19 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
     if (auto v = JsonReader::member(root, "cut")) cut(*v);
 
-    // The ranges, for this scene as for any other (one validator: scene_problem).
+    // The ranges, for this scene as for any other (one validator: scene_problem). A file
+    // with neither canvas nor curves is most likely a guide drawing's settings.
+    std::string hint =
+        "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or \"fill\"";
+    if (!JsonReader::member(root, "canvas") && !JsonReader::member(root, "curves")) {
+      const std::string file = std::filesystem::path(r_.file()).filename().string();
+      hint =
+          "with no canvas and no curves, this reads as a guide drawing's settings: give it "
+          "with its drawing (GUIDE.svg --scene " +
+          file + "), or " + hint;
+    }
     if (auto e =
-            scene_problem(s_, {.settings_only = options_.settings_only,
-                               .no_curve_hint = "add one under /curves, or set /seeding/mode "
-                                                "to \"scatter\", \"blue_noise\" or \"fill\""})) {
+            scene_problem(s_, {.settings_only = options_.settings_only, .no_curve_hint = hint})) {
       r_.fail(e->pointer, e->reason);
     }
     return std::move(s_);

@@ -333,7 +333,12 @@ TEST(SceneValidation, EveryRuleNamesItsPointer) {
        "/seeding/mode: expected one of \"curve\", \"scatter\", \"blue_noise\", \"fill\""},
       {R"({"flourish": 1})", "/curves: seeding mode \"curve\" needs at least one curve"},
       {R"({"flourish": 1, "curves": []})",
-       "/curves: seeding mode \"curve\" needs at least one curve"},
+       "/curves: seeding mode \"curve\" needs at least one curve: add one under /curves"},
+      // A guide drawing's settings, read as a scene, are told apart.
+      {R"({"flourish": 1, "seeding": {"sample_distance": 9}})",
+       "/curves: seeding mode \"curve\" needs at least one curve: with no canvas and no curves, "
+       "this reads as a guide drawing's settings: give it with its drawing (GUIDE.svg --scene "
+       "scene.json), or add one under /curves"},
       {scene_with(R"("seeding": {"sample_distance": 0.5})"),
        "/seeding/sample_distance: expected a number from 1 to 100, got 0.5"},
       {scene_with(R"("seeding": {"sample_distance": 101})"),
