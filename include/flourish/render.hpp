@@ -8,6 +8,7 @@
 // element that shows it. No Cairo or librsvg type appears here.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -63,6 +64,10 @@ struct RenderOptions {
   // Told the fraction done (0 to 1, at most once a percent) as motifs are drawn and
   // elements placed, and 1 at the end in any case; empty: nothing is told.
   std::function<void(double)> progress{};
+  // The PDF's creation date, in seconds since 1970 UTC (the command passes
+  // SOURCE_DATE_EPOCH, the reproducible-builds convention); none: the PDF has no date, so
+  // that the same scene gives the same bytes.
+  std::optional<std::int64_t> created{};
 };
 
 // The file's bytes. Throws InputError when a motif or artwork cannot be drawn or a PNG would

@@ -499,6 +499,25 @@ std::string cut_summary(const flourish::Cut& cut) {
          flourish::format_fixed(cut.travel_unordered, 0) + " mm unordered)\n";
 }
 
+// The date a PDF says it was made: $SOURCE_DATE_EPOCH (reproducible builds' convention, a
+// whole number of seconds since 1970) when set, else none.
+std::optional<std::int64_t> source_date() {
+  const char* env = std::getenv("SOURCE_DATE_EPOCH");
+  if (env == nullptr || *env == '\0') return std::nullopt;
+  const std::string_view text(env);
+  std::int64_t seconds = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seconds);
+  // Up to the last second of 9999, as a PDF date can hold.
+  if (ec != std::errc{} || end != text.data() + text.size() || seconds < 0 ||
+      seconds > 253402300799) {
+    throw flourish::InputError("SOURCE_DATE_EPOCH", "",
+                               "expected a whole number of seconds since 1970 (at most "
+                               "253402300799), got \"" +
+                                   std::string(text.substr(0, 40)) + "\"");
+  }
+  return seconds;
+}
+
 // Draws `drawing` into every output and cuts into every cut file, then writes them: each
 // staged beside its target before any replaces it, so that a failure on the way leaves
 // every output as it was. Returns a "wrote FILE" line for each.
@@ -506,12 +525,14 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
                           double dpi, const flourish::Cut* cut,
                           const std::vector<std::string>& cuts) {
   std::vector<std::unique_ptr<StagedFile>> staged;
+  const std::optional<std::int64_t> created = source_date();
   for (const std::string& out : outputs) {
     const flourish::RenderFormat format = format_of(out);
     ProgressLine progress(out);
     std::string bytes;
     try {
-      bytes = flourish::render(drawing, format, {.dpi = dpi, .progress = progress.callback()});
+      bytes = flourish::render(drawing, format,
+                               {.dpi = dpi, .progress = progress.callback(), .created = created});
     } catch (const flourish::InputError& e) {
       if (!e.file().empty()) throw;
       throw flourish::InputError(out, e.where(), e.reason());  // "a PNG ... is too large"

@@ -478,7 +478,9 @@ Drawing drawing_for(const Project& project, const SceneLayout& result,
   d.fit = s.fit;
   d.layout = &result.layout;
   d.no_draw = s.no_draw;
+  // The document's title: the scene's or drawing's name without folder or extension.
   d.title = project.name;
+  if (const fs::path named(project.name); named.has_extension()) d.title = named.stem().string();
   d.show = s.show;
   for (const SceneCurve& c : s.curves) {
     CurveLook look;

@@ -97,6 +97,29 @@ Artwork motif_artwork(const Drawing& d, const Motif& m) {
   return art;
 }
 
+// "2026-12-22T10:17:00Z" for seconds since 1970 UTC (proleptic Gregorian; no locale, no
+// time zone).
+std::string iso_date(std::int64_t seconds) {
+  const std::int64_t days = seconds >= 0 ? seconds / 86400 : -((-seconds + 86399) / 86400);
+  const std::int64_t in_day = seconds - days * 86400;
+  // Civil from days (Howard Hinnant's algorithm).
+  const std::int64_t z = days + 719468;
+  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
+  const std::int64_t doe = z - era * 146097;
+  const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+  const std::int64_t mp = (5 * doy + 2) / 153;
+  const std::int64_t day = doy - (153 * mp + 2) / 5 + 1;
+  const std::int64_t month = mp < 10 ? mp + 3 : mp - 9;
+  const std::int64_t year = yoe + era * 400 + (month <= 2 ? 1 : 0);
+  char text[160];
+  std::snprintf(text, sizeof text, "%04lld-%02lld-%02lldT%02lld:%02lld:%02lldZ",
+                static_cast<long long>(year), static_cast<long long>(month),
+                static_cast<long long>(day), static_cast<long long>(in_day / 3600),
+                static_cast<long long>(in_day / 60 % 60), static_cast<long long>(in_day % 60));
+  return text;
+}
+
 // One recording per motif, bounded by its box, so that every element showing it paints the
 // same surface (PDF then holds it once, as a form).
 std::vector<Surface> record_motifs(const Drawing& d, Progress& progress) {
@@ -548,11 +571,12 @@ std::string render_format(const Drawing& d, RenderFormat format, const RenderOpt
   }
   Surface surface(
       cairo_pdf_surface_create_for_stream(append_to_string, &out, d.width_pt, d.height_pt));
-  // Metadata fixed so that the same scene gives the same bytes.
+  // Metadata that the same scene makes the same bytes of: no date unless one is given (an
+  // empty date is none to Cairo, which otherwise writes the time of the run).
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, d.title.c_str());
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "flourish");
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
-                                 "2007-06-01T00:00:00Z");
+                                 options.created ? iso_date(*options.created).c_str() : "");
   {
     Context cr(cairo_create(surface.get()));
     cairo_scale(cr.get(), d.width_pt / d.width, d.height_pt / d.height);

@@ -222,6 +222,31 @@ TEST_F(Cli, StyleOptionReplacesTheScenesStyle) {
   EXPECT_FALSE(fs::exists(dir_ / "typo.png"));
 }
 
+// A PDF is titled by its scene's name and dated only by SOURCE_DATE_EPOCH (reproducible
+// builds' convention): without it, the same scene gives the same bytes on any day.
+TEST_F(Cli, PdfDateComesFromSourceDateEpochOnly) {
+  const fs::path scene = write("frame.json", kGoodScene);
+  const fs::path pdf = dir_ / "frame.pdf";
+  const std::string render = "render " + quote(scene.string()) + " -o " + quote(pdf.string());
+  ASSERT_EQ(flourish(render).status, 0);
+  std::string bytes = read(pdf);
+  EXPECT_EQ(bytes.find("/CreationDate"), std::string::npos);
+  EXPECT_NE(bytes.find("/Title (frame)"), std::string::npos);
+  ::setenv("SOURCE_DATE_EPOCH", "1766398620", 1);
+  const Result dated = flourish(render);
+  ::setenv("SOURCE_DATE_EPOCH", "next tuesday", 1);
+  const Result bad =
+      flourish("render " + quote(scene.string()) + " -o " + quote((dir_ / "bad.pdf").string()));
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  ASSERT_EQ(dated.status, 0) << dated.err;
+  EXPECT_NE(read(pdf).find("/CreationDate (20251222101700Z)"), std::string::npos);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("error: SOURCE_DATE_EPOCH: expected a whole number of seconds"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.pdf"));
+}
+
 TEST_F(Cli, VersionAndHelp) {
   Result v = flourish("--version");
   EXPECT_EQ(v.status, 0);
