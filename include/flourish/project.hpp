@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "flourish/artwork.hpp"
+#include "flourish/motif.hpp"
 #include "flourish/render.hpp"
 #include "flourish/scene.hpp"
 
@@ -116,6 +117,8 @@ StyleSheet style_sheet(const Style& style);
 // regions and artwork it would give as a guide (or, with none marked, how to mark them).
 // Throws InputError when the file is wrong, or when layout, render or cut would refuse it on
 // opening it (a style or motif file missing or malformed, an import that cannot be read).
-std::string describe_input(const std::filesystem::path& input, const OpenOptions& options);
+// An SVG with no curves marked is described as a motif, with `motif`'s anchor and up.
+std::string describe_input(const std::filesystem::path& input, const OpenOptions& options,
+                           const MotifOptions& motif = {});
 
 }  // namespace flourish

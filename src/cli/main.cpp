@@ -398,23 +398,6 @@ Command add_layout(CLI::App& app) {
   return {sub, [o] { return run_layout(*o); }};
 }
 
-// flourish check FILE [--scene FILE] [--strict]
-Command add_check(CLI::App& app) {
-  auto o = std::make_shared<InputOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "check",
-      "Say what a scene, guide drawing or motif file holds (canvas, curves, no-draw regions, "
-      "artwork), or why it is wrong.");
-  sub->add_option("FILE", o->input, "Scene (JSON) or SVG file")->required();
-  sub->add_option("--scene", o->settings, "Settings scene for a guide drawing")->type_name("FILE");
-  sub->add_flag("--strict", o->strict, "Treat warnings about the SVG input as errors");
-  add_language_option(sub, *o);
-  return {sub, [o] {
-            print(flourish::describe_input(o->input, o->open()));
-            return kExitOk;
-          }};
-}
-
 // flourish render [INPUT] -o OUT.pdf|OUT.png [-o ...] [--dpi N] [--show LAYERS] ...
 struct RenderCommandOptions {
   InputOptions in;
@@ -565,6 +548,87 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
     }
   }
   return said;
+}
+
+// flourish check FILE [--scene FILE] [--strict] [--anchor X,Y] [--up X,Y] [-o PREVIEW]
+struct CheckOptions {
+  InputOptions in;
+  std::vector<double> anchor, up;
+  std::vector<std::string> outputs;
+  double dpi = 96.0;
+};
+
+// A motif file drawn as `flourish styles NAME -o` draws a style: upright on its proxy circle,
+// then along the default S-curve, with the anchor and up given.
+int run_motif_preview(const CheckOptions& o, const flourish::MotifOptions& motif) {
+  const fs::path file = fs::absolute(o.in.input);
+  flourish::Style style;
+  style.name = file.stem().string();
+  style.description = "the motif " + o.in.input;
+  style.motifs = {{.file = file.filename().string(),
+                   .min = 8,
+                   .max = 36,
+                   .anchor = motif.anchor,
+                   .up = o.up.empty() ? std::nullopt : std::optional(motif.up)}};
+  style.file = file.parent_path() / (style.name + ".preview.json");  // its motif beside it
+  for (const std::string& out : o.outputs) {
+    format_of(out);
+    refuse_read_files({file}, out);
+  }
+  const flourish::StyleSheet sheet = flourish::style_sheet(style);
+  print(write_outputs(sheet.drawing, o.outputs, o.dpi, nullptr, {}));
+  return kExitOk;
+}
+
+Command add_check(CLI::App& app) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "check",
+      "Say what a scene, guide drawing or motif file holds (canvas, curves, no-draw regions, "
+      "artwork; a motif's box, anchor and how it sits), or why it is wrong.");
+  sub->add_option("FILE", o->in.input, "Scene (JSON) or SVG file")->required();
+  sub->add_option("--scene", o->in.settings, "Settings scene for a guide drawing")
+      ->type_name("FILE");
+  sub->add_flag("--strict", o->in.strict, "Treat warnings about the SVG input as errors");
+  sub->add_option("--anchor", o->anchor,
+                  "A motif's anchor, as fractions of its box (0.5,1: the middle of its bottom "
+                  "edge), as a motif entry's \"anchor\"")
+      ->delimiter(',')
+      ->expected(2)
+      ->type_name("X,Y")
+      ->check(number_in(flourish::limits::kFraction));
+  sub->add_option("--up", o->up, "A motif's up in its box (y down), as a motif entry's \"up\"")
+      ->delimiter(',')
+      ->expected(2)
+      ->type_name("X,Y")
+      ->check(number_in(flourish::limits::kDirection));
+  sub->add_option("-o,--output", o->outputs,
+                  "A motif's preview (.png, .svg or .pdf): upright on its proxy, and along a "
+                  "curve")
+      ->type_name("FILE");
+  sub->add_option("--dpi", o->dpi, "Pixels per inch of a PNG preview")
+      ->check(number_in(flourish::limits::kDpi));
+  add_language_option(sub, o->in);
+  return {sub, [o] {
+            flourish::MotifOptions motif{.language = o->in.language};
+            if (!o->anchor.empty()) motif.anchor = flourish::Vec2{o->anchor[0], o->anchor[1]};
+            if (!o->up.empty()) {
+              if (o->up[0] == 0.0 && o->up[1] == 0.0) {
+                throw flourish::InputError("--up", "", "expected a direction, got 0,0");
+              }
+              const double length = std::hypot(o->up[0], o->up[1]);
+              motif.up = flourish::Vec2{o->up[0] / length, o->up[1] / length};
+            }
+            print(flourish::describe_input(o->in.input, o->in.open(), motif));
+            if (o->outputs.empty()) return kExitOk;
+            const flourish::Project p = flourish::open_input(o->in.path(), o->in.open());
+            if (p.kind != flourish::InputKind::guide || !p.scene.curves.empty()) {
+              throw flourish::InputError("-o", "",
+                                         "a preview is of a motif: an SVG with no curves marked "
+                                         "(render draws a scene or a guide)");
+            }
+            return run_motif_preview(*o, motif);
+          }};
 }
 
 int run_render(const RenderCommandOptions& o) {

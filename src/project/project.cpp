@@ -584,7 +584,46 @@ StyleSheet style_sheet(const Style& style) {
   return sheet;
 }
 
-std::string describe_input(const fs::path& input, const OpenOptions& options) {
+namespace {
+
+// A point of a motif's box as a person reads it, in px and as fractions of the box:
+// "(50, 96) = [0.5, 0.96]".
+std::string box_point(Vec2 p, const Motif& m) {
+  return "(" + format_number(p.x, 3) + ", " + format_number(p.y, 3) + ") = [" +
+         format_number(p.x / m.width, 3) + ", " + format_number(p.y / m.height, 3) + "]";
+}
+
+// How a motif file sits in its proxy: its box and ink, its anchor and up, standing or
+// centred (docs/scene-reference.md, "How an element sits in its proxy").
+std::string describe_motif(const Motif& m, const MotifOptions& given) {
+  std::string out = "  as a motif: a box of " + number(m.width) + " x " + number(m.height) + " px";
+  if (m.radius <= 0.0) return out + ", no ink: it draws nothing\n";
+  out += ", its ink from " + box_point(m.ink_min, m) + " to " + box_point(m.ink_max, m) + "\n";
+  out += "    anchor " + box_point(m.anchor, m) +
+         (given.anchor ? ""
+                       : " (none given: the centre; a motif entry's \"anchor\": [x, y], as "
+                         "fractions of the box, sets one: [0.5, 1] is the middle of the "
+                         "bottom edge)") +
+         "; up [" + number(m.up.x) + ", " + number(m.up.y) + "]\n";
+  const ElementFit fit = contain_fit(m, 1.0);
+  if (fit.standing) {
+    out +=
+        "    it stands on its anchor: along a curve the anchor touches it, the motif upright "
+        "from there";
+  } else {
+    const bool on_anchor = glm::length(fit.origin - m.anchor) < 1e-9 * std::max(m.width, m.height);
+    out += std::string("    it is centred on its ") + (on_anchor ? "anchor" : "box's centre") +
+           (m.stand <= 0.0 ? " (ink lies below the anchor, so it cannot stand on it)"
+                           : " (standing would draw it over 15 % smaller)");
+  }
+  if (!anchor_near_ink(m)) out += "; its anchor lies away from its ink, which leaves a gap";
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string describe_input(const fs::path& input, const OpenOptions& options,
+                           const MotifOptions& motif) {
   const Project p = open_input(input, options);
   const Scene& s = p.scene;
   std::string out;
@@ -600,15 +639,20 @@ std::string describe_input(const fs::path& input, const OpenOptions& options) {
   }
   const std::string size = number(s.canvas.width) + " x " + number(s.canvas.height);
   if (p.kind == InputKind::guide) {
-    line(p.name + ": an SVG drawing, " + size + " user units");
-    line("  as a guide: " + plural(s.curves.size(), "curve", "curves") +
-         (s.curves.empty() ? "" : " (" + number(length) + " units long)") + ", " +
-         plural(s.no_draw.size(), "no-draw polygon", "no-draw polygons") + ", " +
-         plural(p.artwork_items, "artwork element", "artwork elements") +
-         (p.text_items ? " (" + plural(p.text_items, "text", "texts") + ")" : ""));
-    if (s.curves.empty()) line("  no curves marked: " + std::string(svg::kHowToMarkCurves));
-    line("  as a motif: " + number(p.width_px) + " x " + number(p.height_px) + " px, " +
+    line(p.name + ": an SVG drawing, " + size + " user units, " +
          plural(p.elements, "element", "elements") + " drawn");
+    if (s.curves.empty()) {
+      // Most likely a motif: how it sits matters, then how to make a guide of it.
+      MotifOptions given = motif;
+      given.language = options.language;
+      out += describe_motif(load_motif(input, given), given);
+      line("  as a guide: no curves marked: " + std::string(svg::kHowToMarkCurves));
+    } else {
+      line("  as a guide: " + plural(s.curves.size(), "curve", "curves") + " (" + number(length) +
+           " units long), " + plural(s.no_draw.size(), "no-draw polygon", "no-draw polygons") +
+           ", " + plural(p.artwork_items, "artwork element", "artwork elements") +
+           (p.text_items ? " (" + plural(p.text_items, "text", "texts") + ")" : ""));
+    }
   } else {
     line(p.name + ": a scene, canvas " + size);
     line("  " + plural(s.curves.size(), "curve", "curves") +

@@ -247,6 +247,36 @@ TEST_F(Cli, PdfDateComesFromSourceDateEpochOnly) {
   EXPECT_FALSE(fs::exists(dir_ / "bad.pdf"));
 }
 
+// `check` on a motif says how it sits (anchor, up, standing or centred), tries an anchor, and
+// draws a preview of it upright and along a curve.
+TEST_F(Cli, CheckDescribesAMotifAndDrawsItsPreview) {
+  const fs::path stem = write("stem.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" )"
+                                          R"(viewBox="0 0 100 100" width="100" height="100">)"
+                                          R"(<path d="M 45 100 H 55 V 20 H 45 Z"/></svg>)");
+  Result r = flourish("check " + quote(stem.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("as a motif: a box of 100 x 100 px"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("anchor (50, 50) = [0.5, 0.5] (none given: the centre"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("it is centred on its anchor (ink lies below the anchor"), std::string::npos)
+      << r.out;
+  const fs::path png = dir_ / "preview.png";
+  r = flourish("check " + quote(stem.string()) + " --anchor 0.5,1 -o " + quote(png.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("anchor (50, 100) = [0.5, 1]; up [0, -1]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("it stands on its anchor"), std::string::npos) << r.out;
+  EXPECT_EQ(read(png).substr(1, 3), "PNG");
+  // A scene has no preview; an anchor outside the box is refused.
+  const fs::path scene = write("scene.json", kGoodScene);
+  r = flourish("check " + quote(scene.string()) + " -o " + quote((dir_ / "s.png").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("a preview is of a motif"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s.png"));
+  r = flourish("check " + quote(stem.string()) + " --anchor 0.5,2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("expected a number from 0 to 1, got 2"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, VersionAndHelp) {
   Result v = flourish("--version");
   EXPECT_EQ(v.status, 0);
@@ -470,7 +500,10 @@ TEST_F(Cli, CheckSaysWhatAFileHolds) {
   r = flourish("check " + quote((guides / "no-curve.svg").string()));
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("no curves marked"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("as a motif: 100 x 100 px, 1 element drawn"), std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find("100 x 100 user units, 1 element drawn\n  as a motif: a box of 100 x 100 px"),
+      std::string::npos)
+      << r.out;
   fs::path scene = write("s.json", kGoodScene);
   r = flourish("check " + quote(scene.string()));
   EXPECT_EQ(r.status, 0);
