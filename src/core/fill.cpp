@@ -16,6 +16,7 @@
 #include <span>
 
 #include "distance.hpp"
+#include "random.hpp"
 #include "tolerance.hpp"
 
 namespace flourish::detail {
@@ -103,20 +104,24 @@ class MaxPyramid {
     return levels_[l].v[y * levels_[l].w + x];
   }
   std::size_t levels() const { return levels_.size(); }
-  // Level-0 position of the largest value (the first in scan order among equals).
-  std::pair<std::size_t, std::size_t> argmax() const {
+  // Level-0 position of the largest value; among equals, the quadrant at each level chosen
+  // by `pick` (two random bits a level), so that ties (a fresh canvas is all one value) are
+  // taken all over the canvas, not row by row from one corner, which left a lattice and a
+  // seam of leftovers along the far edges.
+  std::pair<std::size_t, std::size_t> argmax(std::uint64_t pick) const {
     std::size_t x = 0, y = 0;
     for (std::size_t l = levels_.size() - 1; l > 0; --l) {
       const Level& below = levels_[l - 1];
       const Code want = levels_[l].v[y * levels_[l].w + x];
       std::size_t bx = 2 * x, by = 2 * y;
-      bool found = false;
-      for (std::size_t dy = 0; dy < 2 && !found; ++dy) {
-        for (std::size_t dx = 0; dx < 2 && !found; ++dx) {
-          const std::size_t cx = 2 * x + dx, cy = 2 * y + dy;
-          if (cx < below.w && cy < below.h && below.v[cy * below.w + cx] == want) {
-            bx = cx, by = cy, found = true;
-          }
+      const std::size_t first = pick & 3u;
+      pick = (pick >> 2) | (pick << 62);
+      for (std::size_t k = 0; k < 4; ++k) {
+        const std::size_t q = (first + k) & 3u;
+        const std::size_t cx = 2 * x + (q & 1u), cy = 2 * y + (q >> 1);
+        if (cx < below.w && cy < below.h && below.v[cy * below.w + cx] == want) {
+          bx = cx, by = cy;
+          break;
         }
       }
       x = bx, y = by;
@@ -483,6 +488,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   const double cap = in.max_radius + gap;
   const double need = in.min_radius + gap;
   Candidates c = lattice_for(in, cap, warnings);
+  Random rng(in.seed);
   bound_by_canvas(c, in, grid, cap);
   bound_by_chains(c, in, sampled, grid, cap);
   c.tree.refresh_all();
@@ -499,7 +505,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   out.reserve(std::min<std::size_t>(count, c.nx * c.ny / 12 + 1));
   while (out.size() < count) {
     if (c.q.value(c.tree.top()) < marginal) break;
-    const auto [i, j] = c.tree.argmax();
+    const auto [i, j] = c.tree.argmax(rng.next());
     const std::size_t k = j * c.nx + i;
     if (!c.is_measured(k)) {
       c.measured[k] = 1;

@@ -368,7 +368,17 @@ Paths bridged(const ClipperLib::PolyTree& tree, double width) {
   std::vector<Vec2> points;        // every piece's points
   std::vector<std::size_t> owner;  // the piece of each point
   std::size_t pieces = 0;
-  for (const ClipperLib::PolyNode* n = tree.GetFirst(); n != nullptr; n = n->GetNext()) {
+  // Every contour, outer ones before their holes, by the children lists: the tree has been
+  // pruned (prune), which leaves Clipper's GetNext, led by sibling indices, astray.
+  std::vector<const ClipperLib::PolyNode*> nodes;
+  auto walk = [&](auto&& self, const ClipperLib::PolyNode& node) -> void {
+    for (const ClipperLib::PolyNode* k : node.Childs) {
+      nodes.push_back(k);
+      self(self, *k);
+    }
+  };
+  walk(walk, tree);
+  for (const ClipperLib::PolyNode* n : nodes) {
     all.push_back(n->Contour);
     if (n->IsHole()) continue;
     auto take = [&](const Path& contour) {
@@ -570,6 +580,8 @@ Cut make_cut(const CutInput& in) {
   const auto groups = groups_of(shapes, reach);
   Paths laced;  // lace: every group's pieces, cleaned
   // Islands and holes smaller than min_area are dropped (a hole with its islands).
+  // (Erasing children leaves their sibling indices stale: a pruned tree is walked by its
+  // children lists, never by GetNext.)
   auto prune = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
     auto& kids = node.Childs;
     kids.erase(std::remove_if(kids.begin(), kids.end(),

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -660,6 +661,35 @@ TEST(SceneFiles, TheLibraryMayBeNamedByItsFolder) {
             scene_dir / "here.svg");
   EXPECT_THROW(find_scene_file("motifs/../../x.svg", scene_dir, "s.json", "/m", "motif file"),
                InputError);
+}
+
+// A fill has no edge pattern: no motif crowds the canvas's edges (a fill taken row by row
+// from one corner left a column of one motif down the right edge and a row along the
+// bottom, 38 times as dense there as inside).
+TEST(SceneJson, FillLeavesNoRowAlongAnEdge) {
+  MotifLibrary library(fs::path(FLOURISH_SOURCE_DIR) / "motifs");
+  const SceneLayout r =
+      lay_out_scene(parse_scene(R"({"flourish": 1, "canvas": {"width": 1000, "height": 1000},
+                      "seeding": {"mode": "fill"}, "radius": {"min": 2, "max": 30},
+                      "style": "geometric"})",
+                                "geometric.json"),
+                    "geometric.json", ".");
+  constexpr double kStrip = 60.0;                           // two of the largest circles' radii
+  std::map<std::size_t, std::pair<double, double>> counts;  // motif: (edge, inside)
+  for (const Proxy& p : r.layout.proxies) {
+    ASSERT_TRUE(p.motif.has_value());
+    const bool edge = p.center.x > 1000 - kStrip || p.center.y > 1000 - kStrip ||
+                      p.center.x < kStrip || p.center.y < kStrip;
+    (edge ? counts[*p.motif].first : counts[*p.motif].second) += 1.0;
+  }
+  const double inside_area = (1000 - 2 * kStrip) * (1000 - 2 * kStrip);
+  const double edge_area = 1000.0 * 1000.0 - inside_area;
+  for (const auto& [motif, n] : counts) {
+    if (n.first + n.second < 8) continue;
+    const double ratio = (n.first / edge_area) / std::max(n.second / inside_area, 1e-9);
+    EXPECT_LT(ratio, 2.5) << "motif " << motif << ": " << n.first << " at the edges, " << n.second
+                          << " inside";
+  }
 }
 
 TEST(Styles, MissingBuiltInStyleGivesOneMotifAndAWarning) {
