@@ -550,6 +550,18 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
   return said;
 }
 
+// A style's contact sheet into every output, none of which may be a file it reads.
+int draw_style_sheet(const flourish::Style& style, const std::vector<fs::path>& read,
+                     const std::vector<std::string>& outputs, double dpi) {
+  for (const std::string& out : outputs) {
+    format_of(out);
+    refuse_read_files(read, out);
+  }
+  const flourish::StyleSheet sheet = flourish::style_sheet(style);
+  print(write_outputs(sheet.drawing, outputs, dpi, nullptr, {}));
+  return kExitOk;
+}
+
 // flourish check FILE [--scene FILE] [--strict] [--anchor X,Y] [--up X,Y] [-o PREVIEW]
 struct CheckOptions {
   InputOptions in;
@@ -571,13 +583,7 @@ int run_motif_preview(const CheckOptions& o, const flourish::MotifOptions& motif
                    .anchor = motif.anchor,
                    .up = o.up.empty() ? std::nullopt : std::optional(motif.up)}};
   style.file = file.parent_path() / (style.name + ".preview.json");  // its motif beside it
-  for (const std::string& out : o.outputs) {
-    format_of(out);
-    refuse_read_files({file}, out);
-  }
-  const flourish::StyleSheet sheet = flourish::style_sheet(style);
-  print(write_outputs(sheet.drawing, o.outputs, o.dpi, nullptr, {}));
-  return kExitOk;
+  return draw_style_sheet(style, {file}, o.outputs, o.dpi);
 }
 
 Command add_check(CLI::App& app) {
@@ -763,13 +769,7 @@ int run_styles(const StylesOptions& o) {
   for (std::size_t i = 0; i < style.motifs.size(); ++i) {
     read.push_back(flourish::style_motif_file(style, i));
   }
-  for (const std::string& out : o.outputs) {
-    format_of(out);
-    refuse_read_files(read, out);
-  }
-  const flourish::StyleSheet sheet = flourish::style_sheet(style);
-  print(write_outputs(sheet.drawing, o.outputs, o.dpi, nullptr, {}));
-  return kExitOk;
+  return draw_style_sheet(style, read, o.outputs, o.dpi);
 }
 
 Command add_styles(CLI::App& app) {

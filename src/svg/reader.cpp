@@ -543,6 +543,24 @@ class Reader {
     return std::clamp(x, 0.0, 1.0);
   }
 
+  // A marker property (marker-start, -mid, -end, or the marker shorthand for all three) into
+  // the three; false for any other property.
+  static bool set_marker(std::string_view name, const std::string& value, std::string& start,
+                         std::string& mid, std::string& end) {
+    if (name == "marker") {
+      start = mid = end = value;
+    } else if (name == "marker-start") {
+      start = value;
+    } else if (name == "marker-mid") {
+      mid = value;
+    } else if (name == "marker-end") {
+      end = value;
+    } else {
+      return false;
+    }
+    return true;
+  }
+
   // The style of `node` given its parent's; false when display is none.
   bool cascade(const pugi::xml_node& node, Style& style) {
     const double parent_font_size = style.font_size;
@@ -584,13 +602,7 @@ class Reader {
         if (const auto size = font_size_value(name, value, parent_font_size)) {
           style.font_size = *size;
         }
-      } else if (name == "marker-start" || name == "marker") {
-        style.marker_start = value;
-        if (name == "marker") style.marker_mid = style.marker_end = value;
-      } else if (name == "marker-mid") {
-        style.marker_mid = value;
-      } else if (name == "marker-end") {
-        style.marker_end = value;
+      } else if (set_marker(name, value, style.marker_start, style.marker_mid, style.marker_end)) {
       } else if (name == "mask") {
         style.mask = value;
       } else if (name == "clip-path") {
@@ -869,14 +881,7 @@ class Reader {
   Inherited inherit(const pugi::xml_node& node, Inherited from) {
     for (const auto& [name, value] : declarations(node)) {
       if (value == "inherit") continue;
-      if (name == "marker") {
-        from.marker_start = from.marker_mid = from.marker_end = value;
-      } else if (name == "marker-start") {
-        from.marker_start = value;
-      } else if (name == "marker-mid") {
-        from.marker_mid = value;
-      } else if (name == "marker-end") {
-        from.marker_end = value;
+      if (set_marker(name, value, from.marker_start, from.marker_mid, from.marker_end)) {
       } else if (name == "fill") {
         from.fill = value;
       } else if (name == "stroke") {
