@@ -508,6 +508,13 @@ TEST_F(Cli, CheckSaysWhatAFileHolds) {
   r = flourish("check " + quote(scene.string()));
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("a scene, canvas"), std::string::npos) << r.out;
+  // What render would refuse on opening the scene, check refuses too: a motif file missing.
+  fs::path missing = write("missing.json", R"({"flourish": 1, "curves": [{"points": [[9, 9],
+      [90, 90]]}], "motifs": {"list": [{"file": "nope.svg", "min": 1, "max": 50}]}})");
+  r = flourish("check " + quote(missing.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/motifs/list/0/file: motif file \"nope.svg\" not found"), std::string::npos)
+      << r.err;
   fs::path bad = write("bad.json", kBadScene);
   r = flourish("check " + quote(bad.string()));
   EXPECT_EQ(r.status, 2);
