@@ -67,8 +67,11 @@ struct RenderOptions {
   // The PDF's creation date, in seconds since 1970 UTC (the command passes
   // SOURCE_DATE_EPOCH, the reproducible-builds convention); none: the PDF has no date, so
   // that the same scene gives the same bytes.
-  std::optional<std::int64_t> created{};
+  std::optional<std::int64_t> created{};  // 0 to kLastPdfSecond, else an InputError
 };
+
+// The last second a PDF date can hold: 9999-12-31T23:59:59Z.
+inline constexpr std::int64_t kLastPdfSecond = 253402300799;
 
 // The file's bytes. Throws InputError when a motif or artwork cannot be drawn or a PNG would
 // be too large (over 32767 pixels a side or 400 million in all: lower the dpi), and

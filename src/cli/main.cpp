@@ -492,7 +492,7 @@ std::optional<std::int64_t> source_date() {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seconds);
   // Up to the last second of 9999, as a PDF date can hold.
   if (ec != std::errc{} || end != text.data() + text.size() || seconds < 0 ||
-      seconds > 253402300799) {
+      seconds > flourish::kLastPdfSecond) {
     throw flourish::InputError("SOURCE_DATE_EPOCH", "",
                                "expected a whole number of seconds since 1970 (at most "
                                "253402300799), got \"" +
@@ -625,14 +625,17 @@ Command add_check(CLI::App& app) {
               const double length = std::hypot(o->up[0], o->up[1]);
               motif.up = flourish::Vec2{o->up[0] / length, o->up[1] / length};
             }
+            if (!o->outputs.empty()) {  // said before any work
+              for (const std::string& out : o->outputs) format_of(out);
+              const flourish::Project p = flourish::open_input(o->in.path(), o->in.open());
+              if (p.kind != flourish::InputKind::guide || !p.scene.curves.empty()) {
+                throw flourish::InputError("-o", "",
+                                           "a preview is of a motif: an SVG with no curves "
+                                           "marked (render draws a scene or a guide)");
+              }
+            }
             print(flourish::describe_input(o->in.input, o->in.open(), motif));
             if (o->outputs.empty()) return kExitOk;
-            const flourish::Project p = flourish::open_input(o->in.path(), o->in.open());
-            if (p.kind != flourish::InputKind::guide || !p.scene.curves.empty()) {
-              throw flourish::InputError("-o", "",
-                                         "a preview is of a motif: an SVG with no curves marked "
-                                         "(render draws a scene or a guide)");
-            }
             return run_motif_preview(*o, motif);
           }};
 }

@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <glm/geometric.hpp>
@@ -97,26 +98,23 @@ Artwork motif_artwork(const Drawing& d, const Motif& m) {
   return art;
 }
 
-// "2026-12-22T10:17:00Z" for seconds since 1970 UTC (proleptic Gregorian; no locale, no
-// time zone).
+// "2026-12-22T10:17:00Z" for seconds since 1970 UTC (RenderOptions::created).
 std::string iso_date(std::int64_t seconds) {
-  const std::int64_t days = seconds >= 0 ? seconds / 86400 : -((-seconds + 86399) / 86400);
-  const std::int64_t in_day = seconds - days * 86400;
-  // Civil from days (Howard Hinnant's algorithm).
-  const std::int64_t z = days + 719468;
-  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const std::int64_t doe = z - era * 146097;
-  const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const std::int64_t mp = (5 * doy + 2) / 153;
-  const std::int64_t day = doy - (153 * mp + 2) / 5 + 1;
-  const std::int64_t month = mp < 10 ? mp + 3 : mp - 9;
-  const std::int64_t year = yoe + era * 400 + (month <= 2 ? 1 : 0);
-  char text[160];
-  std::snprintf(text, sizeof text, "%04lld-%02lld-%02lldT%02lld:%02lld:%02lldZ",
-                static_cast<long long>(year), static_cast<long long>(month),
-                static_cast<long long>(day), static_cast<long long>(in_day / 3600),
-                static_cast<long long>(in_day / 60 % 60), static_cast<long long>(in_day % 60));
+  if (seconds < 0 || seconds > kLastPdfSecond) {
+    throw InputError(
+        "", "RenderOptions::created",
+        "expected seconds since 1970 from 0 to 253402300799, got " + std::to_string(seconds));
+  }
+  namespace c = std::chrono;
+  const c::sys_seconds time{c::seconds{seconds}};
+  const c::sys_days day = c::floor<c::days>(time);
+  const c::year_month_day date{day};
+  const c::hh_mm_ss clock{time - day};
+  char text[32];
+  std::snprintf(text, sizeof text, "%04d-%02u-%02uT%02d:%02d:%02dZ", static_cast<int>(date.year()),
+                static_cast<unsigned>(date.month()), static_cast<unsigned>(date.day()),
+                static_cast<int>(clock.hours().count()), static_cast<int>(clock.minutes().count()),
+                static_cast<int>(clock.seconds().count()));
   return text;
 }
 

@@ -193,15 +193,6 @@ std::string saved_children(const pugi::xml_node& node) {
   return out;
 }
 
-// An element's attribute `name`="number", written as pugixml would write it.
-void append_number(std::string& out, std::string_view name, double v) {
-  out += ' ';
-  out += name;
-  out += "=\"";
-  out += number(v);
-  out += '"';
-}
-
 }  // namespace
 
 std::string layer_prefix(std::size_t index) {
@@ -308,15 +299,13 @@ LayerPieces circles_layer(const std::vector<Circle>& circles, double line_width,
   std::string ring_text, dot_text;
   ring_text.reserve(circles.size() * 48);
   dot_text.reserve(circles.size() * 48);
-  const double dot = 1.5 * line_width;
+  // As pugixml writes an element: <circle cx="1" cy="2" r="3"/>.
+  const std::string dot = number(1.5 * line_width) + "\"/>";
+  std::string at;
   for (const Circle& c : circles) {
-    for (auto [text, r] : {std::pair{&ring_text, c.radius}, std::pair{&dot_text, dot}}) {
-      *text += "<circle";
-      append_number(*text, "cx", c.centre.x);
-      append_number(*text, "cy", c.centre.y);
-      append_number(*text, "r", r);
-      *text += "/>";
-    }
+    at = "<circle cx=\"" + number(c.centre.x) + "\" cy=\"" + number(c.centre.y) + "\" r=\"";
+    ring_text += at + number(c.radius) + "\"/>";
+    dot_text += at + dot;
   }
   return {saved_children(defs), spliced(printed(body), {&ring_text, &dot_text})};
 }

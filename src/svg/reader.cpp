@@ -543,24 +543,6 @@ class Reader {
     return std::clamp(x, 0.0, 1.0);
   }
 
-  // A marker property (marker-start, -mid, -end, or the marker shorthand for all three) into
-  // the three; false for any other property.
-  static bool set_marker(std::string_view name, const std::string& value, std::string& start,
-                         std::string& mid, std::string& end) {
-    if (name == "marker") {
-      start = mid = end = value;
-    } else if (name == "marker-start") {
-      start = value;
-    } else if (name == "marker-mid") {
-      mid = value;
-    } else if (name == "marker-end") {
-      end = value;
-    } else {
-      return false;
-    }
-    return true;
-  }
-
   // The style of `node` given its parent's; false when display is none.
   bool cascade(const pugi::xml_node& node, Style& style) {
     const double parent_font_size = style.font_size;
@@ -602,7 +584,14 @@ class Reader {
         if (const auto size = font_size_value(name, value, parent_font_size)) {
           style.font_size = *size;
         }
-      } else if (set_marker(name, value, style.marker_start, style.marker_mid, style.marker_end)) {
+      } else if (name == "marker") {  // the shorthand for all three
+        style.marker_start = style.marker_mid = style.marker_end = value;
+      } else if (name == "marker-start") {
+        style.marker_start = value;
+      } else if (name == "marker-mid") {
+        style.marker_mid = value;
+      } else if (name == "marker-end") {
+        style.marker_end = value;
       } else if (name == "mask") {
         style.mask = value;
       } else if (name == "clip-path") {
@@ -846,15 +835,8 @@ class Reader {
   // How many elements `node` holds, at any depth.
   static std::size_t elements_under(const pugi::xml_node& node) {
     std::size_t n = 0;
-    for (pugi::xml_node c = node.first_child(); c;) {
-      if (c.type() == pugi::node_element) ++n;
-      if (c.first_child()) {
-        c = c.first_child();
-        continue;
-      }
-      while (c && !c.next_sibling() && c != node) c = c.parent();
-      if (!c || c == node) break;
-      c = c.next_sibling();
+    for (pugi::xml_node c = node.first_child(); c; c = xml::next_under(c, node)) {
+      n += c.type() == pugi::node_element ? 1 : 0;
     }
     return n;
   }
@@ -868,27 +850,27 @@ class Reader {
     return {};
   }
 
-  // What referenced content inherits where it is defined (its ancestors' markers and
-  // paints, as librsvg cascades it).
-  struct Inherited {
-    std::string marker_start, marker_mid, marker_end, fill, stroke;
-    std::string key() const {
-      return marker_start + '\n' + marker_mid + '\n' + marker_end + '\n' + fill + '\n' + stroke;
-    }
-  };
+  // What in a style changes what referenced content costs (its markers and paints), as a
+  // key for cost_of's counts.
+  static std::string cost_key(const Style& s) {
+    return s.marker_start + '\n' + s.marker_mid + '\n' + s.marker_end + '\n' + s.fill + '\n' +
+           s.stroke;
+  }
 
-  // `from` updated by `node`'s own declarations.
-  Inherited inherit(const pugi::xml_node& node, Inherited from) {
-    for (const auto& [name, value] : declarations(node)) {
-      if (value == "inherit") continue;
-      if (set_marker(name, value, from.marker_start, from.marker_mid, from.marker_end)) {
-      } else if (name == "fill") {
-        from.fill = value;
-      } else if (name == "stroke") {
-        from.stroke = value;
-      }
-    }
-    return from;
+  // How often librsvg draws each marker of `shape`: a start and an end marker at every
+  // subpath (again after a lone point), a middle one at every vertex but the path's first
+  // and last.
+  struct MarkerTimes {
+    double start = 0.0, mid = 0.0, end = 0.0;
+  };
+  static MarkerTimes marker_times(const Path& shape) {
+    double vertices = 0.0;
+    for (const Subpath& sp : shape) vertices += static_cast<double>(sp.segments.size() + 1);
+    const auto subpaths = static_cast<double>(shape.size());
+    return {subpaths, std::max(0.0, vertices - 2.0), subpaths};
+  }
+  static bool takes_markers(std::string_view tag) {
+    return tag == "path" || tag == "line" || tag == "polyline" || tag == "polygon";
   }
 
   // The cost of drawing `target` once, from where it is defined.
@@ -898,14 +880,14 @@ class Reader {
       return it->second;
     }
     const std::size_t cut_before = cycles_cut_;
+    // Referenced content takes its style from where it is defined, as librsvg cascades it.
     std::vector<pugi::xml_node> ancestors;
     for (pugi::xml_node up = target.parent(); up && up.type() == pugi::node_element;
          up = up.parent()) {
       ancestors.push_back(up);
     }
-    Inherited context;
-    for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it)
-      context = inherit(*it, context);
+    Style context;
+    for (auto it = ancestors.rbegin(); it != ancestors.rend(); ++it) cascade(*it, context);
     const Drawn d = cost_of(target, context, 1);
     if (cycles_cut_ == cut_before) referenced_costs_.emplace(key, d);
     return d;
@@ -915,8 +897,8 @@ class Reader {
   // element and context. A reference back to an element being counted (a cycle, which
   // librsvg refuses to draw) counts nothing, and what was counted while one was cut short
   // is not kept, so that no count depends on where the cycle was entered.
-  Drawn cost_of(const pugi::xml_node& node, const Inherited& parent, int depth) {
-    const std::pair<const void*, std::string> key{node.internal_object(), parent.key()};
+  Drawn cost_of(const pugi::xml_node& node, const Style& parent, int depth) {
+    const std::pair<const void*, std::string> key{node.internal_object(), cost_key(parent)};
     if (const auto it = costs_.find(key); it != costs_.end()) return it->second;
     if (depth > kMaxSvgDepth) fail_limit(node, "references nested more than 256 deep");
     if (!costing_.insert(node.internal_object()).second) {
@@ -928,7 +910,12 @@ class Reader {
     Drawn d{1.0, 0.0};
     const bool svg = in_svg_namespace(node);
     const std::string tag(svg ? xml::local_name(node) : std::string_view{});
-    const Inherited here = svg ? inherit(node, parent) : parent;
+    Style here = parent;
+    if (svg && !cascade(node, here)) {  // display: none draws nothing of it
+      costing_.erase(node.internal_object());
+      costs_.emplace(key, Drawn{});
+      return {};
+    }
     // What this element's marker and paint properties name, drawn `times` over.
     auto charge = [&](std::string_view value, double times, bool clip = false) {
       if (times <= 0.0) return;
@@ -947,18 +934,15 @@ class Reader {
         if (tag == "path") shape = parse_path_prefix(node.attribute("d").value());
       }
       if (shape) {
-        double vertices = 0.0;
-        for (const Subpath& sp : *shape) vertices += static_cast<double>(sp.segments.size() + 1);
-        d.units += vertices;
+        for (const Subpath& sp : *shape) d.units += static_cast<double>(sp.segments.size() + 1);
         d.crossings += static_cast<double>(crossings_of(node, *shape));
         charge(here.fill, 1.0);
         charge(here.stroke, 1.0);
-        if (tag != "rect" && tag != "circle" && tag != "ellipse") {
-          // Each marker at most at every vertex (a start and an end marker at every subpath,
-          // even a lone point).
-          for (const std::string* m : {&here.marker_start, &here.marker_mid, &here.marker_end}) {
-            charge(*m, vertices);
-          }
+        if (takes_markers(tag)) {
+          const MarkerTimes times = marker_times(*shape);
+          charge(here.marker_start, times.start);
+          charge(here.marker_mid, times.mid);
+          charge(here.marker_end, times.end);
         }
       }
     }
@@ -975,10 +959,8 @@ class Reader {
           d.add(cost_of(target, here, depth + 1), 1.0);
         }
       }
-      for (const auto& [name, value] : declarations(node)) {
-        if (name == "mask") charge(value, 1.0);
-        if (name == "clip-path") charge(value, 1.0, true);
-      }
+      charge(here.mask, 1.0);
+      charge(here.clip_path, 1.0, true);
     }
     for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
       if (c.type() == pugi::node_element) d.add(cost_of(c, here, depth + 1), 1.0);
@@ -1133,13 +1115,11 @@ class Reader {
     add_crossings(node, static_cast<double>(crossings_of(node, *shape)));
     charge_reference(node, style.fill, 1.0);
     charge_reference(node, style.stroke, 1.0);
-    if (tag == "path" || tag == "line" || tag == "polyline" || tag == "polygon") {
-      // A start and an end marker at every subpath (librsvg draws them again after a lone
-      // point), a middle one at every vertex but the path's first and last.
-      const auto subpaths = static_cast<double>(shape->size());
-      charge_reference(node, style.marker_start, subpaths);
-      charge_reference(node, style.marker_end, subpaths);
-      charge_reference(node, style.marker_mid, static_cast<double>(segs) - 2.0);
+    if (takes_markers(tag)) {
+      const MarkerTimes times = marker_times(*shape);
+      charge_reference(node, style.marker_start, times.start);
+      charge_reference(node, style.marker_mid, times.mid);
+      charge_reference(node, style.marker_end, times.end);
     }
     if (shape == &scratch_) {  // this item's own: transformed where it lies, not copied
       item.path = std::move(scratch_);

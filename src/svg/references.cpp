@@ -193,7 +193,7 @@ class Scanner {
 
  private:
   static void collect(const pugi::xml_node& root, std::vector<std::string>& urls) {
-    for (pugi::xml_node node = root.first_child(); node;) {
+    for (pugi::xml_node node = root.first_child(); node; node = xml::next_under(node, root)) {
       if (node.type() == pugi::node_element) {
         for (const pugi::xml_attribute& a : node.attributes()) {
           const std::string_view n = a.name();
@@ -212,14 +212,6 @@ class Scanner {
           css_urls(sheet, urls);
         }
       }
-      // Document order, without recursion (a deep document is no deep stack).
-      if (node.first_child()) {
-        node = node.first_child();
-        continue;
-      }
-      while (node && !node.next_sibling() && node != root) node = node.parent();
-      if (!node || node == root) break;
-      node = node.next_sibling();
     }
   }
 

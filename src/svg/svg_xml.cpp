@@ -103,6 +103,13 @@ std::string Lines::where(const pugi::xml_node& node) const {
   return "line " + std::to_string(l) + ":" + std::to_string(column);
 }
 
+pugi::xml_node next_under(const pugi::xml_node& node, const pugi::xml_node& root) {
+  if (node.first_child()) return node.first_child();
+  pugi::xml_node at = node;
+  while (at && at != root && !at.next_sibling()) at = at.parent();
+  return at && at != root ? at.next_sibling() : pugi::xml_node{};
+}
+
 std::string_view local_name(const pugi::xml_node& node) {
   const std::string_view n = node.name();
   const auto colon = n.find(':');

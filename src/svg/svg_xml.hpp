@@ -37,6 +37,10 @@ class Lines {
 // "line L:C" of a byte offset in `text`.
 std::string line_column(std::string_view text, std::size_t offset);
 
+// The node after `node` in document order among what `root` holds (its first child first),
+// or none past the last: a walk without recursion, so a deep document is no deep stack.
+pugi::xml_node next_under(const pugi::xml_node& node, const pugi::xml_node& root);
+
 // The element name without its prefix.
 std::string_view local_name(const pugi::xml_node& node);
 // Whether an element is SVG's: no prefix (SVG files often omit xmlns), or a prefix bound to

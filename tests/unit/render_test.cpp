@@ -96,6 +96,14 @@ TEST(Render, PdfPageIsTheCanvasPhysicalSize) {
   EXPECT_LE(count(pdf, "/Subtype /Form"), 3u);
   // The same scene gives the same bytes.
   EXPECT_EQ(render(r.drawing, RenderFormat::pdf, {}), pdf);
+  // Dated when asked, in UTC; a date a PDF cannot hold is an error, not a wrong date.
+  EXPECT_NE(render(r.drawing, RenderFormat::pdf, {.created = 951782400})
+                .find("/CreationDate (20000229000000Z)"),
+            std::string::npos);
+  EXPECT_NE(render(r.drawing, RenderFormat::pdf, {.created = kLastPdfSecond})
+                .find("/CreationDate (99991231235959Z)"),
+            std::string::npos);
+  EXPECT_THROW(render(r.drawing, RenderFormat::pdf, {.created = -1}), InputError);
 }
 
 TEST(Render, PngHasTheCanvasSizeAtTheDpi) {
