@@ -97,7 +97,13 @@ struct ElementFit {
   bool standing = false;
   Vec2 origin{};  // the box point on the proxy's centre (or, standing, on its edge)
 };
-ElementFit contain_fit(const Motif& motif, double r);
+// `may_stand` false: centred in any case (an element that cannot face its curve).
+ElementFit contain_fit(const Motif& motif, double r, bool may_stand = true);
+// How the element of `proxy` sits: as contain_fit, but standing only where it faces its
+// curve (an along-curve proxy whose element is turned towards its foot, or a scattered
+// one); an upright element beside a curve is centred. Standing, its anchor is on the curve's
+// stroke (past the proxy's edge by the gap, or by what balancing shrank it).
+ElementFit element_fit(const Drawing& drawing, const Proxy& proxy);
 // The ink an element of `motif` covers on a proxy of radius 1 (it grows as r^2), as drawn with
 // `fit`: MotifRange::ink for ink balance.
 double element_ink(const Motif& motif, Fit fit);

@@ -595,10 +595,45 @@ std::pair<int, int> png_size(const Drawing& d, double dpi) {
   return {px(d.width_pt), px(d.height_pt)};
 }
 
+namespace {
+
+// The way down from a proxy's centre in its element's frame (the layout's angle turns an
+// upright motif, y down).
+Vec2 down_of(const Proxy& p) {
+  const double a = p.angle * std::numbers::pi / 180.0;
+  return {-std::sin(a), std::cos(a)};
+}
+
+// How far below its centre a standing element's anchor goes: the proxy's edge, or for an
+// along-curve proxy a quarter of the way into its curve's stroke (past the proxy by the gap,
+// or by what balancing shrank it): the stem grows out of the line, and a cut unites the two
+// instead of leaving a hairline between them. None when the element does not face its curve.
+std::optional<double> standing_depth(const Drawing& d, const Proxy& p) {
+  if (!p.foot) return p.radius;
+  const Vec2 to_foot = *p.foot - p.center;
+  const double distance = std::hypot(to_foot.x, to_foot.y);
+  if (!(distance > 0.0)) return std::nullopt;
+  const Vec2 down = down_of(p);
+  if ((to_foot.x * down.x + to_foot.y * down.y) / distance < 0.999) return std::nullopt;
+  double half = 0.0;
+  if (p.curve >= 0 && static_cast<std::size_t>(p.curve) < d.curves.size()) {
+    const CurveLook& c = d.curves[static_cast<std::size_t>(p.curve)];
+    half = c.width / 2.0 + (c.outline ? c.outline_width : 0.0);
+  }
+  return std::max(p.radius, distance - half / 2.0);
+}
+
+}  // namespace
+
+ElementFit element_fit(const Drawing& d, const Proxy& p) {
+  if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) return {};
+  return contain_fit(*d.motifs[*p.motif], p.radius, standing_depth(d, p).has_value());
+}
+
 std::optional<svg::Affine> element_transform(const Drawing& d, const Proxy& p) {
   if (!p.motif || *p.motif >= d.motifs.size() || !d.motifs[*p.motif]) return std::nullopt;
   const Motif& m = *d.motifs[*p.motif];
-  const ElementFit fit = d.fit == Fit::contain ? contain_fit(m, p.radius) : ElementFit{};
+  const ElementFit fit = d.fit == Fit::contain ? element_fit(d, p) : ElementFit{};
   if (d.fit == Fit::contain && !(fit.scale > 0.0)) return std::nullopt;  // no ink to fit
   auto translate = [](double x, double y) { return svg::Affine{1, 0, 0, 1, x, y}; };
   auto scale = [](double x, double y) { return svg::Affine{x, 0, 0, y, 0, 0}; };
@@ -615,8 +650,8 @@ std::optional<svg::Affine> element_transform(const Drawing& d, const Proxy& p) {
     return t * scale(2.0 * p.radius / m.width, 2.0 * p.radius / m.height) *
            translate(-m.width / 2.0, -m.height / 2.0);
   }
-  // Standing: the base sits on the proxy's edge below its centre (towards the curve).
-  if (fit.standing) t = t * translate(0.0, p.radius);
+  // Standing: the base sits below its centre, on the curve's stroke (standing_depth).
+  if (fit.standing) t = t * translate(0.0, standing_depth(d, p).value_or(p.radius));
   return t * rotate(-std::atan2(m.up.x, -m.up.y)) * scale(fit.scale, fit.scale) *
          translate(-fit.origin.x, -fit.origin.y);
 }
@@ -628,14 +663,14 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
   return out;
 }
 
-ElementFit contain_fit(const Motif& m, double r) {
+ElementFit contain_fit(const Motif& m, double r, bool may_stand) {
   const double on_anchor = m.radius > 0.0 ? r / m.radius : 0.0;
   const double on_centre = m.centre_radius > 0.0 ? r / m.centre_radius : 0.0;
   const double standing = m.stand > 0.0 ? 2.0 * r / m.stand : 0.0;
   // Standing unless centring makes the element clearly larger; centred on the anchor unless
   // on the box's centre is.
   const double centred = std::max(on_anchor, on_centre);
-  if (standing > 0.0 && standing * kStandPreference >= centred) {
+  if (may_stand && standing > 0.0 && standing * kStandPreference >= centred) {
     return {.scale = standing, .standing = true, .origin = m.anchor};
   }
   if (on_anchor >= on_centre) return {.scale = on_anchor, .standing = false, .origin = m.anchor};

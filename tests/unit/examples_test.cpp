@@ -2,12 +2,15 @@
 // lay out, and keep its promise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
+#include "flourish/plan.hpp"
 #include "flourish/project.hpp"
 
 namespace flourish {
@@ -43,6 +46,56 @@ TEST(Examples, EveryExampleLaysOut) {
   }
   EXPECT_GE(scenes, 3);
   EXPECT_GE(guides, 2);
+}
+
+// An element that stands touches its curve: its anchor within half a pixel (at 96 dpi) of
+// the curve's stroke, in every example (no stem floats off the line).
+TEST(Examples, StandingElementsTouchTheirCurve) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
+    const std::filesystem::path& p = entry.path();
+    OpenOptions o;
+    if (p.extension() == ".svg") {
+      o.settings = kExamples / (p.stem().string() + ".settings.json");
+    } else if (p.extension() != ".json" || is_settings(p)) {
+      continue;
+    }
+    SCOPED_TRACE(p.filename().string());
+    const Plan plan = Plan::open(p, o);
+    const SceneLayout r = plan.lay_out();
+    const Drawing d = plan.drawing(r);
+    const double half_px = 0.5 * d.width / (d.width_pt * 96.0 / 72.0);
+    int loose = 0, standing = 0;
+    for (const Proxy& proxy : r.layout.proxies) {
+      if (proxy.curve < 0 || !proxy.motif || !d.motifs[*proxy.motif]) continue;
+      const Motif& m = *d.motifs[*proxy.motif];
+      if (!element_fit(d, proxy).standing) continue;
+      const std::optional<svg::Affine> t = element_transform(d, proxy);
+      if (!t) continue;
+      ++standing;
+      const Vec2 at = t->apply(m.anchor);
+      const auto c = static_cast<std::size_t>(proxy.curve);
+      const std::vector<Vec2>& line = r.layout.sampled[c].polyline;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+        const Vec2 a = line[k], b = line[k + 1], ab = b - a;
+        const double len2 = ab.x * ab.x + ab.y * ab.y;
+        const double u =
+            len2 > 0 ? std::clamp(((at.x - a.x) * ab.x + (at.y - a.y) * ab.y) / len2, 0.0, 1.0)
+                     : 0.0;
+        best = std::min(best, std::hypot(at.x - (a.x + u * ab.x), at.y - (a.y + u * ab.y)));
+      }
+      const double off = best - r.input.curves[c].half_width;
+      if (off > half_px) {
+        ++loose;
+        ADD_FAILURE() << "element at (" << proxy.center.x << ", " << proxy.center.y << ") r "
+                      << proxy.radius << " stands " << off << " from its curve";
+        if (loose > 5) break;
+      }
+    }
+    checked += standing;
+  }
+  EXPECT_GT(checked, 100);
 }
 
 // The garland names its own motifs: every proxy gets one, and it renders.
