@@ -38,9 +38,13 @@ struct SeedingOptions {
   double sample_distance = 10.0;  // [1, 100]
   bool interpolate = false;
   std::array<int, 2> group_sizes{1, 1};  // [left, right], 0..100, not both 0
-  bool swap_sides = false;
-  bool hug_curve = true;  // shrink toward the curve (true) or in place
-  double gap = 0.0;       // space kept between a proxy and anything else, >= 0
+  // Every sample seeds both sides (group_sizes is then not used): the two sides grow from
+  // the same samples and look alike, where alternating runs may lock into a different
+  // pattern on each (a scene file's "group_sizes": "both").
+  bool both_sides = false;
+  bool swap_sides = false;  // exchange left and right (with both_sides: the right listed first)
+  bool hug_curve = true;    // shrink toward the curve (true) or in place
+  double gap = 0.0;         // space kept between a proxy and anything else, >= 0
   // Seeds for scatter/blue_noise; an upper bound for fill (a scene file's fill without one
   // fills the canvas: 1,000,000).
   int scatter_count = 50;

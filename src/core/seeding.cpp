@@ -8,6 +8,7 @@
 // confirms it with one clearance query, and falls back to jumps of half the violation
 // (safe, since clearance is 1-Lipschitz) if rounding or the raster disagree.
 #include <cmath>
+#include <optional>
 
 #include "flourish/layout.hpp"
 #include "grid.hpp"
@@ -75,53 +76,71 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   proxies.clear();
   std::size_t samples = 0;
   for (const SampledCurve& s : sampled) samples += s.size();
-  proxies.reserve(samples);
+  const bool both = input.seeding.both_sides;
+  proxies.reserve(both ? 2 * samples : samples);
   for (std::size_t ci = 0; ci < input.curves.size(); ++ci) {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     const SampledCurve& sc = sampled[ci];
-    for (std::size_t i = 0; i < sc.size(); ++i) {
+    // The proxy sample i grows on `side`, at most `cap` in radius; none if not even the
+    // smallest fits.
+    auto grow = [&](std::size_t i, Side side, double cap) -> std::optional<Proxy> {
       const Vec2 foot = sc.foot(i);
-      const Vec2 n = sc.sides[i] == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
+      const Vec2 n = side == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
       Proxy proxy;
-      proxy.side = sc.sides[i];
+      proxy.side = side;
       proxy.curve = static_cast<int>(ci);
       proxy.foot = foot;
-      bool placed = false;
       if (input.seeding.hug_curve) {
         // The hugging discs are nested, so the radius that fits is an interval from zero:
         // the grid says exactly where it ends.
         const Vec2 base = foot + n * (hw + gap);
-        double r = grid.growth_limit(base, n, gap, max_r, min_r - tol);
-        if (r >= min_r - tol) {
-          r = std::max(r, min_r);
-          // Confirm with a plain clearance query, and come down by safe jumps if rounding
-          // (or the raster) disagrees.
-          for (int iter = 0; iter < kMaxIterations && r >= min_r; ++iter) {
-            const Vec2 c = base + n * r;
-            const double violation = r + gap - grid.clearance(c, r + gap);
-            if (violation <= tol) {
-              proxy.center = c;
-              proxy.radius = r;
-              proxy.tangent = true;
-              placed = true;
-              break;
-            }
-            r -= std::max(0.5 * violation, kMinStep);
+        double r = grid.growth_limit(base, n, gap, cap, min_r - tol);
+        if (r < min_r - tol) return std::nullopt;
+        r = std::max(r, min_r);
+        // Confirm with a plain clearance query, and come down by safe jumps if rounding
+        // (or the raster) disagrees.
+        for (int iter = 0; iter < kMaxIterations && r >= min_r; ++iter) {
+          const Vec2 c = base + n * r;
+          const double violation = r + gap - grid.clearance(c, r + gap);
+          if (violation <= tol) {
+            proxy.center = c;
+            proxy.radius = r;
+            proxy.tangent = true;
+            return proxy;
           }
+          r -= std::max(0.5 * violation, kMinStep);
         }
-      } else {
-        const Vec2 c = foot + n * (max_r + hw + gap);
-        const double r = std::min(max_r, grid.clearance(c, max_r + gap) - gap);
-        if (r >= min_r - tol) {
-          proxy.center = c;
-          proxy.radius = std::max(r, min_r);
-          proxy.tangent = r >= max_r;
-          placed = true;
-        }
+        return std::nullopt;
       }
-      if (!placed) continue;
+      const Vec2 c = foot + n * (max_r + hw + gap);
+      const double r = std::min(cap, grid.clearance(c, max_r + gap) - gap);
+      if (r < min_r - tol) return std::nullopt;
+      proxy.center = c;
+      proxy.radius = std::max(r, min_r);
+      proxy.tangent = r >= max_r;
+      return proxy;
+    };
+    auto place = [&](const Proxy& proxy) {
       grid.add_circle(proxy.center, proxy.radius);
       proxies.push_back(proxy);
+    };
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+      if (!both) {
+        if (auto p = grow(i, sc.sides[i], max_r)) place(*p);
+        continue;
+      }
+      // Both sides: a pair of one size, the smaller of what each side has room for (a
+      // smaller disc fits where a larger one at the same foot did); where only one side has
+      // room, it grows alone. Left first, unless the sides are swapped.
+      const Side first = input.seeding.swap_sides ? Side::right : Side::left;
+      const Side second = first == Side::left ? Side::right : Side::left;
+      std::optional<Proxy> a = grow(i, first, max_r), b = grow(i, second, max_r);
+      if (a && b && a->radius != b->radius) {
+        const double r = std::min(a->radius, b->radius);
+        (a->radius > r ? a : b) = grow(i, a->radius > r ? first : second, r);
+      }
+      if (a) place(*a);
+      if (b) place(*b);
     }
   }
 }

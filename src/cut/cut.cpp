@@ -703,7 +703,18 @@ Cut make_cut(const CutInput& in) {
   out.travel_unordered = travel_of(unordered);
   Vec2 head{0.0, 0.0};
   emit(root, head, out.cut);
-  root.Childs.clear();                                // the trees own them
+  root.Childs.clear();  // the trees own them
+  if (out.cut.empty()) {
+    // A file with nothing to cut is no file: say what took it all.
+    throw InputError(in.name, removed > 0.0 ? "/cut/min_feature" : "/cut/min_area",
+                     shapes.empty()
+                         ? std::string("nothing to cut: no element and no curve band on the page")
+                         : "nothing is left to cut: every piece is thinner than the minimum "
+                           "feature of " +
+                               format_number(feature, 4) + " mm or under the minimum area of " +
+                               format_number(s.min_area, 4) +
+                               " mm² (lower cut.min_feature, or draw the ornament larger)");
+  }
   if (s.frame > 0.0 && s.mode != CutMode::stencil) {  // a stencil's sheet is the frame
     const double f = s.frame;
     Path frame = rectangle(f, f, out.width - f, out.height - f);

@@ -256,11 +256,16 @@ class SceneParser {
       o.interpolate = r_.boolean(*b, p + "/interpolate");
     if (auto g = JsonReader::member(v, "group_sizes")) {
       const std::string gp = p + "/group_sizes";
-      if (!g->is_array() || g->size() != 2) {
-        r_.fail(gp, "expected [left, right] group sizes, got " + detail::describe(*g));
+      if (g->is_string() && g->get<std::string>() == "both") {
+        o.both_sides = true;
+      } else {
+        if (!g->is_array() || g->size() != 2) {
+          r_.fail(gp,
+                  "expected [left, right] group sizes or \"both\", got " + detail::describe(*g));
+        }
+        o.group_sizes = {r_.whole((*g)[0], gp + "/0", limits::kGroupSize),
+                         r_.whole((*g)[1], gp + "/1", limits::kGroupSize)};
       }
-      o.group_sizes = {r_.whole((*g)[0], gp + "/0", limits::kGroupSize),
-                       r_.whole((*g)[1], gp + "/1", limits::kGroupSize)};
     }
     if (auto b = JsonReader::member(v, "swap_sides"))
       o.swap_sides = r_.boolean(*b, p + "/swap_sides");
@@ -501,15 +506,16 @@ std::string scene_to_json(const Scene& s) {
   root["no_draw"] = std::move(no_draw);
   root["no_draw_active"] = s.no_draw_active;
   const SeedingOptions& o = s.seeding;
-  root["seeding"] = {{"mode", name_of(kModes, o.mode)},
-                     {"sample_distance", number(o.sample_distance)},
-                     {"interpolate", o.interpolate},
-                     {"group_sizes", {o.group_sizes[0], o.group_sizes[1]}},
-                     {"swap_sides", o.swap_sides},
-                     {"hug_curve", o.hug_curve},
-                     {"gap", number(o.gap)},
-                     {"scatter_count", o.scatter_count},
-                     {"candidates", o.candidates}};
+  root["seeding"] = {
+      {"mode", name_of(kModes, o.mode)},
+      {"sample_distance", number(o.sample_distance)},
+      {"interpolate", o.interpolate},
+      {"group_sizes", o.both_sides ? Json("both") : Json{o.group_sizes[0], o.group_sizes[1]}},
+      {"swap_sides", o.swap_sides},
+      {"hug_curve", o.hug_curve},
+      {"gap", number(o.gap)},
+      {"scatter_count", o.scatter_count},
+      {"candidates", o.candidates}};
   root["radius"] = {{"min", number(s.min_radius)}, {"max", number(s.max_radius)}};
   root["balance"] = name_of(kBalances, s.balance);
   root["elements"] = {{"orient", s.orient}, {"fit", name_of(kFits, s.fit)}};

@@ -488,6 +488,27 @@ constexpr const char* kBlob =
     "<path d='M50 5 C80 5 95 30 95 50 C95 80 70 95 50 95 C20 95 5 70 5 50 C5 25 25 5 50 5 Z' "
     "fill='#336699'/></svg>";
 
+// A cut that the cleaning leaves empty is refused, naming the setting that took it all, not
+// written as an empty file.
+TEST(Cut, NothingLeftToCutIsAnError) {
+  TempDir dir;
+  // Hairline rings, 0.2 mm at the largest element: under a 0.5 mm minimum feature.
+  const std::string rings =
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>"
+      "<circle cx='50' cy='50' r='45' fill='none' stroke='#000' stroke-width='0.8'/></svg>";
+  const Plan plan = Plan::open(scene_of(dir, rings, R"({"curve": false})"));
+  try {
+    (void)plan.cut(plan.lay_out());
+    FAIL() << "an empty cut was made";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/cut/min_feature");
+    EXPECT_NE(std::string(e.what()).find("nothing is left to cut"), std::string::npos) << e.what();
+  }
+  // A finer beam cuts them.
+  const Plan fine = Plan::open(scene_of(dir, rings, R"({"curve": false, "min_feature": 0.05})"));
+  EXPECT_GT(fine.cut(fine.lay_out()).cut.size(), 10u);
+}
+
 TEST(Cut, OpenStrokesSelfIntersectionsAndSliversGiveClosedOutlines) {
   TempDir dir;
   const std::string motif =

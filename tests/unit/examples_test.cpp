@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -96,6 +97,29 @@ TEST(Examples, StandingElementsTouchTheirCurve) {
     checked += standing;
   }
   EXPECT_GT(checked, 100);
+}
+
+// The chapter divider seeds both sides at every sample: the two sides hold the same motifs
+// in the same numbers and sizes (alternating groups lock each side into its own rhythm).
+TEST(Examples, ChapterDividerSidesLookAlike) {
+  const Plan plan = Plan::open(kExamples / "chapter-divider.json");
+  const SceneLayout r = plan.lay_out();
+  std::map<std::size_t, int> left, right;
+  double left_sum = 0.0, right_sum = 0.0;
+  int n_left = 0, n_right = 0;
+  for (const Proxy& p : r.layout.proxies) {
+    ASSERT_TRUE(p.motif);
+    if (p.side == Side::left) {
+      ++left[*p.motif], left_sum += p.radius, ++n_left;
+    } else {
+      ++right[*p.motif], right_sum += p.radius, ++n_right;
+    }
+  }
+  ASSERT_GT(n_left, 50);
+  EXPECT_EQ(n_left, n_right);
+  EXPECT_EQ(left, right);
+  EXPECT_NEAR(left_sum, right_sum, 1e-9 * left_sum);
+  EXPECT_GE(left.size(), 2u);  // a rhythm of more than one motif
 }
 
 // The garland names its own motifs: every proxy gets one, and it renders.

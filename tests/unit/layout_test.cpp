@@ -65,6 +65,46 @@ TEST(Seeding, RightOnlyAndSwapPutProxiesBelow) {
   }
 }
 
+// Both sides at every sample: pairs of one size at the same foot, the smaller of what each
+// side has room for, so the two sides mirror each other (here a no-draw box above the line
+// squeezes the left; the right takes the same sizes, and grows alone where the left has none).
+TEST(Seeding, BothSidesSeedsAPairOfOneSizeAtEverySample) {
+  LayoutInput in = line_scene();
+  in.seeding.both_sides = true;
+  in.no_draw.push_back({{150, 60}, {250, 60}, {250, 90}, {150, 90}});
+  const Layout l = layout(in);
+  std::size_t pairs = 0, alone = 0;
+  for (std::size_t i = 0; i < l.proxies.size(); ++i) {
+    const Proxy& p = l.proxies[i];
+    ASSERT_TRUE(p.foot);
+    const bool paired = i + 1 < l.proxies.size() && l.proxies[i + 1].foot &&
+                        distance(*l.proxies[i + 1].foot, *p.foot) < 1e-9;
+    if (!paired) {
+      // Under the box only the right has room (and past it, where the right's last large
+      // ones leave none, the left may grow alone).
+      if (p.foot->x > 150.0 && p.foot->x < 250.0) {
+        EXPECT_EQ(p.side, Side::right);
+        ++alone;
+      }
+      continue;
+    }
+    const Proxy& q = l.proxies[++i];
+    ++pairs;
+    EXPECT_EQ(p.side, Side::left);  // left first
+    EXPECT_EQ(q.side, Side::right);
+    EXPECT_EQ(p.radius, q.radius);
+    EXPECT_NEAR(p.center.x, q.center.x, 1e-9);
+    EXPECT_NEAR(p.center.y - 100.0, 100.0 - q.center.y, 1e-9);  // mirrored across the line
+  }
+  EXPECT_GT(pairs, 4u);
+  EXPECT_GT(alone, 0u);
+  // The right side is no larger than the left allows where both grow: its total is the left's
+  // plus what it has alone.
+  double left = 0.0, right = 0.0;
+  for (const Proxy& p : l.proxies) (p.side == Side::left ? left : right) += p.radius;
+  EXPECT_GT(right, left);
+}
+
 TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {
   LayoutInput in = line_scene();
   in.seeding.gap = 3;

@@ -123,6 +123,26 @@ TEST(SceneJson, EveryKeyRoundTrips) {
   EXPECT_NE(other, s);
 }
 
+TEST(SceneJson, BothSidesReadsAndWritesAsBoth) {
+  Scene s = parse_scene(scene_with(R"("seeding": {"group_sizes": "both", "swap_sides": true})"),
+                        "both.json");
+  EXPECT_TRUE(s.seeding.both_sides);
+  EXPECT_TRUE(s.seeding.swap_sides);
+  const std::string json = scene_to_json(s);
+  EXPECT_NE(json.find("\"group_sizes\": \"both\""), std::string::npos) << json;
+  EXPECT_EQ(parse_scene(json, "back.json"), s);
+  Scene pairs = s;
+  pairs.seeding.both_sides = false;
+  EXPECT_NE(pairs, s);
+  try {
+    parse_scene(scene_with(R"("seeding": {"group_sizes": "all"})"), "s.json");
+    FAIL() << "\"all\" read as group sizes";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/seeding/group_sizes");
+    EXPECT_NE(std::string(e.what()).find("\"both\""), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneJson, CanonicalJsonWritesEveryKey) {
   std::string json = scene_to_json(every_key_changed());
   for (const char* key : {"\"flourish\": 1",
@@ -355,7 +375,8 @@ TEST(SceneValidation, EveryRuleNamesItsPointer) {
       {scene_with(R"("seeding": {"group_sizes": [0, 0]})"),
        "/seeding/group_sizes: expected at least one side's group size above 0, got [0, 0]"},
       {scene_with(R"("seeding": {"group_sizes": [1]})"),
-       "/seeding/group_sizes: expected [left, right] group sizes, got an array of 1 value"},
+       "/seeding/group_sizes: expected [left, right] group sizes or \"both\", got an array of 1 "
+       "value"},
       {scene_with(R"("seeding": {"swap_sides": 0})"),
        "/seeding/swap_sides: expected true or false"},
       {scene_with(R"("seeding": {"hug_curve": "no"})"),
