@@ -45,10 +45,13 @@ struct SeedingOptions {
   bool swap_sides = false;  // exchange left and right (with both_sides: the right listed first)
   bool hug_curve = true;    // shrink toward the curve (true) or in place
   double gap = 0.0;         // space kept between a proxy and anything else, >= 0
-  // Seeds for scatter/blue_noise; an upper bound for fill (a scene file's fill without one
-  // fills the canvas: 1,000,000).
-  int scatter_count = 50;
+  // Seeds for scatter/blue_noise; an upper bound for fill. None given: 50 seeds for
+  // scatter and blue_noise, and a fill fills the canvas (count()).
+  std::optional<int> scatter_count;
   int candidates = 12;  // best-candidate count for blue_noise
+
+  // scatter_count, or its default for the mode.
+  int count() const;
 };
 
 struct MotifRange {

@@ -499,7 +499,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   // inside something is not searched around (that matters only when a huge canvas forced
   // the lattice coarser than half the minimum radius).
   const double marginal = std::max(0.0, need - 0.7072 * c.cell());
-  const auto count = static_cast<std::size_t>(in.seeding.scatter_count);
+  const auto count = static_cast<std::size_t>(in.seeding.count());
   std::vector<Proxy> out;
   // At most one proxy per lattice cell of the minimum circle's area.
   out.reserve(std::min<std::size_t>(count, c.nx * c.ny / 12 + 1));

@@ -34,7 +34,7 @@ Proxy scattered(Vec2 c, double r) {
 std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, detail::Random& rng) {
   const double gap = in.seeding.gap;
   std::vector<Proxy> out;
-  for (int k = 0; k < in.seeding.scatter_count; ++k) {
+  for (int k = 0; k < in.seeding.count(); ++k) {
     Vec2 p{};
     bool found = false;
     for (int attempt = 0; attempt <= kScatterRetries && !found; ++attempt) {
@@ -58,7 +58,7 @@ std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid
   const double gap = in.seeding.gap;
   const double reach = 4.0 * in.max_radius + gap;  // far enough to tell candidates apart
   std::vector<Proxy> out;
-  for (int k = 0; k < in.seeding.scatter_count; ++k) {
+  for (int k = 0; k < in.seeding.count(); ++k) {
     Vec2 best{};
     double best_room = -std::numeric_limits<double>::infinity();
     for (int j = 0; j < in.seeding.candidates; ++j) {

@@ -13,6 +13,12 @@
 
 namespace flourish {
 
+int SeedingOptions::count() const {
+  // Scatter's 50 would fill one corner of a fill: its default is every circle that fits.
+  if (scatter_count) return *scatter_count;
+  return mode == SeedingMode::fill ? static_cast<int>(limits::kScatterCount.hi) : 50;
+}
+
 std::string format_number(double value) {
   // Fixed notation where people expect it ("1000000", not "1e+06"), shortest round trip.
   char buffer[64];
@@ -165,8 +171,10 @@ Problem seeding(const SeedingOptions& o, double width, double height) {
   }
   if (auto e = range_problem(limits::up_to_diagonal(width, height, 0, false), o.gap, p + "/gap"))
     return e;
-  if (auto e = range_problem(limits::kScatterCount, o.scatter_count, p + "/scatter_count"))
-    return e;
+  if (o.scatter_count) {
+    if (auto e = range_problem(limits::kScatterCount, *o.scatter_count, p + "/scatter_count"))
+      return e;
+  }
   if (auto e = range_problem(limits::kCandidates, o.candidates, p + "/candidates")) return e;
   return std::nullopt;
 }
@@ -182,7 +190,7 @@ std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_len
                             "; at most " + format_number(kMaxSamples) +
                             " are allowed (raise the sample distance or shorten the curves)"};
   }
-  const double trials = double(o.scatter_count) * double(o.candidates);
+  const double trials = double(o.count()) * double(o.candidates);
   if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
     return InputProblem{"/seeding/candidates",
                         "blue-noise seeding would try " + format_number(trials) +

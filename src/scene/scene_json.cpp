@@ -277,11 +277,6 @@ class SceneParser {
     }
     if (auto n = JsonReader::member(v, "candidates"))
       o.candidates = r_.whole(*n, p + "/candidates", limits::kCandidates);
-    // A fill with no count given fills the canvas: the count is a bound the person sets
-    // when they want one (50, scatter's default, filled one corner).
-    if (o.mode == SeedingMode::fill && !JsonReader::member(v, "scatter_count")) {
-      o.scatter_count = static_cast<int>(limits::kScatterCount.hi);
-    }
   }
 
   void radius(const Json& v) {
@@ -514,8 +509,10 @@ std::string scene_to_json(const Scene& s) {
       {"swap_sides", o.swap_sides},
       {"hug_curve", o.hug_curve},
       {"gap", number(o.gap)},
-      {"scatter_count", o.scatter_count},
+      {"scatter_count", o.scatter_count.value_or(0)},
       {"candidates", o.candidates}};
+  // None given stays none: the mode's default (a fill fills the canvas).
+  if (!o.scatter_count) root["seeding"].erase("scatter_count");
   root["radius"] = {{"min", number(s.min_radius)}, {"max", number(s.max_radius)}};
   root["balance"] = name_of(kBalances, s.balance);
   root["elements"] = {{"orient", s.orient}, {"fit", name_of(kFits, s.fit)}};

@@ -202,7 +202,7 @@ std::vector<Proxy> scatter(const LayoutInput& input, ImageBuffer& buffer) {
   const double min_r = input.min_radius, max_r = input.max_radius;
   Random rng(input.seed);
   std::vector<Proxy> proxies;
-  for (int k = 0; k < input.seeding.scatter_count; ++k) {
+  for (int k = 0; k < input.seeding.count(); ++k) {
     int x = 0, y = 0;
     bool found = false;
     for (int attempt = 0; attempt <= kScatterRetries && !found; ++attempt) {

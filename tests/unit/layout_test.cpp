@@ -491,10 +491,9 @@ TEST(Fill, PlacesTheLargestCirclesFirstUntilNoneOfTheMinimumFits) {
   in.width = in.height = 300;
   in.min_radius = 3;
   in.max_radius = 30;
-  in.seeding.mode = SeedingMode::fill;
-  in.seeding.scatter_count = 100000;
+  in.seeding.mode = SeedingMode::fill;  // no count given: fill the canvas (not scatter's 50)
   const Layout l = layout(in);
-  ASSERT_GT(l.proxies.size(), 20u);
+  ASSERT_GT(l.proxies.size(), 50u);
   // Largest first, up to what refining between lattice points (half the minimum radius
   // apart) can add.
   const double lattice = in.min_radius / 2.0;
