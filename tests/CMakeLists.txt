@@ -50,7 +50,10 @@ if(FLOURISH_BUILD_BENCH)
     target_link_libraries(flourish_bench PRIVATE flourish_render flourish_reference benchmark::benchmark)
   endif()
 endif()
-# The cut test reads cut files back as XML, as a cutter's software does.
-if(TARGET cut_test)
-  target_link_libraries(cut_test PRIVATE pugixml::pugixml)
-endif()
+# The cut and render tests read their files back as XML, as a cutter's software or Inkscape
+# does.
+foreach(reader cut_test render_test)
+  if(TARGET ${reader})
+    target_link_libraries(${reader} PRIVATE pugixml::pugixml)
+  endif()
+endforeach()

@@ -234,6 +234,26 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
                             const std::vector<Instance>& instances, double width, double height,
                             const std::string& prefix);
 
+// A person's own drawing as the artwork layer keeps it: the document (as normalized_svg
+// writes it), its viewport (0 0 width height, where its viewBox is fitted) and the matrix
+// from that viewport to the drawing, and the folder its images are read from.
+struct ArtworkCopy {
+  std::string name;  // the file, for labels
+  std::string svg;
+  double width = 0.0, height = 0.0;
+  std::array<double, 6> matrix{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
+  std::filesystem::path base_dir;
+};
+
+// A layer of each artwork as its person drew it, to go on editing (text stays text, in its
+// font): the document's root as a nested <svg> of its viewport, under a group of the
+// matrix. Scripts, event attributes and Inkscape's page settings are dropped; an image of a
+// file in `base_dir` (or below) is embedded as a data: URL, one outside it or missing is
+// dropped (librsvg would not draw it either). Ids stay as drawn unless an earlier artwork
+// or the composed drawing (`layer-…`, `l<k>-…`) holds them: then they take `prefix` and
+// the artwork's number, and so do the references to them.
+LayerPieces artwork_layer(const std::vector<ArtworkCopy>& artworks, const std::string& prefix);
+
 struct Circle {
   Vec2 centre{};
   double radius = 0.0;

@@ -193,7 +193,8 @@ void add_imports(Project& project, const OpenOptions& options) {
       Artwork art;
       art.name = file.string();
       art.svg = svg::normalized_svg(text, art.name, reading);
-      art.base_dir = file.parent_path();
+      // (A file in the working folder has no parent: "." is where its images are.)
+      art.base_dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
       art.references = svg::referenced_files(art.svg, art.name, art.base_dir);
       art.width = doc.width_px;
       art.height = doc.height_px;

@@ -515,7 +515,21 @@ std::string render_svg(const Drawing& d, Progress& progress) {
     doc.label = layer.label;
     doc.visible = flourish::shown(d.show, layer);
     const std::string prefix = svg::layer_prefix(layers.size());
-    if (d.layout && id == Layer::elements) {
+    if (id == Layer::artwork) {
+      // The person's own drawing as they drew it (text stays text), not as Cairo would
+      // redraw it (glyph outlines): svg::artwork_layer.
+      std::vector<svg::ArtworkCopy> copies;
+      for (const Artwork& art : d.artworks) {
+        const svg::Affine m = svg::Affine{scale, 0, 0, scale, 0, 0} * art.to_canvas;
+        copies.push_back({art.name,
+                          art.svg,
+                          art.width,
+                          art.height,
+                          {m.a, m.b, m.c, m.d, m.e, m.f},
+                          art.base_dir});
+      }
+      doc.pieces = svg::artwork_layer(copies, prefix);
+    } else if (d.layout && id == Layer::elements) {
       doc.pieces = elements_svg(d, scale, prefix, progress);
     } else if (d.layout && id == Layer::proxies) {
       std::vector<svg::Circle> circles;

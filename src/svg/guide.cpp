@@ -68,7 +68,7 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
       child.remove_attribute("opacity");
       pugi::xml_attribute style = child.attribute("style");
       if (!style) style = child.append_attribute("style");
-      style.set_value((std::string(style.value()) + ";opacity:0 !important").c_str());
+      style.set_value((std::string(style.value()) + xml::kHiddenGeometry).c_str());
     }
     hide_geometry(child, inkscape);
   }

@@ -1,14 +1,21 @@
 // Layer documents (one SVG per layer, as Cairo writes them) merged into one SVG with an
 // Inkscape layer each.
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "../io/read_file.hpp"
 #include "../io/utf8.hpp"
+#include "flourish/error.hpp"
 #include "flourish/limits.hpp"
 #include "flourish/svg.hpp"
+#include "svg_detail.hpp"
 #include "svg_xml.hpp"
 
 namespace flourish::svg {
@@ -186,6 +193,134 @@ void clip_rectangle(pugi::xml_node defs, const std::string& id, double width, do
   rect.append_attribute("height") = number(height).c_str();
 }
 
+// RFC 4648 base64, for data: URLs.
+std::string base64(std::string_view bytes) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      v = v << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+      out += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
+    }
+  }
+  return out;
+}
+
+// The media type of an image file by its first bytes (what librsvg goes by too).
+std::string media_type(std::string_view bytes) {
+  if (bytes.starts_with("\x89PNG")) return "image/png";
+  if (bytes.starts_with("\xff\xd8")) return "image/jpeg";
+  if (bytes.starts_with("GIF8")) return "image/gif";
+  if (bytes.starts_with("RIFF") && bytes.size() >= 12 && bytes.substr(8, 4) == "WEBP")
+    return "image/webp";
+  if (bytes.starts_with("BM")) return "image/bmp";
+  return "image/svg+xml";
+}
+
+bool starts_with_lower(std::string_view s, std::string_view prefix) {
+  if (s.size() < prefix.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(s[i])) != prefix[i]) return false;
+  }
+  return true;
+}
+
+// What a copy of a person's drawing must not carry into the composed one (artwork_layer):
+// scripts, event attributes, Inkscape's page settings; an image file becomes a data: URL
+// (or, outside `base`, unreadable or a document of its own, goes); a <use> of another file
+// goes.
+void sanitise(pugi::xml_node node, const std::filesystem::path& base) {
+  for (pugi::xml_node c = node.first_child(); c;) {
+    const pugi::xml_node next = c.next_sibling();
+    if (c.type() != pugi::node_element) {
+      c = next;
+      continue;
+    }
+    const std::string_view tag = xml::local_name(c);
+    bool drop = tag == "script" || tag == "namedview" || tag == "handler";
+    for (pugi::xml_attribute a = c.first_attribute(); a && !drop;) {
+      const pugi::xml_attribute after = a.next_attribute();
+      const std::string_view name = a.name();
+      if (starts_with_lower(name, "on")) {
+        c.remove_attribute(a);
+      } else if (name == "href" || name.ends_with(":href")) {
+        const std::string file = url_file(a.value());
+        if (!file.empty() && tag == "image") {
+          const std::filesystem::path path =
+              std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
+          std::string bytes;
+          if (!base.empty() && io::within_canonical(path, std::filesystem::weakly_canonical(
+                                                              std::filesystem::absolute(base)))) {
+            try {
+              bytes = io::read_regular_file(path, path.string(), kMaxSvgBytes, "too large");
+            } catch (const InputError&) {
+            }
+          }
+          if (bytes.empty()) {
+            drop = true;
+          } else {
+            a.set_value(("data:" + media_type(bytes) + ";base64," + base64(bytes)).c_str());
+          }
+        } else if (!file.empty()) {
+          drop = true;
+        }
+      }
+      a = after;
+    }
+    if (drop) {
+      node.remove_child(c);
+    } else {
+      // The guide's curves and no-draw regions stay, hidden as Inkscape hides a layer.
+      if (pugi::xml_attribute style = c.attribute("style")) {
+        const std::string_view v = style.value();
+        if (v.ends_with(xml::kHiddenGeometry)) {
+          style.set_value((std::string(v.substr(0, v.size() - std::strlen(xml::kHiddenGeometry))) +
+                           ";display:none")
+                              .c_str());
+        }
+      }
+      sanitise(c, base);
+    }
+    c = next;
+  }
+}
+
+// Whether `id` is one the composed drawing gives its own elements: "layer-..." or "l<k>-...".
+bool composed_id(std::string_view id) {
+  if (id.starts_with("layer-")) return true;
+  if (!id.starts_with('l')) return false;
+  std::size_t i = 1;
+  while (i < id.size() && std::isdigit(static_cast<unsigned char>(id[i]))) ++i;
+  return i > 1 && i < id.size() && id[i] == '-';
+}
+
+// New names for the ids of `node` that are taken (by an earlier artwork, or as composed_id):
+// `prefix` first; every id, new or kept, then taken.
+void claim_ids(const pugi::xml_node& node, const std::string& prefix, std::set<std::string>& taken,
+               Names& names) {
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    if (const pugi::xml_attribute id = c.attribute("id")) {
+      std::string name = id.value();
+      if (taken.count(name) != 0 || composed_id(name)) {
+        std::string renamed = prefix + name;
+        for (int k = 2; taken.count(renamed) != 0; ++k)
+          renamed = prefix + name + "-" + std::to_string(k);
+        names.emplace(name, renamed);
+        name = renamed;
+      }
+      taken.insert(name);
+    }
+    claim_ids(c, prefix, taken, names);
+  }
+}
+
 // The children of `node` saved one after another.
 std::string saved_children(const pugi::xml_node& node) {
   std::string out;
@@ -274,6 +409,37 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
     body += ")\"/>";
   }
   body += "</g>";
+  return out;
+}
+
+LayerPieces artwork_layer(const std::vector<ArtworkCopy>& artworks, const std::string& prefix) {
+  LayerPieces out;
+  std::set<std::string> taken;
+  for (std::size_t k = 0; k < artworks.size(); ++k) {
+    const ArtworkCopy& art = artworks[k];
+    xml::Parsed parsed = xml::parse(art.svg, art.name);
+    pugi::xml_node root = parsed.doc.document_element();
+    sanitise(parsed.doc, art.base_dir);
+    Names names;
+    claim_ids(parsed.doc, prefix + "a" + std::to_string(k + 1) + "-", taken, names);
+    if (!names.empty()) rename(parsed.doc, names);
+    // The root as a nested viewport: its viewBox fitted to it as when it was drawn alone.
+    for (const char* a : {"x", "y", "width", "height"}) root.remove_attribute(a);
+    root.append_attribute("x") = "0";
+    root.append_attribute("y") = "0";
+    root.append_attribute("width") = number(art.width).c_str();
+    root.append_attribute("height") = number(art.height).c_str();
+    root.append_attribute("overflow") = "visible";
+    pugi::xml_document holder;
+    pugi::xml_node group = holder.append_child("g");
+    std::string m;
+    for (std::size_t i = 0; i < 6; ++i) m += (i ? " " : "") + number(art.matrix[i]);
+    group.append_attribute("transform") = ("matrix(" + m + ")").c_str();
+    group.append_attribute("inkscape:label") =
+        xml_text(std::filesystem::path(art.name).filename().string()).c_str();
+    group.append_copy(root);
+    out.body += printed(group);
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "../io/read_file.hpp"
 #include "flourish/error.hpp"
 #include "flourish/svg.hpp"
+#include "svg_detail.hpp"
 #include "svg_xml.hpp"
 
 namespace flourish::svg {
@@ -85,6 +86,12 @@ std::string file_of(std::string_view url) {
   }
   return decoded;
 }
+
+}  // namespace
+
+std::string url_file(std::string_view url) { return file_of(url); }
+
+namespace {
 
 // CSS text with its escapes decoded ("\\2e " a '.', "\\x" an x), as a search for "url(" and
 // "@import" needs it.

@@ -11,6 +11,10 @@
 
 namespace flourish::svg {
 
+// The file path a URL names (relative as given, %-escapes decoded, "file:" taken off); empty
+// for a fragment of the same document, data: and any other scheme (references.cpp).
+std::string url_file(std::string_view url);
+
 // A straight segment as a cubic (controls at a third and two thirds).
 Segment line_segment(Vec2 from, Vec2 to);
 

@@ -12,6 +12,9 @@ namespace flourish::svg::xml {
 
 inline constexpr const char* kSvgNs = "http://www.w3.org/2000/svg";
 inline constexpr const char* kInkscapeNs = "http://www.inkscape.org/namespaces/inkscape";
+// What a guide's artwork document appends to the style of what the guide takes as geometry
+// (its curves and no-draw regions), which must not draw as artwork.
+inline constexpr const char* kHiddenGeometry = ";opacity:0 !important";
 inline constexpr const char* kXlinkNs = "http://www.w3.org/1999/xlink";
 
 struct Parsed {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <pugixml.hpp>
 #include <regex>
 #include <set>
 
@@ -299,6 +300,72 @@ TEST(Render, SvgDrawnBackMatchesThePng) {
     r.drawing.show.no_draw = true;
     expect_svg_draws_the_png(r.drawing);
   }
+}
+
+// The artwork layer of the SVG keeps a person's drawing as they drew it, to go on editing:
+// text as text, their ids (made unique where two copies or the drawing's own ids would
+// collide, references following), no script or event attribute, an image file embedded;
+// drawn back, it is the PNG. Here one artwork file imported twice, turned and scaled, into
+// an mm canvas.
+TEST(Render, SvgArtworkLayerKeepsTheDrawingEditable) {
+  TempDir dir;
+  // A 2 x 2 PNG (red), as an image the artwork names: drawn in both, so the comparison sees it.
+  static const unsigned char kPng[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44,
+      0x52, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x02, 0x08, 0x02, 0x00, 0x00, 0x00, 0xfd,
+      0xd4, 0x9a, 0x73, 0x00, 0x00, 0x00, 0x10, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x38,
+      0xa3, 0xa4, 0x04, 0x44, 0x0c, 0x10, 0x0a, 0x00, 0x20, 0x76, 0x04, 0x41, 0x84, 0xd8, 0xac,
+      0xfe, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  dir.write("dot.png", std::string(reinterpret_cast<const char*>(kPng), sizeof kPng));
+  dir.write("art.svg", R"x(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:xlink="http://www.w3.org/1999/xlink" width="80" height="40" viewBox="0 0 160 80">
+    <script>alert(1)</script>
+    <defs><linearGradient id="sky"><stop offset="0" stop-color="#246"/>
+      <stop offset="1" stop-color="#8ac"/></linearGradient></defs>
+    <rect id="layer-elements" x="4" y="4" width="60" height="30" fill="url(#sky)"
+          onclick="alert(2)"/>
+    <text id="names" x="10" y="70" style="font-family:'DejaVu Sans';font-size:24px"
+          fill="#333">Ann &amp; Ben</text>
+    <image id="photo" x="120" y="4" width="30" height="30" xlink:href="dot.png"/>
+    <image x="120" y="40" width="30" height="30" href="../outside.png"/>
+  </svg>)x");
+  dir.write("bud.svg", kBud);
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1,
+    "canvas": {"width": 200, "height": 100, "unit": "mm", "background": "#fbf7ee"},
+    "curves": [{"points": [[20, 90], [100, 60], [180, 90]], "width": 1}],
+    "seeding": {"sample_distance": 8}, "radius": {"min": 2, "max": 8},
+    "motifs": {"list": [{"file": "bud.svg", "min": 2, "max": 8}]},
+    "imports": [{"file": "art.svg", "at": [10, 5], "scale": 0.9},
+                {"file": "art.svg", "at": [120, 10], "scale": 0.6, "rotate": 15}]})");
+  Rendered r = prepare(scene);
+  const std::string svg = render(r.drawing, RenderFormat::svg, {});
+  EXPECT_EQ(count(svg, ">Ann &amp; Ben</text>"), 2u);  // text, not glyph outlines
+  EXPECT_EQ(svg.find("<script"), std::string::npos);
+  EXPECT_EQ(svg.find("onclick"), std::string::npos);
+  EXPECT_EQ(svg.find("outside.png"), std::string::npos);
+  EXPECT_EQ(count(svg, "data:image/png;base64,iVBORw0KGgo"), 2u);
+  // Every id once; every reference to an id names one.
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(svg.c_str()));
+  std::set<std::string> ids;
+  std::vector<std::string> references;
+  for (const pugi::xpath_node& n : doc.select_nodes("//*")) {
+    for (const pugi::xml_attribute a : n.node().attributes()) {
+      const std::string name = a.name(), value = a.value();
+      if (name == "id") {
+        EXPECT_TRUE(ids.insert(value).second) << "id " << value << " twice";
+      } else if ((name == "href" || name == "xlink:href") && value.starts_with("#")) {
+        references.push_back(value.substr(1));
+      } else if (const auto at = value.find("url(#"); at != std::string::npos) {
+        references.push_back(value.substr(at + 5, value.find(')', at) - at - 5));
+      }
+    }
+  }
+  for (const std::string& id : references) EXPECT_EQ(ids.count(id), 1u) << "#" << id;
+  // The first copy keeps the person's ids where nothing else holds them.
+  for (const char* id : {"sky", "names", "photo"}) EXPECT_EQ(ids.count(id), 1u) << id;
+  EXPECT_EQ(ids.count("layer-elements"), 1u);  // the drawing's own layer, not the rect
+  expect_svg_draws_the_png(r.drawing);
 }
 
 // What a motif draws outside its own box is cut off in every format, and a closed curve is
