@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <polyclipping/clipper.hpp>
+#include <set>
 #include <string>
 #include <unordered_map>
 
@@ -108,6 +109,79 @@ Paths clipped(const Paths& a, const Paths& b, ClipperLib::ClipType type) {
   Paths out;
   clip_into(a, b, type, out);
   return out;
+}
+
+// `paths` (a union, nonzero) with no two of its contours closer than `apart`: where a vertex
+// of one comes that close to another's edge (two corners meeting at a point, which the
+// joining by offsets cannot close, since it shrinks back from a point), the space between
+// them is filled by a round-ended bar `apart` wide when it is a gap (the two become one), or
+// cut out when it is a thin wall of what they hold (the two become one contour). Either is
+// what the beam would do to it.
+Paths separated(const Paths& paths, double apart) {
+  const auto reach = static_cast<ClipperLib::cInt>(std::ceil(apart * kPerMm));
+  const ClipperLib::cInt cell = 500;  // half a millimetre
+  auto cell_of = [&](ClipperLib::cInt v) { return v >= 0 ? v / cell : (v - cell + 1) / cell; };
+  auto key = [](ClipperLib::cInt x, ClipperLib::cInt y) {
+    return (static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint32_t>(x);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::pair<std::size_t, std::size_t>>> grid;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const Path& p = paths[i];
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const IntPoint a = p[k], b = p[(k + 1) % p.size()];
+      for (ClipperLib::cInt x = cell_of(std::min(a.X, b.X) - reach);
+           x <= cell_of(std::max(a.X, b.X) + reach); ++x) {
+        for (ClipperLib::cInt y = cell_of(std::min(a.Y, b.Y) - reach);
+             y <= cell_of(std::max(a.Y, b.Y) + reach); ++y) {
+          grid[key(x, y)].push_back({i, k});
+        }
+      }
+    }
+  }
+  auto material = [&](IntPoint m) {
+    int winding = 0;
+    for (const Path& p : paths) {
+      if (ClipperLib::PointInPolygon(m, p) != 0) winding += ClipperLib::Orientation(p) ? 1 : -1;
+    }
+    return winding != 0;
+  };
+  Paths gaps, walls;
+  std::set<std::pair<std::size_t, std::size_t>> done;  // contour pairs handled
+  const double limit = apart * kPerMm;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (const IntPoint& v : paths[i]) {
+      const auto it = grid.find(key(cell_of(v.X), cell_of(v.Y)));
+      if (it == grid.end()) continue;
+      for (const auto& [j, k] : it->second) {
+        if (j == i || done.count({std::min(i, j), std::max(i, j)}) != 0) continue;
+        const Path& q = paths[j];
+        const IntPoint a = q[k], b = q[(k + 1) % q.size()];
+        const double dx = double(b.X - a.X), dy = double(b.Y - a.Y);
+        const double len2 = dx * dx + dy * dy;
+        const double t =
+            len2 > 0.0
+                ? std::clamp((double(v.X - a.X) * dx + double(v.Y - a.Y) * dy) / len2, 0.0, 1.0)
+                : 0.0;
+        const IntPoint c{static_cast<ClipperLib::cInt>(std::llround(double(a.X) + t * dx)),
+                         static_cast<ClipperLib::cInt>(std::llround(double(a.Y) + t * dy))};
+        if (std::hypot(double(v.X - c.X), double(v.Y - c.Y)) >= limit) continue;
+        done.insert({std::min(i, j), std::max(i, j)});
+        ClipperLib::ClipperOffset bar;
+        bar.ArcTolerance = 1.0;
+        bar.AddPath({v, c}, ClipperLib::jtRound, ClipperLib::etOpenRound);
+        const IntPoint m{(v.X + c.X) / 2, (v.Y + c.Y) / 2};
+        Paths made;
+        bar.Execute(made, limit);
+        Paths& into = material(m) ? walls : gaps;
+        into.insert(into.end(), made.begin(), made.end());
+      }
+    }
+  }
+  if (gaps.empty() && walls.empty()) return paths;
+  Paths out = paths;
+  out.insert(out.end(), gaps.begin(), gaps.end());
+  out = united(out, ClipperLib::pftNonZero);
+  return walls.empty() ? out : clipped(out, walls, ClipperLib::ctDifference);
 }
 
 MotifOutline outline_motif(const CutMotif& motif, double largest_mm_per_unit, bool detail,
@@ -619,7 +693,7 @@ Cut make_cut(const CutInput& in) {
     }
     // Pieces closer than the tolerance become one (no beam could cut between them): closed by
     // half of it, after the opening, which would part them again. Then the kerf, the page.
-    pieces = offset(offset(pieces, join), -join);
+    pieces = separated(offset(offset(pieces, join), -join), kTolerance);
     if (s.mode != CutMode::pieces) {  // joined into one piece below, then grown by the kerf
       laced.insert(laced.end(), pieces.begin(), pieces.end());
       continue;
@@ -631,7 +705,8 @@ Cut make_cut(const CutInput& in) {
   // stencil the sheet is the piece kept: its holes shrink), clipped to the page.
   auto hang_together = [&](ClipperLib::PolyTree& parts) {
     prune(prune, parts);
-    const Paths whole = offset(offset(offset(bridged(parts, s.bridge), join), -join), s.kerf / 2.0);
+    const Paths whole = offset(
+        separated(offset(offset(bridged(parts, s.bridge), join), -join), kTolerance), s.kerf / 2.0);
     trees.push_back(on_page(whole));
   };
   if (s.mode == CutMode::stencil) {
