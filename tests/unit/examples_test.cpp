@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -120,6 +122,35 @@ TEST(Examples, ChapterDividerSidesLookAlike) {
   EXPECT_EQ(left, right);
   EXPECT_NEAR(left_sum, right_sum, 1e-9 * left_sum);
   EXPECT_GE(left.size(), 2u);  // a rhythm of more than one motif
+}
+
+// A checkout on macOS or Windows (case-insensitive file systems) holds every file: no two
+// tracked paths are the same but for case (docs/SCENE.md and docs/scene.md once were).
+TEST(Repository, NoTwoTrackedPathsDifferOnlyByCase) {
+  const std::string command =
+      "git -C '" + std::string(FLOURISH_SOURCE_DIR) + "' ls-files 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::map<std::string, std::string> seen;  // lower case -> as tracked
+  std::size_t files = 0;
+  char line[4096];
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    std::string path(line);
+    if (!path.empty() && path.back() == '\n') path.pop_back();
+    std::string lower = path;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    // Each folder on the way too: "Docs/a" and "docs/b" collide as folders.
+    for (std::size_t at = 0; (at = lower.find('/', at + 1)) != std::string::npos;) {
+      const auto [it, fresh] = seen.emplace(lower.substr(0, at) + "/", path.substr(0, at) + "/");
+      EXPECT_TRUE(fresh || it->second == path.substr(0, at) + "/")
+          << it->second << " and " << path.substr(0, at) << "/";
+    }
+    const auto [it, fresh] = seen.emplace(lower, path);
+    EXPECT_TRUE(fresh) << it->second << " and " << path;
+    ++files;
+  }
+  if (pclose(pipe) != 0 || files == 0) GTEST_SKIP() << "not a git checkout";
+  EXPECT_GT(files, 100u);
 }
 
 // The garland names its own motifs: every proxy gets one, and it renders.
