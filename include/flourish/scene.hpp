@@ -103,11 +103,18 @@ struct Scene {
   SeedingOptions seeding;
   double min_radius = 5.0;
   double max_radius = 40.0;
+  // Whether the radii were given (a scene file's "radius"). Not given, a canvas in physical
+  // units takes radii in proportion to its size (size_default_radius). Not compared: the
+  // same radii are the same scene.
+  bool radius_given = false;
   Balance balance = Balance::none;
   bool orient = true;
   Fit fit = Fit::contain;
   std::string style = "floral";
   bool smart_ranges = true;
+  // A style's motif ranges scaled onto [min_radius, max_radius] (style_ranges_for); false:
+  // taken as the style gives them, in canvas units. A scene's own motifs.list is as given.
+  bool scale_ranges = true;
   std::optional<std::vector<MotifEntry>> motifs;  // absent: the style's list
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
@@ -224,9 +231,22 @@ Style load_builtin_style(std::string_view name, const std::string& source,
 std::optional<Style> scene_style(const Scene& scene, const std::string& scene_name,
                                  const std::filesystem::path& scene_dir);
 
-// The effective motif list of a scene, in order: motifs.list when given; else `style`'s list;
-// else (no style file) one motif with no file covering [radius.min, radius.max], with a
-// warning.
+// For a scene whose radii were not given on a canvas in mm, in or pt: radii from 1/160 to
+// 1/20 of the canvas's shorter side (5 to 40 on SCENE.md's 800 px canvas), not 5 to 40 mm.
+void size_default_radius(Scene& scene);
+
+// A style's motifs with their ranges mapped onto [min_radius, max_radius]: the style's own
+// span (its least min to its greatest max) onto the scene's, by ratio (a motif spanning a
+// doubling of the style's radii spans the same share of the scene's doublings: sizes grow
+// and are seen multiplicatively, and a pure change of scale maps each range by that scale),
+// or linearly when either span starts at 0. A style whose span is a point maps every range
+// onto the whole of the scene's.
+std::vector<MotifEntry> style_ranges_for(const std::vector<MotifEntry>& motifs, double min_radius,
+                                         double max_radius);
+
+// The effective motif list of a scene, in order: motifs.list when given; else `style`'s list
+// (scaled onto the scene's radius range unless scale_ranges is off); else (no style file)
+// one motif with no file covering [radius.min, radius.max], with a warning.
 std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,
                                          Warnings& warnings);
 

@@ -748,16 +748,24 @@ int run_styles(const StylesOptions& o) {
     std::string out = (style.name.empty() ? o.style : style.name) + ": " + style.description + "\n";
     std::size_t wide = 0;
     for (const flourish::MotifEntry& m : style.motifs) wide = std::max(wide, m.file.size());
+    // Both: the style's own ranges, and where they fall on a scene's radius range (they
+    // scale onto it unless the scene sets motifs.scale_ranges false).
+    const flourish::Scene defaults;
+    const std::vector<flourish::MotifEntry> scaled =
+        flourish::style_ranges_for(style.motifs, defaults.min_radius, defaults.max_radius);
+    auto range = [](double lo, double hi) {
+      return flourish::format_number(lo, 3) + "\u2013" + flourish::format_number(hi, 3);
+    };
+    out += "  ranges of the style's own radii, and as they scale onto a scene's radius range (" +
+           range(defaults.min_radius, defaults.max_radius) + " when none is given):\n";
     for (std::size_t i = 0; i < style.motifs.size(); ++i) {
       const flourish::MotifEntry& m = style.motifs[i];
       const flourish::Motif motif = flourish::style_motif(style, i);
       const bool stands = flourish::contain_fit(motif, 1.0).standing;
       std::ostringstream line;
-      // The radii are the scene's own units (its canvas's), as a scene's radius.min and max.
       line << "  " << m.file << std::string(wide + 2 - m.file.size(), ' ') << "radius "
-           << flourish::format_number(m.min) << "\u2013" << flourish::format_number(m.max)
-           << " canvas units" << (m.enabled ? "" : " (disabled)")
-           << (stands ? ", stands on its anchor" : ", centred");
+           << range(m.min, m.max) << " (" << range(scaled[i].min, scaled[i].max) << ")"
+           << (m.enabled ? "" : " (disabled)") << (stands ? ", stands on its anchor" : ", centred");
       if (!flourish::anchor_near_ink(motif)) {
         line << " (its anchor lies outside its ink's box: the element will not touch the curve)";
       }

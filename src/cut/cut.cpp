@@ -111,13 +111,15 @@ Paths clipped(const Paths& a, const Paths& b, ClipperLib::ClipType type) {
   return out;
 }
 
-// `paths` (a union, nonzero) with no two of its contours closer than `apart`: where a vertex
+// `paths` (a union, nonzero) with no two of its contours closer than `apart` (`changed` says
+// whether any was): where a vertex
 // of one comes that close to another's edge (two corners meeting at a point, which the
 // joining by offsets cannot close, since it shrinks back from a point), the space between
 // them is filled by a round-ended bar `apart` wide when it is a gap (the two become one), or
 // cut out when it is a thin wall of what they hold (the two become one contour). Either is
 // what the beam would do to it.
-Paths separated(const Paths& paths, double apart) {
+Paths separated_once(const Paths& paths, double apart, bool& changed) {
+  changed = false;
   const auto reach = static_cast<ClipperLib::cInt>(std::ceil(apart * kPerMm));
   const ClipperLib::cInt cell = 500;  // half a millimetre
   auto cell_of = [&](ClipperLib::cInt v) { return v >= 0 ? v / cell : (v - cell + 1) / cell; };
@@ -169,19 +171,42 @@ Paths separated(const Paths& paths, double apart) {
         ClipperLib::ClipperOffset bar;
         bar.ArcTolerance = 1.0;
         bar.AddPath({v, c}, ClipperLib::jtRound, ClipperLib::etOpenRound);
-        const IntPoint m{(v.X + c.X) / 2, (v.Y + c.Y) / 2};
+        // What lies between: most of three points along the way (a point on a contour
+        // counts as inside it, so one alone could say either).
+        int inside = 0;
+        for (double u : {0.35, 0.5, 0.65}) {
+          inside +=
+              material(
+                  {static_cast<ClipperLib::cInt>(std::llround(double(v.X) + u * double(c.X - v.X))),
+                   static_cast<ClipperLib::cInt>(
+                       std::llround(double(v.Y) + u * double(c.Y - v.Y)))})
+                  ? 1
+                  : 0;
+        }
         Paths made;
         bar.Execute(made, limit);
-        Paths& into = material(m) ? walls : gaps;
+        Paths& into = inside >= 2 ? walls : gaps;
         into.insert(into.end(), made.begin(), made.end());
       }
     }
   }
   if (gaps.empty() && walls.empty()) return paths;
+  changed = true;
   Paths out = paths;
   out.insert(out.end(), gaps.begin(), gaps.end());
   out = united(out, ClipperLib::pftNonZero);
   return walls.empty() ? out : clipped(out, walls, ClipperLib::ctDifference);
+}
+
+// separated_once until nothing is that close: joining two at one point may leave another
+// pair close (an island joined to its hole's edge where it nearly touched twice splits the
+// hole, by a wall that thin). A few passes settle what occurs; each only joins or cuts.
+Paths separated(const Paths& paths, double apart) {
+  constexpr int kPasses = 6;
+  Paths out = paths;
+  bool changed = true;
+  for (int pass = 0; pass < kPasses && changed; ++pass) out = separated_once(out, apart, changed);
+  return out;
 }
 
 MotifOutline outline_motif(const CutMotif& motif, double largest_mm_per_unit, bool detail,

@@ -239,6 +239,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   s.canvas.width = doc.width;
   s.canvas.height = doc.height;
   set_physical_size(s.canvas, doc);
+  size_default_radius(s);
   // The scene's limits, said where the drawing breaks them.
   auto element = [&](const std::string& id, int line) {
     return "line " + std::to_string(line) + (id.empty() ? "" : " <... id=\"" + id + "\">");

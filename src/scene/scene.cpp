@@ -82,8 +82,8 @@ bool Scene::operator==(const Scene& o) const {
          no_draw_active == o.no_draw_active && same_seeding(seeding, o.seeding) &&
          min_radius == o.min_radius && max_radius == o.max_radius && balance == o.balance &&
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
-         motifs == o.motifs && show == o.show && invert == o.invert && imports == o.imports &&
-         cut == o.cut;
+         scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
+         invert == o.invert && imports == o.imports && cut == o.cut;
 }
 
 Scene default_scene() {
@@ -244,10 +244,45 @@ std::optional<Style> scene_style(const Scene& scene, const std::string& scene_na
   return load_builtin_style(scene.style, scene_name, "/style");
 }
 
+void size_default_radius(Scene& scene) {
+  if (scene.radius_given || scene.canvas.unit == CanvasUnit::px) return;
+  const double shorter = std::min(scene.canvas.width, scene.canvas.height);
+  scene.min_radius = shorter / 160.0;
+  scene.max_radius = shorter / 20.0;
+}
+
+std::vector<MotifEntry> style_ranges_for(const std::vector<MotifEntry>& motifs, double min_radius,
+                                         double max_radius) {
+  if (motifs.empty()) return motifs;
+  double lo = motifs.front().min, hi = motifs.front().max;
+  for (const MotifEntry& m : motifs) lo = std::min(lo, m.min), hi = std::max(hi, m.max);
+  const bool ratio = lo > 0.0 && min_radius > 0.0 && hi > lo;
+  const double k = ratio ? std::log(max_radius / min_radius) / std::log(hi / lo) : 0.0;
+  // The span's ends map to the scene's exactly, so that its range is covered as the
+  // style's was.
+  auto map = [&](double r) {
+    if (!(hi > lo)) return r > lo ? max_radius : min_radius;
+    if (r <= lo) return min_radius;
+    if (r >= hi) return max_radius;
+    const double v = ratio ? min_radius * std::pow(r / lo, k)
+                           : min_radius + (r - lo) * (max_radius - min_radius) / (hi - lo);
+    return std::clamp(v, min_radius, max_radius);
+  };
+  std::vector<MotifEntry> out = motifs;
+  for (MotifEntry& m : out) {
+    m.min = hi > lo ? map(m.min) : min_radius;
+    m.max = hi > lo ? map(m.max) : max_radius;
+  }
+  return out;
+}
+
 std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional<Style>& style,
                                          Warnings& warnings) {
   if (scene.motifs) return *scene.motifs;
-  if (style) return style->motifs;
+  if (style) {
+    return scene.scale_ranges ? style_ranges_for(style->motifs, scene.min_radius, scene.max_radius)
+                              : style->motifs;
+  }
   std::string known;
   for (const std::string& n : builtin_style_names()) known += (known.empty() ? "" : ", ") + n;
   warnings.push_back(Warning{
@@ -267,7 +302,10 @@ void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs:
   // An override style replaces the scene's own list too.
   const bool override = override_style.has_value();
   result.style = override ? std::move(override_style) : scene_style(scene, scene_name, scene_dir);
-  result.motifs = override ? result.style->motifs : effective_motifs(scene, result.style, warnings);
+  result.motifs = !override ? effective_motifs(scene, result.style, warnings)
+                  : scene.scale_ranges
+                      ? style_ranges_for(result.style->motifs, scene.min_radius, scene.max_radius)
+                      : result.style->motifs;
   if (scene.motifs && !override) {
     result.motif_dir = scene_dir;
     result.motif_root = scene_dir;

@@ -151,6 +151,7 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "invert")) s_.invert = r_.boolean(*v, "/invert");
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
     if (auto v = JsonReader::member(root, "cut")) cut(*v);
+    size_default_radius(s_);
 
     // The ranges, for this scene as for any other (one validator: scene_problem). A file
     // with neither canvas nor curves is most likely a guide drawing's settings.
@@ -282,6 +283,7 @@ class SceneParser {
   void radius(const Json& v) {
     const std::string p = "/radius";
     r_.object(v, p, {"min", "max"});
+    s_.radius_given = true;
     if (auto m = JsonReader::member(v, "min"))
       s_.min_radius = r_.number(*m, p + "/min", up_to_diagonal(0, true));
     if (auto m = JsonReader::member(v, "max"))
@@ -333,9 +335,12 @@ class SceneParser {
 
   void motifs(const Json& v) {
     const std::string p = "/motifs";
-    r_.object(v, p, {"smart_ranges", "list"});
+    r_.object(v, p, {"smart_ranges", "scale_ranges", "list"});
     if (auto s = JsonReader::member(v, "smart_ranges")) {
       s_.smart_ranges = r_.boolean(*s, p + "/smart_ranges");
+    }
+    if (auto s = JsonReader::member(v, "scale_ranges")) {
+      s_.scale_ranges = r_.boolean(*s, p + "/scale_ranges");
     }
     if (auto l = JsonReader::member(v, "list")) s_.motifs = read_motif_list(r_, *l, p + "/list");
   }
@@ -519,6 +524,7 @@ std::string scene_to_json(const Scene& s) {
   root["style"] = s.style;
   Json motifs;
   motifs["smart_ranges"] = s.smart_ranges;
+  motifs["scale_ranges"] = s.scale_ranges;
   if (s.motifs) motifs["list"] = motif_list_json(*s.motifs);
   root["motifs"] = std::move(motifs);
   Json show = Json::object();

@@ -119,11 +119,15 @@ TEST_F(Cli, StylesListsTheLibraryAndDrawsAContactSheet) {
                        library.string() + ")\n");
   r = flourish("styles dots", library);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "dots: Blue dots\n  dots/dot.svg  radius 2\u201350 canvas units, centred\n");
+  // The style's own range, and where it falls on a scene's (here its whole span: 5-40).
+  EXPECT_EQ(r.out,
+            "dots: Blue dots\n  ranges of the style's own radii, and as they scale onto a "
+            "scene's radius range (5\u201340 when none is given):\n  dots/dot.svg  radius "
+            "2\u201350 (5\u201340), centred\n");
   // bare's dot is anchored at its bottom edge, below its ink: it stands, with a gap.
   r = flourish("styles bare", library);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("dots/dot.svg  radius 1\u20139 canvas units, stands on its anchor (its "
+  EXPECT_NE(r.out.find("dots/dot.svg  radius 1\u20139 (5\u201340), stands on its anchor (its "
                        "anchor lies "
                        "outside its ink's box"),
             std::string::npos)

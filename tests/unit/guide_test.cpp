@@ -74,8 +74,15 @@ TEST(Guide, InkscapeDrawingWithANameLaysOutAroundTheText) {
   EXPECT_EQ(first[0], Vec2(12, 96));
   EXPECT_EQ(project.scene.curves[0].beziers.back()[3], Vec2(188, 24));
 
-  // The defaults (radius 5 to 40) let the large proxies grow out to the name.
-  const SceneLayout result = lay_out_input(file, {});
+  // No radius given on a page in mm: radii in proportion to it (1/160 to 1/20 of its 120 mm
+  // side), not 5 to 40 mm.
+  EXPECT_DOUBLE_EQ(project.scene.min_radius, 0.75);
+  EXPECT_DOUBLE_EQ(project.scene.max_radius, 6.0);
+  // Given 5 to 40 mm, the large proxies grow out to the name.
+  testing::TempDir dir;
+  const fs::path settings =
+      dir.write("settings.json", R"({"flourish": 1, "radius": {"min": 5, "max": 40}})");
+  const SceneLayout result = lay_out_input(file, {.settings = settings});
   ASSERT_GT(result.layout.proxies.size(), 20u);
   ASSERT_TRUE(result.input.raster.has_value());
 

@@ -7,15 +7,18 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "flourish/error.hpp"
+#include "flourish/layout.hpp"
 #include "temp_dir.hpp"
 
 namespace flourish {
@@ -141,6 +144,72 @@ TEST(SceneJson, BothSidesReadsAndWritesAsBoth) {
     EXPECT_EQ(e.where(), "/seeding/group_sizes");
     EXPECT_NE(std::string(e.what()).find("\"both\""), std::string::npos) << e.what();
   }
+}
+
+// A style's ranges scale onto the scene's radius range by ratio: the ends exactly, a pure
+// change of scale by that scale, in order; linearly from 0; a point onto the whole range.
+TEST(StyleRanges, ScaleOntoTheScenesRadiusRangeByRatio) {
+  const std::vector<MotifEntry> style = {{.file = "a", .min = 3, .max = 6},
+                                         {.file = "b", .min = 6, .max = 12},
+                                         {.file = "c", .min = 12, .max = 48}};
+  auto scaled = style_ranges_for(style, 1.2, 7.0);
+  ASSERT_EQ(scaled.size(), 3u);
+  EXPECT_DOUBLE_EQ(scaled[0].min, 1.2);
+  EXPECT_DOUBLE_EQ(scaled[2].max, 7.0);
+  // Each doubling of the style's radii is a quarter of its four doublings: so of the scene's.
+  const double step = std::pow(7.0 / 1.2, 0.25);
+  EXPECT_NEAR(scaled[0].max, 1.2 * step, 1e-12);
+  EXPECT_NEAR(scaled[1].max, 1.2 * step * step, 1e-12);
+  EXPECT_EQ(scaled[0].max, scaled[1].min);  // ranges that met still meet
+  // Ten times smaller: every range ten times smaller.
+  scaled = style_ranges_for(style, 0.3, 4.8);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(scaled[i].min, style[i].min / 10, 1e-12);
+    EXPECT_NEAR(scaled[i].max, style[i].max / 10, 1e-12);
+  }
+  // From zero: linear.
+  scaled = style_ranges_for(
+      {{.file = "a", .min = 0, .max = 10}, {.file = "b", .min = 10, .max = 20}}, 0.0, 40.0);
+  EXPECT_DOUBLE_EQ(scaled[0].max, 20.0);
+  // One point: the whole range.
+  scaled = style_ranges_for({{.file = "a", .min = 5, .max = 5}}, 2.0, 9.0);
+  EXPECT_DOUBLE_EQ(scaled[0].min, 2.0);
+  EXPECT_DOUBLE_EQ(scaled[0].max, 9.0);
+}
+
+// The issue's wedding card: a 210 x 148 mm page, radius 1.2-7 mm, floral. With the style's
+// ranges scaled the layout uses four or more of its motifs; taken as absolute (scale_ranges false)
+// one motif takes everything, as before. A page in mm with no radius given gets radii in
+// proportion to it.
+TEST(StyleRanges, AStyleLooksLikeItselfOnAPageInMillimetres) {
+  const std::string card = R"({"flourish": 1, "canvas": {"width": 210, "height": 148, "unit": "mm"},
+    "curves": [{"points": [[20, 20], [190, 20], [190, 128], [20, 128]], "closed": true,
+                "width": 0.5}],
+    "seeding": {"sample_distance": 2}, "radius": {"min": 1.2, "max": 7}, "style": "floral")";
+  auto motifs_used = [](const Scene& scene) {
+    Warnings warnings;
+    const LayoutInput in = to_layout_input(scene, "card.json", ".", warnings);
+    const Layout l = layout(in);
+    std::set<std::size_t> used;
+    for (const Proxy& p : l.proxies) {
+      if (p.motif) used.insert(*p.motif);
+    }
+    return used.size();
+  };
+  EXPECT_GE(motifs_used(parse_scene(card + "}", "card.json")), 4u);
+  EXPECT_EQ(motifs_used(parse_scene(card + R"(, "motifs": {"scale_ranges": false}})", "card.json")),
+            1u);
+  const Scene plain = parse_scene(
+      R"({"flourish": 1, "canvas": {"width": 210, "height": 148, "unit": "mm"},
+          "curves": [{"points": [[20, 20], [190, 20]]}]})",
+      "plain.json");
+  EXPECT_DOUBLE_EQ(plain.min_radius, 148.0 / 160.0);
+  EXPECT_DOUBLE_EQ(plain.max_radius, 148.0 / 20.0);
+  // In px (SCENE.md's canvas), SCENE.md's defaults.
+  const Scene px =
+      parse_scene(R"({"flourish": 1, "curves": [{"points": [[20, 20], [190, 20]]}]})", "px.json");
+  EXPECT_EQ(px.min_radius, 5.0);
+  EXPECT_EQ(px.max_radius, 40.0);
 }
 
 TEST(SceneJson, CanonicalJsonWritesEveryKey) {
