@@ -120,42 +120,50 @@ Paths clipped(const Paths& a, const Paths& b, ClipperLib::ClipType type) {
 // what the beam would do to it.
 Paths separated_once(const Paths& paths, double apart, bool& changed) {
   changed = false;
-  const auto reach = static_cast<ClipperLib::cInt>(std::ceil(apart * kPerMm));
-  const ClipperLib::cInt cell = 500;  // half a millimetre
+  const ClipperLib::cInt cell = 500;  // half a millimetre, far more than `apart`
   auto cell_of = [&](ClipperLib::cInt v) { return v >= 0 ? v / cell : (v - cell + 1) / cell; };
   auto key = [](ClipperLib::cInt x, ClipperLib::cInt y) {
     return (static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint32_t>(x);
   };
+  // Each edge in the cells along it and their neighbours (a vertex within `apart` of an edge
+  // is in one of them): work in proportion to the edges' length, not their boxes' area.
   std::unordered_map<std::uint64_t, std::vector<std::pair<std::size_t, std::size_t>>> grid;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const Path& p = paths[i];
     for (std::size_t k = 0; k < p.size(); ++k) {
       const IntPoint a = p[k], b = p[(k + 1) % p.size()];
-      for (ClipperLib::cInt x = cell_of(std::min(a.X, b.X) - reach);
-           x <= cell_of(std::max(a.X, b.X) + reach); ++x) {
-        for (ClipperLib::cInt y = cell_of(std::min(a.Y, b.Y) - reach);
-             y <= cell_of(std::max(a.Y, b.Y) + reach); ++y) {
-          grid[key(x, y)].push_back({i, k});
+      const double length = std::hypot(double(b.X - a.X), double(b.Y - a.Y));
+      const auto steps = static_cast<std::size_t>(length / double(cell)) + 1;
+      std::uint64_t last = ~std::uint64_t{0};
+      for (std::size_t s = 0; s <= steps; ++s) {
+        const double t = double(s) / double(steps);
+        const ClipperLib::cInt cx =
+            cell_of(a.X + static_cast<ClipperLib::cInt>(t * double(b.X - a.X)));
+        const ClipperLib::cInt cy =
+            cell_of(a.Y + static_cast<ClipperLib::cInt>(t * double(b.Y - a.Y)));
+        if (key(cx, cy) == last) continue;
+        last = key(cx, cy);
+        for (ClipperLib::cInt x = cx - 1; x <= cx + 1; ++x) {
+          for (ClipperLib::cInt y = cy - 1; y <= cy + 1; ++y) {
+            auto& here = grid[key(x, y)];
+            if (here.empty() || here.back() != std::pair{i, k}) here.push_back({i, k});
+          }
         }
       }
     }
   }
-  auto material = [&](IntPoint m) {
-    int winding = 0;
-    for (const Path& p : paths) {
-      if (ClipperLib::PointInPolygon(m, p) != 0) winding += ClipperLib::Orientation(p) ? 1 : -1;
-    }
-    return winding != 0;
-  };
   Paths gaps, walls;
-  std::set<std::pair<std::size_t, std::size_t>> done;  // contour pairs handled
   const double limit = apart * kPerMm;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (const IntPoint& v : paths[i]) {
       const auto it = grid.find(key(cell_of(v.X), cell_of(v.Y)));
       if (it == grid.end()) continue;
+      // The nearest edge of another contour, if within `apart`.
+      double best = limit;
+      IntPoint near{};
+      bool wall = false;
       for (const auto& [j, k] : it->second) {
-        if (j == i || done.count({std::min(i, j), std::max(i, j)}) != 0) continue;
+        if (j == i) continue;
         const Path& q = paths[j];
         const IntPoint a = q[k], b = q[(k + 1) % q.size()];
         const double dx = double(b.X - a.X), dy = double(b.Y - a.Y);
@@ -164,30 +172,25 @@ Paths separated_once(const Paths& paths, double apart, bool& changed) {
             len2 > 0.0
                 ? std::clamp((double(v.X - a.X) * dx + double(v.Y - a.Y) * dy) / len2, 0.0, 1.0)
                 : 0.0;
-        const IntPoint c{static_cast<ClipperLib::cInt>(std::llround(double(a.X) + t * dx)),
-                         static_cast<ClipperLib::cInt>(std::llround(double(a.Y) + t * dy))};
-        if (std::hypot(double(v.X - c.X), double(v.Y - c.Y)) >= limit) continue;
-        done.insert({std::min(i, j), std::max(i, j)});
-        ClipperLib::ClipperOffset bar;
-        bar.ArcTolerance = 1.0;
-        bar.AddPath({v, c}, ClipperLib::jtRound, ClipperLib::etOpenRound);
-        // What lies between: most of three points along the way (a point on a contour
-        // counts as inside it, so one alone could say either).
-        int inside = 0;
-        for (double u : {0.35, 0.5, 0.65}) {
-          inside +=
-              material(
-                  {static_cast<ClipperLib::cInt>(std::llround(double(v.X) + u * double(c.X - v.X))),
-                   static_cast<ClipperLib::cInt>(
-                       std::llround(double(v.Y) + u * double(c.Y - v.Y)))})
-                  ? 1
-                  : 0;
-        }
-        Paths made;
-        bar.Execute(made, limit);
-        Paths& into = inside >= 2 ? walls : gaps;
-        into.insert(into.end(), made.begin(), made.end());
+        const double cx = double(a.X) + t * dx, cy = double(a.Y) + t * dy;
+        const double d = std::hypot(double(v.X) - cx, double(v.Y) - cy);
+        if (d >= best) continue;
+        best = d;
+        near = {static_cast<ClipperLib::cInt>(std::llround(cx)),
+                static_cast<ClipperLib::cInt>(std::llround(cy))};
+        // A union's contours hold what they enclose on their left (outer ones turn one way,
+        // holes the other): v on the left of the edge is in a thin wall of it, else the two
+        // face each other across a gap.
+        wall = dx * double(v.Y - a.Y) - dy * double(v.X - a.X) > 0.0;
       }
+      if (best >= limit) continue;
+      ClipperLib::ClipperOffset bar;
+      bar.ArcTolerance = 1.0;
+      bar.AddPath({v, near}, ClipperLib::jtRound, ClipperLib::etOpenRound);
+      Paths made;
+      bar.Execute(made, limit);
+      Paths& into = wall ? walls : gaps;
+      into.insert(into.end(), made.begin(), made.end());
     }
   }
   if (gaps.empty() && walls.empty()) return paths;

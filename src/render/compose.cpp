@@ -624,6 +624,9 @@ Vec2 down_of(const Proxy& p) {
 // instead of leaving a hairline between them. None when the element does not face its curve.
 std::optional<double> standing_depth(const Drawing& d, const Proxy& p) {
   if (!p.foot) return p.radius;
+  // A proxy that does not touch its curve (shrunk in place, away from it) would put the stem
+  // into whatever shrank it: such an element is centred.
+  if (!p.tangent) return std::nullopt;
   const Vec2 to_foot = *p.foot - p.center;
   const double distance = std::hypot(to_foot.x, to_foot.y);
   if (!(distance > 0.0)) return std::nullopt;
@@ -632,7 +635,9 @@ std::optional<double> standing_depth(const Drawing& d, const Proxy& p) {
   double half = 0.0;
   if (p.curve >= 0 && static_cast<std::size_t>(p.curve) < d.curves.size()) {
     const CurveLook& c = d.curves[static_cast<std::size_t>(p.curve)];
-    half = c.width / 2.0 + (c.outline ? c.outline_width : 0.0);
+    // Only a drawn stroke is reached into; otherwise the stem stands on the curve's line.
+    if (c.display == CurveDisplay::solid)
+      half = c.width / 2.0 + (c.outline ? c.outline_width : 0.0);
   }
   return std::max(p.radius, distance - half / 2.0);
 }
