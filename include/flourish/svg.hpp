@@ -20,6 +20,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -243,15 +244,20 @@ struct ArtworkCopy {
   double width = 0.0, height = 0.0;
   std::array<double, 6> matrix{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
   std::filesystem::path base_dir;
+  // The artwork drawn (an SVG document of the whole drawing's size, as Cairo writes it), for
+  // one that holds a style sheet: copied, the sheet would style the whole drawing.
+  std::function<std::string()> drawn{};
 };
 
 // A layer of each artwork as its person drew it, to go on editing (text stays text, in its
 // font): the document's root as a nested <svg> of its viewport, under a group of the
-// matrix. Scripts, event attributes and Inkscape's page settings are dropped; an image of a
-// file in `base_dir` (or below) is embedded as a data: URL, one outside it or missing is
-// dropped (librsvg would not draw it either). Ids stay as drawn unless an earlier artwork
-// or the composed drawing (`layer-…`, `l<k>-…`) holds them: then they take `prefix` and
-// the artwork's number, and so do the references to them.
+// matrix. Scripts, event attributes, animation, foreign objects and Inkscape's page
+// settings are dropped, and links to script; an image of a file in `base_dir` (or below) is
+// embedded as a data: URL (64 MB of them in all), any other (remote, missing, not an image)
+// is dropped, as librsvg would not draw it either, and so is any reference to another file.
+// A document holding a style sheet is `drawn` instead (its ids given `prefix`). Ids stay as drawn
+// unless an earlier artwork or the composed drawing (`layer-…`, `l<k>-…`) holds them: then they
+// take `prefix` and the artwork's number, and so do the references to them.
 LayerPieces artwork_layer(const std::vector<ArtworkCopy>& artworks, const std::string& prefix);
 
 struct Circle {

@@ -527,9 +527,12 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   }
   if (out.size() == count && c.q.value(c.tree.top()) >= need) {
     warnings.push_back(Warning{
-        "fill-bound", "fill: stopped at scatter_count = " + std::to_string(count) +
-                          " proxies with room left for more (leave scatter_count out to fill the "
-                          "canvas)"});
+        "fill-bound",
+        in.seeding.scatter_count
+            ? "fill: stopped at scatter_count = " + std::to_string(count) +
+                  " proxies with room left for more (leave scatter_count out to fill the canvas)"
+            : "fill: stopped at the limit of " + std::to_string(count) +
+                  " proxies with room left for more (raise radius.min)"});
   }
   return out;
 }

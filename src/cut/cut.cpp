@@ -807,9 +807,14 @@ Cut make_cut(const CutInput& in) {
   Vec2 head{0.0, 0.0};
   emit(root, head, out.cut);
   root.Childs.clear();  // the trees own them
-  if (out.cut.empty()) {
-    // A file with nothing to cut is no file: say what took it all.
-    throw InputError(in.name, removed > 0.0 ? "/cut/min_feature" : "/cut/min_area",
+  // A file with nothing to cut is no file (a stencil's sheet with no hole in it either; score
+  // lines alone are something): say what took it all.
+  const std::size_t sheet = s.mode == CutMode::stencil ? 1 : 0;
+  if (out.cut.size() <= sheet && out.score.empty()) {
+    throw InputError(in.name,
+                     shapes.empty()  ? "/cut"
+                     : removed > 0.0 ? "/cut/min_feature"
+                                     : "/cut/min_area",
                      shapes.empty()
                          ? std::string("nothing to cut: no element and no curve band on the page")
                          : "nothing is left to cut: every piece is thinner than the minimum "

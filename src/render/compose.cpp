@@ -521,12 +521,18 @@ std::string render_svg(const Drawing& d, Progress& progress) {
       std::vector<svg::ArtworkCopy> copies;
       for (const Artwork& art : d.artworks) {
         const svg::Affine m = svg::Affine{scale, 0, 0, scale, 0, 0} * art.to_canvas;
-        copies.push_back({art.name,
-                          art.svg,
-                          art.width,
-                          art.height,
-                          {m.a, m.b, m.c, m.d, m.e, m.f},
-                          art.base_dir});
+        svg::ArtworkCopy copy{
+            art.name, art.svg, art.width, art.height, {m.a, m.b, m.c, m.d, m.e, m.f}, art.base_dir};
+        copy.drawn = [&d, &art, per_pt, scale] {
+          return cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit),
+                           [&](cairo_t* cr) {
+                             cairo_scale(cr, scale, d.height_pt * per_pt / d.height);
+                             cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
+                             cairo_clip(cr);
+                             detail::draw_svg(art, cr);
+                           });
+        };
+        copies.push_back(std::move(copy));
       }
       doc.pieces = svg::artwork_layer(copies, prefix);
     } else if (d.layout && id == Layer::elements) {

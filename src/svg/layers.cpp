@@ -212,7 +212,8 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-// The media type of an image file by its first bytes (what librsvg goes by too).
+// The media type of an image file by its first bytes (what librsvg goes by too); empty for
+// what is no image (a text file named as one is not embedded).
 std::string media_type(std::string_view bytes) {
   if (bytes.starts_with("\x89PNG")) return "image/png";
   if (bytes.starts_with("\xff\xd8")) return "image/jpeg";
@@ -220,7 +221,13 @@ std::string media_type(std::string_view bytes) {
   if (bytes.starts_with("RIFF") && bytes.size() >= 12 && bytes.substr(8, 4) == "WEBP")
     return "image/webp";
   if (bytes.starts_with("BM")) return "image/bmp";
-  return "image/svg+xml";
+  if (bytes.starts_with("\x1f\x8b")) return "image/svg+xml";  // .svgz
+  const std::string_view head = bytes.substr(0, 4096);
+  const std::size_t start = head.find_first_not_of(" \t\r\n\xef\xbb\xbf");
+  if (start != std::string_view::npos && head[start] == '<' &&
+      head.find("<svg") != std::string_view::npos)
+    return "image/svg+xml";
+  return {};
 }
 
 bool starts_with_lower(std::string_view s, std::string_view prefix) {
@@ -231,64 +238,156 @@ bool starts_with_lower(std::string_view s, std::string_view prefix) {
   return true;
 }
 
-// What a copy of a person's drawing must not carry into the composed one (artwork_layer):
-// scripts, event attributes, Inkscape's page settings; an image file becomes a data: URL
-// (or, outside `base`, unreadable or a document of its own, goes); a <use> of another file
-// goes.
-void sanitise(pugi::xml_node node, const std::filesystem::path& base) {
-  for (pugi::xml_node c = node.first_child(); c;) {
-    const pugi::xml_node next = c.next_sibling();
-    if (c.type() != pugi::node_element) {
-      c = next;
-      continue;
-    }
-    const std::string_view tag = xml::local_name(c);
-    bool drop = tag == "script" || tag == "namedview" || tag == "handler";
-    for (pugi::xml_attribute a = c.first_attribute(); a && !drop;) {
-      const pugi::xml_attribute after = a.next_attribute();
-      const std::string_view name = a.name();
-      if (starts_with_lower(name, "on")) {
-        c.remove_attribute(a);
-      } else if (name == "href" || name.ends_with(":href")) {
-        const std::string file = url_file(a.value());
-        if (!file.empty() && tag == "image") {
-          const std::filesystem::path path =
-              std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
-          std::string bytes;
-          if (!base.empty() && io::within_canonical(path, std::filesystem::weakly_canonical(
-                                                              std::filesystem::absolute(base)))) {
-            try {
-              bytes = io::read_regular_file(path, path.string(), kMaxSvgBytes, "too large");
-            } catch (const InputError&) {
-            }
-          }
-          if (bytes.empty()) {
-            drop = true;
-          } else {
-            a.set_value(("data:" + media_type(bytes) + ";base64," + base64(bytes)).c_str());
-          }
-        } else if (!file.empty()) {
-          drop = true;
-        }
-      }
-      a = after;
-    }
-    if (drop) {
-      node.remove_child(c);
-    } else {
-      // The guide's curves and no-draw regions stay, hidden as Inkscape hides a layer.
-      if (pugi::xml_attribute style = c.attribute("style")) {
-        const std::string_view v = style.value();
-        if (v.ends_with(xml::kHiddenGeometry)) {
-          style.set_value((std::string(v.substr(0, v.size() - std::strlen(xml::kHiddenGeometry))) +
-                           ";display:none")
-                              .c_str());
-        }
-      }
-      sanitise(c, base);
-    }
-    c = next;
+// A URL's scheme in lower case ("javascript", "https"; "" for a relative one or a fragment),
+// as a browser reads it: spaces and control characters dropped.
+std::string scheme_of(std::string_view url) {
+  std::string plain;
+  for (char c : url) {
+    if (static_cast<unsigned char>(c) > 0x20)
+      plain += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
+  const std::size_t colon = plain.find(':');
+  if (colon == std::string::npos || colon == 0) return {};
+  for (std::size_t i = 0; i < colon; ++i) {
+    const char c = plain[i];
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '+' && c != '-' && c != '.') return {};
+  }
+  return plain.substr(0, colon);
+}
+
+// `value` with every url(...) that is not a fragment of this document ("#id") made "none":
+// nothing in a copied drawing reaches for another file or the network.
+std::string local_urls_only(std::string_view value) {
+  std::string out;
+  std::size_t i = 0;
+  for (std::size_t at; (at = value.find("url(", i)) != std::string_view::npos;) {
+    const std::size_t close = value.find(')', at);
+    if (close == std::string_view::npos) break;
+    std::string_view inner = value.substr(at + 4, close - at - 4);
+    while (!inner.empty() &&
+           (inner.front() == ' ' || inner.front() == '"' || inner.front() == '\''))
+      inner.remove_prefix(1);
+    out.append(value.substr(i, at - i));
+    if (inner.starts_with('#')) {
+      out.append(value.substr(at, close + 1 - at));
+    } else {
+      out += "none";
+    }
+    i = close + 1;
+  }
+  out.append(value.substr(i));
+  return out;
+}
+
+// What a copy of a person's drawing must not carry into the composed one (artwork_layer).
+struct Sanitiser {
+  std::filesystem::path base;  // the folder its images may come from
+  std::filesystem::path canonical;
+  std::size_t* budget = nullptr;                  // embedded bytes left, for all artworks
+  std::map<std::string, std::string> embedded{};  // file -> data: URL
+
+  // The data: URL of the image file `file` names, or empty: outside the folder, missing, not
+  // an image, or past the budget.
+  std::string data_url(const std::string& file) {
+    if (base.empty()) return {};
+    const std::filesystem::path path =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
+    if (!io::within_canonical(path, canonical)) return {};
+    auto [it, fresh] = embedded.emplace(path.lexically_normal().string(), "");
+    if (fresh) {
+      try {
+        const std::string bytes =
+            io::read_regular_file(path, path.string(), kMaxSvgBytes, "too large");
+        if (const std::string type = media_type(bytes); !type.empty())
+          it->second = "data:" + type + ";base64," + base64(bytes);
+      } catch (const InputError&) {
+      }
+    }
+    if (it->second.size() > *budget) return {};
+    *budget -= it->second.size();
+    return it->second;
+  }
+
+  // Scripts, event attributes, animation (which may set either), foreign content and
+  // Inkscape's page settings go; a link that runs script loses its target; an image of a file
+  // in the folder is embedded, any other image (remote, missing, past the budget) goes, as
+  // librsvg would not draw it either; a reference to another file or the network goes.
+  void clean(pugi::xml_node node) {
+    static const std::set<std::string_view> kDropped{
+        "script",        "handler",      "namedview",        "foreignObject", "set",    "animate",
+        "animateMotion", "animateColor", "animateTransform", "discard",       "iframe", "listener"};
+    for (pugi::xml_node c = node.first_child(); c;) {
+      const pugi::xml_node next = c.next_sibling();
+      if (c.type() != pugi::node_element) {
+        c = next;
+        continue;
+      }
+      const std::string_view tag = xml::local_name(c);
+      bool drop = kDropped.count(tag) != 0;
+      for (pugi::xml_attribute a = c.first_attribute(); a && !drop;) {
+        const pugi::xml_attribute after = a.next_attribute();
+        const std::string_view name = a.name();
+        const std::string_view value = a.value();
+        if (starts_with_lower(name, "on")) {
+          c.remove_attribute(a);
+        } else if (name == "href" || name.ends_with(":href")) {
+          const std::string scheme = scheme_of(value);
+          const bool fragment =
+              std::string_view(value).find_first_not_of(" \t\r\n") != std::string_view::npos &&
+              value[std::string_view(value).find_first_not_of(" \t\r\n")] == '#';
+          if (tag == "image" || tag == "feImage") {
+            if (scheme == "data" || fragment) {
+              // kept: in the document already
+            } else if (const std::string file = url_file(value); !file.empty()) {
+              const std::string url = data_url(file);
+              if (url.empty()) {
+                drop = true;
+              } else {
+                a.set_value(url.c_str());
+              }
+            } else {
+              drop = true;  // another scheme: nothing is fetched
+            }
+          } else if (tag == "a") {
+            if (scheme == "javascript" || scheme == "vbscript" || scheme == "data")
+              c.remove_attribute(a);
+          } else if (!fragment) {
+            drop = tag == "use" || tag == "tref";  // of another file: not drawn here
+            if (!drop) c.remove_attribute(a);
+          }
+        } else if (value.find("url(") != std::string_view::npos) {
+          const std::string local = local_urls_only(value);
+          if (local != value) a.set_value(local.c_str());
+        }
+        a = after;
+      }
+      if (drop) {
+        node.remove_child(c);
+      } else {
+        // The guide's curves and no-draw regions stay, hidden as Inkscape hides a layer.
+        if (pugi::xml_attribute style = c.attribute("style")) {
+          const std::string_view v = style.value();
+          if (v.ends_with(xml::kHiddenGeometry)) {
+            style.set_value(
+                (std::string(v.substr(0, v.size() - std::strlen(xml::kHiddenGeometry))) +
+                 ";display:none")
+                    .c_str());
+          }
+        }
+        clean(c);
+      }
+      c = next;
+    }
+  }
+};
+
+// Whether the document holds a style sheet (which, copied, would apply to all the drawing).
+bool has_style_sheet(const pugi::xml_node& node) {
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    if (xml::local_name(c) == "style" || has_style_sheet(c)) return true;
+  }
+  return false;
 }
 
 // Whether `id` is one the composed drawing gives its own elements: "layer-..." or "l<k>-...".
@@ -415,28 +514,47 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
 LayerPieces artwork_layer(const std::vector<ArtworkCopy>& artworks, const std::string& prefix) {
   LayerPieces out;
   std::set<std::string> taken;
+  std::size_t budget = kMaxSvgBytes;  // of embedded images, in all
   for (std::size_t k = 0; k < artworks.size(); ++k) {
     const ArtworkCopy& art = artworks[k];
+    const std::string own = prefix + "a" + std::to_string(k + 1) + "-";
+    const std::string label = xml_text(std::filesystem::path(art.name).filename().string());
     xml::Parsed parsed = xml::parse(art.svg, art.name);
     pugi::xml_node root = parsed.doc.document_element();
-    sanitise(parsed.doc, art.base_dir);
+    pugi::xml_document holder;
+    pugi::xml_node group = holder.append_child("g");
+    group.append_attribute("inkscape:label") = label.c_str();
+    if (has_style_sheet(parsed.doc) && art.drawn) {
+      // A sheet would style the whole composed drawing (and its selectors name classes and
+      // ids of this document alone): this one is drawn instead, as PDF and PNG draw it.
+      xml::Parsed drawn = xml::parse(art.drawn(), art.name);
+      pugi::xml_document defs_holder;
+      pugi::xml_node defs = defs_holder.append_child("defs");
+      take_document(drawn.doc.document_element(), own, defs, group);
+      out.defs += saved_children(defs);
+      out.body += printed(group);
+      continue;
+    }
+    Sanitiser clean{art.base_dir,
+                    art.base_dir.empty() ? std::filesystem::path()
+                                         : std::filesystem::weakly_canonical(
+                                               std::filesystem::absolute(art.base_dir)),
+                    &budget};
+    clean.clean(parsed.doc);
     Names names;
-    claim_ids(parsed.doc, prefix + "a" + std::to_string(k + 1) + "-", taken, names);
+    claim_ids(parsed.doc, own, taken, names);
     if (!names.empty()) rename(parsed.doc, names);
-    // The root as a nested viewport: its viewBox fitted to it as when it was drawn alone.
-    for (const char* a : {"x", "y", "width", "height"}) root.remove_attribute(a);
+    // The root as a nested viewport: its viewBox fitted to it as when it was drawn alone, and
+    // nothing clipped (overflow).
+    for (const char* a : {"x", "y", "width", "height", "overflow"}) root.remove_attribute(a);
     root.append_attribute("x") = "0";
     root.append_attribute("y") = "0";
     root.append_attribute("width") = number(art.width).c_str();
     root.append_attribute("height") = number(art.height).c_str();
     root.append_attribute("overflow") = "visible";
-    pugi::xml_document holder;
-    pugi::xml_node group = holder.append_child("g");
     std::string m;
     for (std::size_t i = 0; i < 6; ++i) m += (i ? " " : "") + number(art.matrix[i]);
     group.append_attribute("transform") = ("matrix(" + m + ")").c_str();
-    group.append_attribute("inkscape:label") =
-        xml_text(std::filesystem::path(art.name).filename().string()).c_str();
     group.append_copy(root);
     out.body += printed(group);
   }

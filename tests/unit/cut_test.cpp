@@ -504,6 +504,9 @@ TEST(Cut, NothingLeftToCutIsAnError) {
     EXPECT_EQ(e.where(), "/cut/min_feature");
     EXPECT_NE(std::string(e.what()).find("nothing is left to cut"), std::string::npos) << e.what();
   }
+  // Nor is a stencil's sheet with no hole in it written.
+  const Plan stencil = Plan::open(scene_of(dir, rings, R"({"curve": false, "mode": "stencil"})"));
+  EXPECT_THROW((void)stencil.cut(stencil.lay_out()), InputError);
   // A finer beam cuts them.
   const Plan fine = Plan::open(scene_of(dir, rings, R"({"curve": false, "min_feature": 0.05})"));
   EXPECT_GT(fine.cut(fine.lay_out()).cut.size(), 10u);

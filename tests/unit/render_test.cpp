@@ -317,9 +317,17 @@ TEST(Render, SvgArtworkLayerKeepsTheDrawingEditable) {
       0xa3, 0xa4, 0x04, 0x44, 0x0c, 0x10, 0x0a, 0x00, 0x20, 0x76, 0x04, 0x41, 0x84, 0xd8, 0xac,
       0xfe, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
   dir.write("dot.png", std::string(reinterpret_cast<const char*>(kPng), sizeof kPng));
+  dir.write("notes.txt", "not an image: never embedded");
   dir.write("art.svg", R"x(<svg xmlns="http://www.w3.org/2000/svg"
-      xmlns:xlink="http://www.w3.org/1999/xlink" width="80" height="40" viewBox="0 0 160 80">
+      xmlns:xlink="http://www.w3.org/1999/xlink" width="80" height="40" viewBox="0 0 160 80"
+      overflow="hidden">
     <script>alert(1)</script>
+    <a xlink:href=" JaVaScRiPt:alert(3)"><rect id="linked" x="70" y="4" width="10" height="10"
+      fill="#492"><set attributeName="onclick" to="alert(4)"/></rect></a>
+    <foreignObject width="10" height="10"><p xmlns="http://www.w3.org/1999/xhtml">x</p></foreignObject>
+    <image x="0" y="0" width="5" height="5" href="https://example.com/x.png"/>
+    <image x="0" y="0" width="5" height="5" href="notes.txt"/>
+    <rect x="90" y="4" width="10" height="10" fill="#249" filter="url(file:///etc/passwd#f)"/>
     <defs><linearGradient id="sky"><stop offset="0" stop-color="#246"/>
       <stop offset="1" stop-color="#8ac"/></linearGradient></defs>
     <rect id="layer-elements" x="4" y="4" width="60" height="30" fill="url(#sky)"
@@ -343,6 +351,11 @@ TEST(Render, SvgArtworkLayerKeepsTheDrawingEditable) {
   EXPECT_EQ(svg.find("<script"), std::string::npos);
   EXPECT_EQ(svg.find("onclick"), std::string::npos);
   EXPECT_EQ(svg.find("outside.png"), std::string::npos);
+  for (const char* gone : {"avaScri", "<set", "foreignObject", "example.com", "notes.txt",
+                           "file:///", "overflow=\"hidden\""}) {
+    EXPECT_EQ(svg.find(gone), std::string::npos) << gone;
+  }
+  EXPECT_EQ(count(svg, "id=\"linked\""), 1u);  // the link's content stays, its script goes
   EXPECT_EQ(count(svg, "data:image/png;base64,iVBORw0KGgo"), 2u);
   // Every id once; every reference to an id names one.
   pugi::xml_document doc;
@@ -365,6 +378,27 @@ TEST(Render, SvgArtworkLayerKeepsTheDrawingEditable) {
   // The first copy keeps the person's ids where nothing else holds them.
   for (const char* id : {"sky", "names", "photo"}) EXPECT_EQ(ids.count(id), 1u) << id;
   EXPECT_EQ(ids.count("layer-elements"), 1u);  // the drawing's own layer, not the rect
+  expect_svg_draws_the_png(r.drawing);
+}
+
+// An artwork with a style sheet is drawn, not copied: its sheet would style the whole drawing
+// (two Illustrator files' .st0 each other's, a `path {...}` rule every element).
+TEST(Render, SvgArtworkWithAStyleSheetIsDrawnNotCopied) {
+  TempDir dir;
+  dir.write("art.svg", R"x(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50">
+    <style>.st0{fill:#c03030} path{fill:lime !important}</style>
+    <rect class="st0" x="5" y="5" width="40" height="40"/></svg>)x");
+  dir.write("bud.svg", kBud);
+  const fs::path scene = dir.write("scene.json", R"({"flourish": 1,
+    "canvas": {"width": 200, "height": 100, "background": "#fbf7ee"},
+    "curves": [{"points": [[20, 90], [100, 60], [180, 90]], "width": 1}],
+    "seeding": {"sample_distance": 8}, "radius": {"min": 2, "max": 8},
+    "motifs": {"list": [{"file": "bud.svg", "min": 2, "max": 8}]},
+    "imports": [{"file": "art.svg", "at": [10, 5]}]})");
+  Rendered r = prepare(scene);
+  const std::string svg = render(r.drawing, RenderFormat::svg, {});
+  EXPECT_EQ(svg.find("<style"), std::string::npos);
+  EXPECT_EQ(svg.find("lime"), std::string::npos);
   expect_svg_draws_the_png(r.drawing);
 }
 
