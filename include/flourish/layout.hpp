@@ -158,7 +158,10 @@ std::vector<SampledCurve> sample_curves(const LayoutInput& input);
 // The same into `out`, reusing its memory.
 void sample_curves(const LayoutInput& input, std::vector<SampledCurve>& out);
 
-// Seeds along every curve in order, all sharing `grid` (proxies are added to it).
+// Seeds along every curve in order, all sharing `grid` (proxies are added to it; `grid` is
+// make_grid's). A closed curve's first samples, within two of the largest proxies of its
+// start, grow again once the loop is closed (the grid made anew without them), so that
+// none is larger at the seam than the loop's end lets it be.
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,
                                      const std::vector<SampledCurve>& sampled, OccupancyGrid& grid);
 // The same into `out` (emptied first), reusing its memory.

@@ -78,71 +78,135 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   for (const SampledCurve& s : sampled) samples += s.size();
   const bool both = input.seeding.both_sides;
   proxies.reserve(both ? 2 * samples : samples);
-  for (std::size_t ci = 0; ci < input.curves.size(); ++ci) {
+  // The proxy of sample i of curve ci grows on `side`, at most `cap` in radius; none if not
+  // even the smallest fits.
+  auto grow = [&](std::size_t ci, std::size_t i, Side side, double cap) -> std::optional<Proxy> {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     const SampledCurve& sc = sampled[ci];
-    // The proxy sample i grows on `side`, at most `cap` in radius; none if not even the
-    // smallest fits.
-    auto grow = [&](std::size_t i, Side side, double cap) -> std::optional<Proxy> {
-      const Vec2 foot = sc.foot(i);
-      const Vec2 n = side == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
-      Proxy proxy;
-      proxy.side = side;
-      proxy.curve = static_cast<int>(ci);
-      proxy.foot = foot;
-      if (input.seeding.hug_curve) {
-        // The hugging discs are nested, so the radius that fits is an interval from zero:
-        // the grid says exactly where it ends.
-        const Vec2 base = foot + n * (hw + gap);
-        double r = grid.growth_limit(base, n, gap, cap, min_r - tol);
-        if (r < min_r - tol) return std::nullopt;
-        r = std::max(r, min_r);
-        // Confirm with a plain clearance query, and come down by safe jumps if rounding
-        // (or the raster) disagrees.
-        for (int iter = 0; iter < kMaxIterations && r >= min_r; ++iter) {
-          const Vec2 c = base + n * r;
-          const double violation = r + gap - grid.clearance(c, r + gap);
-          if (violation <= tol) {
-            proxy.center = c;
-            proxy.radius = r;
-            proxy.tangent = true;
-            return proxy;
-          }
-          r -= std::max(0.5 * violation, kMinStep);
-        }
-        return std::nullopt;
-      }
-      const Vec2 c = foot + n * (max_r + hw + gap);
-      const double r = std::min(cap, grid.clearance(c, max_r + gap) - gap);
+    const Vec2 foot = sc.foot(i);
+    const Vec2 n = side == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
+    Proxy proxy;
+    proxy.side = side;
+    proxy.curve = static_cast<int>(ci);
+    proxy.foot = foot;
+    if (input.seeding.hug_curve) {
+      // The hugging discs are nested, so the radius that fits is an interval from zero:
+      // the grid says exactly where it ends.
+      const Vec2 base = foot + n * (hw + gap);
+      double r = grid.growth_limit(base, n, gap, cap, min_r - tol);
       if (r < min_r - tol) return std::nullopt;
-      proxy.center = c;
-      proxy.radius = std::max(r, min_r);
-      proxy.tangent = r >= max_r;
-      return proxy;
-    };
+      r = std::max(r, min_r);
+      // Confirm with a plain clearance query, and come down by safe jumps if rounding
+      // (or the raster) disagrees.
+      for (int iter = 0; iter < kMaxIterations && r >= min_r; ++iter) {
+        const Vec2 c = base + n * r;
+        const double violation = r + gap - grid.clearance(c, r + gap);
+        if (violation <= tol) {
+          proxy.center = c;
+          proxy.radius = r;
+          proxy.tangent = true;
+          return proxy;
+        }
+        r -= std::max(0.5 * violation, kMinStep);
+      }
+      return std::nullopt;
+    }
+    const Vec2 c = foot + n * (max_r + hw + gap);
+    const double r = std::min(cap, grid.clearance(c, max_r + gap) - gap);
+    if (r < min_r - tol) return std::nullopt;
+    proxy.center = c;
+    proxy.radius = std::max(r, min_r);
+    proxy.tangent = r >= max_r;
+    return proxy;
+  };
+  // Sample i of curve ci seeded into `into` (and the grid).
+  auto seed = [&](std::size_t ci, std::size_t i, std::vector<Proxy>& into) {
     auto place = [&](const Proxy& proxy) {
       grid.add_circle(proxy.center, proxy.radius);
-      proxies.push_back(proxy);
+      into.push_back(proxy);
     };
-    for (std::size_t i = 0; i < sc.size(); ++i) {
-      if (!both) {
-        if (auto p = grow(i, sc.sides[i], max_r)) place(*p);
-        continue;
-      }
-      // Both sides: a pair of one size, the smaller of what each side has room for (a
-      // smaller disc fits where a larger one at the same foot did); where only one side has
-      // room, it grows alone. Left first, unless the sides are swapped.
-      const Side first = input.seeding.swap_sides ? Side::right : Side::left;
-      const Side second = first == Side::left ? Side::right : Side::left;
-      std::optional<Proxy> a = grow(i, first, max_r), b = grow(i, second, max_r);
-      if (a && b && a->radius != b->radius) {
-        const double r = std::min(a->radius, b->radius);
-        (a->radius > r ? a : b) = grow(i, a->radius > r ? first : second, r);
-      }
-      if (a) place(*a);
-      if (b) place(*b);
+    if (!both) {
+      if (auto p = grow(ci, i, sampled[ci].sides[i], max_r)) place(*p);
+      return;
     }
+    // Both sides: a pair of one size, the smaller of what each side has room for (a
+    // smaller disc fits where a larger one at the same foot did); where only one side has
+    // room, it grows alone. Left first, unless the sides are swapped.
+    const Side first = input.seeding.swap_sides ? Side::right : Side::left;
+    const Side second = first == Side::left ? Side::right : Side::left;
+    std::optional<Proxy> a = grow(ci, i, first, max_r), b = grow(ci, i, second, max_r);
+    if (a && b && a->radius != b->radius) {
+      const double r = std::min(a->radius, b->radius);
+      (a->radius > r ? a : b) = grow(ci, i, a->radius > r ? first : second, r);
+    }
+    if (a) place(*a);
+    if (b) place(*b);
+  };
+  // A closed curve's first samples grew with nothing yet at the loop's end, and its last
+  // ones then squeezed in beside them: once the loop is closed, both grow again, the chain
+  // running on from the end across the start (the seam), over a grid holding the rest.
+  struct Again {
+    std::size_t curve;
+    std::size_t first;  // samples [0, first) and [tail, size) grow again
+    std::size_t tail;
+    std::size_t first_end;  // their proxies: [begin, first_end) and [tail_begin, end)
+    std::size_t begin, tail_begin, end;
+  };
+  std::vector<Again> again;
+  for (std::size_t ci = 0; ci < input.curves.size(); ++ci) {
+    const SampledCurve& sc = sampled[ci];
+    const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
+    // The samples the other end of the loop can reach: within two of the largest proxies.
+    std::size_t first = 0, tail = sc.size();
+    if (sc.closed && sc.size() > 2) {
+      const double reach = 2.0 * (max_r + gap + hw);
+      const double length = sc.arc(sc.size() - 1);
+      if (length > 3.0 * reach) {
+        while (first < sc.size() && sc.arc(first) < reach) ++first;
+        while (tail > first && sc.arc(tail - 1) > length - reach) --tail;
+      }
+    }
+    Again a{ci, first, tail, 0, proxies.size(), 0, 0};
+    a.first_end = a.tail_begin = a.begin;
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+      if (i == tail) a.tail_begin = proxies.size();
+      seed(ci, i, proxies);
+      if (i + 1 == first) a.first_end = proxies.size();
+    }
+    if (tail == sc.size()) a.tail_begin = proxies.size();
+    a.end = proxies.size();
+    if (first > 0) again.push_back(a);
   }
+  if (again.empty()) return;
+  make_grid(input, sampled, grid);
+  std::vector<bool> redone(proxies.size(), false);
+  for (const Again& a : again) {
+    for (std::size_t k = a.begin; k < a.first_end; ++k) redone[k] = true;
+    for (std::size_t k = a.tail_begin; k < a.end; ++k) redone[k] = true;
+  }
+  for (std::size_t k = 0; k < proxies.size(); ++k) {
+    if (!redone[k]) grid.add_circle(proxies[k].center, proxies[k].radius);
+  }
+  std::vector<Proxy> out, head, tail;
+  out.reserve(proxies.size());
+  auto copy = [&](std::size_t from, std::size_t to) {
+    out.insert(out.end(), proxies.begin() + static_cast<std::ptrdiff_t>(from),
+               proxies.begin() + static_cast<std::ptrdiff_t>(to));
+  };
+  std::size_t next = 0;
+  for (const Again& a : again) {
+    head.clear();
+    tail.clear();
+    for (std::size_t i = a.tail; i < sampled[a.curve].size(); ++i) seed(a.curve, i, tail);
+    for (std::size_t i = 0; i < a.first; ++i) seed(a.curve, i, head);
+    copy(next, a.begin);
+    out.insert(out.end(), head.begin(), head.end());
+    copy(a.first_end, a.tail_begin);
+    out.insert(out.end(), tail.begin(), tail.end());
+    next = a.end;
+  }
+  copy(next, proxies.size());
+  proxies = std::move(out);
 }
 
 }  // namespace flourish

@@ -615,7 +615,7 @@ std::string describe_motif(const Motif& m, const MotifOptions& given) {
   } else {
     const bool on_anchor = glm::length(fit.origin - m.anchor) < 1e-9 * std::max(m.width, m.height);
     out += std::string("    it is centred on its ") + (on_anchor ? "anchor" : "box's centre") +
-           (m.stand <= 0.0 ? " (ink lies below the anchor, so it cannot stand on it)"
+           (m.stand <= 0.0 ? " (its ink reaches below the anchor, so it cannot stand on it)"
                            : " (standing would draw it over 15 % smaller)");
   }
   if (!anchor_near_ink(m)) out += "; its anchor lies away from its ink, which leaves a gap";

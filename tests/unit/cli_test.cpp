@@ -262,7 +262,8 @@ TEST_F(Cli, CheckDescribesAMotifAndDrawsItsPreview) {
   EXPECT_NE(r.out.find("as a motif: a box of 100 x 100 px"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("anchor (50, 50) = [0.5, 0.5] (none given: the centre"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("it is centred on its anchor (ink lies below the anchor"), std::string::npos)
+  EXPECT_NE(r.out.find("it is centred on its anchor (its ink reaches below the anchor"),
+            std::string::npos)
       << r.out;
   const fs::path png = dir_ / "preview.png";
   r = flourish("check " + quote(stem.string()) + " --anchor 0.5,1 -o " + quote(png.string()));

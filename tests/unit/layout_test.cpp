@@ -105,6 +105,44 @@ TEST(Seeding, BothSidesSeedsAPairOfOneSizeAtEverySample) {
   EXPECT_GT(right, left);
 }
 
+// A closed curve has no seam: where it starts, no proxy is larger than the loop's end lets it
+// be (the first samples grow again once the loop is closed). On a circle every stretch is
+// alike, so the largest proxy near the start is no larger than the largest elsewhere, on
+// either side, and still no two overlap.
+TEST(Seeding, AClosedCurveHasNoSeamWhereItStarts) {
+  LayoutInput in;
+  in.width = in.height = 400;
+  CurveShape circle;
+  for (int k = 0; k < 12; ++k) {
+    const double a = k * std::numbers::pi / 6.0;
+    circle.points.push_back({200 + 130 * std::cos(a), 200 + 130 * std::sin(a)});
+  }
+  circle.closed = true;
+  in.curves.push_back({.shape = circle, .half_width = 1.5});
+  in.min_radius = 4;
+  in.max_radius = 40;
+  in.seeding.sample_distance = 10;
+  in.motifs = {{4, 40}};
+  const Layout l = layout(in);
+  const Vec2 start = in.curves[0].shape.points.front();
+  for (Side side : {Side::left, Side::right}) {
+    double near = 0.0, far = 0.0;
+    for (const Proxy& p : l.proxies) {
+      if (p.side != side) continue;
+      (distance(*p.foot, start) < 2.0 * in.max_radius ? near : far) =
+          std::max(distance(*p.foot, start) < 2.0 * in.max_radius ? near : far, p.radius);
+    }
+    ASSERT_GT(far, 0.0);
+    EXPECT_LE(near, far + 1e-9) << (side == Side::left ? "left" : "right");
+  }
+  for (std::size_t i = 0; i < l.proxies.size(); ++i) {
+    for (std::size_t j = i + 1; j < l.proxies.size(); ++j) {
+      EXPECT_GE(distance(l.proxies[i].center, l.proxies[j].center),
+                l.proxies[i].radius + l.proxies[j].radius - 1e-6);
+    }
+  }
+}
+
 TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {
   LayoutInput in = line_scene();
   in.seeding.gap = 3;
