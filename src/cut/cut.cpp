@@ -794,10 +794,52 @@ Cut make_cut(const CutInput& in) {
       out.engrave.push_back(std::move(region));
     }
   }
-  // The pieces of every group, side by side under one root (no Clipper type owns them).
+  // The pieces of every group under one root (no Clipper type owns them), each piece that
+  // lies in another group's hole (an element inside a closed curve's band) moved into it, so
+  // that it is cut before the hole, as an island of its own group is.
   ClipperLib::PolyNode root;
+  struct Hole {
+    ClipperLib::PolyNode* node;
+    ClipperLib::IntRect box;
+    double area;
+  };
+  std::vector<Hole> holes;
+  auto rect_of = [](const Path& p) {
+    ClipperLib::IntRect r{p[0].X, p[0].Y, p[0].X, p[0].Y};
+    for (const IntPoint& q : p) {
+      r.left = std::min(r.left, q.X), r.right = std::max(r.right, q.X);
+      r.top = std::min(r.top, q.Y), r.bottom = std::max(r.bottom, q.Y);
+    }
+    return r;
+  };
+  auto collect = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
+    for (ClipperLib::PolyNode* k : node.Childs) {
+      if (k->IsHole() && k->Contour.size() >= 3)
+        holes.push_back({k, rect_of(k->Contour), std::abs(ClipperLib::Area(k->Contour))});
+      self(self, *k);
+    }
+  };
+  for (const auto& tree : trees) collect(collect, *tree);
+  std::sort(holes.begin(), holes.end(),
+            [](const Hole& a, const Hole& b) { return a.area < b.area; });
   for (const auto& tree : trees) {
-    for (ClipperLib::PolyNode* k : tree->Childs) root.Childs.push_back(k);
+    for (ClipperLib::PolyNode* k : tree->Childs) {
+      ClipperLib::PolyNode* into = &root;
+      if (!holes.empty() && k->Contour.size() >= 3) {
+        const ClipperLib::IntRect b = rect_of(k->Contour);
+        const double area = std::abs(ClipperLib::Area(k->Contour));
+        for (const Hole& h : holes) {  // the smallest that holds it
+          if (h.area <= area) continue;
+          if (b.left < h.box.left || b.right > h.box.right || b.top < h.box.top ||
+              b.bottom > h.box.bottom)
+            continue;
+          if (ClipperLib::PointInPolygon(k->Contour[0], h.node->Contour) != 1) continue;
+          into = h.node;
+          break;
+        }
+      }
+      into->Childs.push_back(k);
+    }
   }
 
   // In the union's order, for the record, then ordered for the head.
