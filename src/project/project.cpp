@@ -394,6 +394,21 @@ SceneLayout prepare_project(const Project& project, const OpenOptions& options) 
   if (!project.artworks.empty()) {
     mask = rasterize_artwork(project.artworks, project.scene.canvas.width,
                              project.scene.canvas.height, options.artwork_cell, warnings);
+    // Artwork over (nearly) the whole canvas leaves the ornament no room: most often a
+    // background rectangle drawn under everything. Said, since the layout is then empty.
+    std::size_t inked = 0;
+    for (std::uint8_t c : mask->coverage) inked += c != 0 ? 1 : 0;
+    if (!mask->coverage.empty() && inked >= 0.95 * static_cast<double>(mask->coverage.size())) {
+      warnings.push_back(
+          {"artwork-covers-canvas",
+           project.name + ": its artwork covers " +
+               format_number(std::floor(100.0 * static_cast<double>(inked) /
+                                        static_cast<double>(mask->coverage.size())),
+                             3) +
+               " % of the canvas, which leaves the ornament no room; for a background, delete "
+               "the rectangle and give the colour as the canvas's (\"canvas\": {\"background\": "
+               "\"#rrggbb\"} in the scene or settings)"});
+    }
   }
   // Styles and motifs resolve where the settings are (for a guide, its settings file).
   SceneLayoutOptions scene_options;

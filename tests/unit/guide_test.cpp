@@ -55,6 +55,33 @@ void expect_clear_of_ink(const SceneLayout& result, const CoverageMask& ink) {
   }
 }
 
+// A background rectangle drawn under a guide is artwork over the whole canvas: nothing can
+// grow, and the person is told why (and how to give the colour instead).
+TEST(Guide, ABackgroundRectangleIsSaidToLeaveNoRoom) {
+  TempDir dir;
+  const fs::path guide = dir.write("card.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="100">
+    <rect width="200" height="100" fill="#fbf6ee"/>
+    <g inkscape:groupmode="layer" inkscape:label="curves">
+      <path d="M 20 50 C 80 10 120 90 180 50" fill="none" stroke="#000" stroke-width="2"/></g>
+  </svg>)");
+  const SceneLayout covered = lay_out_input(guide, {});
+  EXPECT_TRUE(covered.layout.proxies.empty());
+  bool said = false;
+  for (const Warning& w : covered.layout.warnings) said |= w.code == "artwork-covers-canvas";
+  EXPECT_TRUE(said);
+  // Without it, the ornament grows, and nothing is said.
+  const fs::path plain = dir.write("plain.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="100">
+    <rect width="30" height="20" fill="#fbf6ee"/>
+    <g inkscape:groupmode="layer" inkscape:label="curves">
+      <path d="M 20 50 C 80 10 120 90 180 50" fill="none" stroke="#000" stroke-width="2"/></g>
+  </svg>)");
+  const SceneLayout open = lay_out_input(plain, {});
+  EXPECT_GT(open.layout.proxies.size(), 5u);
+  for (const Warning& w : open.layout.warnings) EXPECT_NE(w.code, "artwork-covers-canvas");
+}
+
 // The issue's end-to-end case: a curve, two no-draw polygons and a name in text (figure
 // 7.1 D's "Zoë"), drawn in Inkscape.
 TEST(Guide, InkscapeDrawingWithANameLaysOutAroundTheText) {
