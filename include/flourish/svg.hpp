@@ -255,7 +255,8 @@ struct ArtworkCopy {
 // settings are dropped, and links to script; an image of a file in `base_dir` (or below) is
 // embedded as a data: URL (64 MB of them in all), any other (remote, missing, not an image)
 // is dropped, as librsvg would not draw it either, and so is any reference to another file.
-// A document holding a style sheet is `drawn` instead (its ids given `prefix`). Ids stay as drawn
+// A document holding a style sheet is `drawn` instead (its ids given `prefix`) when that is
+// given; without it, copied like the rest, its sheet styling the whole drawing. Ids stay as drawn
 // unless an earlier artwork or the composed drawing (`layer-…`, `l<k>-…`) holds them: then they
 // take `prefix` and the artwork's number, and so do the references to them.
 LayerPieces artwork_layer(const std::vector<ArtworkCopy>& artworks, const std::string& prefix);

@@ -800,22 +800,14 @@ Cut make_cut(const CutInput& in) {
   ClipperLib::PolyNode root;
   struct Hole {
     ClipperLib::PolyNode* node;
-    ClipperLib::IntRect box;
+    Box box;
     double area;
   };
   std::vector<Hole> holes;
-  auto rect_of = [](const Path& p) {
-    ClipperLib::IntRect r{p[0].X, p[0].Y, p[0].X, p[0].Y};
-    for (const IntPoint& q : p) {
-      r.left = std::min(r.left, q.X), r.right = std::max(r.right, q.X);
-      r.top = std::min(r.top, q.Y), r.bottom = std::max(r.bottom, q.Y);
-    }
-    return r;
-  };
   auto collect = [&](auto&& self, ClipperLib::PolyNode& node) -> void {
     for (ClipperLib::PolyNode* k : node.Childs) {
       if (k->IsHole() && k->Contour.size() >= 3)
-        holes.push_back({k, rect_of(k->Contour), std::abs(ClipperLib::Area(k->Contour))});
+        holes.push_back({k, box_of(k->Contour), std::abs(ClipperLib::Area(k->Contour))});
       self(self, *k);
     }
   };
@@ -826,12 +818,12 @@ Cut make_cut(const CutInput& in) {
     for (ClipperLib::PolyNode* k : tree->Childs) {
       ClipperLib::PolyNode* into = &root;
       if (!holes.empty() && k->Contour.size() >= 3) {
-        const ClipperLib::IntRect b = rect_of(k->Contour);
+        const Box b = box_of(k->Contour);
         const double area = std::abs(ClipperLib::Area(k->Contour));
         for (const Hole& h : holes) {  // the smallest that holds it
           if (h.area <= area) continue;
-          if (b.left < h.box.left || b.right > h.box.right || b.top < h.box.top ||
-              b.bottom > h.box.bottom)
+          if (b.lo.x < h.box.lo.x || b.hi.x > h.box.hi.x || b.lo.y < h.box.lo.y ||
+              b.hi.y > h.box.hi.y)
             continue;
           if (ClipperLib::PointInPolygon(k->Contour[0], h.node->Contour) != 1) continue;
           into = h.node;

@@ -499,6 +499,18 @@ svg::LayerPieces elements_svg(const Drawing& d, double scale, const std::string&
   return svg::instances_layer(motifs, instances, d.width * scale, d.height * scale, prefix);
 }
 
+// An SVG document of the canvas, as render_svg's layers are: `paint` draws in canvas units,
+// clipped to the canvas.
+std::string canvas_svg(const Drawing& d, const std::function<void(cairo_t*)>& paint) {
+  const double per_pt = svg_units_per_point(d.unit);
+  return cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit), [&](cairo_t* cr) {
+    cairo_scale(cr, d.width_pt * per_pt / d.width, d.height_pt * per_pt / d.height);
+    cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
+    cairo_clip(cr);
+    paint(cr);
+  });
+}
+
 // Each layer, shown or not, a layer of one SVG (svg::merge_layers). Cairo draws every layer
 // but two, which are written as text: the elements (elements_svg) and the proxies, as
 // <circle>s, which Cairo would write as four Bezier segments each at five times the size.
@@ -523,14 +535,8 @@ std::string render_svg(const Drawing& d, Progress& progress) {
         const svg::Affine m = svg::Affine{scale, 0, 0, scale, 0, 0} * art.to_canvas;
         svg::ArtworkCopy copy{
             art.name, art.svg, art.width, art.height, {m.a, m.b, m.c, m.d, m.e, m.f}, art.base_dir};
-        copy.drawn = [&d, &art, per_pt, scale] {
-          return cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit),
-                           [&](cairo_t* cr) {
-                             cairo_scale(cr, scale, d.height_pt * per_pt / d.height);
-                             cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
-                             cairo_clip(cr);
-                             detail::draw_svg(art, cr);
-                           });
+        copy.drawn = [&d, &art] {
+          return canvas_svg(d, [&](cairo_t* cr) { detail::draw_svg(art, cr); });
         };
         copies.push_back(std::move(copy));
       }
@@ -546,13 +552,7 @@ std::string render_svg(const Drawing& d, Progress& progress) {
       doc.pieces = svg::circles_layer(circles, hairline(d) * scale, "rgb(0%,55%,25%)", 0.9,
                                       d.width * scale, d.height * scale, prefix);
     } else {
-      doc.svg =
-          cairo_svg(d.width_pt * per_pt, d.height_pt * per_pt, svg_unit(d.unit), [&](cairo_t* cr) {
-            cairo_scale(cr, scale, d.height_pt * per_pt / d.height);
-            cairo_rectangle(cr, 0.0, 0.0, d.width, d.height);
-            cairo_clip(cr);
-            draw_layer(d, id, cr, {}, progress, false);
-          });
+      doc.svg = canvas_svg(d, [&](cairo_t* cr) { draw_layer(d, id, cr, {}, progress, false); });
     }
     layers.push_back(std::move(doc));
   }

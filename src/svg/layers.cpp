@@ -221,7 +221,7 @@ std::string media_type(std::string_view bytes) {
   if (bytes.starts_with("RIFF") && bytes.size() >= 12 && bytes.substr(8, 4) == "WEBP")
     return "image/webp";
   if (bytes.starts_with("BM")) return "image/bmp";
-  if (bytes.starts_with("\x1f\x8b")) return "image/svg+xml";  // .svgz
+  if (is_gzip(bytes)) return "image/svg+xml";  // .svgz
   const std::string_view head = bytes.substr(0, 4096);
   const std::size_t start = head.find_first_not_of(" \t\r\n\xef\xbb\xbf");
   if (start != std::string_view::npos && head[start] == '<' &&
@@ -332,9 +332,8 @@ struct Sanitiser {
           c.remove_attribute(a);
         } else if (name == "href" || name.ends_with(":href")) {
           const std::string scheme = scheme_of(value);
-          const bool fragment =
-              std::string_view(value).find_first_not_of(" \t\r\n") != std::string_view::npos &&
-              value[std::string_view(value).find_first_not_of(" \t\r\n")] == '#';
+          const std::size_t at = value.find_first_not_of(" \t\r\n");
+          const bool fragment = at != std::string_view::npos && value[at] == '#';
           if (tag == "image" || tag == "feImage") {
             if (scheme == "data" || fragment) {
               // kept: in the document already

@@ -59,27 +59,27 @@ void expect_clear_of_ink(const SceneLayout& result, const CoverageMask& ink) {
 // grow, and the person is told why (and how to give the colour instead).
 TEST(Guide, ABackgroundRectangleIsSaidToLeaveNoRoom) {
   TempDir dir;
-  const fs::path guide = dir.write("card.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
-      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="100">
-    <rect width="200" height="100" fill="#fbf6ee"/>
-    <g inkscape:groupmode="layer" inkscape:label="curves">
-      <path d="M 20 50 C 80 10 120 90 180 50" fill="none" stroke="#000" stroke-width="2"/></g>
-  </svg>)");
-  const SceneLayout covered = lay_out_input(guide, {});
+  // A 200 x 100 guide with one curve over a rectangle of `rect` as artwork.
+  auto guide = [&](const std::string& name, const std::string& rect) {
+    return dir.write(name, R"(<svg xmlns="http://www.w3.org/2000/svg"
+        xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="100">
+      <rect )" + rect + R"( fill="#fbf6ee"/>
+      <g inkscape:groupmode="layer" inkscape:label="curves">
+        <path d="M 20 50 C 80 10 120 90 180 50" fill="none" stroke="#000" stroke-width="2"/></g>
+    </svg>)");
+  };
+  auto said = [](const SceneLayout& r) {
+    bool found = false;
+    for (const Warning& w : r.layout.warnings) found |= w.code == "artwork-covers-canvas";
+    return found;
+  };
+  const SceneLayout covered = lay_out_input(guide("card.svg", R"(width="200" height="100")"), {});
   EXPECT_TRUE(covered.layout.proxies.empty());
-  bool said = false;
-  for (const Warning& w : covered.layout.warnings) said |= w.code == "artwork-covers-canvas";
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(said(covered));
   // Without it, the ornament grows, and nothing is said.
-  const fs::path plain = dir.write("plain.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
-      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="100">
-    <rect width="30" height="20" fill="#fbf6ee"/>
-    <g inkscape:groupmode="layer" inkscape:label="curves">
-      <path d="M 20 50 C 80 10 120 90 180 50" fill="none" stroke="#000" stroke-width="2"/></g>
-  </svg>)");
-  const SceneLayout open = lay_out_input(plain, {});
+  const SceneLayout open = lay_out_input(guide("plain.svg", R"(width="30" height="20")"), {});
   EXPECT_GT(open.layout.proxies.size(), 5u);
-  for (const Warning& w : open.layout.warnings) EXPECT_NE(w.code, "artwork-covers-canvas");
+  EXPECT_FALSE(said(open));
 }
 
 // The issue's end-to-end case: a curve, two no-draw polygons and a name in text (figure
