@@ -12,6 +12,8 @@ endif()
 option(FLOURISH_BUILD_TESTS "Build the tests" ON)
 option(FLOURISH_BUILD_BENCH "Build the benchmarks" ON)
 option(FLOURISH_BUILD_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz)" OFF)
+option(FLOURISH_REQUIRE_INKSCAPE_TESTS
+  "Fail to configure when the Inkscape effect's tests cannot run (scripts/test sets it)" OFF)
 
 include(GNUInstallDirs)
 
@@ -138,6 +140,28 @@ install(TARGETS flourish RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/flourish DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY motifs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/flourish/motifs)
+
+# The Inkscape effect (inkscape/): its .inx, and its script told where the command is
+# installed (at install time, so that --prefix and DESTDIR are honoured). Inkscape reads the
+# extensions of its own data folder (/usr/share/inkscape/extensions for Debian's) and of
+# ~/.config/inkscape/extensions; for another prefix, scripts/install-inkscape-extension
+# copies the effect into the second.
+set(FLOURISH_INKSCAPE_EXTENSION_DIR "${CMAKE_INSTALL_DATADIR}/inkscape/extensions" CACHE STRING
+  "Where cmake --install puts the Inkscape effect, under the prefix unless absolute")
+install(FILES inkscape/flourish.inx DESTINATION ${FLOURISH_INKSCAPE_EXTENSION_DIR})
+install(CODE "
+  set(extensions \"${FLOURISH_INKSCAPE_EXTENSION_DIR}\")
+  if(NOT IS_ABSOLUTE \"\${extensions}\")
+    set(extensions \"\${CMAKE_INSTALL_PREFIX}/\${extensions}\")
+  endif()
+  file(READ \"${CMAKE_CURRENT_SOURCE_DIR}/inkscape/flourish.py\" script)
+  string(REPLACE \"@FLOURISH_INSTALLED_COMMAND@\"
+    \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/flourish\" script \"\${script}\")
+  message(STATUS \"Installing: \$ENV{DESTDIR}\${extensions}/flourish.py\")
+  file(WRITE \"\$ENV{DESTDIR}\${extensions}/flourish.py\" \"\${script}\")
+  file(CHMOD \"\$ENV{DESTDIR}\${extensions}/flourish.py\" PERMISSIONS
+    OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+")
 
 set(FLOURISH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/flourish)
 # Static libraries carry their PRIVATE dependencies (nlohmann_json, pugixml, zlib, Cairo)

@@ -57,3 +57,28 @@ foreach(reader cut_test render_test)
     target_link_libraries(${reader} PRIVATE pugixml::pugixml)
   endif()
 endforeach()
+
+# The Inkscape effect run as Inkscape runs it (tests/inkscape/test_extension.py, one CTest a
+# test), with Inkscape's own inkex and, for one test, Inkscape itself under Xvfb: Debian's
+# inkscape, python3-lxml, python3-numpy, xvfb and xauth (scripts/deps installs them).
+set(FLOURISH_INKEX_DIR /usr/share/inkscape/extensions CACHE PATH
+  "Inkscape's extensions folder, which holds inkex")
+find_program(FLOURISH_INKSCAPE_PROGRAM inkscape)
+find_program(FLOURISH_XVFB_RUN xvfb-run)
+if(EXISTS ${FLOURISH_INKEX_DIR}/inkex/__init__.py AND EXISTS /usr/bin/python3
+   AND FLOURISH_INKSCAPE_PROGRAM AND FLOURISH_XVFB_RUN)
+  set(effect_tests ${CMAKE_CURRENT_SOURCE_DIR}/inkscape/test_extension.py)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${effect_tests})
+  file(STRINGS ${effect_tests} effect_lines REGEX "^    def test_")
+  foreach(line ${effect_lines})
+    string(REGEX REPLACE "^    def (test_[a-z0-9_]+).*" "\\1" name "${line}")
+    add_test(NAME Inkscape.${name} COMMAND /usr/bin/python3 ${effect_tests} ${name})
+    set_tests_properties(Inkscape.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "FLOURISH_COMMAND=$<TARGET_FILE:flourish>;FLOURISH_EXTENSION=${PROJECT_SOURCE_DIR}/inkscape;FLOURISH_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;PYTHONPATH=${FLOURISH_INKEX_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+elseif(FLOURISH_REQUIRE_INKSCAPE_TESTS)
+  message(FATAL_ERROR "The Inkscape effect's tests need Debian's inkscape, python3-lxml, "
+    "python3-numpy, xvfb and xauth (scripts/deps installs them)")
+else()
+  message(STATUS "The Inkscape effect's tests are skipped: no inkscape, inkex or xvfb-run")
+endif()

@@ -50,11 +50,29 @@ struct Guide {
   std::string artwork_svg;
 };
 
+// Elements chosen by id instead of by the naming rules (a selection in Inkscape): when either
+// list is given (or by_id), the elements named in `curves` (or held by a group named there) are the
+// curves, one per subpath; those in `no_draw` keep the ornament clear: a shape or path as the
+// polygon of its area (filled or not), text, an image or a clone by its ink, as artwork;
+// the rest of the drawing takes no part (it is neither an obstacle nor drawn as artwork).
+// Every id must name a visible element of the drawing, and none may be in both lists.
+struct GuideSelection {
+  std::vector<std::string> curves;
+  std::vector<std::string> no_draw;
+  // Chosen by id even with both lists empty: nothing is a curve or keeps clear (a fill of the
+  // whole page, whatever the drawing holds).
+  bool by_id = false;
+
+  bool empty() const { return !by_id && curves.empty() && no_draw.empty(); }
+};
+
 // Reads a guide. Throws InputError for malformed files; a guide without any curve is not an
 // error here (scatter and fill need none): callers that need one say how to mark it
 // (kHowToMarkCurves).
-Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options = {});
-Guide load_guide(const std::filesystem::path& path, const ReadOptions& options = {});
+Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options = {},
+                 const GuideSelection& selection = {});
+Guide load_guide(const std::filesystem::path& path, const ReadOptions& options = {},
+                 const GuideSelection& selection = {});
 
 inline constexpr const char* kHowToMarkCurves =
     "put the structural curve's paths in a layer labelled \"curves\" (in Inkscape: Layer > "

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "flourish/artwork.hpp"
+#include "flourish/guide.hpp"
 #include "flourish/motif.hpp"
 #include "flourish/render.hpp"
 #include "flourish/scene.hpp"
@@ -33,6 +34,9 @@ struct OpenOptions {
   // Load and measure every motif when a Plan is made (so that drawing it cannot fail); off,
   // they are measured when first drawn (ink balance measures them regardless).
   bool measure_motifs = true;
+  // A guide's curves and no-draw regions chosen by id instead of by its layers' names (an
+  // Inkscape selection); an InputError for a scene.
+  svg::GuideSelection selection{};
 };
 
 enum class InputKind { default_scene, scene, guide };
@@ -53,6 +57,9 @@ struct Project {
   std::size_t elements = 0;       // an SVG's visible elements, all told
   double width_px = 0.0;          // an SVG's physical size in CSS px
   double height_px = 0.0;
+  // The canvas's top-left corner in the user units of the drawing it is: a guide's viewBox
+  // origin, (0, 0) for a scene.
+  Vec2 origin{};
   Warnings warnings;
   std::string language = "en";  // OpenOptions::language, for the motifs it draws
 };

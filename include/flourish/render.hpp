@@ -39,6 +39,9 @@ struct CurveLook {
 struct Drawing {
   double width = 0.0;  // the canvas
   double height = 0.0;
+  // The canvas's top-left corner in the drawing it came from (Project::origin), where
+  // render_elements() puts the elements.
+  Vec2 origin{};
   double width_pt = 0.0;  // its physical size in points (1/72 in)
   double height_pt = 0.0;
   // The unit of the SVG's width and height (the canvas's own; the size is width_pt either way).
@@ -77,6 +80,13 @@ inline constexpr std::int64_t kLastPdfSecond = 253402300799;
 // be too large (over 32767 pixels a side or 400 million in all: lower the dpi), and
 // std::runtime_error when Cairo cannot make the surface (memory).
 std::string render(const Drawing& drawing, RenderFormat format, const RenderOptions& options);
+
+// The elements alone, to be spliced into the drawing the canvas came from (the Inkscape
+// effect does): an SVG document of that drawing's size and viewBox whose <defs> hold each
+// motif drawn once and whose one group, <g id="PREFIXornament">, holds a <use> per element,
+// in the drawing's user units from its origin (Drawing::origin), not clipped to the canvas.
+// Every id in it begins with `prefix`. Throws as render() does.
+std::string render_elements(const Drawing& drawing, const std::string& prefix);
 
 // Keeps the messages that librsvg, Pango and GLib log (a font Cairo cannot scale, a CSS rule
 // librsvg skips) off stderr for the rest of the process: those drawing artwork become layout

@@ -98,6 +98,7 @@ struct Group {
   std::size_t parent;  // the group holding it, or kNoGroup
   std::string name;
   bool layer = false;
+  std::string id;  // its element's id (a layer's too), or empty
 };
 
 inline constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
@@ -228,12 +229,19 @@ struct MotifDocument {
 
 // A layer holding each motif once, in its defs, as a group (`prefix` "motif" and its index;
 // labelled with the motif's name, clipped to its box) of what its document draws, and a
-// <use> of it for every instance, in order, clipped to the canvas (0 0 width height): the
-// file says each motif once however many elements show it. `prefix` is the layer's
-// layer_prefix(). Throws std::invalid_argument for an instance of a motif with no document.
+// <use> of it for every instance, in order, clipped to the canvas (0 0 width height) unless
+// `clip` is false: the file says each motif once however many elements show it. `prefix` is
+// the layer's layer_prefix(). Throws std::invalid_argument for an instance of a motif with no
+// document.
 LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
                             const std::vector<Instance>& instances, double width, double height,
-                            const std::string& prefix);
+                            const std::string& prefix, bool clip = true);
+
+// A document of one group, <g id="PREFIXornament">, holding `pieces` (an instances_layer) at
+// `origin`: the elements in the coordinates of a drawing whose viewBox is `origin`, `width` x
+// `height`, and whose size is `width_pt` x `height_pt` points.
+std::string group_document(const LayerPieces& pieces, Vec2 origin, double width, double height,
+                           double width_pt, double height_pt, const std::string& prefix);
 
 // A person's own drawing as the artwork layer keeps it: the document (as normalized_svg
 // writes it), its viewport (0 0 width height, where its viewBox is fitted) and the matrix

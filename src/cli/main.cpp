@@ -14,6 +14,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -228,6 +229,8 @@ struct InputOptions {
   std::string style;
   double artwork_cell = 1.0;
   std::string language = "en";
+  std::vector<std::string> curves;   // --curves: a guide's curves by id
+  std::vector<std::string> no_draw;  // --no-draw: what keeps clear, by id
 
   flourish::OpenOptions open() const {
     flourish::OpenOptions o;
@@ -237,6 +240,13 @@ struct InputOptions {
     if (!style.empty()) o.style = style;
     o.artwork_cell = artwork_cell;
     o.language = language;
+    // An empty id (--curves "") chooses by id with nothing named: nothing of the drawing
+    // takes part unless the other list names it.
+    auto named = [](std::vector<std::string> ids) {
+      std::erase(ids, std::string());
+      return ids;
+    };
+    o.selection = {named(curves), named(no_draw), !curves.empty() || !no_draw.empty()};
     return o;
   }
   std::optional<fs::path> path() const {
@@ -351,6 +361,17 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
   sub->add_flag("--strict", o.strict,
                 "Treat warnings about the SVG input (unsupported elements skipped) as errors");
   add_language_option(sub, o);
+  sub->add_option("--curves", o.curves,
+                  "A guide drawing's curves by id instead of by its layers' names (a selection "
+                  "in Inkscape): these paths, or the paths a group of this id holds; the rest "
+                  "of the drawing takes no part unless --no-draw names it")
+      ->type_name("ID,...")
+      ->delimiter(',');
+  sub->add_option("--no-draw", o.no_draw,
+                  "What the ornament keeps clear of, by id (with or without --curves): a shape "
+                  "as its area, text and images by their ink")
+      ->type_name("ID,...")
+      ->delimiter(',');
 }
 
 // flourish layout [INPUT] [--scene FILE] [--seed N] [--json] [-o FILE] ...
@@ -405,7 +426,25 @@ struct RenderCommandOptions {
   std::vector<std::string> cuts;
   double dpi = 96.0;
   std::vector<std::string> show;
+  bool elements_only = false;
 };
+
+// The ids --elements-only gives its elements begin with this: "flourish-" and a hash of the
+// selection (FNV-1a), so that results of different selections spliced into one drawing do
+// not collide and the same selection gives the same ids.
+std::string elements_prefix(const InputOptions& in) {
+  std::uint32_t h = 2166136261u;
+  auto mix = [&](std::string_view text) {
+    for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+    h = (h ^ 0xffu) * 16777619u;  // a separator no id holds
+  };
+  for (const std::string& id : in.curves) mix(id);
+  mix("--no-draw");
+  for (const std::string& id : in.no_draw) mix(id);
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(h));
+  return std::string("flourish-") + hex + "-";
+}
 
 // --show names layers to show, and with a leading '-' to hide, over the scene's own choice.
 void apply_show(const std::vector<std::string>& names, flourish::Show& show) {
@@ -506,7 +545,8 @@ std::optional<std::int64_t> source_date() {
 // every output as it was. Returns a "wrote FILE" line for each.
 std::string write_outputs(const flourish::Drawing& drawing, const std::vector<std::string>& outputs,
                           double dpi, const flourish::Cut* cut,
-                          const std::vector<std::string>& cuts) {
+                          const std::vector<std::string>& cuts,
+                          const std::optional<std::string>& elements_only = std::nullopt) {
   std::vector<std::unique_ptr<StagedFile>> staged;
   const std::optional<std::int64_t> created = source_date();
   for (const std::string& out : outputs) {
@@ -514,8 +554,11 @@ std::string write_outputs(const flourish::Drawing& drawing, const std::vector<st
     ProgressLine progress(out);
     std::string bytes;
     try {
-      bytes = flourish::render(drawing, format,
-                               {.dpi = dpi, .progress = progress.callback(), .created = created});
+      bytes =
+          elements_only
+              ? flourish::render_elements(drawing, *elements_only)
+              : flourish::render(drawing, format,
+                                 {.dpi = dpi, .progress = progress.callback(), .created = created});
     } catch (const flourish::InputError& e) {
       if (!e.file().empty()) throw;
       throw flourish::InputError(out, e.where(), e.reason());  // "a PNG ... is too large"
@@ -642,7 +685,10 @@ Command add_check(CLI::App& app) {
 
 int run_render(const RenderCommandOptions& o) {
   for (const std::string& out : o.outputs) {
-    format_of(out);  // an unknown extension is said before any work
+    // An unknown extension is said before any work.
+    if (format_of(out) != flourish::RenderFormat::svg && o.elements_only) {
+      throw flourish::InputError(out, "", "--elements-only writes SVG; name an .svg output");
+    }
     refuse_input_as_output(o.in, out);
   }
   for (const std::string& out : o.cuts) {
@@ -665,7 +711,9 @@ int run_render(const RenderCommandOptions& o) {
     for (const flourish::Warning& w : cut->warnings) std::cerr << "warning: " << w.message << '\n';
   }
   // Everything is drawn before anything is written.
-  const std::string wrote = write_outputs(drawing, o.outputs, o.dpi, cut ? &*cut : nullptr, o.cuts);
+  const std::string wrote =
+      write_outputs(drawing, o.outputs, o.dpi, cut ? &*cut : nullptr, o.cuts,
+                    o.elements_only ? std::optional(elements_prefix(o.in)) : std::nullopt);
   print(flourish::layout_summary(result) + (cut ? cut_summary(*cut) : "") + wrote);
   return kExitOk;
 }
@@ -686,11 +734,17 @@ Command add_render(CLI::App& app) {
                   "(repeatable)")
       ->type_name("FILE");
   add_dpi_option(sub, o->dpi);
-  sub->add_option("--show", o->show,
-                  "Layers to show (elements, curve, no-draw, proxies, normals, control-points, "
-                  "grid); a leading '-' hides one")
-      ->type_name("LAYER,...")
-      ->delimiter(',');
+  CLI::Option* show =
+      sub->add_option("--show", o->show,
+                      "Layers to show (elements, curve, no-draw, proxies, normals, control-points, "
+                      "grid); a leading '-' hides one")
+          ->type_name("LAYER,...")
+          ->delimiter(',');
+  sub->add_flag("--elements-only", o->elements_only,
+                "Write only the elements, as one group in the guide drawing's own coordinates and "
+                "units (ids beginning flourish-), for splicing into the drawing: what the "
+                "Inkscape effect inserts")
+      ->excludes(show);
   add_input_options(sub, o->in);
   return {sub, [o] { return run_render(*o); }};
 }

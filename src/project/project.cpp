@@ -215,9 +215,10 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   p.kind = InputKind::guide;
   p.name = path.string();
   p.dir = path.parent_path();
-  const svg::Guide guide =
-      svg::load_guide(path, {.strict = options.strict, .language = options.language});
+  const svg::Guide guide = svg::load_guide(
+      path, {.strict = options.strict, .language = options.language}, options.selection);
   const svg::Document& doc = guide.document;
+  p.origin = doc.origin;
   if (!(doc.width > 0.0 && doc.height > 0.0)) {
     throw InputError(p.name, "line 1",
                      "the guide has no size: give its root a viewBox (or a width and height)");
@@ -316,6 +317,11 @@ Project open_project(const std::optional<fs::path>& input, const OpenOptions& op
                      "a settings scene goes with a guide drawing (an SVG), not a scene file");
   }
   if (input && is_guide_file(*input)) return open_guide(*input, options);
+  if (!options.selection.empty()) {
+    throw InputError(input ? input->string() : "default scene", "",
+                     "curves and no-draw regions are selected by id in a guide drawing (an SVG), "
+                     "not in a scene");
+  }
   Project p;
   if (input) {
     p.kind = InputKind::scene;
@@ -351,6 +357,11 @@ Project open_scene(Scene scene, const std::string& name, const fs::path& dir,
   p.scene = std::move(scene);
   p.language = options.language;
   if (options.seed) p.scene.seed = *options.seed;
+  if (!options.selection.empty()) {
+    throw InputError(p.name, "",
+                     "curves and no-draw regions are selected by id in a guide drawing (an SVG), "
+                     "not in a scene");
+  }
   check_scene(
       p.scene, p.name,
       "add one under /curves, or set /seeding/mode to \"scatter\", \"blue_noise\" or \"fill\"");
@@ -481,6 +492,7 @@ Drawing drawing_for(const Project& project, const SceneLayout& result,
   Drawing d;
   d.width = s.canvas.width;
   d.height = s.canvas.height;
+  d.origin = project.origin;
   double points_per_unit = 72.0 / s.canvas.dpi;  // px at the canvas's dpi
   if (s.canvas.unit == CanvasUnit::mm) points_per_unit = 72.0 / 25.4;
   if (s.canvas.unit == CanvasUnit::in) points_per_unit = 72.0;

@@ -472,7 +472,7 @@ std::string cairo_svg(double width, double height, cairo_svg_unit_t unit, Paint&
 // analysis made that quadratic in the number of elements (see paint_grouped), and grouping
 // would have hidden the elements in nested definitions where a designer cannot select them.
 svg::LayerPieces elements_svg(const Drawing& d, double scale, const std::string& prefix,
-                              Progress& progress) {
+                              Progress& progress, bool clip = true) {
   std::vector<bool> used(d.motifs.size(), false);
   std::vector<svg::Instance> instances;
   instances.reserve(d.layout->proxies.size());
@@ -496,7 +496,7 @@ svg::LayerPieces elements_svg(const Drawing& d, double scale, const std::string&
                            [&](cairo_t* cr) { detail::draw_svg(motif_artwork(d, m), cr); }),
                  m.width, m.height};
   }
-  return svg::instances_layer(motifs, instances, d.width * scale, d.height * scale, prefix);
+  return svg::instances_layer(motifs, instances, d.width * scale, d.height * scale, prefix, clip);
 }
 
 // An SVG document of the canvas, as render_svg's layers are: `paint` draws in canvas units,
@@ -686,6 +686,13 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
   std::string out = render_format(d, format, options, progress);
   progress.finish();
   return out;
+}
+
+std::string render_elements(const Drawing& d, const std::string& prefix) {
+  Progress progress(d, RenderOptions{}, RenderFormat::svg);
+  const svg::LayerPieces pieces =
+      d.layout ? elements_svg(d, 1.0, prefix, progress, false) : svg::LayerPieces{};
+  return svg::group_document(pieces, d.origin, d.width, d.height, d.width_pt, d.height_pt, prefix);
 }
 
 ElementFit contain_fit(const Motif& m, double r, bool may_stand) {

@@ -11,10 +11,13 @@
 // The artwork document keeps every element (so that clones of geometry drawn elsewhere, and
 // switches, still draw as the reader saw them) and makes the marked ones transparent: an
 // element's own opacity reaches its content and every clone of it, and nothing else.
+// A selection by id (GuideSelection) replaces these rules: the curves and no-draw regions are
+// what it names, and the artwork is what it names as no-draw, the rest made invisible.
 #include "flourish/guide.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 
 #include "flourish/error.hpp"
 #include "flourish/limits.hpp"
@@ -74,13 +77,87 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
   }
 }
 
+// What a selection's artwork document shows: the elements named in `shown` (with what they
+// hold), every other drawn element made invisible. Visibility, unlike display and opacity, a
+// child may turn back on, so the ancestors of a shown element can stay in the tree; what
+// only draws through a reference (defs, symbols, clips, masks, patterns, markers) is left as
+// it is, so that a shown clone still draws its original.
+void show_only(pugi::xml_node node, const std::set<std::string, std::less<>>& shown) {
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    const std::string_view tag = xml::local_name(child);
+    if (tag == "defs" || tag == "symbol" || tag == "clipPath" || tag == "mask" ||
+        tag == "pattern" || tag == "marker" || tag == "style" || tag == "title" || tag == "desc" ||
+        tag == "metadata" || tag.ends_with("Gradient") || tag == "filter") {
+      continue;
+    }
+    const bool chosen = shown.contains(std::string_view(child.attribute("id").value()));
+    pugi::xml_attribute style = child.attribute("style");
+    if (!style) style = child.append_attribute("style");
+    style.set_value(
+        (std::string(style.value()) + (chosen ? ";visibility:visible" : ";visibility:hidden"))
+            .c_str());
+    if (!chosen) show_only(child, shown);
+  }
+}
+
+// What a selection names, each id once, for quick tests; throws for an id in both lists.
+struct Chosen {
+  std::set<std::string, std::less<>> curves, no_draw;
+};
+
+Chosen chosen_ids(const GuideSelection& selection, const std::string& name) {
+  Chosen c;
+  c.curves.insert(selection.curves.begin(), selection.curves.end());
+  c.no_draw.insert(selection.no_draw.begin(), selection.no_draw.end());
+  for (const std::string& id : c.curves) {
+    if (c.no_draw.contains(id)) {
+      throw InputError(name, "id \"" + id + "\"",
+                       "selected both as a curve and as a no-draw region; choose one");
+    }
+  }
+  return c;
+}
+
+// Every id of the selection names a visible element, or a group holding one.
+void check_found(const Document& doc, const GuideSelection& selection, const std::string& name) {
+  std::set<std::string_view> found;
+  std::vector<bool> used(doc.groups.size(), false);
+  for (const Item& item : doc.items) {
+    found.insert(item.id);
+    if (item.group != kNoGroup) used[item.group] = true;
+  }
+  for (std::size_t i = doc.groups.size(); i-- > 0;) {
+    if (!used[i]) continue;
+    found.insert(doc.groups[i].id);
+    if (doc.groups[i].parent != kNoGroup) used[doc.groups[i].parent] = true;
+  }
+  auto check = [&](const std::vector<std::string>& ids, const char* as) {
+    for (const std::string& id : ids) {
+      if (id.empty() || !found.contains(id)) {
+        throw InputError(name, "id \"" + id + "\"",
+                         std::string("selected as ") + as +
+                             ", but no visible element of the drawing has this id");
+      }
+    }
+  };
+  check(selection.curves, "a curve");
+  check(selection.no_draw, "a no-draw region");
+}
+
 }  // namespace
 
-Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options) {
-  if (is_gzip(text)) return read_guide(svg_text(std::string(text), name), name, options);
+Guide read_guide(std::string_view text, const std::string& name, const ReadOptions& options,
+                 const GuideSelection& selection) {
+  if (is_gzip(text)) {
+    return read_guide(svg_text(std::string(text), name), name, options, selection);
+  }
   Guide g;
   g.document = read_svg(text, name, options);
   const Document& doc = g.document;
+  const bool by_id = !selection.empty();
+  const Chosen chosen = by_id ? chosen_ids(selection, name) : Chosen{};
+  if (by_id) check_found(doc, selection, name);
   auto skip = [&](const Item& item, const std::string& why) {
     const std::string msg = describe(item) + " " + why;
     if (options.strict) {
@@ -95,14 +172,29 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   constexpr std::uint8_t kCurves = 1, kNoDraw = 2;
   for (std::size_t i = 0; i < doc.groups.size(); ++i) {
     const Group& gr = doc.groups[i];
-    marks[i] = (gr.parent == kNoGroup ? 0 : marks[gr.parent]) |
-               (marks_curves(gr.name) ? kCurves : 0) | (marks_no_draw(gr.name) ? kNoDraw : 0);
+    const bool curves = by_id ? chosen.curves.contains(gr.id) : marks_curves(gr.name);
+    const bool no_draw = by_id ? chosen.no_draw.contains(gr.id) : marks_no_draw(gr.name);
+    marks[i] = (gr.parent == kNoGroup ? 0 : marks[gr.parent]) | (curves ? kCurves : 0) |
+               (no_draw ? kNoDraw : 0);
   }
   std::size_t outline_points = 0;
   for (const Item& item : doc.items) {
     const std::uint8_t m = item.group == kNoGroup ? 0 : marks[item.group];
-    const bool curve = marks_curves(item.source_id) || (m & kCurves) != 0;
-    const bool no_draw = !curve && (m & kNoDraw) != 0;
+    bool curve = marks_curves(item.source_id) || (m & kCurves) != 0;
+    bool no_draw = !curve && (m & kNoDraw) != 0;
+    if (by_id) {
+      // The element's own id first, then the groups holding it; the rest takes no part.
+      curve = chosen.curves.contains(item.id) ||
+              (!chosen.no_draw.contains(item.id) && (m & kCurves) != 0);
+      no_draw = !curve && (chosen.no_draw.contains(item.id) || (m & kNoDraw) != 0);
+      if (!curve && !no_draw) continue;
+      if (no_draw) {
+        // Drawn as artwork, so that its ink (text, an image, a stroke) keeps clear too.
+        ++g.artwork_items;
+        g.artwork_texts += item.tag == "text" ? 1 : 0;
+        if (item.path.empty()) continue;
+      }
+    }
     if (curve) {
       if (item.path.empty()) {
         skip(item, "is among the curves but is not a path: skipped");
@@ -143,7 +235,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
              "filled shape)");
         continue;
       }
-      if (!item.filled()) {
+      if (!item.filled() && !by_id) {
         skip(item,
              "is in the no-draw layer but has no fill: skipped (give it a fill to make it "
              "a no-draw region)");
@@ -160,11 +252,13 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
                              std::to_string(kMaxGuidePolygonPoints) + " points");
       }
       for (auto& ring : flatten(item.path, kGuideTolerance)) {
-        if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-        if (ring.size() < 3) continue;
+        const bool closed = ring.size() > 1 && ring.front() == ring.back();
+        if (closed) ring.pop_back();
+        // An open subpath encloses an area only when filled; unfilled, its ink is taken.
+        if (ring.size() < 3 || (!closed && !item.filled())) continue;
         if (ring.size() > kMaxGuidePolygonPoints) {
           throw InputError(name, "line " + std::to_string(item.line),
-                           describe(item) + " in the no-draw layer takes " +
+                           describe(item) + " as a no-draw region takes " +
                                std::to_string(ring.size()) + " points to outline; at most " +
                                std::to_string(kMaxGuidePolygonPoints));
         }
@@ -178,16 +272,21 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   if (g.artwork_items > 0) {
     xml::Parsed parsed = xml::parse(text, name);
     pugi::xml_node root = parsed.doc.document_element();
-    hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
+    if (by_id) {
+      show_only(root, chosen.no_draw);
+    } else {
+      hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
+    }
     xml::resolve_switches(root, xml::languages(options.language));
     g.artwork_svg = xml::serialize(parsed.doc);
   }
   return g;
 }
 
-Guide load_guide(const std::filesystem::path& path, const ReadOptions& options) {
+Guide load_guide(const std::filesystem::path& path, const ReadOptions& options,
+                 const GuideSelection& selection) {
   const std::string name = path.string();
-  return read_guide(xml::read_file(path, name), name, options);
+  return read_guide(xml::read_file(path, name), name, options, selection);
 }
 
 }  // namespace flourish::svg

@@ -470,7 +470,7 @@ std::string merge_layers(const std::vector<LayerDocument>& layers, const std::st
 
 LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
                             const std::vector<Instance>& instances, double width, double height,
-                            const std::string& prefix) {
+                            const std::string& prefix, bool clip) {
   pugi::xml_document tree;
   pugi::xml_node defs = tree.append_child("defs");
   std::vector<std::string> hrefs(motifs.size());
@@ -485,16 +485,18 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
     clip_rectangle(defs, id + "-box", m.width, m.height);
     pugi::xml_node group = defs.append_child("g");
     group.append_attribute("id") = id.c_str();
-    group.append_attribute("inkscape:label") = xml_text(m.name).c_str();
+    // The file alone: the output names no folder of the machine that made it.
+    group.append_attribute("inkscape:label") =
+        xml_text(std::filesystem::path(m.name).filename().string()).c_str();
     group.append_attribute("clip-path") = ("url(#" + id + "-box)").c_str();
     take_document(parsed.doc.document_element(), id + "-", defs, group);
   }
-  clip_rectangle(defs, prefix + "canvas", width, height);
+  if (clip) clip_rectangle(defs, prefix + "canvas", width, height);
   LayerPieces out{saved_children(defs), {}};
 
   std::string& body = out.body;
   body.reserve(instances.size() * 96 + 64);
-  body += "<g clip-path=\"url(#" + prefix + "canvas)\">";
+  if (clip) body += "<g clip-path=\"url(#" + prefix + "canvas)\">";
   for (const Instance& e : instances) {
     if (hrefs.at(e.motif).empty()) {
       throw std::invalid_argument("instances_layer: an instance of a motif with no drawing");
@@ -506,8 +508,30 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
     }
     body += ")\"/>";
   }
-  body += "</g>";
+  if (clip) body += "</g>";
   return out;
+}
+
+std::string group_document(const LayerPieces& pieces, Vec2 origin, double width, double height,
+                           double width_pt, double height_pt, const std::string& prefix) {
+  pugi::xml_document out;
+  pugi::xml_node root = svg_root(out);
+  root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
+  root.append_attribute("width") = (number(width_pt) + "pt").c_str();
+  root.append_attribute("height") = (number(height_pt) + "pt").c_str();
+  root.append_attribute("viewBox") =
+      (number(origin.x) + " " + number(origin.y) + " " + number(width) + " " + number(height))
+          .c_str();
+  mark_piece(root.append_child("defs"), 0);
+  pugi::xml_node group = root.append_child("g");
+  group.append_attribute("id") = (prefix + "ornament").c_str();
+  group.append_attribute("inkscape:label") = "ornament";
+  if (origin != Vec2{}) {
+    group.append_attribute("transform") =
+        ("translate(" + number(origin.x) + "," + number(origin.y) + ")").c_str();
+  }
+  mark_piece(group, 1);
+  return spliced(saved(out), {&pieces.defs, &pieces.body});
 }
 
 LayerPieces artwork_layer(const std::vector<ArtworkCopy>& artworks, const std::string& prefix) {

@@ -752,8 +752,8 @@ class Reader {
                           std::string name) {
     const auto key = std::pair{parent, static_cast<const void*>(node.internal_object())};
     if (const auto it = group_nodes_.find(key); it != group_nodes_.end()) return it->second;
-    account(name.size() + sizeof(Group), node);
-    doc_out_->groups.push_back({parent, std::move(name), layer});
+    account(name.size() + std::strlen(node.attribute("id").value()) + sizeof(Group), node);
+    doc_out_->groups.push_back({parent, std::move(name), layer, node.attribute("id").value()});
     group_nodes_.emplace(key, doc_out_->groups.size() - 1);
     return doc_out_->groups.size() - 1;
   }

@@ -35,6 +35,12 @@ std::size_t line_count(const std::string& s) {
   return n;
 }
 
+std::size_t occurrences(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
 struct Result {
   int status = -1;
   std::string out;
@@ -293,6 +299,59 @@ TEST_F(Cli, VersionAndHelp) {
   EXPECT_EQ(lh.status, 0);
   EXPECT_NE(lh.out.find("--json"), std::string::npos) << lh.out;
   EXPECT_NE(lh.out.find("-o"), std::string::npos) << lh.out;
+}
+
+// --elements-only writes the elements as one group in the drawing's own coordinates (its
+// viewBox need not start at 0), for the Inkscape effect to splice back: no layers, no clip,
+// every id under a prefix that the selection decides.
+TEST_F(Cli, ElementsOnlyIsOneGroupInTheDrawingsCoordinates) {
+  const fs::path guide = write("guide.svg", R"x(<svg xmlns="http://www.w3.org/2000/svg"
+      width="100mm" height="50mm" viewBox="-20 10 100 50">
+    <g transform="translate(5 0)"><path id="vine" d="M -15 35 C 10 15 40 55 70 35" fill="none"
+      stroke="#000" stroke-width="0.5"/></g>
+    <text id="note" x="0" y="20" font-size="6">note</text></svg>)x");
+  const fs::path out = dir_ / "elements.svg";
+  Result r = flourish("render " + quote(guide.string()) + " --curves vine --no-draw note " +
+                          "--elements-only -o " + quote(out.string()),
+                      fs::path(FLOURISH_SOURCE_DIR) / "motifs");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = read(out);
+  EXPECT_NE(svg.find("viewBox=\"-20 10 100 50\""), std::string::npos);
+  const std::size_t group = svg.find("<g id=\"flourish-");
+  ASSERT_NE(group, std::string::npos);
+  EXPECT_NE(
+      svg.find("-ornament\" inkscape:label=\"ornament\" transform=\"translate(-20,10)\">", group),
+      std::string::npos);
+  EXPECT_EQ(svg.find("groupmode"), std::string::npos);    // no layers
+  EXPECT_EQ(svg.find("canvas)"), std::string::npos);      // not clipped to the canvas
+  EXPECT_EQ(svg.find("note</text>"), std::string::npos);  // no artwork
+  EXPECT_GT(occurrences(svg, "<use "), 5u);
+  // Every id under one prefix, the same for the same selection.
+  const std::string prefix = svg.substr(group + 7, std::string("flourish-00000000-").size());
+  for (std::size_t at = svg.find(" id=\""); at != std::string::npos;
+       at = svg.find(" id=\"", at + 1)) {
+    EXPECT_EQ(svg.compare(at + 5, prefix.size(), prefix), 0) << svg.substr(at, 40);
+  }
+  Result again = flourish("render " + quote(guide.string()) + " --curves vine --no-draw note " +
+                              "--elements-only -o " + quote((dir_ / "again.svg").string()),
+                          fs::path(FLOURISH_SOURCE_DIR) / "motifs");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read(dir_ / "again.svg"), svg);
+  Result other = flourish("render " + quote(guide.string()) + " --curves vine --elements-only " +
+                              "-o " + quote((dir_ / "other.svg").string()),
+                          fs::path(FLOURISH_SOURCE_DIR) / "motifs");
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_EQ(read(dir_ / "other.svg").find(prefix), std::string::npos);
+
+  // Only SVG; not with --show; a selection only in a guide.
+  for (const std::string& args : std::vector<std::string>{
+           "render " + quote(guide.string()) + " --curves vine --elements-only -o x.png",
+           "render " + quote(guide.string()) + " --elements-only --show proxies -o x.svg",
+           "render --curves vine -o x.svg"}) {
+    Result bad = flourish(args);
+    EXPECT_EQ(bad.status, 2) << args;
+    EXPECT_EQ(line_count(bad.err), 1u) << bad.err;
+  }
 }
 
 TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {

@@ -174,6 +174,73 @@ TEST(Guide, CurvesByIdThroughClonesAndAnOffsetViewBox) {
   EXPECT_EQ(p.artwork_items, 1u);  // the grey square; the template in defs is not drawn
 }
 
+// A selection by id (Inkscape's, through --curves and --no-draw) replaces the naming rules:
+// the layer named "curves" is ignored, a group's id selects what it holds, an unfilled shape
+// keeps clear by its area and text by its ink; the rest of the drawing takes no part.
+TEST(Guide, ASelectionByIdReplacesTheNamingRules) {
+  constexpr const char* kDrawing = R"x(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="300" height="200">
+    <rect id="page" width="300" height="200" fill="#eee"/>
+    <g inkscape:groupmode="layer" inkscape:label="curves" id="layer1">
+      <path id="named" d="M 10 10 L 290 10" stroke="#000"/>
+    </g>
+    <g id="pair" transform="translate(0 100)">
+      <path id="upper" d="M 10 0 L 290 0" stroke="#000"/>
+      <path id="lower" d="M 10 50 L 290 50" stroke="#000"/>
+    </g>
+    <rect id="frame" x="100" y="120" width="40" height="20" fill="none" stroke="#000"/>
+    <text id="label" x="200" y="60" font-size="20">Hi</text>
+  </svg>)x";
+  svg::GuideSelection selection{{"pair"}, {"frame", "label"}};
+  const svg::Guide g = svg::read_guide(kDrawing, "sel.svg", {}, selection);
+  ASSERT_EQ(g.curves.size(), 2u);  // upper and lower, through their group; not "named"
+  EXPECT_EQ(g.curves[0].id, "upper");
+  EXPECT_EQ(g.curves[0].beziers.front()[0], Vec2(10, 100));
+  EXPECT_EQ(g.curves[1].id, "lower");
+  ASSERT_EQ(g.no_draw.size(), 1u);  // the unfilled frame, by its area
+  EXPECT_EQ(g.no_draw[0].id, "frame");
+  EXPECT_EQ(g.no_draw[0].points.size(), 4u);
+  // The artwork is what keeps clear: the frame's stroke and the text shown, the page and
+  // the curves made invisible.
+  EXPECT_EQ(g.artwork_items, 2u);
+  EXPECT_EQ(g.artwork_texts, 1u);
+  for (const char* hidden : {"id=\"page\" width=\"300\" height=\"200\" fill=\"#eee\" "
+                             "style=\";visibility:hidden\"",
+                             "id=\"layer1\" style=\";visibility:hidden\""}) {
+    EXPECT_NE(g.artwork_svg.find(hidden), std::string::npos) << hidden << "\n" << g.artwork_svg;
+  }
+  EXPECT_NE(g.artwork_svg.find("font-size=\"20\" style=\";visibility:visible\""),
+            std::string::npos);
+
+  // Chosen by id with nothing named: nothing takes part (a fill of the whole page).
+  const svg::Guide none = svg::read_guide(kDrawing, "sel.svg", {}, {{}, {}, true});
+  EXPECT_TRUE(none.curves.empty());
+  EXPECT_TRUE(none.no_draw.empty());
+  EXPECT_EQ(none.artwork_items, 0u);
+  EXPECT_TRUE(none.artwork_svg.empty());
+
+  auto refused = [&](const svg::GuideSelection& s) {
+    try {
+      svg::read_guide(kDrawing, "sel.svg", {}, s);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused({{"nope"}, {}}),
+            "sel.svg: id \"nope\": selected as a curve, but no visible element of the drawing "
+            "has this id");
+  EXPECT_EQ(refused({{"upper"}, {"upper"}}),
+            "sel.svg: id \"upper\": selected both as a curve and as a no-draw region; choose one");
+  EXPECT_EQ(refused({{}, {""}}),
+            "sel.svg: id \"\": selected as a no-draw region, but no visible element of the "
+            "drawing has this id");
+  // A selection is a guide's: a scene has no ids to select.
+  OpenOptions o;
+  o.selection = {{"upper"}, {}};
+  EXPECT_THROW(open_scene(default_scene(), "scene.json", ".", o), InputError);
+}
+
 TEST(Guide, ClosedPathsAndArcsKeepTheirShape) {
   const Project p = open_input(kGuides / "closed-and-arcs.svg", {});
   ASSERT_EQ(p.scene.curves.size(), 2u);
