@@ -36,6 +36,7 @@ LABELS = {
     "/seeding/group_sizes": "Sides",
     "/seeding/mode": "Placement",
     "/seeding/scatter_count": "Count",
+    "/seeding/taper": "Taper the ends over",
     "/radius/min": "Smallest radius",
     "/radius/max": "Largest radius",
     "/radius": "Radius",
@@ -87,6 +88,7 @@ class Flourish(inkex.EffectExtension):
         pars.add_argument("--sample_distance", type=float, default=4.0)
         pars.add_argument("--radius_min", type=float, default=1.5)
         pars.add_argument("--radius_max", type=float, default=9.0)
+        pars.add_argument("--taper", type=float, default=20.0)
         pars.add_argument("--count", type=int, default=0)
         pars.add_argument("--unit", default="mm")
         pars.add_argument("--sides", default="1:1")
@@ -142,6 +144,7 @@ class Flourish(inkex.EffectExtension):
         seeding = {"mode": o.placement, "group_sizes": SIDES.get(o.sides, [1, 1])}
         if o.placement == "curve":
             seeding["sample_distance"] = round(self.user_units(o.sample_distance), 6)
+            seeding["taper"] = round(self.user_units(o.taper), 6)
         if o.placement != "curve" and o.count > 0:
             seeding["scatter_count"] = o.count
         return {

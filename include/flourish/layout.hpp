@@ -45,6 +45,9 @@ struct SeedingOptions {
   bool swap_sides = false;  // exchange left and right (with both_sides: the right listed first)
   bool hug_curve = true;    // shrink toward the curve (true) or in place
   double gap = 0.0;         // space kept between a proxy and anything else, >= 0
+  // Open curves taper: within this arc length of either end the largest radius a proxy may
+  // grow to rises from min_radius (at the end) to max_radius, in proportion; 0: no taper.
+  double taper = 0.0;
   // Seeds for scatter/blue_noise; an upper bound for fill. None given: 50 seeds for
   // scatter and blue_noise, and a fill fills the canvas (count()).
   std::optional<int> scatter_count;

@@ -111,22 +111,33 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       }
       return std::nullopt;
     }
-    const Vec2 c = foot + n * (max_r + hw + gap);
-    const double r = std::min(cap, grid.clearance(c, max_r + gap) - gap);
+    // In place: where the largest it may be (cap) would touch the curve.
+    const Vec2 c = foot + n * (cap + hw + gap);
+    const double r = std::min(cap, grid.clearance(c, cap + gap) - gap);
     if (r < min_r - tol) return std::nullopt;
     proxy.center = c;
     proxy.radius = std::max(r, min_r);
-    proxy.tangent = r >= max_r;
+    proxy.tangent = r >= cap;
     return proxy;
+  };
+  // The largest radius sample i of curve ci may grow to: max_r, or less near the ends of an
+  // open curve that tapers.
+  const double taper = input.seeding.taper;
+  auto cap_at = [&](std::size_t ci, std::size_t i) {
+    const SampledCurve& sc = sampled[ci];
+    if (!(taper > 0.0) || sc.closed || sc.size() == 0) return max_r;
+    const double from_end = std::min(sc.arc(i), sc.arc(sc.size() - 1) - sc.arc(i));
+    return min_r + (max_r - min_r) * std::clamp(from_end / taper, 0.0, 1.0);
   };
   // Sample i of curve ci seeded into `into` (and the grid).
   auto seed = [&](std::size_t ci, std::size_t i, std::vector<Proxy>& into) {
+    const double cap = cap_at(ci, i);
     auto place = [&](const Proxy& proxy) {
       grid.add_circle(proxy.center, proxy.radius);
       into.push_back(proxy);
     };
     if (!both) {
-      if (auto p = grow(ci, i, sampled[ci].sides[i], max_r)) place(*p);
+      if (auto p = grow(ci, i, sampled[ci].sides[i], cap)) place(*p);
       return;
     }
     // Both sides: a pair of one size, the smaller of what each side has room for (a
@@ -134,7 +145,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     // room, it grows alone. Left first, unless the sides are swapped.
     const Side first = input.seeding.swap_sides ? Side::right : Side::left;
     const Side second = first == Side::left ? Side::right : Side::left;
-    std::optional<Proxy> a = grow(ci, i, first, max_r), b = grow(ci, i, second, max_r);
+    std::optional<Proxy> a = grow(ci, i, first, cap), b = grow(ci, i, second, cap);
     if (a && b && a->radius != b->radius) {
       const double r = std::min(a->radius, b->radius);
       (a->radius > r ? a : b) = grow(ci, i, a->radius > r ? first : second, r);

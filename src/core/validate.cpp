@@ -171,6 +171,7 @@ Problem seeding(const SeedingOptions& o, double width, double height) {
   }
   if (auto e = range_problem(limits::up_to_diagonal(width, height, 0, false), o.gap, p + "/gap"))
     return e;
+  if (auto e = range_problem(limits::kTaper, o.taper, p + "/taper")) return e;
   if (o.scatter_count) {
     if (auto e = range_problem(limits::kScatterCount, *o.scatter_count, p + "/scatter_count"))
       return e;

@@ -25,8 +25,8 @@ bool same_seeding(const SeedingOptions& a, const SeedingOptions& b) {
   return a.mode == b.mode && a.sample_distance == b.sample_distance &&
          a.interpolate == b.interpolate && a.group_sizes == b.group_sizes &&
          a.both_sides == b.both_sides && a.swap_sides == b.swap_sides &&
-         a.hug_curve == b.hug_curve && a.gap == b.gap && a.scatter_count == b.scatter_count &&
-         a.candidates == b.candidates;
+         a.hug_curve == b.hug_curve && a.gap == b.gap && a.taper == b.taper &&
+         a.scatter_count == b.scatter_count && a.candidates == b.candidates;
 }
 
 void check_imports_drawn(const Scene& scene, const std::string& name,

@@ -248,7 +248,7 @@ class SceneParser {
     SeedingOptions& o = s_.seeding;
     r_.object(v, p,
               {"mode", "sample_distance", "interpolate", "group_sizes", "swap_sides", "hug_curve",
-               "gap", "scatter_count", "candidates"});
+               "gap", "taper", "scatter_count", "candidates"});
     if (auto m = JsonReader::member(v, "mode")) o.mode = read_choice(r_, *m, p + "/mode", kModes);
     if (auto d = JsonReader::member(v, "sample_distance")) {
       o.sample_distance = r_.number(*d, p + "/sample_distance", limits::kSampleDistance);
@@ -273,6 +273,8 @@ class SceneParser {
     if (auto b = JsonReader::member(v, "hug_curve")) o.hug_curve = r_.boolean(*b, p + "/hug_curve");
     if (auto g = JsonReader::member(v, "gap"))
       o.gap = r_.number(*g, p + "/gap", up_to_diagonal(0, false));
+    if (auto t = JsonReader::member(v, "taper"))
+      o.taper = r_.number(*t, p + "/taper", limits::kTaper);
     if (auto n = JsonReader::member(v, "scatter_count")) {
       o.scatter_count = r_.whole(*n, p + "/scatter_count", limits::kScatterCount);
     }
@@ -514,6 +516,7 @@ std::string scene_to_json(const Scene& s) {
       {"swap_sides", o.swap_sides},
       {"hug_curve", o.hug_curve},
       {"gap", number(o.gap)},
+      {"taper", number(o.taper)},
       {"scatter_count", o.scatter_count.value_or(0)},
       {"candidates", o.candidates}};
   // None given stays none: the mode's default (a fill fills the canvas).

@@ -214,12 +214,14 @@ class Effect(unittest.TestCase):
 
     def test_selected_shapes_and_text_keep_the_ornament_clear(self):
         drawing = self.copy("card-mm.svg")
-        layout, svg = layout_of(drawing, ["vine", "box", "title"])
+        # Large enough to reach the title and the box when nothing keeps them clear.
+        large = ["--radius_min=4", "--radius_max=20", "--sample_distance=14", "--taper=0"]
+        layout, svg = layout_of(drawing, ["vine", "box", "title"], large)
         origin = svg.get_viewbox()[:2]
         box = svg.getElementById("box").bounding_box(svg.getElementById("box").getparent().composed_transform())
         title = svg.getElementById("title").bounding_box(svg.getElementById("title").getparent().composed_transform())
-        free, _ = layout_of(drawing, ["vine"])
-        self.assertNotEqual(layout["proxies"], free["proxies"])
+        free, _ = layout_of(drawing, ["vine"], large)
+        self.assertTrue(layout["proxies"] != free["proxies"], "the title and the box changed nothing")
         for p in layout["proxies"]:
             cx, cy, r = p["x"] + origin[0], p["y"] + origin[1], p["r"]
             for area in (box,):

@@ -143,6 +143,59 @@ TEST(Seeding, AClosedCurveHasNoSeamWhereItStarts) {
   }
 }
 
+// A taper lets an open curve's proxies grow to the largest radius only away from its ends:
+// within `taper` of an end, at most min + (max - min) * distance / taper, in or out of
+// hugging, on one side or both; the middle is as without it, and a closed curve has no ends.
+TEST(Seeding, ATaperShrinksTheLargestRadiusTowardsEachEnd) {
+  for (const bool hug : {true, false}) {
+    for (const bool both : {false, true}) {
+      LayoutInput in = line_scene();
+      in.max_radius = 30;
+      in.seeding.hug_curve = hug;
+      in.seeding.both_sides = both;
+      // The largest radius within 20 of an end, with the taper `taper`.
+      auto largest_at_ends = [&](double taper) {
+        in.seeding.taper = taper;
+        const Layout l = layout(in);
+        const SampledCurve& sc = l.sampled.at(0);
+        const double length = sc.arc(sc.size() - 1);
+        EXPECT_GT(l.proxies.size(), 10u);
+        double largest = 0.0;
+        for (const Proxy& p : l.proxies) {
+          double arc = -1.0;
+          for (std::size_t i = 0; i < sc.size(); ++i) {
+            if (sc.foot(i) == *p.foot) arc = sc.arc(i);
+          }
+          EXPECT_GE(arc, 0.0);
+          const double from_end = std::min(arc, length - arc);
+          if (taper > 0.0) {
+            const double cap =
+                in.min_radius + (in.max_radius - in.min_radius) * std::min(1.0, from_end / taper);
+            EXPECT_LE(p.radius, cap + 1e-9) << "at " << arc << (hug ? " hugging" : " in place");
+            if (!hug) EXPECT_NEAR(distance(p.center, *p.foot), cap + 1.5, 1e-9);  // at its cap
+          }
+          if (from_end < 20) largest = std::max(largest, p.radius);
+        }
+        return largest;
+      };
+      const double plain = largest_at_ends(0.0), tapered = largest_at_ends(120.0);
+      EXPECT_LE(tapered, in.min_radius + (in.max_radius - in.min_radius) / 6.0 + 1e-9);
+      EXPECT_LT(tapered, plain);
+    }
+  }
+  // A closed curve lays out as without a taper.
+  LayoutInput ring = line_scene();
+  ring.curves[0].shape.points = {{100, 40}, {300, 40}, {300, 160}, {100, 160}};
+  ring.curves[0].shape.closed = true;
+  const Layout plain = layout(ring);
+  ring.seeding.taper = 200;
+  const Layout tapered = layout(ring);
+  ASSERT_EQ(plain.proxies.size(), tapered.proxies.size());
+  for (std::size_t i = 0; i < plain.proxies.size(); ++i) {
+    EXPECT_EQ(plain.proxies[i].radius, tapered.proxies[i].radius);
+  }
+}
+
 TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {
   LayoutInput in = line_scene();
   in.seeding.gap = 3;

@@ -80,6 +80,7 @@ Scene every_key_changed() {
                .swap_sides = true,
                .hug_curve = false,
                .gap = 1.5,
+               .taper = 42.5,
                .scatter_count = 999,
                .candidates = 30};
   s.min_radius = 2.5;
@@ -453,6 +454,8 @@ TEST(SceneValidation, EveryRuleNamesItsPointer) {
       {scene_with(R"("seeding": {"gap": -1})"),
        "/seeding/gap: expected a number from 0 to 1131.37 (the canvas diagonal), got -1"},
       {scene_with(R"("seeding": {"gap": 5000})"), "/seeding/gap: expected a number from 0 to"},
+      {scene_with(R"("seeding": {"taper": -3})"),
+       "/seeding/taper: expected a number from 0 to 1000000, got -3"},
       {scene_with(R"("seeding": {"scatter_count": 0})"),
        "/seeding/scatter_count: expected a whole number from 1 to 1000000, got 0"},
       {scene_with(R"("seeding": {"scatter_count": 1000001})"),
