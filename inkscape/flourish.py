@@ -227,10 +227,21 @@ class Flourish(inkex.EffectExtension):
         names = {drawing: document, settings: "the dialog", output: "the result"}
         if done.returncode != 0:
             raise inkex.AbortExtension(self.explained(done.stderr, names))
-        for line in done.stderr.splitlines():
-            if line.startswith("warning: "):
-                self.msg(self.explained(line.replace("warning: ", "error: ", 1), names))
-        return inkex.load_svg(output).getroot()
+        fragment = inkex.load_svg(output).getroot()
+        if not any(True for _ in fragment.iter("{http://www.w3.org/2000/svg}use")):
+            # Nothing grew: say why (flourish's warnings) rather than add an empty layer. The
+            # warnings of a run that placed elements (an element of the drawing the reader
+            # skips, say) are left unsaid: Inkscape would show them on every preview.
+            said = [
+                self.explained("error: " + line[len("warning: "):], names).rstrip(".")
+                for line in done.stderr.splitlines()
+                if line.startswith("warning: ")
+            ]
+            reason = ("; ".join(said) + ".") if said else (
+                "there is no room beside the selected paths at these radii."
+            )
+            raise inkex.AbortExtension("Flourish placed no element: " + reason[0].lower() + reason[1:])
+        return fragment
 
     # --- splicing the result back ------------------------------------------------------
 

@@ -689,7 +689,8 @@ std::string render(const Drawing& d, RenderFormat format, const RenderOptions& o
 }
 
 std::string render_elements(const Drawing& d, const std::string& prefix) {
-  Progress progress(d, RenderOptions{}, RenderFormat::svg);
+  const RenderOptions quiet;  // nothing told; Progress keeps a reference to it
+  Progress progress(d, quiet, RenderFormat::svg);
   const svg::LayerPieces pieces =
       d.layout ? elements_svg(d, 1.0, prefix, progress, false) : svg::LayerPieces{};
   return svg::group_document(pieces, d.origin, d.width, d.height, d.width_pt, d.height_pt, prefix);

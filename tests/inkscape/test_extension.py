@@ -284,7 +284,8 @@ class Effect(unittest.TestCase):
 
 class RealInkscape(unittest.TestCase):
     def test_inkscape_runs_the_effect_from_its_command_line(self):
-        """Inkscape 1.2 runs an effect by its action only with a window: under Xvfb."""
+        """Inkscape 1.2 runs an effect by its action only with a window: under Xvfb (where an
+        effect that fails shows its message box and waits: the timeout ends that)."""
         with tempfile.TemporaryDirectory(prefix="flourish-inkscape-") as folder:
             profile = os.path.join(folder, "profile")
             os.makedirs(os.path.join(profile, "extensions"))
@@ -298,7 +299,7 @@ class RealInkscape(unittest.TestCase):
             actions = ("select-by-id:vine;org.flourish.ornament.noprefs;"
                        f"export-filename:{result};export-plain-svg;export-do;quit-immediate")
             subprocess.run(["xvfb-run", "-a", "inkscape", "--with-gui", f"--actions={actions}", drawing],
-                           env=env, capture_output=True, timeout=240, check=False)
+                           env=env, capture_output=True, timeout=120, check=False)
             self.assertTrue(os.path.exists(result), "Inkscape exported nothing")
             document = inkex.load_svg(result)
             found = result_of(document)
