@@ -14,11 +14,14 @@
 # FLOURISH_COMMAND, then where `cmake --install` put it, then on the PATH.
 """Ornament the selected paths with flourish."""
 
+import base64
+import hashlib
 import json
 import math
 import os
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
 
@@ -27,8 +30,18 @@ import inkex
 # Where `cmake --install` put the command (filled in when the build configures this file).
 INSTALLED_COMMAND = "@FLOURISH_INSTALLED_COMMAND@"
 
-# The attribute that marks a result, holding the selection it was made from.
+# The attribute that marks a result, holding the selection it was made from; and the one
+# that marks a guide the effect hid ("hide the guide"), which is still the guide next time.
 MARK = "data-flourish-selection"
+HIDDEN_GUIDE = "data-flourish-guide"
+# The ids of the ornament flourish writes begin with this and 8 hex digits.
+PREFIX = re.compile(r"flourish-[0-9a-f]{8}-")
+# A fill of the page takes at most this many elements when no count is given: more would
+# make a document Inkscape cannot handle.
+FILL_LIMIT = 20000
+# What the image types a drawing links are, to embed them in the copy flourish reads.
+IMAGE_TYPES = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg",
+               ".gif": "image/gif", ".webp": "image/webp", ".svg": "image/svg+xml"}
 
 # What the dialog calls the settings the scene reader names by JSON pointer.
 LABELS = {
@@ -58,6 +71,8 @@ SIDES = {
 
 GROUPMODE = inkex.addNS("groupmode", "inkscape")
 SHAPES = ("rect", "circle", "ellipse", "line", "polyline", "polygon")
+# Inkscape's own shapes, drawn as paths: stars and polygons, arcs, spirals stay paths.
+SHAPE_TYPES = ("star", "arc")
 CONTAINERS = ("g", "a", "switch")
 NOT_DRAWN = ("defs", "title", "desc", "metadata", "namedview", "style", "script")
 
@@ -68,13 +83,33 @@ def local_name(element):
     return tag.rsplit("}", 1)[-1] if isinstance(tag, str) else ""
 
 
+def is_result_part(element):
+    """Whether the element is a result's own: its definitions or its ornament group."""
+    parent = element.getparent()
+    return parent is not None and parent.get(MARK) is not None and (
+        local_name(element) == "defs" or PREFIX.match(element.get("id") or "")
+    )
+
+
 def inside_result(element):
-    """Whether the element is (or is inside) a result of this effect."""
+    """Whether the element is (or is inside) what a result of this effect drew. Whatever
+    else a result's layer holds (a path drawn while it was the current layer) is the
+    person's own."""
     while element is not None:
-        if element.get(MARK) is not None:
+        if element.get(MARK) is not None or is_result_part(element):
             return True
         element = element.getparent()
     return False
+
+
+def composed_below_root(element):
+    """The transform from `element`'s coordinates to the root's user units: its own and
+    its ancestors' below the root (whose transform, as Inkscape, flourish ignores)."""
+    transform = inkex.Transform()
+    while element is not None and element.getparent() is not None:
+        transform = inkex.Transform(element.get("transform")) @ transform
+        element = element.getparent()
+    return transform
 
 
 class Flourish(inkex.EffectExtension):
@@ -109,7 +144,8 @@ class Flourish(inkex.EffectExtension):
         name = local_name(element)
         if name in NOT_DRAWN or not isinstance(element.tag, str):
             return []
-        if not selected and element.style.get("display") == "none":
+        hidden = element.specified_style().get("display") == "none"
+        if not selected and hidden and element.get(HIDDEN_GUIDE) is None:
             return []
         if name in CONTAINERS:
             found = []
@@ -129,7 +165,15 @@ class Flourish(inkex.EffectExtension):
                 if leaf.get("id") is None:
                     leaf.set_random_id("flourish")
                 name = local_name(leaf)
-                is_curve = name == "path" or (name in SHAPES and self.options.shapes == "curves")
+                shape = name in SHAPES or (
+                    name == "path" and leaf.get(inkex.addNS("type", "sodipodi")) in SHAPE_TYPES
+                )
+                if name == "use":  # a clone of a path is a path, of anything else no-draw
+                    original = leaf.href
+                    name = local_name(original) if original is not None else "use"
+                is_curve = (name == "path" and not shape) or (
+                    shape and self.options.shapes == "curves"
+                )
                 (curves if is_curve else no_draw).append(leaf.get("id"))
         return chosen, curves, no_draw
 
@@ -139,21 +183,39 @@ class Flourish(inkex.EffectExtension):
         """A length of the dialog (in its unit) in the document's user units."""
         return self.svg.viewport_to_unit(f"{value}{self.options.unit}")
 
+    def length(self, label, value, lo, hi):
+        """A dialog length in user units, refused in the dialog's own unit when flourish's
+        range for it (lo to hi user units) does not hold it."""
+        units = self.user_units(value)
+        if lo <= units <= hi:
+            return round(units, 6)
+        per = self.user_units(1.0)  # user units a dialog unit
+        unit = self.options.unit
+        raise inkex.AbortExtension(
+            f"{label}: expected {lo / per:.4g} to {hi / per:.4g} {unit} in this drawing, "
+            f"got {value:g} {unit}."
+        )
+
     def settings(self):
         o = self.options
+        width = self.svg.viewbox_width or self.svg.viewport_width
+        height = self.svg.viewbox_height or self.svg.viewport_height
+        diagonal = math.hypot(width, height)
         seeding = {"mode": o.placement, "group_sizes": SIDES.get(o.sides, [1, 1])}
         if o.placement == "curve":
-            seeding["sample_distance"] = round(self.user_units(o.sample_distance), 6)
-            seeding["taper"] = round(self.user_units(o.taper), 6)
+            seeding["sample_distance"] = self.length("Sample distance", o.sample_distance, 1, 100)
+            seeding["taper"] = self.length("Taper the ends over", o.taper, 0, 1e6)
         if o.placement != "curve" and o.count > 0:
             seeding["scatter_count"] = o.count
+        elif o.placement == "fill":
+            seeding["scatter_count"] = FILL_LIMIT
         return {
             "flourish": 1,
             "seed": o.seed,
             "seeding": seeding,
             "radius": {
-                "min": round(self.user_units(o.radius_min), 6),
-                "max": round(self.user_units(o.radius_max), 6),
+                "min": self.length("Smallest radius", o.radius_min, 1e-9, diagonal),
+                "max": self.length("Largest radius", o.radius_max, 1e-9, diagonal),
             },
             "balance": o.balance,
             "elements": {"orient": o.orient},
@@ -177,29 +239,53 @@ class Flourish(inkex.EffectExtension):
     def explained(self, stderr, names):
         """flourish's error as one sentence about the drawing and the dialog."""
         lines = [l for l in stderr.splitlines() if l.startswith("error: ")]
-        text = lines[-1][len("error: "):] if lines else (stderr.strip() or "flourish failed")
+        text = lines[-1][len("error: "):] if lines else ""
+        if not text:
+            return "Flourish failed without saying why."
         for path, name in names.items():
             text = text.replace(path + ": ", name + ": ").replace(path, name)
         for pointer, label in sorted(LABELS.items(), key=lambda kv: -len(kv[0])):
             text = text.replace("the dialog: " + pointer + ":", label + ":")
-        text = text[0].upper() + text[1:] if text else text
+        # Lines and columns are those of the copy flourish read, not of the drawing.
+        text = re.sub(r"line \d+(:\d+)? ", "", text)
+        if not any(text.startswith(name) for name in names.values()):
+            text = text[0].upper() + text[1:]
         return text if text.endswith(".") else text + "."
+
+    def embed_images(self, root):
+        """Images the drawing links, embedded in the copy (which lies elsewhere, where
+        flourish, reading only its own folder, would not find them)."""
+        for image in root.iter("{http://www.w3.org/2000/svg}image"):
+            key = "{http://www.w3.org/1999/xlink}href"
+            href = image.get(key) or image.get("href") or ""
+            if not href or href.startswith("data:"):
+                continue
+            path = self.absolute_href(href[len("file://"):] if href.startswith("file://") else href)
+            kind = IMAGE_TYPES.get(os.path.splitext(path)[1].lower())
+            if kind is None or not os.path.isfile(path) or os.path.getsize(path) > 64 << 20:
+                continue
+            with open(path, "rb") as stream:
+                data = base64.b64encode(stream.read()).decode("ascii")
+            image.set(key, f"data:{kind};base64,{data}")
+            image.attrib.pop("href", None)
 
     def run_flourish(self, curves, no_draw, folder):
         drawing = os.path.join(folder, "drawing.svg")
         copy = inkex.load_svg(self.svg.tostring())
         root = copy.getroot()
+        # Earlier results take no part: left out, so that a large one costs nothing.
+        for result in [e for e in root.iter() if isinstance(e.tag, str) and e.get(MARK)]:
+            for part in [c for c in result if is_result_part(c)]:
+                result.remove(part)
+        self.embed_images(root)
         # A guide hidden by an earlier run is read again (flourish reads what is visible).
         for element_id in curves:
             element = root.getElementById(element_id)
             if element is not None and element.style.get("display") == "none":
                 element.style["display"] = "inline"
-        if self.options.guide == "hide":
-            # A hidden guide is no obstacle: the elements grow up to the line itself.
-            for element_id in curves:
-                element = root.getElementById(element_id)
-                if element is not None:
-                    element.style["stroke"] = "none"
+            if element is not None and self.options.guide == "hide":
+                # A hidden guide is no obstacle: the elements grow up to the line itself.
+                element.style["stroke"] = "none"
         with open(drawing, "wb") as stream:
             copy.write(stream)
         settings = os.path.join(folder, "settings.json")
@@ -221,10 +307,22 @@ class Flourish(inkex.EffectExtension):
             args += ["--no-draw", ",".join(no_draw)]
         try:
             done = subprocess.run(args, capture_output=True, text=True, timeout=600, check=False)
-        except (OSError, subprocess.TimeoutExpired) as error:
-            raise inkex.AbortExtension(f"Flourish could not run flourish: {error}.") from error
+        except subprocess.TimeoutExpired as error:
+            raise inkex.AbortExtension(
+                "Flourish took more than ten minutes and was stopped: try a larger smallest "
+                "radius or sample distance."
+            ) from error
+        except OSError as error:
+            raise inkex.AbortExtension(
+                f"Flourish could not run the flourish command: {error.strerror}."
+            ) from error
         document = self.svg.get(inkex.addNS("docname", "sodipodi")) or "the drawing"
         names = {drawing: document, settings: "the dialog", output: "the result"}
+        if done.returncode < 0:
+            name = signal.Signals(-done.returncode).name if -done.returncode in signal.valid_signals() else str(-done.returncode)
+            raise inkex.AbortExtension(
+                f"The flourish command stopped unexpectedly ({name}): please report it."
+            )
         if done.returncode != 0:
             raise inkex.AbortExtension(self.explained(done.stderr, names))
         fragment = inkex.load_svg(output).getroot()
@@ -249,9 +347,18 @@ class Flourish(inkex.EffectExtension):
         o = self.options
         style = os.path.splitext(os.path.basename(o.style_file))[0] if o.style_file else o.style
         holder = inkex.Group()
-        ornament = fragment.find("{http://www.w3.org/2000/svg}g")
-        if ornament is not None and ornament.get("id", "").endswith("-ornament"):
-            holder.set("id", ornament.get("id")[: -len("-ornament")])
+        # Ids of the selection's own (its key), so that results of different selections never
+        # share one, even where their curves are the same (a group and the path it holds).
+        prefix = "flourish-" + hashlib.sha1(key.encode("utf-8")).hexdigest()[:8] + "-"
+        for element in fragment.iter():
+            if not isinstance(element.tag, str):
+                continue
+            for name in ("id", "{http://www.w3.org/1999/xlink}href", "href", "clip-path",
+                         "mask", "filter", "fill", "stroke", "style"):
+                value = element.get(name)
+                if value is not None and PREFIX.search(value):
+                    element.set(name, PREFIX.sub(prefix, value))
+        holder.set("id", prefix + "result")
         holder.set(MARK, key)
         holder.label = f"Flourish ({style})"
         if o.insert_as == "layer":
@@ -270,11 +377,24 @@ class Flourish(inkex.EffectExtension):
             element = element.getparent()
         return element
 
+    @staticmethod
+    def outside_viewports(element):
+        """`element`, or the outermost nested <svg>, <switch>, <symbol> or clone holding it:
+        a group put beside it draws in the coordinates of its parent alone."""
+        anchor, node = element, element.getparent()
+        while node is not None and node.getparent() is not None:
+            if local_name(node) in ("svg", "switch", "symbol", "use", "a", "clipPath", "mask"):
+                anchor = node
+            node = node.getparent()
+        return anchor
+
     def place(self, holder, chosen, previous):
-        """Puts the result above the selection (or where the previous one was)."""
+        """Puts the result above the selection (or where the previous one was, with what the
+        person added to that one's layer)."""
         if previous is not None:
-            parent = previous.getparent()
-            parent.replace(previous, holder)
+            for own in [c for c in previous if not is_result_part(c)]:
+                holder.append(own)
+            previous.getparent().replace(previous, holder)
         elif self.options.insert_as == "layer":
             anchor = self.top_level(chosen[-1]) if chosen else None
             if anchor is None or anchor == self.svg:
@@ -282,15 +402,18 @@ class Flourish(inkex.EffectExtension):
             else:
                 anchor.addnext(holder)
         else:
-            anchor = chosen[-1] if chosen else None
+            anchor = self.outside_viewports(chosen[-1]) if chosen else None
             if anchor is None:
                 self.svg.get_current_layer().append(holder)
             else:
                 anchor.addnext(holder)
         parent = holder.getparent()
-        if parent is not None and parent != self.svg:
-            # The elements are in the root's user units: undo what the parents do.
-            holder.transform = -parent.composed_transform()
+        # The elements are in the root's user units: undo what the parents below it do.
+        inverse = -composed_below_root(parent) if parent is not None else inkex.Transform()
+        if inverse == inkex.Transform():
+            holder.attrib.pop("transform", None)
+        else:
+            holder.transform = inverse
 
     def effect(self):
         chosen, curves, no_draw = self.classify()
@@ -311,6 +434,8 @@ class Flourish(inkex.EffectExtension):
                 break
         as_layer = self.options.insert_as == "layer"
         if previous is not None and (previous.get(GROUPMODE) == "layer") != as_layer:
+            for own in [c for c in previous if not is_result_part(c)]:
+                previous.addprevious(own)  # the person's own, kept where they were drawn
             previous.getparent().remove(previous)  # made as the other kind: put anew
             previous = None
         holder = self.result_element(fragment, key)
@@ -320,6 +445,13 @@ class Flourish(inkex.EffectExtension):
                 element = self.svg.getElementById(element_id)
                 if element is not None:
                     element.style["display"] = "none"
+                    element.set(HIDDEN_GUIDE, "hidden")
+        else:
+            for element_id in curves:
+                element = self.svg.getElementById(element_id)
+                if element is not None and element.get(HIDDEN_GUIDE) is not None:
+                    element.style["display"] = "inline"
+                    element.attrib.pop(HIDDEN_GUIDE, None)
 
 
 if __name__ == "__main__":

@@ -98,7 +98,8 @@ struct Group {
   std::size_t parent;  // the group holding it, or kNoGroup
   std::string name;
   bool layer = false;
-  std::string id;  // its element's id (a layer's too), or empty
+  std::string id;       // its element's id (a layer's too), or empty
+  bool cloned = false;  // drawn through a <use>: a clone's copy of the group, not the group
 };
 
 inline constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
@@ -109,8 +110,11 @@ struct Item {
   std::string tag;        // path, rect, circle, ellipse, line, polyline, polygon, text, image, ...
   std::size_t group = kNoGroup;  // the innermost group holding it (Document::groups)
   int line = 0;                  // line of the element in the file (1-based)
-  Path path;                     // empty for text and images, which librsvg draws
-  std::string fill;              // the resolved paint as written ("#ff0000", "none", "url(#g)"...)
+  // Drawn through a <use>: a copy of the element where the clone is (its id is the use's
+  // when the clone is of this one element, else the original's), not the element itself.
+  bool cloned = false;
+  Path path;         // empty for text and images, which librsvg draws
+  std::string fill;  // the resolved paint as written ("#ff0000", "none", "url(#g)"...)
   std::string stroke;
   double stroke_width = 1.0;  // document units
   FillRule fill_rule = FillRule::nonzero;

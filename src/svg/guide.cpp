@@ -77,12 +77,30 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
   }
 }
 
+// The ids that the <use> elements in `node`'s tree refer to, and so on through what those
+// hold: what shown clones draw.
+void referenced_by_uses(pugi::xml_node node, const std::set<std::string, std::less<>>& shown,
+                        std::set<std::string, std::less<>>& out, bool inside_shown = false) {
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    const bool in = inside_shown || shown.contains(std::string_view(child.attribute("id").value()));
+    if (in && xml::local_name(child) == "use") {
+      std::string_view href = child.attribute("xlink:href").value();
+      if (href.empty()) href = child.attribute("href").value();
+      if (href.starts_with("#")) out.emplace(href.substr(1));
+    }
+    referenced_by_uses(child, shown, out, in);
+  }
+}
+
 // What a selection's artwork document shows: the elements named in `shown` (with what they
 // hold), every other drawn element made invisible. Visibility, unlike display and opacity, a
-// child may turn back on, so the ancestors of a shown element can stay in the tree; what
+// child may turn back on, so the ancestors of a shown element can stay in the tree. What
 // only draws through a reference (defs, symbols, clips, masks, patterns, markers) is left as
-// it is, so that a shown clone still draws its original.
-void show_only(pugi::xml_node node, const std::set<std::string, std::less<>>& shown) {
+// it is, and so is an element a shown clone draws (`cloned`): it inherits the hidden
+// visibility of its parents where it stands, and the clone's where the clone draws it.
+void show_only(pugi::xml_node node, const std::set<std::string, std::less<>>& shown,
+               const std::set<std::string, std::less<>>& cloned) {
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
     const std::string_view tag = xml::local_name(child);
@@ -91,13 +109,15 @@ void show_only(pugi::xml_node node, const std::set<std::string, std::less<>>& sh
         tag == "metadata" || tag.ends_with("Gradient") || tag == "filter") {
       continue;
     }
-    const bool chosen = shown.contains(std::string_view(child.attribute("id").value()));
+    const std::string_view id = child.attribute("id").value();
+    const bool chosen = shown.contains(id);
+    if (!chosen && cloned.contains(id)) continue;
     pugi::xml_attribute style = child.attribute("style");
     if (!style) style = child.append_attribute("style");
     style.set_value(
         (std::string(style.value()) + (chosen ? ";visibility:visible" : ";visibility:hidden"))
             .c_str());
-    if (!chosen) show_only(child, shown);
+    if (!chosen) show_only(child, shown, cloned);
   }
 }
 
@@ -119,25 +139,20 @@ Chosen chosen_ids(const GuideSelection& selection, const std::string& name) {
   return c;
 }
 
-// Every id of the selection names a visible element, or a group holding one.
-void check_found(const Document& doc, const GuideSelection& selection, const std::string& name) {
-  std::set<std::string_view> found;
-  std::vector<bool> used(doc.groups.size(), false);
-  for (const Item& item : doc.items) {
-    found.insert(item.id);
-    if (item.group != kNoGroup) used[item.group] = true;
-  }
-  for (std::size_t i = doc.groups.size(); i-- > 0;) {
-    if (!used[i]) continue;
-    found.insert(doc.groups[i].id);
-    if (doc.groups[i].parent != kNoGroup) used[doc.groups[i].parent] = true;
+// Every id of the selection names an element of the drawing (one that draws nothing, hidden
+// or empty, then adds nothing).
+void check_found(std::string_view text, const GuideSelection& selection, const std::string& name) {
+  std::set<std::string, std::less<>> found;
+  const xml::Parsed parsed = xml::parse(text, name);
+  for (const pugi::xpath_node& n : parsed.doc.select_nodes("//*[@id]")) {
+    found.emplace(n.node().attribute("id").value());
   }
   auto check = [&](const std::vector<std::string>& ids, const char* as) {
     for (const std::string& id : ids) {
       if (id.empty() || !found.contains(id)) {
-        throw InputError(name, "id \"" + id + "\"",
-                         std::string("selected as ") + as +
-                             ", but no visible element of the drawing has this id");
+        throw InputError(
+            name, "id \"" + id + "\"",
+            std::string("selected as ") + as + ", but no element of the drawing has this id");
       }
     }
   };
@@ -157,7 +172,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   const Document& doc = g.document;
   const bool by_id = !selection.empty();
   const Chosen chosen = by_id ? chosen_ids(selection, name) : Chosen{};
-  if (by_id) check_found(doc, selection, name);
+  if (by_id) check_found(text, selection, name);
   auto skip = [&](const Item& item, const std::string& why) {
     const std::string msg = describe(item) + " " + why;
     if (options.strict) {
@@ -167,15 +182,22 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     g.document.warnings.push_back({"guide-element-skipped", name + ": " + msg});
   };
   // What each group marks, itself or through the groups holding it (a group comes after
-  // the group holding it).
+  // the group holding it). Chosen by id, the nearest group named decides, and a clone's copy
+  // of a group is not the group.
   std::vector<std::uint8_t> marks(doc.groups.size(), 0);
   constexpr std::uint8_t kCurves = 1, kNoDraw = 2;
   for (std::size_t i = 0; i < doc.groups.size(); ++i) {
     const Group& gr = doc.groups[i];
-    const bool curves = by_id ? chosen.curves.contains(gr.id) : marks_curves(gr.name);
-    const bool no_draw = by_id ? chosen.no_draw.contains(gr.id) : marks_no_draw(gr.name);
-    marks[i] = (gr.parent == kNoGroup ? 0 : marks[gr.parent]) | (curves ? kCurves : 0) |
-               (no_draw ? kNoDraw : 0);
+    const std::uint8_t inherited = gr.parent == kNoGroup ? 0 : marks[gr.parent];
+    if (by_id) {
+      const bool own = !gr.cloned && !gr.id.empty();
+      marks[i] = own && chosen.curves.contains(gr.id)    ? kCurves
+                 : own && chosen.no_draw.contains(gr.id) ? kNoDraw
+                                                         : inherited;
+    } else {
+      marks[i] = inherited | (marks_curves(gr.name) ? kCurves : 0) |
+                 (marks_no_draw(gr.name) ? kNoDraw : 0);
+    }
   }
   std::size_t outline_points = 0;
   for (const Item& item : doc.items) {
@@ -183,16 +205,23 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     bool curve = marks_curves(item.source_id) || (m & kCurves) != 0;
     bool no_draw = !curve && (m & kNoDraw) != 0;
     if (by_id) {
-      // The element's own id first, then the groups holding it; the rest takes no part.
-      curve = chosen.curves.contains(item.id) ||
-              (!chosen.no_draw.contains(item.id) && (m & kCurves) != 0);
-      no_draw = !curve && (chosen.no_draw.contains(item.id) || (m & kNoDraw) != 0);
+      // The element's own id first (a clone's copy of an element is not the element, unless
+      // the clone is of it alone and so carries the clone's id), then the nearest group
+      // named; the rest takes no part.
+      const bool own = !item.cloned || item.id != item.source_id;
+      curve = own && chosen.curves.contains(item.id);
+      no_draw = own && chosen.no_draw.contains(item.id);
+      if (!curve && !no_draw) {
+        curve = m == kCurves;
+        no_draw = m == kNoDraw;
+      }
       if (!curve && !no_draw) continue;
       if (no_draw) {
-        // Drawn as artwork, so that its ink (text, an image, a stroke) keeps clear too.
+        // Drawn as artwork: its ink (a stroke, text, an image, a clone) keeps clear, and a
+        // filled shape's area besides, as a polygon.
         ++g.artwork_items;
         g.artwork_texts += item.tag == "text" ? 1 : 0;
-        if (item.path.empty()) continue;
+        if (item.path.empty() || !item.filled()) continue;
       }
     }
     if (curve) {
@@ -235,7 +264,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
              "filled shape)");
         continue;
       }
-      if (!item.filled() && !by_id) {
+      if (!item.filled()) {
         skip(item,
              "is in the no-draw layer but has no fill: skipped (give it a fill to make it "
              "a no-draw region)");
@@ -252,10 +281,8 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
                              std::to_string(kMaxGuidePolygonPoints) + " points");
       }
       for (auto& ring : flatten(item.path, kGuideTolerance)) {
-        const bool closed = ring.size() > 1 && ring.front() == ring.back();
-        if (closed) ring.pop_back();
-        // An open subpath encloses an area only when filled; unfilled, its ink is taken.
-        if (ring.size() < 3 || (!closed && !item.filled())) continue;
+        if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+        if (ring.size() < 3) continue;
         if (ring.size() > kMaxGuidePolygonPoints) {
           throw InputError(name, "line " + std::to_string(item.line),
                            describe(item) + " as a no-draw region takes " +
@@ -273,7 +300,13 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     xml::Parsed parsed = xml::parse(text, name);
     pugi::xml_node root = parsed.doc.document_element();
     if (by_id) {
-      show_only(root, chosen.no_draw);
+      std::set<std::string, std::less<>> cloned;
+      referenced_by_uses(root, chosen.no_draw, cloned);
+      // The root too: an original a clone draws, left unstyled, inherits it.
+      pugi::xml_attribute style = root.attribute("style");
+      if (!style) style = root.append_attribute("style");
+      style.set_value((std::string(style.value()) + ";visibility:hidden").c_str());
+      show_only(root, chosen.no_draw, cloned);
     } else {
       hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
     }

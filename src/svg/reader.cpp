@@ -753,7 +753,11 @@ class Reader {
     const auto key = std::pair{parent, static_cast<const void*>(node.internal_object())};
     if (const auto it = group_nodes_.find(key); it != group_nodes_.end()) return it->second;
     account(name.size() + std::strlen(node.attribute("id").value()) + sizeof(Group), node);
-    doc_out_->groups.push_back({parent, std::move(name), layer, node.attribute("id").value()});
+    // A use's own group is its clone, not a copy: only what it draws is cloned.
+    const bool cloned =
+        active_uses_.size() > (active_uses_.contains(node.internal_object()) ? 1u : 0u);
+    doc_out_->groups.push_back(
+        {parent, std::move(name), layer, node.attribute("id").value(), cloned});
     group_nodes_.emplace(key, doc_out_->groups.size() - 1);
     return doc_out_->groups.size() - 1;
   }
@@ -1074,6 +1078,7 @@ class Reader {
     item.tag = tag;
     item.id = id;
     item.source_id = id;
+    item.cloned = !active_uses_.empty();
     item.group = group;
     item.line = lines_.line(node);
     item.fill = style.fill;

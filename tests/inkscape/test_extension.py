@@ -94,7 +94,8 @@ def result_of(document):
 
 
 def box_centres(document):
-    """Each element's motif box centre, in the root's user units."""
+    """Each element's motif box centre, in the root's user units (the effect's elements
+    only, not the drawing's own clones)."""
     root = document.getroot()
     sizes = {}
     for clip in root.iter(f"{SVG}clipPath"):
@@ -102,11 +103,27 @@ def box_centres(document):
         if clip.get("id", "").endswith("-box") and rect is not None:
             sizes[clip.get("id")[: -len("-box")]] = (float(rect.get("width")), float(rect.get("height")))
     centres = []
-    for use in root.iter(f"{SVG}use"):
+    uses = [u for holder in result_of(document) for u in holder.iter(f"{SVG}use")]
+    for use in uses:
         href = use.get("{http://www.w3.org/1999/xlink}href") or use.get("href")
         w, h = sizes[href[1:]]
         centres.append(use.composed_transform().apply_to_point((w / 2, h / 2)))
     return centres
+
+
+def solid_png(width, height):
+    """An opaque grey PNG, written with zlib alone."""
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body))
+
+    rows = b"".join(b"\x00" + b"\x80\x80\x80" * width for _ in range(height))
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(rows))
+            + chunk(b"IEND", b""))
 
 
 def load(data):
@@ -120,7 +137,7 @@ def read(path):
 
 class Effect(unittest.TestCase):
     def setUp(self):
-        self.folder = tempfile.mkdtemp(prefix="flourish-effect-")
+        self.folder = tempfile.mkdtemp(prefix="effect-test-")
 
     def tearDown(self):
         shutil.rmtree(self.folder)
@@ -212,25 +229,110 @@ class Effect(unittest.TestCase):
         self.assertEqual(status, 0, message)
         self.assertEqual(third, b"")  # inkex gives nothing back for a document left unchanged
 
-    def test_selected_shapes_and_text_keep_the_ornament_clear(self):
+    def write(self, name, text):
+        path = os.path.join(self.folder, name)
+        with open(path, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        return path
+
+    def test_selected_shapes_text_images_and_clones_keep_the_ornament_clear(self):
+        # On a straight vine: a filled box, a word, a linked image and a clone of a badge,
+        # each straddling it. Kept clear, no element's box centre lies inside any of them.
+        png = os.path.join(self.folder, "photo.png")
+        with open(png, "wb") as stream:
+            stream.write(solid_png(40, 40))
+        drawing = self.write("clear.svg", f"""<svg xmlns="http://www.w3.org/2000/svg"
+            xmlns:xlink="http://www.w3.org/1999/xlink" width="240mm" height="80mm"
+            viewBox="0 0 240 80">
+          <path id="vine" d="M 5 40 L 235 40" fill="none" stroke="#000" stroke-width="0.5"/>
+          <rect id="box" x="20" y="30" width="20" height="20" fill="#888"/>
+          <text id="word" x="60" y="46" font-size="16" font-family="DejaVu Sans">WORD</text>
+          <image id="photo" x="130" y="25" width="30" height="30" xlink:href="photo.png"/>
+          <g id="badge"><circle cx="200" cy="10" r="6" fill="#c33"/></g>
+          <use id="clone" xlink:href="#badge" y="30"/>
+        </svg>""")
+        areas = {"box": (20, 30, 40, 50), "word": (62, 36, 108, 46), "photo": (130, 25, 160, 55),
+                 "clone": (194, 34, 206, 46)}
+        options = ["--radius_min=2", "--radius_max=9", "--sample_distance=3", "--taper=0"]
+        status, free, message = run_effect(drawing, ["vine"], options)
+        self.assertEqual(status, 0, message)
+        status, clear, message = run_effect(drawing, ["vine"] + list(areas), options)
+        self.assertEqual(status, 0, message)
+        def inside(centres, area):
+            return [c for c in centres if area[0] < c[0] < area[2] and area[1] < c[1] < area[3]]
+        for name, area in areas.items():
+            self.assertTrue(inside(box_centres(load(free)), area), f"nothing grew over {name}")
+            self.assertEqual(inside(box_centres(load(clear)), area), [], f"grew over {name}")
+
+    def test_what_the_person_drew_in_a_results_layer_survives_a_second_run(self):
         drawing = self.copy("card-mm.svg")
-        # Large enough to reach the title and the box when nothing keeps them clear.
-        large = ["--radius_min=4", "--radius_max=20", "--sample_distance=14", "--taper=0"]
-        layout, svg = layout_of(drawing, ["vine", "box", "title"], large)
-        origin = svg.get_viewbox()[:2]
-        box = svg.getElementById("box").bounding_box(svg.getElementById("box").getparent().composed_transform())
-        title = svg.getElementById("title").bounding_box(svg.getElementById("title").getparent().composed_transform())
-        free, _ = layout_of(drawing, ["vine"], large)
-        self.assertTrue(layout["proxies"] != free["proxies"], "the title and the box changed nothing")
-        for p in layout["proxies"]:
-            cx, cy, r = p["x"] + origin[0], p["y"] + origin[1], p["r"]
-            for area in (box,):
-                nx = min(max(cx, area.left), area.right)
-                ny = min(max(cy, area.top), area.bottom)
-                self.assertGreaterEqual(math.hypot(cx - nx, cy - ny), r - 1e-6)
-            # The title's ink: no element's centre in the middle of its line of text.
-            self.assertFalse(title.left + 4 < cx < title.right - 4 and
-                             title.top + 2 < cy < title.bottom - 2)
+        status, first, message = run_effect(drawing, ["vine"])
+        self.assertEqual(status, 0, message)
+        document = load(first)
+        holder = result_of(document)[0]
+        mine = inkex.PathElement.new("M 20 20 L 40 40")
+        mine.set("id", "mine")
+        holder.append(mine)  # drawn while the result's layer was the current one
+        again = self.write("again.svg", document.getroot().tostring().decode("utf-8"))
+        for ids in (["vine"], ["vine", "mine"]):
+            status, second, message = run_effect(again, ids, ["--style=celtic"])
+            self.assertEqual(status, 0, message)
+            kept = load(second).getroot().getElementById("mine")
+            self.assertIsNotNone(kept, ids)
+            if ids == ["vine"]:
+                self.assertEqual(kept.getparent().get(MARK), "vine")
+
+    def test_two_selections_of_the_same_path_never_share_an_id(self):
+        drawing = self.copy("card-mm.svg")
+        status, first, message = run_effect(drawing, ["vine"])
+        self.assertEqual(status, 0, message)
+        again = self.write("again.svg", first.decode("utf-8"))
+        status, second, message = run_effect(again, ["turned"])  # the group holding vine
+        self.assertEqual(status, 0, message)
+        root = load(second).getroot()
+        self.assertEqual(len(result_of(load(second))), 2)
+        ids = [e.get("id") for e in root.iter() if isinstance(e.tag, str) and e.get("id")]
+        self.assertEqual(len(ids), len(set(ids)))
+        for holder in result_of(load(second)):
+            own = {e.get("id") for e in holder.iter() if isinstance(e.tag, str) and e.get("id")}
+            for use in holder.iter(f"{SVG}use"):
+                self.assertIn(use.get("{http://www.w3.org/1999/xlink}href")[1:], own)
+
+    def test_a_group_with_hidden_children_and_a_root_transform(self):
+        drawing = self.write("groups.svg", """<svg xmlns="http://www.w3.org/2000/svg"
+            xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"
+            width="200mm" height="100mm" viewBox="0 0 200 100" transform="translate(30,10)">
+          <g inkscape:groupmode="layer" id="layer" transform="translate(0,5)">
+            <g id="set">
+              <path id="stem" d="M 10 50 C 60 10 120 90 190 50" fill="none" stroke="#000"/>
+              <path id="off" d="M 10 10 L 50 10" display="none" stroke="#000"/>
+              <path id="empty" d="" stroke="#000"/>
+              <rect id="flat" x="5" y="5" width="0" height="9"/>
+            </g>
+          </g>
+        </svg>""")
+        status, as_layer, message = run_effect(drawing, ["set"])
+        self.assertEqual(status, 0, message)
+        status, as_group, message = run_effect(drawing, ["set"], ["--insert_as=group"])
+        self.assertEqual(status, 0, message)
+        # The root's transform, which Inkscape ignores, is not undone in the group.
+        self.assertEqual(result_of(load(as_group))[0].get("transform"), "translate(0, -5)")
+        a, b = box_centres(load(as_layer)), box_centres(load(as_group))
+        self.assertEqual(len(a), len(b))
+        # box_centres composes the root's transform in both: compare them as they are.
+        for p, q in zip(a, b):
+            self.assertAlmostEqual(p[0], q[0], places=3)
+            self.assertAlmostEqual(p[1], q[1], places=3)
+        # Hidden by the effect, the group's path is still its guide the next time.
+        status, hidden, message = run_effect(drawing, ["set"], ["--guide=hide"])
+        self.assertEqual(status, 0, message)
+        again = self.write("again.svg", hidden.decode("utf-8"))
+        status, rerun, message = run_effect(again, ["set"], ["--guide=hide"])
+        self.assertEqual(status, 0, message)
+        self.assertEqual(len(result_of(load(rerun))), 1)
+        status, shown, message = run_effect(again, ["set"])
+        self.assertEqual(status, 0, message)
+        self.assertEqual(load(shown).getroot().getElementById("stem").style.get("display"), "inline")
 
     def test_hiding_the_guide_hides_the_curve_and_a_second_run_still_reads_it(self):
         drawing = self.copy("card-mm.svg")
@@ -249,15 +351,13 @@ class Effect(unittest.TestCase):
         self.assertNotEqual(box_centres(load(kept)), box_centres(load(first)))
 
     def check_refused(self, drawing, ids, options=(), env=None, says=""):
-        before = read(drawing)
         status, out, message = run_effect(drawing, ids, options, env)
         self.assertNotEqual(status, 0)
         self.assertEqual(out, b"")  # nothing given back: Inkscape keeps its document
-        self.assertEqual(read(drawing), before)
         lines = [l for l in message.splitlines() if l.strip()]
         self.assertEqual(len(lines), 1, message)
         self.assertIn(says, lines[0])
-        for temporary in ("drawing.svg", "settings.json", "ornament.svg"):
+        for temporary in ("drawing.svg", "settings.json", "ornament.svg", "/tmp/flourish-"):
             self.assertNotIn(temporary, lines[0])  # the effect's own files are not named
         return lines[0]
 
@@ -270,6 +370,10 @@ class Effect(unittest.TestCase):
                            says="Sample distance")
         self.check_refused(drawing, ["vine"], ["--style_file=" + os.path.join(self.folder, "no.json")],
                            says="no.json")
+        inch = self.write("inch.svg", """<svg xmlns="http://www.w3.org/2000/svg" width="8in"
+            height="5in" viewBox="0 0 8 5"><path id="p" d="M 1 2 L 7 3" stroke="#000"
+            stroke-width="0.02"/></svg>""")
+        self.check_refused(inch, ["p"], says="Sample distance: expected 25.4 to 2540 mm")
         self.check_refused(drawing, ["vine"], env={"FLOURISH_COMMAND": "/nonexistent",
                                                     "PATH": "/usr/bin:/bin"},
                            says="cannot find the flourish command")

@@ -175,10 +175,12 @@ TEST(Guide, CurvesByIdThroughClonesAndAnOffsetViewBox) {
 }
 
 // A selection by id (Inkscape's, through --curves and --no-draw) replaces the naming rules:
-// the layer named "curves" is ignored, a group's id selects what it holds, an unfilled shape
-// keeps clear by its area and text by its ink; the rest of the drawing takes no part.
+// the layer named "curves" is ignored, a group's id selects what it holds (the nearest named
+// group deciding), a filled shape keeps clear by its area and by its ink, an unfilled one and
+// text by their ink; a clone's copy of a path is not the path; the rest takes no part.
 TEST(Guide, ASelectionByIdReplacesTheNamingRules) {
   constexpr const char* kDrawing = R"x(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:xlink="http://www.w3.org/1999/xlink"
       xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="300" height="200">
     <rect id="page" width="300" height="200" fill="#eee"/>
     <g inkscape:groupmode="layer" inkscape:label="curves" id="layer1">
@@ -186,30 +188,35 @@ TEST(Guide, ASelectionByIdReplacesTheNamingRules) {
     </g>
     <g id="pair" transform="translate(0 100)">
       <path id="upper" d="M 10 0 L 290 0" stroke="#000"/>
-      <path id="lower" d="M 10 50 L 290 50" stroke="#000"/>
+      <g id="inner"><path id="lower" d="M 10 50 L 290 50" stroke="#000"/>
+        <rect id="block" x="20" y="60" width="10" height="10" fill="#000"/></g>
     </g>
+    <use id="copy" xlink:href="#pair" transform="translate(0 20)"/>
     <rect id="frame" x="100" y="120" width="40" height="20" fill="none" stroke="#000"/>
     <text id="label" x="200" y="60" font-size="20">Hi</text>
+    <use id="badge" xlink:href="#label" y="30"/>
+    <path id="hidden" d="M 0 0 L 5 5" style="display:none"/>
   </svg>)x";
-  svg::GuideSelection selection{{"pair"}, {"frame", "label"}};
+  svg::GuideSelection selection{{"pair", "hidden"}, {"inner", "frame", "label", "badge"}};
   const svg::Guide g = svg::read_guide(kDrawing, "sel.svg", {}, selection);
-  ASSERT_EQ(g.curves.size(), 2u);  // upper and lower, through their group; not "named"
+  // upper through its group; not "named" (the layer's name), not lower (its nearer group
+  // "inner" is no-draw), not the clone's copies, not the hidden path (which adds nothing).
+  ASSERT_EQ(g.curves.size(), 1u);
   EXPECT_EQ(g.curves[0].id, "upper");
   EXPECT_EQ(g.curves[0].beziers.front()[0], Vec2(10, 100));
-  EXPECT_EQ(g.curves[1].id, "lower");
-  ASSERT_EQ(g.no_draw.size(), 1u);  // the unfilled frame, by its area
-  EXPECT_EQ(g.no_draw[0].id, "frame");
+  ASSERT_EQ(g.no_draw.size(), 1u);  // the filled block, by its area
+  EXPECT_EQ(g.no_draw[0].id, "block");
   EXPECT_EQ(g.no_draw[0].points.size(), 4u);
-  // The artwork is what keeps clear: the frame's stroke and the text shown, the page and
-  // the curves made invisible.
-  EXPECT_EQ(g.artwork_items, 2u);
-  EXPECT_EQ(g.artwork_texts, 1u);
+  // By their ink: lower, block, frame, label and the clone of the label.
+  EXPECT_EQ(g.artwork_items, 5u);
+  EXPECT_EQ(g.artwork_texts, 2u);
   for (const char* hidden : {"id=\"page\" width=\"300\" height=\"200\" fill=\"#eee\" "
                              "style=\";visibility:hidden\"",
                              "id=\"layer1\" style=\";visibility:hidden\""}) {
     EXPECT_NE(g.artwork_svg.find(hidden), std::string::npos) << hidden << "\n" << g.artwork_svg;
   }
-  EXPECT_NE(g.artwork_svg.find("font-size=\"20\" style=\";visibility:visible\""),
+  EXPECT_NE(g.artwork_svg.find("id=\"badge\" xlink:href=\"#label\" y=\"30\" "
+                               "style=\";visibility:visible\""),
             std::string::npos);
 
   // Chosen by id with nothing named: nothing takes part (a fill of the whole page).
@@ -218,6 +225,10 @@ TEST(Guide, ASelectionByIdReplacesTheNamingRules) {
   EXPECT_TRUE(none.no_draw.empty());
   EXPECT_EQ(none.artwork_items, 0u);
   EXPECT_TRUE(none.artwork_svg.empty());
+  // The clone's own id selects its copies.
+  const svg::Guide copies = svg::read_guide(kDrawing, "sel.svg", {}, {{"copy"}, {}});
+  ASSERT_EQ(copies.curves.size(), 3u);  // upper, lower and the block, as drawn by the clone
+  EXPECT_EQ(copies.curves[0].beziers.front()[0], Vec2(10, 120));
 
   auto refused = [&](const svg::GuideSelection& s) {
     try {
@@ -228,13 +239,13 @@ TEST(Guide, ASelectionByIdReplacesTheNamingRules) {
     return std::string("accepted");
   };
   EXPECT_EQ(refused({{"nope"}, {}}),
-            "sel.svg: id \"nope\": selected as a curve, but no visible element of the drawing "
-            "has this id");
+            "sel.svg: id \"nope\": selected as a curve, but no element of the drawing has this "
+            "id");
   EXPECT_EQ(refused({{"upper"}, {"upper"}}),
             "sel.svg: id \"upper\": selected both as a curve and as a no-draw region; choose one");
   EXPECT_EQ(refused({{}, {""}}),
-            "sel.svg: id \"\": selected as a no-draw region, but no visible element of the "
-            "drawing has this id");
+            "sel.svg: id \"\": selected as a no-draw region, but no element of the drawing has "
+            "this id");
   // A selection is a guide's: a scene has no ids to select.
   OpenOptions o;
   o.selection = {{"upper"}, {}};
