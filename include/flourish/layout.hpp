@@ -66,6 +66,23 @@ struct MotifRange {
   double ink = 0.0;
 };
 
+// Motifs for the places a pattern brush has tiles of its own: the first and the last sample
+// of each open curve, and the samples where a curve turns sharply. Each is an index into
+// LayoutInput::motifs (a disabled one too: it is drawn, never chosen by radius); none: the
+// element there is chosen by its radius as any other.
+struct EndMotifs {
+  std::optional<std::size_t> first, last, corner;
+  // A sample is a corner where the curve turns by more than this (degrees, in (0, 180])
+  // between the feet on either side of it, within one sample distance; its proxies grow on
+  // both sides (each side the group sizes use) and show `corner`.
+  double corner_angle = 60.0;
+
+  bool any() const { return first || last || corner; }
+};
+
+// What a proxy is on its curve: one of the run, or at a place EndMotifs names.
+enum class Place : std::uint8_t { run, first, last, corner };
+
 struct LayoutInput {
   double width = 800.0;
   double height = 800.0;
@@ -80,6 +97,7 @@ struct LayoutInput {
   bool orient = true;
   bool smart_ranges = true;
   std::vector<MotifRange> motifs;
+  EndMotifs ends;
   std::uint64_t seed = 1;
 };
 
@@ -93,6 +111,7 @@ struct Proxy {
   std::optional<std::size_t> motif;  // index into LayoutInput::motifs, or none
   double angle = 0.0;                // degrees clockwise, 0 = motif upright
   bool flip = false;                 // mirrored about the motif's vertical axis before rotation
+  Place place = Place::run;          // where on its curve (EndMotifs)
 };
 
 struct Totals {
@@ -189,8 +208,10 @@ std::vector<MotifRange> effective_ranges(const std::vector<MotifRange>& motifs, 
 // The one radius-to-motif rule (thesis 6.2): the first enabled range of `ranges` (effective
 // ranges) that holds radius r, or none. Mapping and ink balancing both ask it.
 std::optional<std::size_t> motif_for_radius(const std::vector<MotifRange>& ranges, double r);
-// Sets Proxy::motif for every proxy; counts the unmapped in a warning.
+// Sets Proxy::motif for every proxy: the one `ends` names for its place, else by its radius;
+// counts the unmapped in a warning.
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
-                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings);
+                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings,
+                const EndMotifs& ends = {});
 
 }  // namespace flourish

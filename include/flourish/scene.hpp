@@ -64,6 +64,16 @@ struct MotifEntry {
   bool operator==(const MotifEntry&) const = default;
 };
 
+// The motifs of the places a pattern brush has tiles of its own (EndMotifs), by file: the
+// first and last sample of each open curve, its sharp corners. A name is a motif of the
+// effective list (a style's, or motifs.list; a disabled one too): its file as written, its
+// file name, or its name without ".svg"; empty: chosen by radius as any other.
+struct SceneEnds {
+  std::string first, last, corner;
+  double corner_angle = 60.0;  // degrees, (0, 180]
+  bool operator==(const SceneEnds&) const = default;
+};
+
 struct Import {
   std::string file;
   Vec2 at{};
@@ -116,6 +126,7 @@ struct Scene {
   // taken as the style gives them, in canvas units. A scene's own motifs.list is as given.
   bool scale_ranges = true;
   std::optional<std::vector<MotifEntry>> motifs;  // absent: the style's list
+  SceneEnds ends;                                 // names given here replace the style's
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;
@@ -202,6 +213,7 @@ struct Style {
   std::optional<std::string> outline_color{};
   std::optional<std::string> background{};
   std::vector<MotifEntry> motifs;
+  SceneEnds ends;  // a scene's own names replace these, one by one
   // The file it was read from: its motif files resolve against this file's folder, then
   // the motif library. Empty for a style made in code (the library only).
   std::filesystem::path file{};

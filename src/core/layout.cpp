@@ -39,7 +39,7 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
           ? effective_ranges(input.motifs, input.smart_ranges, input.min_radius, input.max_radius)
           : std::vector<MotifRange>{});
   map_motifs(out.proxies, input.motifs, input.smart_ranges, input.min_radius, input.max_radius,
-             out.warnings);
+             out.warnings, input.ends);
 
   detail::Random rng(input.seed ^ detail::kElementStream);
   for (Proxy& p : out.proxies) {

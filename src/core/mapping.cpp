@@ -34,12 +34,26 @@ std::optional<std::size_t> motif_for_radius(const std::vector<MotifRange>& range
 }
 
 void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
-                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings) {
+                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings,
+                const EndMotifs& ends) {
   const std::vector<MotifRange> ranges =
       effective_ranges(motifs, smart_ranges, min_radius, max_radius);
+  auto named = [&](Place place) -> std::optional<std::size_t> {
+    switch (place) {
+      case Place::first:
+        return ends.first;
+      case Place::last:
+        return ends.last;
+      case Place::corner:
+        return ends.corner;
+      default:
+        return std::nullopt;
+    }
+  };
   std::size_t unmapped = 0;
   for (Proxy& p : proxies) {
-    p.motif = motif_for_radius(ranges, p.radius);
+    const std::optional<std::size_t> own = named(p.place);
+    p.motif = own && *own < motifs.size() ? own : motif_for_radius(ranges, p.radius);
     if (!p.motif) ++unmapped;
   }
   if (unmapped > 0) {

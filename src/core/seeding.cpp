@@ -8,6 +8,9 @@
 // confirms it with one clearance query, and falls back to jumps of half the violation
 // (safe, since clearance is 1-Lipschitz) if rounding or the raster disagree.
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <map>
+#include <numbers>
 #include <optional>
 
 #include "flourish/layout.hpp"
@@ -129,13 +132,116 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     const double from_end = std::min(sc.arc(i), sc.arc(sc.size() - 1) - sc.arc(i));
     return min_r + (max_r - min_r) * std::clamp(from_end / taper, 0.0, 1.0);
   };
+  // Corners (EndMotifs::corner): where the feet on either side of a sample, a sample
+  // distance apart, face directions more than the corner angle apart. Only with a corner
+  // motif; each corner grows on every side the curve's group sizes use.
+  const bool corners = input.ends.corner.has_value();
+  const double corner_cos = std::cos(input.ends.corner_angle * std::numbers::pi / 180.0);
+  auto is_corner = [&](std::size_t ci, std::size_t i) {
+    const SampledCurve& sc = sampled[ci];
+    const std::size_t n = sc.size();
+    if (!corners || n < 3 || (!sc.closed && (i == 0 || i + 1 >= n))) return false;
+    return glm::dot(sc.foot_normal(i), sc.foot_normal((i + 1) % n)) < corner_cos;
+  };
+  // The side a corner turns towards: the one whose normal at the foot before it points at
+  // the foot after it.
+  auto inner_side = [&](std::size_t ci, std::size_t i) {
+    const SampledCurve& sc = sampled[ci];
+    const std::size_t next = (i + 1) % sc.size();
+    return glm::dot(sc.foot_normal(i), sc.foot(next) - sc.foot(i)) > 0.0 ? Side::left : Side::right;
+  };
+  // A corner's tiles grow on its bisector, its foot the corner's apex, as large as what is
+  // around lets them be: inside, touching both edges (a proxy at the foot would meet the
+  // other edge at once); outside, touching the apex. The radii that fit inside are not
+  // nested, so the largest is searched for and then confirmed.
+  auto grow_at_corner = [&](std::size_t ci, std::size_t i, Side side,
+                            double cap) -> std::optional<Proxy> {
+    const SampledCurve& sc = sampled[ci];
+    const std::size_t next = (i + 1) % sc.size();
+    const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
+    const double sign = side == Side::left ? 1.0 : -1.0;
+    const Vec2 a = sc.foot(i), b = sc.foot(next);
+    const Vec2 na = sc.foot_normal(i) * sign, nb = sc.foot_normal(next) * sign;
+    // The apex: where the edges through the two feet meet (their tangents are the normals
+    // turned a quarter), else the sample itself.
+    const Vec2 ta{-na.y, na.x}, tb{-nb.y, nb.x};
+    const double det = ta.x * tb.y - ta.y * tb.x;
+    Vec2 apex = sc.points[i];
+    if (std::abs(det) > 1e-9) {
+      const Vec2 d = b - a;
+      const double t = (d.x * tb.y - d.y * tb.x) / det;
+      const Vec2 q = a + ta * t;
+      if (glm::length(q - sc.points[i]) <= 2.0 * sc.step) apex = q;
+    }
+    const Vec2 sum = na + nb;
+    if (glm::length(sum) < 1e-9) return std::nullopt;  // a turn right back: no inside
+    const Vec2 bis = sum / glm::length(sum);
+    const bool inside = side == inner_side(ci, i);
+    // Inside, the sine of half the corner's opening: the edges are that far from the
+    // bisector a unit along it.
+    const double sine = inside ? glm::dot(bis, na) : 1.0;
+    if (!(sine > 1e-6)) return std::nullopt;
+    auto centre = [&](double r) { return apex + bis * ((r + hw + gap) / sine); };
+    auto fits = [&](double r) { return r + gap - grid.clearance(centre(r), r + gap) <= tol; };
+    if (!fits(min_r)) return std::nullopt;
+    double lo = min_r, hi = cap;
+    if (fits(cap)) lo = cap;
+    for (int k = 0; k < 48 && hi - lo > kMinStep * 1e-3; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (fits(mid) ? lo : hi) = mid;
+    }
+    Proxy proxy;
+    proxy.side = side;
+    proxy.curve = static_cast<int>(ci);
+    proxy.foot = apex;
+    proxy.center = centre(lo);
+    proxy.radius = lo;
+    proxy.tangent = true;
+    return proxy;
+  };
+  std::vector<std::array<bool, 2>> uses_side(input.curves.size(), {both, both});
+  for (std::size_t ci = 0; ci < input.curves.size() && corners; ++ci) {
+    for (const Side s : sampled[ci].sides) {
+      uses_side[ci][s == Side::left ? 0 : 1] |= s != Side::none;
+    }
+  }
+  // The corners grow first, as a pattern brush lays its corner tiles before the side tiles
+  // between them: the run then fills in up to them.
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<Proxy>> corner_proxies;
+  for (std::size_t ci = 0; ci < input.curves.size() && corners; ++ci) {
+    for (std::size_t i = 0; i < sampled[ci].size(); ++i) {
+      if (!is_corner(ci, i)) continue;
+      std::vector<Proxy>& here = corner_proxies[{ci, i}];
+      for (const Side side : {Side::left, Side::right}) {
+        if (!uses_side[ci][side == Side::left ? 0 : 1]) continue;
+        const double cap = cap_at(ci, i);
+        std::optional<Proxy> p = grow_at_corner(ci, i, side, cap);
+        if (!p) continue;
+        p->place = Place::corner;
+        grid.add_circle(p->center, p->radius);
+        here.push_back(*p);
+      }
+    }
+  }
   // Sample i of curve ci seeded into `into` (and the grid).
   auto seed = [&](std::size_t ci, std::size_t i, std::vector<Proxy>& into) {
     const double cap = cap_at(ci, i);
-    auto place = [&](const Proxy& proxy) {
+    const SampledCurve& sc = sampled[ci];
+    Place where = Place::run;
+    if (!sc.closed && i == 0) where = Place::first;
+    if (!sc.closed && i + 1 == sc.size() && i > 0) where = Place::last;
+    auto place = [&](Proxy proxy) {
       grid.add_circle(proxy.center, proxy.radius);
+      proxy.place = where;
       into.push_back(proxy);
     };
+    if (const auto c = corner_proxies.find({ci, i}); c != corner_proxies.end()) {
+      for (const Proxy& p : c->second) {
+        grid.add_circle(p.center, p.radius);  // again, after the seam's grid rebuild
+        into.push_back(p);
+      }
+      return;
+    }
     if (!both) {
       if (auto p = grow(ci, i, sampled[ci].sides[i], cap)) place(*p);
       return;
@@ -190,6 +296,10 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   }
   if (again.empty()) return;
   make_grid(input, sampled, grid);
+  // The corners' tiles stay where they are, the seam's proxies growing again around them.
+  for (const auto& [where, here] : corner_proxies) {
+    for (const Proxy& p : here) grid.add_circle(p.center, p.radius);
+  }
   std::vector<bool> redone(proxies.size(), false);
   for (const Again& a : again) {
     for (std::size_t k = a.begin; k < a.first_end; ++k) redone[k] = true;

@@ -334,6 +334,19 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
           p, "expected an ink coverage from 0 to 1000000, got " + format_number(m.ink)};
     }
   }
+  const std::pair<const std::optional<std::size_t>*, const char*> ends[] = {
+      {&in.ends.first, "/ends/first"},
+      {&in.ends.last, "/ends/last"},
+      {&in.ends.corner, "/ends/corner"}};
+  for (const auto& [motif, pointer] : ends) {
+    if (*motif && **motif >= in.motifs.size()) {
+      return InputProblem{pointer, "names motif " + std::to_string(**motif) + " of a list of " +
+                                       std::to_string(in.motifs.size())};
+    }
+  }
+  if (auto e = range_problem(limits::kCornerAngle, in.ends.corner_angle, "/ends/corner_angle")) {
+    return e;
+  }
   if (auto e = check_work(in.seeding, length)) return e;
   return polygon_work(in);
 }

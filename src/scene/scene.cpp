@@ -65,8 +65,44 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   for (const MotifEntry& m : motifs) {
     in.motifs.push_back({.min = m.min, .max = m.max, .enabled = m.enabled});
   }
+  in.ends.corner_angle = scene.ends.corner_angle;
   in.seed = scene.seed;
   return in;
+}
+
+// The scene's (else its style's) end and corner motifs as indices into `motifs`, the
+// effective list. Throws InputError for a name the list lacks.
+EndMotifs end_motifs(const Scene& scene, const std::optional<Style>& style,
+                     const std::vector<MotifEntry>& motifs, const std::string& scene_name) {
+  EndMotifs ends;
+  ends.corner_angle = scene.ends.corner_angle;
+  const std::pair<std::string SceneEnds::*, std::optional<std::size_t> EndMotifs::*> keys[] = {
+      {&SceneEnds::first, &EndMotifs::first},
+      {&SceneEnds::last, &EndMotifs::last},
+      {&SceneEnds::corner, &EndMotifs::corner}};
+  const char* pointers[] = {"/ends/first", "/ends/last", "/ends/corner"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto [name_of, index_of] = keys[k];
+    const bool own = !(scene.ends.*name_of).empty();
+    const std::string& name = own ? scene.ends.*name_of : style ? style->ends.*name_of : "";
+    if (name.empty()) continue;
+    for (std::size_t i = 0; i < motifs.size() && !(ends.*index_of); ++i) {
+      const fs::path file(motifs[i].file);
+      if (motifs[i].file == name || file.filename() == name || file.stem() == name) {
+        ends.*index_of = i;
+      }
+    }
+    if (!(ends.*index_of)) {
+      std::string known;
+      for (const MotifEntry& m : motifs) {
+        known += (known.empty() ? "" : ", ") + fs::path(m.file).filename().string();
+      }
+      throw InputError(own || !style || style->file.empty() ? scene_name : style->file.string(),
+                       pointers[k],
+                       "names \"" + name + "\", which is not a motif of the list (" + known + ")");
+    }
+  }
+  return ends;
 }
 
 std::string fixed(double v) { return format_fixed(v, 1); }
@@ -83,7 +119,7 @@ bool Scene::operator==(const Scene& o) const {
          min_radius == o.min_radius && max_radius == o.max_radius && balance == o.balance &&
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
-         invert == o.invert && imports == o.imports && cut == o.cut;
+         invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends;
 }
 
 Scene default_scene() {
@@ -339,7 +375,9 @@ LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
   check_imports_drawn(scene, scene_name, std::nullopt);
   SceneLayout r;
   resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
-  return make_input(scene, r.motifs);
+  LayoutInput in = make_input(scene, r.motifs);
+  in.ends = end_motifs(scene, r.style, r.motifs, scene_name);
+  return in;
 }
 
 SceneLayout lay_out_scene(Scene scene, const std::string& name, const fs::path& scene_dir,
@@ -370,6 +408,7 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
   }
   resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
   result.input = make_input(scene, result.motifs);
+  result.input.ends = end_motifs(scene, result.style, result.motifs, name);
   if (scene.balance == Balance::ink) {
     const std::vector<double> ink = options.ink(result);
     for (std::size_t i = 0; i < ink.size() && i < result.input.motifs.size(); ++i) {

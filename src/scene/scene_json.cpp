@@ -60,6 +60,20 @@ E read_choice(const JsonReader& reader, const Json& value, const std::string& po
   return reader.choice(value, pointer, std::span<const std::pair<std::string_view, E>>(table));
 }
 
+// "ends", in a scene or a style file: the motifs of the first and last samples and the
+// corners, by name, and the corner angle.
+SceneEnds read_ends(const JsonReader& r, const Json& v) {
+  r.object(v, "/ends", {"first", "last", "corner", "corner_angle"});
+  SceneEnds ends;
+  if (auto m = JsonReader::member(v, "first")) ends.first = r.string(*m, "/ends/first", false);
+  if (auto m = JsonReader::member(v, "last")) ends.last = r.string(*m, "/ends/last", false);
+  if (auto m = JsonReader::member(v, "corner")) ends.corner = r.string(*m, "/ends/corner", false);
+  if (auto a = JsonReader::member(v, "corner_angle")) {
+    ends.corner_angle = r.number(*a, "/ends/corner_angle", limits::kCornerAngle);
+  }
+  return ends;
+}
+
 // A motif list, in a scene (motifs.list) or a style file (motifs).
 std::vector<MotifEntry> read_motif_list(const JsonReader& r, const Json& v, const std::string& p) {
   r.array(v, p, kMaxMotifs, "motifs");
@@ -131,7 +145,7 @@ class SceneParser {
     r_.object(
         root, "",
         {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding", "radius",
-         "balance", "elements", "style", "motifs", "show", "invert", "imports", "cut"});
+         "balance", "elements", "style", "motifs", "show", "invert", "imports", "cut", "ends"});
     if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
     if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
     if (auto v = JsonReader::member(root, "curves")) curves(*v);
@@ -151,6 +165,7 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "invert")) s_.invert = r_.boolean(*v, "/invert");
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
     if (auto v = JsonReader::member(root, "cut")) cut(*v);
+    if (auto v = JsonReader::member(root, "ends")) s_.ends = read_ends(r_, *v);
     size_default_radius(s_);
 
     // The ranges, for this scene as for any other (one validator: scene_problem). A file
@@ -388,6 +403,17 @@ Json number(double v) {
   return v;
 }
 
+// Its JSON, the names given only; none when it says nothing but the default angle.
+std::optional<Json> ends_json(const SceneEnds& e) {
+  if (e == SceneEnds{}) return std::nullopt;
+  Json out = Json::object();
+  if (!e.first.empty()) out["first"] = e.first;
+  if (!e.last.empty()) out["last"] = e.last;
+  if (!e.corner.empty()) out["corner"] = e.corner;
+  out["corner_angle"] = number(e.corner_angle);
+  return out;
+}
+
 Json point(Vec2 p) { return Json::array({number(p.x), number(p.y)}); }
 
 Json points(const std::vector<Vec2>& pts) {
@@ -430,7 +456,7 @@ Style parse_style(std::string_view text, const std::string& name) {
   }
   r.object(root, "",
            {"flourish", "name", "description", "motifs", "invert", "curve_color", "outline_color",
-            "background"});
+            "background", "ends"});
   if (auto v = JsonReader::member(root, "flourish")) {
     if (!v->is_number_integer() || v->get<std::int64_t>() != 1) {
       r.fail("/flourish",
@@ -456,6 +482,7 @@ Style parse_style(std::string_view text, const std::string& name) {
       r, r.required(root, "", "motifs", "a style is a list of motifs with radius ranges"),
       "/motifs");
   if (auto e = detail::motif_list_problem(style.motifs, "/motifs")) r.fail(e->pointer, e->reason);
+  if (auto v = JsonReader::member(root, "ends")) style.ends = read_ends(r, *v);
   return style;
 }
 
@@ -476,6 +503,7 @@ std::string style_to_json(const Style& style) {
   if (style.outline_color) root["outline_color"] = *style.outline_color;
   if (style.background) root["background"] = *style.background;
   root["motifs"] = motif_list_json(style.motifs);
+  if (auto e = ends_json(style.ends)) root["ends"] = *e;
   return root.dump(2) + "\n";
 }
 
@@ -546,6 +574,7 @@ std::string scene_to_json(const Scene& s) {
                        {"rotate", number(im.rotate)}});
   }
   root["imports"] = std::move(imports);
+  if (auto e = ends_json(s.ends)) root["ends"] = *e;
   const CutSettings& c = s.cut;
   root["cut"] = {{"mode", name_of(kCutModes, c.mode)},
                  {"target", name_of(kCutTargets, c.target)},

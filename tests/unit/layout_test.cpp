@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <glm/geometric.hpp>
 #include <numbers>
 
+#include "flourish/error.hpp"
 #include "geometry_oracle.hpp"
 
 namespace flourish {
@@ -194,6 +196,87 @@ TEST(Seeding, ATaperShrinksTheLargestRadiusTowardsEachEnd) {
   for (std::size_t i = 0; i < plain.proxies.size(); ++i) {
     EXPECT_EQ(plain.proxies[i].radius, tapered.proxies[i].radius);
   }
+}
+
+// A frame's corners and a rule's ends get motifs of their own (EndMotifs): each corner of a
+// rectangle drawn as four lines is found once, grows on both sides and shows the corner
+// motif; the first and last samples of an open curve show theirs; the rest is chosen by
+// radius, and nothing overlaps.
+TEST(Seeding, CornersAndEndsShowTheirOwnMotifs) {
+  auto line = [](Vec2 a, Vec2 b) {
+    return Bezier{a, a + (b - a) / 3.0, a + (b - a) * (2.0 / 3.0), b};
+  };
+  LayoutInput in;
+  in.width = 400;
+  in.height = 300;
+  const Vec2 c[] = {{60, 60}, {340, 60}, {340, 240}, {60, 240}};
+  CurveShape frame;
+  frame.points = {c[0], c[1], c[2], c[3], c[0]};
+  frame.closed = true;
+  for (int k = 0; k < 4; ++k) frame.beziers.push_back(line(c[k], c[(k + 1) % 4]));
+  in.curves.push_back({.shape = frame, .half_width = 1.0});
+  in.min_radius = 3;
+  in.max_radius = 15;
+  in.seeding.sample_distance = 7;
+  in.motifs = {{3, 8}, {8, 15}, {0, 0, false}};  // the third only at corners
+  in.ends.corner = 2;
+  const Layout l = layout(in);
+  // Two at each corner, one inside and one outside.
+  int at_corner[4] = {0, 0, 0, 0};
+  for (const Proxy& p : l.proxies) {
+    if (p.place != Place::corner) {
+      EXPECT_NE(p.motif, std::optional<std::size_t>(2));
+      continue;
+    }
+    EXPECT_EQ(p.motif, std::optional<std::size_t>(2));
+    int nearest = 0;
+    for (int k = 1; k < 4; ++k) {
+      if (distance(*p.foot, c[k]) < distance(*p.foot, c[nearest])) nearest = k;
+    }
+    EXPECT_LT(distance(*p.foot, c[nearest]), in.seeding.sample_distance);
+    ++at_corner[nearest];
+    // On the bisector, the foot the apex, as large as allowed (the corners' tiles first):
+    // inside touching both edges, outside touching the apex.
+    EXPECT_LT(distance(*p.foot, c[nearest]), 1e-6);
+    EXPECT_EQ(p.radius, in.max_radius);
+    const Vec2 o = p.center - c[nearest];
+    const bool inside = p.center.x > 60 && p.center.x < 340 && p.center.y > 60 && p.center.y < 240;
+    if (inside) {
+      EXPECT_NEAR(std::abs(o.x), p.radius + 1.0, 1e-6);
+      EXPECT_NEAR(std::abs(o.y), p.radius + 1.0, 1e-6);
+    } else {
+      EXPECT_NEAR(glm::length(o), p.radius + 1.0, 1e-6);
+      EXPECT_NEAR(std::abs(o.x), std::abs(o.y), 1e-6);
+    }
+  }
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(at_corner[k], 2) << "corner " << k;
+  for (std::size_t i = 0; i < l.proxies.size(); ++i) {
+    for (std::size_t j = i + 1; j < l.proxies.size(); ++j) {
+      EXPECT_GE(distance(l.proxies[i].center, l.proxies[j].center),
+                l.proxies[i].radius + l.proxies[j].radius - 1e-6);
+    }
+  }
+  // Without a corner motif a frame's corners are samples as any other.
+  in.ends.corner.reset();
+  for (const Proxy& p : layout(in).proxies) EXPECT_EQ(p.place, Place::run);
+
+  // An open rule's first and last samples.
+  LayoutInput rule = line_scene();
+  rule.motifs = {{5, 20}, {0, 0, false}, {0, 0, false}};
+  rule.ends.first = 1;
+  rule.ends.last = 2;
+  const Layout r = layout(rule);
+  ASSERT_GT(r.proxies.size(), 4u);
+  EXPECT_EQ(r.proxies.front().place, Place::first);
+  EXPECT_EQ(r.proxies.front().motif, std::optional<std::size_t>(1));
+  EXPECT_EQ(r.proxies.back().place, Place::last);
+  EXPECT_EQ(r.proxies.back().motif, std::optional<std::size_t>(2));
+  for (std::size_t i = 1; i + 1 < r.proxies.size(); ++i) {
+    EXPECT_EQ(r.proxies[i].motif, std::optional<std::size_t>(0));
+  }
+  // A name past the list is refused, as any bad input.
+  rule.ends.last = 3;
+  EXPECT_THROW(layout(rule), InputError);
 }
 
 TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {

@@ -73,6 +73,8 @@ Scene every_key_changed() {
   s.curves = {a, b};
   s.no_draw = {{{300, 300}, {380, 300}, {380, 380}}, {{1, 1}, {2, 1}, {2, 2}, {1, 2}}};
   s.no_draw_active = false;
+  s.ends = {
+      .first = "motifs/floral/bud.svg", .last = "leaf", .corner = "bud.svg", .corner_angle = 45};
   s.seeding = {.mode = SeedingMode::blue_noise,
                .sample_distance = 7.5,
                .interpolate = true,
@@ -456,6 +458,11 @@ TEST(SceneValidation, EveryRuleNamesItsPointer) {
       {scene_with(R"("seeding": {"gap": 5000})"), "/seeding/gap: expected a number from 0 to"},
       {scene_with(R"("seeding": {"taper": -3})"),
        "/seeding/taper: expected a number from 0 to 1000000, got -3"},
+      {scene_with(R"("ends": {"corner_angle": 0})"),
+       "/ends/corner_angle: expected a number > 0, at most 180, got 0"},
+      {scene_with(R"("ends": {"corners": "a.svg"})"),
+       "/ends/corners: unknown key 'corners' (did you mean 'corner'?)"},
+      {scene_with(R"("ends": {"first": 3})"), "/ends/first: expected a string"},
       {scene_with(R"("seeding": {"scatter_count": 0})"),
        "/seeding/scatter_count: expected a whole number from 1 to 1000000, got 0"},
       {scene_with(R"("seeding": {"scatter_count": 1000001})"),
@@ -680,6 +687,11 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
   ASSERT_EQ(in.motifs.size(), 2u);
   EXPECT_EQ(in.motifs[0].max, 12.5);
   EXPECT_FALSE(in.motifs[0].enabled);
+  // The ends by the file as written, by its name without .svg, by its file name.
+  EXPECT_EQ(in.ends.first, std::optional<std::size_t>(0));
+  EXPECT_EQ(in.ends.last, std::optional<std::size_t>(1));
+  EXPECT_EQ(in.ends.corner, std::optional<std::size_t>(0));
+  EXPECT_EQ(in.ends.corner_angle, 45.0);
   EXPECT_EQ(in.seed, s.seed);
 }
 
@@ -847,6 +859,50 @@ TEST(Styles, ColoursAStyleMayGiveStayUnsetUntilTheSceneSetsThem) {
   EXPECT_EQ(s.invert, std::optional<bool>(false));
   EXPECT_EQ(s.canvas.background, std::optional<std::string>("#abcdef"));
   EXPECT_EQ(parse_scene(scene_to_json(s), "again.json"), s);
+}
+
+// Corner and end motifs are named by file (as written, by its file name, or without .svg)
+// among the effective list, a scene's names before its style's; a name the list lacks is
+// one error naming where it was given.
+TEST(Styles, EndsNameMotifsOfTheListByFile) {
+  const std::string canvas =
+      R"({"flourish": 1, "canvas": {"width": 400, "height": 300},
+          "curves": [{"points": [[50, 50], [350, 50], [350, 250], [50, 250]], "closed": true,
+                      "tension": 0}],)";
+  const SceneLayout laid = lay_out_scene(
+      parse_scene(canvas + R"("style": "celtic", "ends": {"corner": "rosette"}})", "c.json"),
+      "c.json", ".");
+  ASSERT_TRUE(laid.input.ends.corner);
+  EXPECT_EQ(std::filesystem::path(laid.motifs.at(*laid.input.ends.corner).file).filename(),
+            "rosette.svg");
+  std::size_t corners = 0;
+  for (const Proxy& p : laid.layout.proxies) {
+    if (p.place != Place::corner) continue;
+    ++corners;
+    EXPECT_EQ(p.motif, laid.input.ends.corner);
+  }
+  EXPECT_EQ(corners, 8u);
+  try {
+    lay_out_scene(
+        parse_scene(canvas + R"("style": "celtic", "ends": {"last": "rose.svg"}})", "c.json"),
+        "c.json", ".");
+    ADD_FAILURE() << "a motif the list lacks was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "c.json");
+    EXPECT_EQ(e.where(), "/ends/last");
+    EXPECT_NE(std::string(e.what()).find("names \"rose.svg\", which is not a motif of the list "
+                                         "(bead.svg, solomon.svg"),
+              std::string::npos)
+        << e.what();
+  }
+  // A style's own ends, read and written back.
+  const Style style = parse_style(R"({"flourish": 1, "motifs": [
+      {"file": "a.svg", "min": 1, "max": 5}, {"file": "b.svg", "min": 5, "max": 9}],
+      "ends": {"first": "b", "corner_angle": 75}})",
+                                  "s.json");
+  EXPECT_EQ(style.ends.first, "b");
+  EXPECT_EQ(style.ends.corner_angle, 75);
+  EXPECT_EQ(parse_style(style_to_json(style), "again.json"), style);
 }
 
 TEST(Styles, AStyleFileWithAnchorsAndUpReadsAndWritesBack) {
