@@ -162,7 +162,9 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   std::vector<std::size_t> heavy_proxies;
   double heavy_floor = 0.0;
   for (std::size_t i = 0; i < proxies.size(); ++i) {
-    if (proxies[i].side != heavy_side) continue;
+    // A corner's tile keeps its size (it counts on its side): shrunk towards its foot, the
+    // apex, one inside a corner would cross the edges.
+    if (proxies[i].side != heavy_side || proxies[i].place == Place::corner) continue;
     heavy_proxies.push_back(i);
     heavy_floor += weight(weight.lightest(min_radius, proxies[i].radius));
   }

@@ -15,6 +15,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -402,8 +403,16 @@ class RealInkscape(unittest.TestCase):
                        PATH="/usr/bin:/bin", HOME=folder)
             actions = ("select-by-id:vine;org.flourish.ornament.noprefs;"
                        f"export-filename:{result};export-plain-svg;export-do;quit-immediate")
-            subprocess.run(["xvfb-run", "-a", "inkscape", "--with-gui", f"--actions={actions}", drawing],
-                           env=env, capture_output=True, timeout=120, check=False)
+            # In a session of its own, so that a timeout stops Xvfb and Inkscape too.
+            run = subprocess.Popen(
+                ["xvfb-run", "-a", "inkscape", "--with-gui", f"--actions={actions}", drawing],
+                env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                start_new_session=True)
+            try:
+                run.wait(timeout=120)
+            except subprocess.TimeoutExpired:
+                os.killpg(run.pid, signal.SIGKILL)
+                run.wait()
             self.assertTrue(os.path.exists(result), "Inkscape exported nothing")
             document = inkex.load_svg(result)
             found = result_of(document)

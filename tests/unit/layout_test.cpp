@@ -256,6 +256,25 @@ TEST(Seeding, CornersAndEndsShowTheirOwnMotifs) {
                 l.proxies[i].radius + l.proxies[j].radius - 1e-6);
     }
   }
+  // Balanced, the corners keep their tiles and nothing crosses the frame or another proxy.
+  for (const Balance by : {Balance::radius, Balance::area}) {
+    LayoutInput balanced = in;
+    balanced.balance = by;
+    balanced.seeding.group_sizes = {2, 1};
+    const Layout b = layout(balanced);
+    for (std::size_t i = 0; i < b.proxies.size(); ++i) {
+      if (b.proxies[i].place == Place::corner) EXPECT_EQ(b.proxies[i].radius, in.max_radius);
+      for (std::size_t j = i + 1; j < b.proxies.size(); ++j) {
+        EXPECT_GE(distance(b.proxies[i].center, b.proxies[j].center),
+                  b.proxies[i].radius + b.proxies[j].radius - 1e-6);
+      }
+      const Vec2 q = b.proxies[i].center;
+      const double to_frame = std::min(
+          {std::abs(q.x - 60), std::abs(q.x - 340), std::abs(q.y - 60), std::abs(q.y - 240)});
+      const bool inside = q.x > 60 && q.x < 340 && q.y > 60 && q.y < 240;
+      if (inside) EXPECT_GE(to_frame, b.proxies[i].radius + 1.0 - 1e-6);
+    }
+  }
   // Without a corner motif a frame's corners are samples as any other.
   in.ends.corner.reset();
   for (const Proxy& p : layout(in).proxies) EXPECT_EQ(p.place, Place::run);
