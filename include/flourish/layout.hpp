@@ -80,8 +80,18 @@ struct EndMotifs {
   bool any() const { return first || last || corner; }
 };
 
-// What a proxy is on its curve: one of the run, or at a place EndMotifs names.
-enum class Place : std::uint8_t { run, first, last, corner };
+// What a proxy is: one of the run, at a place EndMotifs names, or a focal element.
+enum class Place : std::uint8_t { run, first, last, corner, focal };
+
+// A motif placed by hand (thesis 7.3): drawn where it is, at its size and turn, and an
+// obstacle to everything the layout grows.
+struct FocalElement {
+  Vec2 center{};
+  double radius = 1.0;    // its proxy's, > 0
+  std::size_t motif = 0;  // an index into LayoutInput::motifs
+  double angle = 0.0;     // degrees clockwise, as Proxy::angle
+  bool flip = false;
+};
 
 struct LayoutInput {
   double width = 800.0;
@@ -98,6 +108,7 @@ struct LayoutInput {
   bool smart_ranges = true;
   std::vector<MotifRange> motifs;
   EndMotifs ends;
+  std::vector<FocalElement> focal;  // first in Layout::proxies, side none, Place::focal
   std::uint64_t seed = 1;
 };
 

@@ -78,6 +78,8 @@ inline const Range kCoordinate{.lo = -kMaxCoordinate, .hi = kMaxCoordinate};
 inline const Range kTension{.lo = 0, .hi = 1};
 inline const Range kStroke{.lo = 0, .hi = kMaxStrokeWidth};
 inline const Range kSampleDistance{.lo = 1, .hi = 100};
+// focal[]: motifs placed by hand.
+inline constexpr std::size_t kMaxFocal = 1000;
 // ends.corner_angle: degrees a curve turns at a corner.
 inline const Range kCornerAngle{.lo = 0, .hi = 180, .lo_open = true};
 // seeding.taper: an arc length, at most all the curves' length.

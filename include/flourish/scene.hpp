@@ -74,6 +74,17 @@ struct SceneEnds {
   bool operator==(const SceneEnds&) const = default;
 };
 
+// A motif placed by hand: `motif` named as SceneEnds names one, its proxy's centre at `at`
+// with `radius`, turned `rotate` degrees clockwise, mirrored with `flip`.
+struct SceneFocal {
+  std::string motif;
+  Vec2 at{};
+  double radius = 10.0;
+  double rotate = 0.0;
+  bool flip = false;
+  bool operator==(const SceneFocal&) const = default;
+};
+
 struct Import {
   std::string file;
   Vec2 at{};
@@ -127,6 +138,7 @@ struct Scene {
   bool scale_ranges = true;
   std::optional<std::vector<MotifEntry>> motifs;  // absent: the style's list
   SceneEnds ends;                                 // names given here replace the style's
+  std::vector<SceneFocal> focal;                  // motifs placed by hand
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;

@@ -140,7 +140,7 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   for (const Proxy& p : proxies) {
     if (p.side == Side::left) totals.left += weight(p.radius);
     if (p.side == Side::right) totals.right += weight(p.radius);
-    any_scattered = any_scattered || p.side == Side::none;
+    any_scattered = any_scattered || (p.side == Side::none && p.place != Place::focal);
   }
   totals.before_left = totals.left;
   totals.before_right = totals.right;

@@ -33,6 +33,18 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
   } else {
     out.proxies = scatter(input, out.sampled, grid, out.warnings);
   }
+  // The focal elements first, as placed.
+  out.proxies.insert(out.proxies.begin(), input.focal.size(), Proxy{});
+  for (std::size_t k = 0; k < input.focal.size(); ++k) {
+    const FocalElement& f = input.focal[k];
+    Proxy& p = out.proxies[k];
+    p.center = f.center;
+    p.radius = f.radius;
+    p.motif = f.motif;
+    p.angle = f.angle;
+    p.flip = f.flip;
+    p.place = Place::focal;
+  }
   out.totals = balance_proxies(
       out.proxies, input.balance, input.min_radius, input.seeding.gap, input.curves, out.warnings,
       input.balance == Balance::ink
@@ -43,6 +55,7 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
 
   detail::Random rng(input.seed ^ detail::kElementStream);
   for (Proxy& p : out.proxies) {
+    if (p.place == Place::focal) continue;  // turned as placed
     if (input.orient && p.foot && glm::length(p.center - *p.foot) > 0.0) {
       p.angle = upright_angle(p.center - *p.foot);
       p.flip = false;

@@ -52,6 +52,7 @@ void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& moti
   };
   std::size_t unmapped = 0;
   for (Proxy& p : proxies) {
+    if (p.place == Place::focal) continue;  // its motif is the one placed
     const std::optional<std::size_t> own = named(p.place);
     p.motif = own && *own < motifs.size() ? own : motif_for_radius(ranges, p.radius);
     if (!p.motif) ++unmapped;

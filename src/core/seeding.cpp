@@ -61,6 +61,7 @@ void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sample
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
   }
   if (input.raster) grid.set_raster(*input.raster);
+  for (const FocalElement& f : input.focal) grid.add_circle(f.center, f.radius);
 }
 
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,

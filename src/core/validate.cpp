@@ -347,6 +347,19 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
   if (auto e = range_problem(limits::kCornerAngle, in.ends.corner_angle, "/ends/corner_angle")) {
     return e;
   }
+  if (auto e = count(in.focal.size(), 0, limits::kMaxFocal, "/focal", "focal elements")) return e;
+  for (std::size_t i = 0; i < in.focal.size(); ++i) {
+    const FocalElement& f = in.focal[i];
+    const std::string p = at("/focal", i);
+    if (auto e = range_problem(limits::kCoordinate, f.center.x, p + "/at/0")) return e;
+    if (auto e = range_problem(limits::kCoordinate, f.center.y, p + "/at/1")) return e;
+    if (auto e = range_problem(radius, f.radius, p + "/radius")) return e;
+    if (auto e = range_problem(limits::kRotation, f.angle, p + "/rotate")) return e;
+    if (f.motif >= in.motifs.size()) {
+      return InputProblem{p + "/motif", "names motif " + std::to_string(f.motif) +
+                                            " of a list of " + std::to_string(in.motifs.size())};
+    }
+  }
   if (auto e = check_work(in.seeding, length)) return e;
   return polygon_work(in);
 }

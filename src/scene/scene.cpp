@@ -66,8 +66,45 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
     in.motifs.push_back({.min = m.min, .max = m.max, .enabled = m.enabled});
   }
   in.ends.corner_angle = scene.ends.corner_angle;
+  // The focal elements' places and sizes; their motifs are named (focal_motifs resolves them).
+  for (const SceneFocal& f : scene.focal) {
+    in.focal.push_back(
+        {.center = f.at, .radius = f.radius, .motif = 0, .angle = f.rotate, .flip = f.flip});
+  }
   in.seed = scene.seed;
   return in;
+}
+
+// The motif of `motifs` that `name` names: its file as written, its file name, or its stem.
+std::optional<std::size_t> motif_named(const std::vector<MotifEntry>& motifs,
+                                       const std::string& name) {
+  for (std::size_t i = 0; i < motifs.size(); ++i) {
+    const fs::path file(motifs[i].file);
+    if (motifs[i].file == name || file.filename() == name || file.stem() == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::string motif_files(const std::vector<MotifEntry>& motifs) {
+  std::string known;
+  for (const MotifEntry& m : motifs) {
+    known += (known.empty() ? "" : ", ") + fs::path(m.file).filename().string();
+  }
+  return known;
+}
+
+// The focal elements' motifs, by name, into `in`. Throws InputError for one the list lacks.
+void focal_motifs(const Scene& scene, const std::vector<MotifEntry>& motifs,
+                  const std::string& scene_name, LayoutInput& in) {
+  for (std::size_t k = 0; k < scene.focal.size(); ++k) {
+    const std::optional<std::size_t> m = motif_named(motifs, scene.focal[k].motif);
+    if (!m) {
+      throw InputError(scene_name, "/focal/" + std::to_string(k) + "/motif",
+                       "names \"" + scene.focal[k].motif +
+                           "\", which is not a motif of the list (" + motif_files(motifs) + ")");
+    }
+    in.focal[k].motif = *m;
+  }
 }
 
 // The scene's (else its style's) end and corner motifs as indices into `motifs`, the
@@ -86,20 +123,11 @@ EndMotifs end_motifs(const Scene& scene, const std::optional<Style>& style,
     const bool own = !(scene.ends.*name_of).empty();
     const std::string& name = own ? scene.ends.*name_of : style ? style->ends.*name_of : "";
     if (name.empty()) continue;
-    for (std::size_t i = 0; i < motifs.size() && !(ends.*index_of); ++i) {
-      const fs::path file(motifs[i].file);
-      if (motifs[i].file == name || file.filename() == name || file.stem() == name) {
-        ends.*index_of = i;
-      }
-    }
+    ends.*index_of = motif_named(motifs, name);
     if (!(ends.*index_of)) {
-      std::string known;
-      for (const MotifEntry& m : motifs) {
-        known += (known.empty() ? "" : ", ") + fs::path(m.file).filename().string();
-      }
-      throw InputError(own || !style || style->file.empty() ? scene_name : style->file.string(),
-                       pointers[k],
-                       "names \"" + name + "\", which is not a motif of the list (" + known + ")");
+      throw InputError(
+          own || !style || style->file.empty() ? scene_name : style->file.string(), pointers[k],
+          "names \"" + name + "\", which is not a motif of the list (" + motif_files(motifs) + ")");
     }
   }
   return ends;
@@ -119,7 +147,8 @@ bool Scene::operator==(const Scene& o) const {
          min_radius == o.min_radius && max_radius == o.max_radius && balance == o.balance &&
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
-         invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends;
+         invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends &&
+         focal == o.focal;
 }
 
 Scene default_scene() {
@@ -377,6 +406,7 @@ LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
   resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
   LayoutInput in = make_input(scene, r.motifs);
   in.ends = end_motifs(scene, r.style, r.motifs, scene_name);
+  focal_motifs(scene, r.motifs, scene_name, in);
   return in;
 }
 
@@ -409,6 +439,7 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
   resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
   result.input = make_input(scene, result.motifs);
   result.input.ends = end_motifs(scene, result.style, result.motifs, name);
+  focal_motifs(scene, result.motifs, name, result.input);
   if (scene.balance == Balance::ink) {
     const std::vector<double> ink = options.ink(result);
     for (std::size_t i = 0; i < ink.size() && i < result.input.motifs.size(); ++i) {
@@ -561,6 +592,10 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
   }
   // Every value the layout takes, by the core's own check (limits.hpp).
   LayoutInput input = make_input(s, s.motifs.value_or(std::vector<MotifEntry>{}));
+  // The focal elements' motifs are named, and resolved against the effective list once it is
+  // known (focal_motifs): their places and sizes are checked here.
+  for (FocalElement& f : input.focal) f.motif = 0;
+  if (input.motifs.empty() && !input.focal.empty()) input.motifs.push_back({});
   if (check.settings_only && input.seeding.mode == SeedingMode::curve) {
     // A guide's settings bring no curves: the samples budget waits for the guide's.
     input.seeding.mode = SeedingMode::fill;

@@ -142,10 +142,10 @@ class SceneParser {
       r_.fail("/flourish",
               "expected 1 (the only scene format version), got " + detail::describe(version));
     }
-    r_.object(
-        root, "",
-        {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding", "radius",
-         "balance", "elements", "style", "motifs", "show", "invert", "imports", "cut", "ends"});
+    r_.object(root, "",
+              {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding",
+               "radius", "balance", "elements", "style", "motifs", "show", "invert", "imports",
+               "cut", "ends", "focal"});
     if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
     if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
     if (auto v = JsonReader::member(root, "curves")) curves(*v);
@@ -166,6 +166,7 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "imports")) imports(*v);
     if (auto v = JsonReader::member(root, "cut")) cut(*v);
     if (auto v = JsonReader::member(root, "ends")) s_.ends = read_ends(r_, *v);
+    if (auto v = JsonReader::member(root, "focal")) focal(*v);
     size_default_radius(s_);
 
     // The ranges, for this scene as for any other (one validator: scene_problem). A file
@@ -315,6 +316,25 @@ class SceneParser {
   }
 
   void style(const Json& v) { s_.style = r_.string(v, "/style", false); }
+
+  void focal(const Json& v) {
+    r_.array(v, "/focal", limits::kMaxFocal, "focal elements");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = "/focal/" + std::to_string(i);
+      r_.object(v[i], p, {"motif", "at", "radius", "rotate", "flip"});
+      SceneFocal f;
+      f.motif = r_.string(r_.required(v[i], p, "motif", "the motif it shows, by file"),
+                          p + "/motif", false);
+      f.at = r_.point(r_.required(v[i], p, "at", "where its centre is, [x, y]"), p + "/at");
+      f.radius = r_.number(r_.required(v[i], p, "radius", "its radius"), p + "/radius",
+                           up_to_diagonal(0, true));
+      if (auto a = JsonReader::member(v[i], "rotate")) {
+        f.rotate = r_.number(*a, p + "/rotate", limits::kRotation);
+      }
+      if (auto b = JsonReader::member(v[i], "flip")) f.flip = r_.boolean(*b, p + "/flip");
+      s_.focal.push_back(std::move(f));
+    }
+  }
 
   void cut(const Json& v) {
     const std::string p = "/cut";
@@ -575,6 +595,17 @@ std::string scene_to_json(const Scene& s) {
   }
   root["imports"] = std::move(imports);
   if (auto e = ends_json(s.ends)) root["ends"] = *e;
+  if (!s.focal.empty()) {
+    Json focal = Json::array();
+    for (const SceneFocal& f : s.focal) {
+      focal.push_back({{"motif", f.motif},
+                       {"at", point(f.at)},
+                       {"radius", number(f.radius)},
+                       {"rotate", number(f.rotate)},
+                       {"flip", f.flip}});
+    }
+    root["focal"] = std::move(focal);
+  }
   const CutSettings& c = s.cut;
   root["cut"] = {{"mode", name_of(kCutModes, c.mode)},
                  {"target", name_of(kCutTargets, c.target)},

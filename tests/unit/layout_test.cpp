@@ -298,6 +298,51 @@ TEST(Seeding, CornersAndEndsShowTheirOwnMotifs) {
   EXPECT_THROW(layout(rule), InputError);
 }
 
+// Focal elements are placed by hand: first among the proxies, where and as large and as
+// turned as given, showing their motif, and an obstacle to everything grown, along the curve
+// or filling the canvas; balancing does not count them.
+TEST(Layout, FocalElementsStandWherePlacedAndEverythingGrowsAroundThem) {
+  for (const SeedingMode mode : {SeedingMode::curve, SeedingMode::fill}) {
+    LayoutInput in = line_scene();
+    in.seeding.mode = mode;
+    in.balance = Balance::radius;
+    in.motifs = {{5, 20}, {0, 0, false}};
+    in.focal = {{.center = {200, 100}, .radius = 30, .motif = 1, .angle = 45, .flip = true},
+                {.center = {60, 60}, .radius = 12, .motif = 0}};
+    const Layout l = layout(in);
+    ASSERT_GT(l.proxies.size(), 4u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Proxy& f = l.proxies[k];
+      EXPECT_EQ(f.place, Place::focal);
+      EXPECT_EQ(f.center, in.focal[k].center);
+      EXPECT_EQ(f.radius, in.focal[k].radius);
+      EXPECT_EQ(f.motif, std::optional<std::size_t>(in.focal[k].motif));
+      EXPECT_EQ(f.angle, in.focal[k].angle);
+      EXPECT_EQ(f.flip, in.focal[k].flip);
+      EXPECT_EQ(f.side, Side::none);
+    }
+    for (std::size_t i = 2; i < l.proxies.size(); ++i) {
+      EXPECT_NE(l.proxies[i].place, Place::focal);
+      EXPECT_NE(l.proxies[i].motif, std::optional<std::size_t>(1));
+    }
+    for (std::size_t i = 0; i < l.proxies.size(); ++i) {
+      for (std::size_t j = i + 1; j < l.proxies.size(); ++j) {
+        EXPECT_GE(distance(l.proxies[i].center, l.proxies[j].center),
+                  l.proxies[i].radius + l.proxies[j].radius - 1e-6);
+      }
+    }
+    if (mode == SeedingMode::curve) {  // along a curve, balanced: the focal ones not counted
+      for (const Warning& w : l.warnings) EXPECT_NE(w.code, "balance-scattered");
+      EXPECT_TRUE(l.totals.balanced);
+    }
+  }
+  LayoutInput bad = line_scene();
+  bad.focal = {{.center = {200, 100}, .radius = 30, .motif = 4}};
+  EXPECT_THROW(layout(bad), InputError);
+  bad.focal = {{.center = {200, 100}, .radius = 0, .motif = 0}};
+  EXPECT_THROW(layout(bad), InputError);
+}
+
 TEST(Seeding, GapIsKeptFromTheCurveAndFromOtherProxies) {
   LayoutInput in = line_scene();
   in.seeding.gap = 3;

@@ -75,6 +75,7 @@ Scene every_key_changed() {
   s.no_draw_active = false;
   s.ends = {
       .first = "motifs/floral/bud.svg", .last = "leaf", .corner = "bud.svg", .corner_angle = 45};
+  s.focal = {{.motif = "leaf", .at = {400, 300.5}, .radius = 25, .rotate = -30, .flip = true}};
   s.seeding = {.mode = SeedingMode::blue_noise,
                .sample_distance = 7.5,
                .interpolate = true,
@@ -463,6 +464,12 @@ TEST(SceneValidation, EveryRuleNamesItsPointer) {
       {scene_with(R"("ends": {"corners": "a.svg"})"),
        "/ends/corners: unknown key 'corners' (did you mean 'corner'?)"},
       {scene_with(R"("ends": {"first": 3})"), "/ends/first: expected a string"},
+      {scene_with(R"("focal": [{"motif": "a", "at": [1, 2]}])"),
+       "/focal/0: missing key 'radius' (its radius)"},
+      {scene_with(R"("focal": [{"motif": "a", "at": [1, 2], "radius": 5, "rotate": 400}])"),
+       "/focal/0/rotate: expected a number from -360 to 360, got 400"},
+      {scene_with(R"("focal": [{"motif": "a", "at": [2e7, 2], "radius": 5}])"),
+       "/focal/0/at/0: expected a number from -1000000 to 1000000"},
       {scene_with(R"("seeding": {"scatter_count": 0})"),
        "/seeding/scatter_count: expected a whole number from 1 to 1000000, got 0"},
       {scene_with(R"("seeding": {"scatter_count": 1000001})"),
@@ -692,6 +699,12 @@ TEST(LayoutInputMapping, CarriesEveryLayoutSetting) {
   EXPECT_EQ(in.ends.last, std::optional<std::size_t>(1));
   EXPECT_EQ(in.ends.corner, std::optional<std::size_t>(0));
   EXPECT_EQ(in.ends.corner_angle, 45.0);
+  ASSERT_EQ(in.focal.size(), 1u);
+  EXPECT_EQ(in.focal[0].motif, 1u);
+  EXPECT_EQ(in.focal[0].center, Vec2(400, 300.5));
+  EXPECT_EQ(in.focal[0].radius, 25.0);
+  EXPECT_EQ(in.focal[0].angle, -30.0);
+  EXPECT_TRUE(in.focal[0].flip);
   EXPECT_EQ(in.seed, s.seed);
 }
 
@@ -895,6 +908,25 @@ TEST(Styles, EndsNameMotifsOfTheListByFile) {
               std::string::npos)
         << e.what();
   }
+  // A focal element's motif is named the same way.
+  try {
+    lay_out_scene(parse_scene(canvas + R"("style": "celtic", "focal": [{"motif": "rose",
+                                "at": [200, 150], "radius": 20}]})",
+                              "c.json"),
+                  "c.json", ".");
+    ADD_FAILURE() << "a focal motif the list lacks was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/focal/0/motif");
+  }
+  const SceneLayout focal =
+      lay_out_scene(parse_scene(canvas + R"("style": "celtic", "focal": [{"motif": "rosette",
+                      "at": [200, 150], "radius": 20, "rotate": 10}]})",
+                                "c.json"),
+                    "c.json", ".");
+  ASSERT_FALSE(focal.layout.proxies.empty());
+  EXPECT_EQ(focal.layout.proxies[0].place, Place::focal);
+  EXPECT_EQ(std::filesystem::path(focal.motifs.at(*focal.layout.proxies[0].motif).file).stem(),
+            "rosette");
   // A style's own ends, read and written back.
   const Style style = parse_style(R"({"flourish": 1, "motifs": [
       {"file": "a.svg", "min": 1, "max": 5}, {"file": "b.svg", "min": 5, "max": 9}],
