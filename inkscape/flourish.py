@@ -164,13 +164,12 @@ class Flourish(inkex.EffectExtension):
                     continue
                 if leaf.get("id") is None:
                     leaf.set_random_id("flourish")
-                name = local_name(leaf)
+                # A clone is what it clones: of a path a curve, of a shape a shape.
+                drawn = leaf.href if local_name(leaf) == "use" else leaf
+                name = local_name(drawn) if drawn is not None else "use"
                 shape = name in SHAPES or (
-                    name == "path" and leaf.get(inkex.addNS("type", "sodipodi")) in SHAPE_TYPES
+                    name == "path" and drawn.get(inkex.addNS("type", "sodipodi")) in SHAPE_TYPES
                 )
-                if name == "use":  # a clone of a path is a path, of anything else no-draw
-                    original = leaf.href
-                    name = local_name(original) if original is not None else "use"
                 is_curve = (name == "path" and not shape) or (
                     shape and self.options.shapes == "curves"
                 )
@@ -178,6 +177,12 @@ class Flourish(inkex.EffectExtension):
         return chosen, curves, no_draw
 
     # --- the settings ------------------------------------------------------------------
+
+    def diagonal(self):
+        """The canvas's diagonal in user units (flourish's canvas is the viewBox)."""
+        width = self.svg.viewbox_width or self.svg.viewport_width
+        height = self.svg.viewbox_height or self.svg.viewport_height
+        return math.hypot(width, height)
 
     def user_units(self, value):
         """A length of the dialog (in its unit) in the document's user units."""
@@ -198,9 +203,7 @@ class Flourish(inkex.EffectExtension):
 
     def settings(self):
         o = self.options
-        width = self.svg.viewbox_width or self.svg.viewport_width
-        height = self.svg.viewbox_height or self.svg.viewport_height
-        diagonal = math.hypot(width, height)
+        diagonal = self.diagonal()
         seeding = {"mode": o.placement, "group_sizes": SIDES.get(o.sides, [1, 1])}
         if o.placement == "curve":
             seeding["sample_distance"] = self.length("Sample distance", o.sample_distance, 1, 100)
@@ -294,9 +297,7 @@ class Flourish(inkex.EffectExtension):
         output = os.path.join(folder, "ornament.svg")
         # The ink of what keeps clear (text, images) read at a quarter of a millimetre, or at
         # a 2500th of the page's diagonal where that is coarser (a poster).
-        width = self.svg.viewbox_width or self.svg.viewport_width
-        height = self.svg.viewbox_height or self.svg.viewport_height
-        cell = max(self.svg.viewport_to_unit("0.25mm"), math.hypot(width, height) / 2500)
+        cell = max(self.svg.viewport_to_unit("0.25mm"), self.diagonal() / 2500)
         style = self.options.style_file or self.options.style
         args = [
             self.command(), "render", drawing, "--scene", settings, "--style", style,

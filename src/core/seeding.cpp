@@ -236,11 +236,9 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       proxy.place = where;
       into.push_back(proxy);
     };
+    // A corner's tiles are in the grid already (and again after the seam's rebuild).
     if (const auto c = corner_proxies.find({ci, i}); c != corner_proxies.end()) {
-      for (const Proxy& p : c->second) {
-        grid.add_circle(p.center, p.radius);  // again, after the seam's grid rebuild
-        into.push_back(p);
-      }
+      into.insert(into.end(), c->second.begin(), c->second.end());
       return;
     }
     if (!both) {

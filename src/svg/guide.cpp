@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <set>
 
 #include "flourish/error.hpp"
@@ -77,8 +78,8 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
   }
 }
 
-// The ids that the <use> elements in `node`'s tree refer to, and so on through what those
-// hold: what shown clones draw.
+// The ids that the <use> elements among the shown ones (or inside them) refer to: what shown
+// clones draw. One step only: a clone inside the original of a shown clone is not followed.
 void referenced_by_uses(pugi::xml_node node, const std::set<std::string, std::less<>>& shown,
                         std::set<std::string, std::less<>>& out, bool inside_shown = false) {
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
@@ -141,10 +142,10 @@ Chosen chosen_ids(const GuideSelection& selection, const std::string& name) {
 
 // Every id of the selection names an element of the drawing (one that draws nothing, hidden
 // or empty, then adds nothing).
-void check_found(std::string_view text, const GuideSelection& selection, const std::string& name) {
+void check_found(const pugi::xml_document& doc, const GuideSelection& selection,
+                 const std::string& name) {
   std::set<std::string, std::less<>> found;
-  const xml::Parsed parsed = xml::parse(text, name);
-  for (const pugi::xpath_node& n : parsed.doc.select_nodes("//*[@id]")) {
+  for (const pugi::xpath_node& n : doc.select_nodes("//*[@id]")) {
     found.emplace(n.node().attribute("id").value());
   }
   auto check = [&](const std::vector<std::string>& ids, const char* as) {
@@ -172,7 +173,12 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   const Document& doc = g.document;
   const bool by_id = !selection.empty();
   const Chosen chosen = by_id ? chosen_ids(selection, name) : Chosen{};
-  if (by_id) check_found(text, selection, name);
+  // Chosen by id, the tree is read once, for the ids and then for the artwork document.
+  std::optional<xml::Parsed> tree;
+  if (by_id) {
+    tree = xml::parse(text, name);
+    check_found(tree->doc, selection, name);
+  }
   auto skip = [&](const Item& item, const std::string& why) {
     const std::string msg = describe(item) + " " + why;
     if (options.strict) {
@@ -297,7 +303,8 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     }
   }
   if (g.artwork_items > 0) {
-    xml::Parsed parsed = xml::parse(text, name);
+    if (!tree) tree = xml::parse(text, name);
+    xml::Parsed& parsed = *tree;
     pugi::xml_node root = parsed.doc.document_element();
     if (by_id) {
       std::set<std::string, std::less<>> cloned;

@@ -131,11 +131,6 @@ def load(data):
     return inkex.load_svg(io.BytesIO(data))
 
 
-def read(path):
-    with open(path, "rb") as stream:
-        return stream.read()
-
-
 class Effect(unittest.TestCase):
     def setUp(self):
         self.folder = tempfile.mkdtemp(prefix="effect-test-")
@@ -264,6 +259,33 @@ class Effect(unittest.TestCase):
         for name, area in areas.items():
             self.assertTrue(inside(box_centres(load(free)), area), f"nothing grew over {name}")
             self.assertEqual(inside(box_centres(load(clear)), area), [], f"grew over {name}")
+
+    def test_paths_and_clones_of_paths_are_curves_and_other_objects_keep_clear(self):
+        drawing = self.write("kinds.svg", """<svg xmlns="http://www.w3.org/2000/svg"
+            xmlns:xlink="http://www.w3.org/1999/xlink"
+            xmlns:sodipodi="http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"
+            width="100mm" height="100mm" viewBox="0 0 100 100">
+          <path id="line" d="M 10 10 L 90 10" stroke="#000"/>
+          <path id="star" sodipodi:type="star" d="M 50 40 L 55 50 L 45 50 Z"/>
+          <rect id="box" x="10" y="60" width="10" height="10"/>
+          <use id="line-clone" xlink:href="#line" y="20"/>
+          <use id="box-clone" xlink:href="#box" x="20"/>
+          <g id="group"><path id="inner" d="M 10 80 L 90 80" stroke="#000"/>
+            <text id="words" x="10" y="95">a</text>
+            <path id="off" d="M 0 0 L 1 1" style="display:none"/></g>
+        </svg>""")
+        ids = ["line", "star", "box", "line-clone", "box-clone", "group"]
+        for shapes, curves, no_draw in (
+            ("keep-clear", ["line", "line-clone", "inner"], ["star", "box", "box-clone", "words"]),
+            ("curves", ["line", "star", "box", "line-clone", "box-clone", "inner"], ["words"]),
+        ):
+            ext = effect.Flourish()
+            ext.parse_arguments([f"--id={i}" for i in ids] + [f"--shapes={shapes}", drawing])
+            ext.load_raw()
+            ext.clean_up()
+            _, got_curves, got_no_draw = ext.classify()
+            self.assertEqual(sorted(got_curves), sorted(curves), shapes)
+            self.assertEqual(sorted(got_no_draw), sorted(no_draw), shapes)
 
     def test_what_the_person_drew_in_a_results_layer_survives_a_second_run(self):
         drawing = self.copy("card-mm.svg")
