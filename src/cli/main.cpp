@@ -363,13 +363,13 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
   add_language_option(sub, o);
   sub->add_option("--curves", o.curves,
                   "A guide drawing's curves by id instead of by its layers' names (a selection "
-                  "in Inkscape): these paths, or the paths a group of this id holds; the rest "
-                  "of the drawing takes no part unless --no-draw names it")
+                  "in Inkscape): these paths, or the paths a group or clone of this id holds; "
+                  "the rest of the drawing takes no part unless --no-draw names it")
       ->type_name("ID,...")
       ->delimiter(',');
   sub->add_option("--no-draw", o.no_draw,
-                  "What the ornament keeps clear of, by id (with or without --curves): a shape "
-                  "as its area, text and images by their ink")
+                  "What the ornament keeps clear of, by id (with or without --curves): what "
+                  "each draws (a stroke, text, an image, a clone), and a filled shape's area")
       ->type_name("ID,...")
       ->delimiter(',');
 }
