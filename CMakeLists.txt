@@ -36,6 +36,7 @@ add_library(flourish_core
   src/core/balance.cpp
   src/core/mapping.cpp
   src/core/layout.cpp
+  src/core/symmetry.cpp
   src/core/validate.cpp
   src/core/error.cpp)
 add_library(flourish::core ALIAS flourish_core)

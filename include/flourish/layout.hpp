@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "flourish/curve.hpp"
@@ -80,8 +81,58 @@ struct EndMotifs {
   bool any() const { return first || last || corner; }
 };
 
-// What a proxy is: one of the run, at a place EndMotifs names, or a focal element.
-enum class Place : std::uint8_t { run, first, last, corner, focal };
+// What a proxy is: one of the run, at a place EndMotifs names, a focal element, or the image
+// of one of these under the layout's symmetry (Layout::symmetry).
+enum class Place : std::uint8_t { run, first, last, corner, focal, image };
+
+// Repeats and symmetries (thesis 7.3 and chapter 3's contexts, past them). Every proxy the
+// layout grows is placed together with its images under the symmetry, which are obstacles to
+// what grows after it and are proxies of their own in the result, each showing its original's
+// motif mirrored or turned as the map says: the ornament is symmetric by construction, and no
+// element meets another's image.
+//
+// `band`: the pattern repeats along x, the canvas's width its period, so that tiles laid side
+// by side join without a seam (the left and right edges are open: what grows near one sees
+// the images from the other). `plane`: along both axes, a wallpaper tile. `group` is the
+// frieze group of a band (p1, p11g, p1m1, p2, p2mg, p11m, p2mm: mirrors and half turns about
+// the band's middle line) or the wallpaper group of a plane (p1, p2, pm, pg, cm, pmm, pmg,
+// pgg, cmm, in the International Tables' standard setting on the canvas's rectangle).
+enum class Repeat : std::uint8_t { none, band, plane };
+enum class SymmetryGroup : std::uint8_t {
+  p1,
+  p2,
+  pm,
+  pg,
+  cm,
+  pmm,
+  pmg,
+  pgg,
+  cmm,  // wallpaper (p1 and p2 are frieze groups too)
+  p11g,
+  p1m1,
+  p11m,
+  p2mg,
+  p2mm  // frieze
+};
+// Bilateral symmetry without repeat: one half the mirror image of the other about a vertical
+// or a horizontal axis, or both (four quarters).
+enum class Mirror : std::uint8_t { none, vertical, horizontal, both };
+
+struct SymmetryOptions {
+  Repeat repeat = Repeat::none;
+  SymmetryGroup group = SymmetryGroup::p1;
+  Mirror mirror = Mirror::none;  // only with Repeat::none
+  std::optional<Vec2> center;    // where the mirror axes cross; none: the canvas's centre
+
+  bool operator==(const SymmetryOptions&) const = default;
+  bool any() const { return repeat != Repeat::none || mirror != Mirror::none; }
+};
+// The group's name as scenes write it ("p2mg"), and the group a name stands for.
+const char* symmetry_group_name(SymmetryGroup group);
+std::optional<SymmetryGroup> symmetry_group_named(std::string_view name);
+// Whether `group` is one a band (a frieze group) or a plane (a wallpaper group) may take.
+bool is_frieze_group(SymmetryGroup group);
+bool is_wallpaper_group(SymmetryGroup group);
 
 // A motif placed by hand (thesis 7.3): drawn where it is, at its size and turn, and an
 // obstacle to everything the layout grows.
@@ -109,6 +160,7 @@ struct LayoutInput {
   std::vector<MotifRange> motifs;
   EndMotifs ends;
   std::vector<FocalElement> focal;  // first in Layout::proxies, side none, Place::focal
+  SymmetryOptions symmetry;
   std::uint64_t seed = 1;
 };
 
@@ -135,8 +187,14 @@ struct Totals {
 };
 
 struct Layout {
+  // What grew (focal elements first), then the images of those under `symmetry` (Place::image)
+  // that meet the canvas. With a repeat, a proxy that grew wholly outside the canvas (from a
+  // curve drawn past its edge) is left out and only its images are given.
   std::vector<Proxy> proxies;
   std::vector<SampledCurve> sampled;  // per curve: samples (with sides), obstacle polyline
+  // The symmetry's maps, the identity left out, whose image of the canvas comes within a
+  // curve's stroke of it: each curve is drawn under each of them too. Empty without one.
+  std::vector<Isometry> symmetry;
   Totals totals;
   Warnings warnings;
 };

@@ -36,6 +36,15 @@ enum ObstacleKind : unsigned {
   kAllObstacles = 31u,
 };
 
+// Canvas edges that are not obstacles: a band's left and right (x), or all four of a
+// wallpaper tile's, across which the ornament repeats. The grid then also holds what lies
+// up to `margin` beyond them (the images of what is near the other edge).
+struct OpenEdges {
+  bool x = false;
+  bool y = false;
+  double margin = 0.0;  // >= 0, canvas units
+};
+
 class OccupancyGrid {
  public:
   // `bucket_size` is the side of one index bucket in canvas units: a size near the typical
@@ -50,6 +59,8 @@ class OccupancyGrid {
   // Empties the grid and gives it a new canvas and bucket size, keeping its memory for what
   // is added next: the same grid as OccupancyGrid(width, height, bucket_size).
   void reset(double width, double height, double bucket_size);
+  // The same with open edges: the canvas edge is an obstacle only on the axes not open.
+  void reset(double width, double height, double bucket_size, OpenEdges open);
 
   // A stroke: every point within `half_width` of the polyline is taken.
   void add_polyline(std::span<const Vec2> points, double half_width);

@@ -139,6 +139,8 @@ struct Scene {
   std::optional<std::vector<MotifEntry>> motifs;  // absent: the style's list
   SceneEnds ends;                                 // names given here replace the style's
   std::vector<SceneFocal> focal;                  // motifs placed by hand
+  // "template" (band or plane, with its group) and "mirror": the symmetry the layout keeps.
+  SymmetryOptions symmetry;
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;

@@ -17,6 +17,7 @@
 
 #include "distance.hpp"
 #include "random.hpp"
+#include "symmetry.hpp"
 #include "tolerance.hpp"
 
 namespace flourish::detail {
@@ -205,13 +206,19 @@ Candidates lattice_for(const LayoutInput& in, double cap, Warnings& warnings) {
 }
 
 // Step 2a: every value from the canvas edge and the raster, which are exact at once.
-void bound_by_canvas(Candidates& c, const LayoutInput& in, const OccupancyGrid& grid, double cap) {
+void bound_by_canvas(Candidates& c, const LayoutInput& in, const OccupancyGrid& grid, double cap,
+                     OpenEdges open) {
   if (!in.raster) {
     // Only the canvas edge, whose distance is known in closed form: a row is the cap but
-    // for its ends, where the side edges are nearer, so only the ends are computed.
+    // for its ends, where the side edges are nearer, so only the ends are computed. An open
+    // edge (a band's or a tile's) bounds nothing.
     for (std::size_t j = 0; j < c.ny; ++j) {
       const double y = (static_cast<double>(j) + 0.5) * c.hy;
-      const double row = std::min({cap, y, in.height - y});
+      const double row = open.y ? cap : std::min({cap, y, in.height - y});
+      if (open.x) {
+        std::fill(&c.tree.at(0, j), &c.tree.at(0, j) + c.nx, c.q.code(row));
+        continue;
+      }
       const Code inner = c.q.code(row);
       Code* out = &c.tree.at(0, j);
       std::size_t i = 0;
@@ -241,24 +248,40 @@ void bound_by_canvas(Candidates& c, const LayoutInput& in, const OccupancyGrid& 
 // otherwise lattice tiles that no stroke or polygon can reach are marked exact, and the rest
 // are measured when they first come to the top.
 void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<SampledCurve>& sampled,
-                     const OccupancyGrid& grid, double cap) {
+                     const OccupancyGrid& grid, double cap, const detail::Symmetry& symmetry) {
   struct Chain {
     std::span<const Vec2> points;
     double half_width;
   };
   std::vector<Chain> chains;
   std::vector<std::vector<Vec2>> rings;
+  // The symmetry's obstacles: the curves' images, its fixed lines; its polygons below.
+  std::vector<std::vector<Vec2>> images;
+  std::vector<double> image_widths;
   for (std::size_t k = 0; k < in.curves.size(); ++k) {
-    if (in.curves[k].obstacle) chains.push_back({sampled[k].polyline, in.curves[k].half_width});
-  }
-  if (in.no_draw_active) {
-    for (const auto& polygon : in.no_draw) {
-      if (polygon.size() < 3) continue;
-      rings.emplace_back(polygon);
-      rings.back().push_back(polygon.front());
+    if (!in.curves[k].obstacle) continue;
+    chains.push_back({sampled[k].polyline, in.curves[k].half_width});
+    for (auto& run : symmetry.polyline_images(sampled[k].polyline, in.curves[k].half_width)) {
+      images.push_back(std::move(run));
+      image_widths.push_back(in.curves[k].half_width);
     }
-    for (const auto& ring : rings) chains.push_back({ring, 0.0});
   }
+  for (const auto& line : symmetry.fixed_lines()) {
+    images.emplace_back(line.begin(), line.end());
+    image_widths.push_back(0.0);
+  }
+  for (std::size_t k = 0; k < images.size(); ++k) chains.push_back({images[k], image_widths[k]});
+  std::vector<std::vector<Vec2>> polygons = symmetry.blocked();
+  if (in.no_draw_active) {
+    polygons.insert(polygons.end(), in.no_draw.begin(), in.no_draw.end());
+    for (auto& image : symmetry.polygon_images(in.no_draw)) polygons.push_back(std::move(image));
+  }
+  for (const auto& polygon : polygons) {
+    if (polygon.size() < 3) continue;
+    rings.emplace_back(polygon);
+    rings.back().push_back(polygon.front());
+  }
+  for (const auto& ring : rings) chains.push_back({ring, 0.0});
   constexpr std::size_t kChunk = 16;
   // Calls visit(chain, first, last, lo, hi) for runs of kChunk segments with their boxes.
   auto for_each_chunk = [&](auto&& visit) {
@@ -489,8 +512,9 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   const double need = in.min_radius + gap;
   Candidates c = lattice_for(in, cap, warnings);
   Random rng(in.seed);
-  bound_by_canvas(c, in, grid, cap);
-  bound_by_chains(c, in, sampled, grid, cap);
+  const Symmetry symmetry(in);
+  bound_by_canvas(c, in, grid, cap, symmetry.open_edges());
+  bound_by_chains(c, in, sampled, grid, cap, symmetry);
   c.tree.refresh_all();
 
   const double tol = touch_tolerance(std::max({in.width, in.height, in.max_radius}));
@@ -524,6 +548,16 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
     grid.add_circle(proxy.center, proxy.radius);
     out.push_back(proxy);
     lower_around(c, proxy, s.room, cap, marginal);
+    // Its images, as obstacles in the grid and where their reach meets the lattice.
+    symmetry.for_each_image(proxy.center, symmetry.margin() + proxy.radius,
+                            [&](Vec2 q, const Isometry&) {
+                              grid.add_circle(q, proxy.radius);
+                              if (symmetry.distance_to_canvas(q) < proxy.radius + cap) {
+                                Proxy image = proxy;
+                                image.center = q;
+                                lower_around(c, image, cap, cap, marginal);
+                              }
+                            });
   }
   if (out.size() == count && c.q.value(c.tree.top()) >= need) {
     warnings.push_back(Warning{

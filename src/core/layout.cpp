@@ -7,6 +7,7 @@
 
 #include "flourish/error.hpp"
 #include "random.hpp"
+#include "symmetry.hpp"
 
 namespace flourish {
 namespace {
@@ -64,6 +65,9 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
       p.flip = rng.coin();
     }
   }
+  const detail::Symmetry symmetry(input);
+  symmetry.expand(out.proxies);
+  out.symmetry = symmetry.drawn_maps();
 }
 
 }  // namespace

@@ -179,7 +179,11 @@ struct OccupancyGrid::Impl {
     std::vector<float> dist;  // canvas units; +inf where nothing is taken
   };
 
+  // Inside, everything is held shifted by `shift` (the margin beyond the open edges), so that
+  // the buckets start at 0: the canvas is [shift, shift + size] there.
   double width = 0.0, height = 0.0, bucket = 1.0;
+  Vec2 shift{};
+  bool open_x = false, open_y = false;
   int nx = 1, ny = 1;
   std::vector<Vec2> points;
   std::vector<Run> runs;
@@ -194,23 +198,30 @@ struct OccupancyGrid::Impl {
   std::size_t polygon_count = 0;
   std::optional<Raster> raster;
 
-  Impl(double w, double h, double bucket_size) { reset(w, h, bucket_size); }
+  Impl(double w, double h, double bucket_size) { reset(w, h, bucket_size, {}); }
 
-  void reset(double w, double h, double bucket_size) {
+  void reset(double w, double h, double bucket_size, OpenEdges open) {
     if (!(w > 0.0 && h > 0.0 && bucket_size > 0.0 && std::isfinite(w) && std::isfinite(h) &&
           std::isfinite(bucket_size) && w <= 1e7 && h <= 1e7)) {
       throw InputError("occupancy grid", "",
                        "expected a width and height above 0 and at most 10000000, and a bucket "
                        "size above 0");
     }
+    if (!(open.margin >= 0.0 && open.margin <= 1e7)) {
+      throw InputError("occupancy grid", "open edges", "expected a margin from 0 to 10000000");
+    }
     width = w;
     height = h;
+    open_x = open.x;
+    open_y = open.y;
+    shift = Vec2{open.x ? open.margin : 0.0, open.y ? open.margin : 0.0};
+    const double gw = w + 2.0 * shift.x, gh = h + 2.0 * shift.y;
     bucket = bucket_size;
-    while ((std::ceil(w / bucket) * std::ceil(h / bucket)) > static_cast<double>(kMaxBuckets)) {
+    while ((std::ceil(gw / bucket) * std::ceil(gh / bucket)) > static_cast<double>(kMaxBuckets)) {
       bucket *= 2.0;
     }
-    nx = std::max(1, static_cast<int>(std::ceil(w / bucket)));
-    ny = std::max(1, static_cast<int>(std::ceil(h / bucket)));
+    nx = std::max(1, static_cast<int>(std::ceil(gw / bucket)));
+    ny = std::max(1, static_cast<int>(std::ceil(gh / bucket)));
     // Emptied lists keep their capacity.
     buckets.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
     for (auto& list : buckets) list.clear();
@@ -223,6 +234,16 @@ struct OccupancyGrid::Impl {
     centre_inside.clear();
     polygon_count = 0;
     raster.reset();
+  }
+
+  // `pts` in the grid's coordinates: the same span when nothing is shifted, else a copy
+  // (valid until the next call in this thread).
+  std::span<const Vec2> shifted(std::span<const Vec2> pts) const {
+    if (shift == Vec2{0.0, 0.0}) return pts;
+    thread_local std::vector<Vec2> copy;
+    copy.assign(pts.begin(), pts.end());
+    for (Vec2& v : copy) v += shift;
+    return copy;
   }
 
   int bucket_x(double x) const { return clamped_index(std::floor(x / bucket), nx); }
@@ -346,9 +367,17 @@ struct OccupancyGrid::Impl {
   }
 
   double canvas_clearance(Vec2 p) const {
-    const double dx = std::max(-p.x, p.x - width);
-    const double dy = std::max(-p.y, p.y - height);
-    if (dx <= 0.0 && dy <= 0.0) return std::min({p.x, width - p.x, p.y, height - p.y});
+    const Vec2 q = p - shift;  // canvas coordinates
+    double inside = kInf, dx = 0.0, dy = 0.0;
+    if (!open_x) {
+      inside = std::min(q.x, width - q.x);
+      dx = std::max(-q.x, q.x - width);
+    }
+    if (!open_y) {
+      inside = std::min({inside, q.y, height - q.y});
+      dy = std::max(-q.y, q.y - height);
+    }
+    if (dx <= 0.0 && dy <= 0.0) return inside;
     return -std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
   }
 
@@ -416,10 +445,14 @@ struct OccupancyGrid::Impl {
       const double closing = 1.0 - glm::dot(m, n);
       if (closing > 0.0) best = std::min(best, std::max(0.0, room) / closing);
     };
-    half_plane({1, 0}, 0.0);
-    half_plane({-1, 0}, -width);
-    half_plane({0, 1}, 0.0);
-    half_plane({0, -1}, -height);
+    if (!open_x) {
+      half_plane({1, 0}, shift.x);
+      half_plane({-1, 0}, -(shift.x + width));
+    }
+    if (!open_y) {
+      half_plane({0, 1}, shift.y);
+      half_plane({0, -1}, -(shift.y + height));
+    }
     if (best < 0.0) return -1.0;
     const int bx = bucket_x(a.x), by = bucket_y(a.y);
     thread_local std::vector<std::uint32_t> holding;
@@ -565,7 +598,10 @@ OccupancyGrid::OccupancyGrid(double width, double height, double bucket_size)
     : impl_(std::make_unique<Impl>(width, height, bucket_size)) {}
 OccupancyGrid::~OccupancyGrid() = default;
 void OccupancyGrid::reset(double width, double height, double bucket_size) {
-  impl_->reset(width, height, bucket_size);
+  impl_->reset(width, height, bucket_size, {});
+}
+void OccupancyGrid::reset(double width, double height, double bucket_size, OpenEdges open) {
+  impl_->reset(width, height, bucket_size, open);
 }
 OccupancyGrid::OccupancyGrid(OccupancyGrid&&) noexcept = default;
 OccupancyGrid& OccupancyGrid::operator=(OccupancyGrid&&) noexcept = default;
@@ -583,7 +619,7 @@ void OccupancyGrid::add_polyline(std::span<const Vec2> points, double half_width
     add_circle(points[0], half_width);
     return;
   }
-  impl_->add_runs(points, half_width, -1, kRunLength);
+  impl_->add_runs(impl_->shifted(points), half_width, -1, kRunLength);
 }
 
 void OccupancyGrid::add_circle(Vec2 center, double radius) {
@@ -593,8 +629,9 @@ void OccupancyGrid::add_circle(Vec2 center, double radius) {
   }
   Impl& m = *impl_;
   const auto id = static_cast<std::uint32_t>(m.circles.size());
-  m.circles.push_back({center, radius});
-  m.insert(center - radius, center + radius, (id << 1) | 1u);
+  const Vec2 c = center + m.shift;
+  m.circles.push_back({c, radius});
+  m.insert(c - radius, c + radius, (id << 1) | 1u);
 }
 
 namespace {
@@ -615,9 +652,10 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
   if (points.size() < 3) return;
   const auto k = static_cast<std::uint32_t>(m.polygon_count++);
   m.polygons.emplace_back(points.begin(), points.end());
+  for (Vec2& v : m.polygons.back()) v += m.shift;
   const std::vector<Vec2>& poly = m.polygons.back();
-  std::vector<Vec2> ring(points.begin(), points.end());
-  ring.push_back(points.front());
+  std::vector<Vec2> ring(poly.begin(), poly.end());
+  ring.push_back(poly.front());
   m.add_runs(ring, 0.0, static_cast<std::int32_t>(k), 1);  // edges may be long: one a run
 
   const std::size_t nbuckets = m.buckets.size();
@@ -774,7 +812,7 @@ void OccupancyGrid::set_raster(const CoverageMask& mask) {
   r.lw = 2 * mask.width + 1;
   r.lh = 2 * mask.height + 1;
   r.step = mask.cell / 2.0;
-  r.origin = mask.origin;
+  r.origin = mask.origin + m.shift;
   const float big = std::numeric_limits<float>::max();
   std::vector<float> f(static_cast<std::size_t>(r.lw) * static_cast<std::size_t>(r.lh), big);
   bool any = false;
@@ -822,19 +860,21 @@ void OccupancyGrid::set_raster(const CoverageMask& mask) {
   m.raster = std::move(r);
 }
 
-double OccupancyGrid::clearance(Vec2 p) const { return impl_->query(p, kInf, kAllObstacles); }
+double OccupancyGrid::clearance(Vec2 p) const {
+  return impl_->query(p + impl_->shift, kInf, kAllObstacles);
+}
 double OccupancyGrid::clearance(Vec2 p, double limit) const {
-  return impl_->query(p, limit, kAllObstacles);
+  return impl_->query(p + impl_->shift, limit, kAllObstacles);
 }
 bool OccupancyGrid::is_free(Vec2 center, double radius) const {
-  return impl_->query(center, radius, kAllObstacles) >= radius;
+  return impl_->query(center + impl_->shift, radius, kAllObstacles) >= radius;
 }
 double OccupancyGrid::growth_limit(Vec2 base, Vec2 direction, double gap, double limit,
                                    double floor) const {
-  return impl_->growth(base, direction, gap, limit, floor);
+  return impl_->growth(base + impl_->shift, direction, gap, limit, floor);
 }
 double OccupancyGrid::clearance_of(unsigned kinds, Vec2 p, double limit) const {
-  return impl_->query(p, limit, kinds);
+  return impl_->query(p + impl_->shift, limit, kinds);
 }
 std::size_t OccupancyGrid::obstacle_count() const {
   return impl_->runs.size() + impl_->circles.size();

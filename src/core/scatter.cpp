@@ -10,6 +10,7 @@
 #include "fill.hpp"
 #include "flourish/layout.hpp"
 #include "random.hpp"
+#include "symmetry.hpp"
 #include "tolerance.hpp"
 
 namespace flourish {
@@ -31,7 +32,8 @@ Proxy scattered(Vec2 c, double r) {
 
 // Thesis scattering: a seed on the curve is drawn again (up to fifty times); a seed whose
 // minimum-radius proxy does not fit is not drawn; otherwise it grows until it touches.
-std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, detail::Random& rng) {
+std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, detail::Random& rng,
+                                  const detail::Symmetry& symmetry) {
   const double gap = in.seeding.gap;
   std::vector<Proxy> out;
   for (int k = 0; k < in.seeding.count(); ++k) {
@@ -45,7 +47,7 @@ std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, de
     const double room = grid.clearance(p, in.max_radius + gap) - gap;
     if (room < in.min_radius) continue;
     const Proxy proxy = scattered(p, std::min(in.max_radius, room));
-    grid.add_circle(proxy.center, proxy.radius);
+    symmetry.add_disc(grid, proxy.center, proxy.radius);
     out.push_back(proxy);
   }
   return out;
@@ -54,7 +56,7 @@ std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, de
 // Mitchell's best candidate: of `candidates` random points, keep the one farthest from
 // everything placed so far.
 std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid,
-                                      detail::Random& rng) {
+                                      detail::Random& rng, const detail::Symmetry& symmetry) {
   const double gap = in.seeding.gap;
   const double reach = 4.0 * in.max_radius + gap;  // far enough to tell candidates apart
   std::vector<Proxy> out;
@@ -72,7 +74,7 @@ std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid
     const double r = std::min(in.max_radius, best_room - gap);
     if (r < in.min_radius) continue;
     const Proxy proxy = scattered(best, r);
-    grid.add_circle(proxy.center, proxy.radius);
+    symmetry.add_disc(grid, proxy.center, proxy.radius);
     out.push_back(proxy);
   }
   return out;
@@ -83,11 +85,12 @@ std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                            OccupancyGrid& grid, Warnings& warnings) {
   detail::Random rng(input.seed ^ detail::kScatterStream);
+  const detail::Symmetry symmetry(input);
   switch (input.seeding.mode) {
     case SeedingMode::scatter:
-      return scatter_thesis(input, grid, rng);
+      return scatter_thesis(input, grid, rng, symmetry);
     case SeedingMode::blue_noise:
-      return scatter_blue_noise(input, grid, rng);
+      return scatter_blue_noise(input, grid, rng, symmetry);
     case SeedingMode::fill:
       return detail::fill(input, sampled, grid, warnings);
     case SeedingMode::curve:

@@ -15,6 +15,7 @@
 
 #include "flourish/layout.hpp"
 #include "grid.hpp"
+#include "symmetry.hpp"
 #include "tolerance.hpp"
 
 namespace flourish {
@@ -52,7 +53,8 @@ OccupancyGrid make_grid(const LayoutInput& input, const std::vector<SampledCurve
 
 void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                OccupancyGrid& grid) {
-  grid.reset(input.width, input.height, detail::grid_bucket_size(input));
+  const detail::Symmetry symmetry(input);
+  grid.reset(input.width, input.height, detail::grid_bucket_size(input), symmetry.open_edges());
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     if (input.curves[i].obstacle)
       grid.add_polyline(sampled[i].polyline, input.curves[i].half_width);
@@ -60,8 +62,12 @@ void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sample
   if (input.no_draw_active) {
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
   }
-  if (input.raster) grid.set_raster(*input.raster);
   for (const FocalElement& f : input.focal) grid.add_circle(f.center, f.radius);
+  if (symmetry.active()) {
+    symmetry.add_obstacles(input, sampled, grid);  // the raster too, made symmetric
+  } else if (input.raster) {
+    grid.set_raster(*input.raster);
+  }
 }
 
 std::vector<Proxy> seed_along_curves(const LayoutInput& input,
@@ -77,6 +83,18 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   const double min_r = input.min_radius, max_r = input.max_radius;
   const double gap = input.seeding.gap;
   const double tol = detail::touch_tolerance(std::max({input.width, input.height, max_r}));
+  // Each proxy goes into the grid with its images under the symmetry (none without one).
+  const detail::Symmetry symmetry(input);
+  auto add = [&](const Proxy& p) { symmetry.add_disc(grid, p.center, p.radius); };
+  // With a repeat, what grows off the canvas (from a curve drawn past its edge) is not kept:
+  // its images on the canvas grow there from the curve's own samples, and beyond the grid's
+  // margin nothing could be measured.
+  const bool repeat = input.symmetry.repeat != Repeat::none;
+  auto on_canvas = [&](const std::optional<Proxy>& p) {
+    if (p && repeat && !(symmetry.distance_to_canvas(p->center) < p->radius))
+      return std::optional<Proxy>{};
+    return p;
+  };
   proxies.clear();
   std::size_t samples = 0;
   for (const SampledCurve& s : sampled) samples += s.size();
@@ -216,10 +234,10 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       for (const Side side : {Side::left, Side::right}) {
         if (!uses_side[ci][side == Side::left ? 0 : 1]) continue;
         const double cap = cap_at(ci, i);
-        std::optional<Proxy> p = grow_at_corner(ci, i, side, cap);
+        std::optional<Proxy> p = on_canvas(grow_at_corner(ci, i, side, cap));
         if (!p) continue;
         p->place = Place::corner;
-        grid.add_circle(p->center, p->radius);
+        add(*p);
         here.push_back(*p);
       }
     }
@@ -232,7 +250,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     if (!sc.closed && i == 0) where = Place::first;
     if (!sc.closed && i + 1 == sc.size() && i > 0) where = Place::last;
     auto place = [&](Proxy proxy) {
-      grid.add_circle(proxy.center, proxy.radius);
+      add(proxy);
       proxy.place = where;
       into.push_back(proxy);
     };
@@ -242,7 +260,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       return;
     }
     if (!both) {
-      if (auto p = grow(ci, i, sampled[ci].sides[i], cap)) place(*p);
+      if (auto p = on_canvas(grow(ci, i, sampled[ci].sides[i], cap))) place(*p);
       return;
     }
     // Both sides: a pair of one size, the smaller of what each side has room for (a
@@ -250,10 +268,11 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     // room, it grows alone. Left first, unless the sides are swapped.
     const Side first = input.seeding.swap_sides ? Side::right : Side::left;
     const Side second = first == Side::left ? Side::right : Side::left;
-    std::optional<Proxy> a = grow(ci, i, first, cap), b = grow(ci, i, second, cap);
+    std::optional<Proxy> a = on_canvas(grow(ci, i, first, cap));
+    std::optional<Proxy> b = on_canvas(grow(ci, i, second, cap));
     if (a && b && a->radius != b->radius) {
       const double r = std::min(a->radius, b->radius);
-      (a->radius > r ? a : b) = grow(ci, i, a->radius > r ? first : second, r);
+      (a->radius > r ? a : b) = on_canvas(grow(ci, i, a->radius > r ? first : second, r));
     }
     if (a) place(*a);
     if (b) place(*b);
@@ -297,7 +316,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   make_grid(input, sampled, grid);
   // The corners' tiles stay where they are, the seam's proxies growing again around them.
   for (const auto& [where, here] : corner_proxies) {
-    for (const Proxy& p : here) grid.add_circle(p.center, p.radius);
+    for (const Proxy& p : here) add(p);
   }
   std::vector<bool> redone(proxies.size(), false);
   for (const Again& a : again) {
@@ -305,7 +324,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     for (std::size_t k = a.tail_begin; k < a.end; ++k) redone[k] = true;
   }
   for (std::size_t k = 0; k < proxies.size(); ++k) {
-    if (!redone[k]) grid.add_circle(proxies[k].center, proxies[k].radius);
+    if (!redone[k]) add(proxies[k]);
   }
   std::vector<Proxy> out, head, tail;
   out.reserve(proxies.size());

@@ -10,6 +10,7 @@
 #include "flourish/layout.hpp"
 #include "flourish/limits.hpp"
 #include "grid.hpp"
+#include "symmetry.hpp"
 
 namespace flourish {
 
@@ -205,8 +206,9 @@ std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_len
 // grid it spans, and each polygon in every bucket whose reference point it holds. Both are
 // counted (the second row by row, from the edges' crossings, never bucket by bucket) and held
 // to kMaxPolygonWork, so that overlapping regions at a fine grid are refused, not hours.
-std::optional<InputProblem> polygon_work(const LayoutInput& in) {
-  if (in.no_draw.empty()) return std::nullopt;
+std::optional<InputProblem> polygon_work(const LayoutInput& in,
+                                         const std::vector<std::vector<Vec2>>& polygons) {
+  if (polygons.empty()) return std::nullopt;
   double bucket = detail::grid_bucket_size(in);
   while (std::ceil(in.width / bucket) * std::ceil(in.height / bucket) > detail::kMaxGridBuckets) {
     bucket *= 2.0;
@@ -229,7 +231,7 @@ std::optional<InputProblem> polygon_work(const LayoutInput& in) {
                         format_number(bucket, 3) + " units)"};
   };
   double work = 0.0;
-  for (const std::vector<Vec2>& poly : in.no_draw) {
+  for (const std::vector<Vec2>& poly : polygons) {
     for (std::size_t e = 0; e < poly.size(); ++e) {
       const Vec2 a = poly[e], b = poly[(e + 1) % poly.size()];
       work += 1.0 + std::abs(row_of(a.y) - row_of(b.y));
@@ -237,7 +239,7 @@ std::optional<InputProblem> polygon_work(const LayoutInput& in) {
   }
   if (work > kMaxPolygonWork) return refuse(work);
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(ny));
-  for (const std::vector<Vec2>& poly : in.no_draw) {
+  for (const std::vector<Vec2>& poly : polygons) {
     for (auto& r : rows) r.clear();
     for (std::size_t e = 0; e < poly.size(); ++e) {
       const Vec2 a = poly[e], b = poly[(e + 1) % poly.size()];
@@ -260,6 +262,63 @@ std::optional<InputProblem> polygon_work(const LayoutInput& in) {
       }
     }
     if (work > kMaxPolygonWork) return refuse(work);
+  }
+  return std::nullopt;
+}
+
+const char* const kFriezeGroups = "p1, p11g, p1m1, p2, p2mg, p11m, p2mm";
+const char* const kWallpaperGroups = "p1, p2, pm, pg, cm, pmm, pmg, pgg, cmm";
+
+std::optional<InputProblem> symmetry_problem(const LayoutInput& in) {
+  const SymmetryOptions& s = in.symmetry;
+  if (static_cast<int>(s.repeat) > 2 || static_cast<int>(s.mirror) > 3 ||
+      static_cast<int>(s.group) > static_cast<int>(SymmetryGroup::p2mm)) {
+    return InputProblem{"/template", "not a repeat, mirror or symmetry group"};
+  }
+  const std::string group = symmetry_group_name(s.group);
+  if (s.repeat == Repeat::none && s.group != SymmetryGroup::p1) {
+    return InputProblem{"/template/group",
+                        "a symmetry group (" + group + ") needs a band or a plane template"};
+  }
+  if (s.repeat == Repeat::band && !is_frieze_group(s.group)) {
+    return InputProblem{"/template/group", std::string("a band takes a frieze group (") +
+                                               kFriezeGroups + "), got " + group};
+  }
+  if (s.repeat == Repeat::plane && !is_wallpaper_group(s.group)) {
+    return InputProblem{"/template/group", std::string("a plane takes a wallpaper group (") +
+                                               kWallpaperGroups + "), got " + group};
+  }
+  if (s.repeat != Repeat::none && s.mirror != Mirror::none) {
+    return InputProblem{"/mirror",
+                        "a band or a plane takes its mirrors from its group (p1m1, p11m, p2mm; "
+                        "pm, pmm, cm, cmm), not from mirror"};
+  }
+  if (s.repeat != Repeat::none) {
+    // A period shorter than this would let a proxy meet its own shifted or glided image.
+    const double least = 4.0 * (in.max_radius + in.seeding.gap);
+    const char* what = s.repeat == Repeat::band ? "a band" : "a plane";
+    if (in.width < least) {
+      return InputProblem{"/canvas/width", std::string(what) +
+                                               " repeats every canvas width: expected at least 4 × "
+                                               "(radius.max + gap) = " +
+                                               format_number(least, 6) + ", got " +
+                                               format_number(in.width)};
+    }
+    if (s.repeat == Repeat::plane && in.height < least) {
+      return InputProblem{"/canvas/height",
+                          "a plane repeats every canvas height: expected at least 4 × "
+                          "(radius.max + gap) = " +
+                              format_number(least, 6) + ", got " + format_number(in.height)};
+    }
+  }
+  if (s.mirror != Mirror::none && s.center) {
+    const Vec2 c = *s.center;
+    if (!(c.x >= 0.0 && c.x <= in.width && c.y >= 0.0 && c.y <= in.height)) {
+      return InputProblem{"/mirror/center",
+                          "expected a point on the canvas (0 to " + format_number(in.width) +
+                              ", 0 to " + format_number(in.height) + "), got [" +
+                              format_number(c.x) + ", " + format_number(c.y) + "]"};
+    }
   }
   return std::nullopt;
 }
@@ -361,7 +420,16 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
     }
   }
   if (auto e = check_work(in.seeding, length)) return e;
-  return polygon_work(in);
+  if (auto e = symmetry_problem(in)) return e;
+  if (!in.symmetry.any()) return polygon_work(in, in.no_draw);
+  // The grid holds the regions' images too, and the parts a mirror keeps clear.
+  const detail::Symmetry symmetry(in);
+  std::vector<std::vector<Vec2>> polygons = symmetry.blocked();
+  if (in.no_draw_active) {
+    polygons.insert(polygons.end(), in.no_draw.begin(), in.no_draw.end());
+    for (auto& image : symmetry.polygon_images(in.no_draw)) polygons.push_back(std::move(image));
+  }
+  return polygon_work(in, polygons);
 }
 
 }  // namespace flourish

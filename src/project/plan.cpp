@@ -76,14 +76,20 @@ Cut Plan::cut(const SceneLayout& laid_out) const {
       if (auto t = element_transform(d, p)) in.elements.push_back({*p.motif, *t});
     }
   }
-  for (std::size_t k = 0; k < d.curves.size() && k < laid_out.layout.sampled.size(); ++k) {
-    const CurveLook& look = d.curves[k];
-    CutCurve c;
-    c.polyline = laid_out.layout.sampled[k].polyline;
-    c.width = look.width + (look.outline ? 2.0 * look.outline_width : 0.0);
-    c.closed = c.polyline.size() > 2 && c.polyline.front() == c.polyline.back();
-    c.drawn = d.show.curve && look.display == CurveDisplay::solid;
-    in.curves.push_back(std::move(c));
+  // Each curve, then its images under the layout's symmetry, as render draws them.
+  std::vector<Isometry> maps{Isometry{}};
+  maps.insert(maps.end(), laid_out.layout.symmetry.begin(), laid_out.layout.symmetry.end());
+  for (const Isometry& g : maps) {
+    for (std::size_t k = 0; k < d.curves.size() && k < laid_out.layout.sampled.size(); ++k) {
+      const CurveLook& look = d.curves[k];
+      CutCurve c;
+      c.polyline = laid_out.layout.sampled[k].polyline;
+      for (Vec2& v : c.polyline) v = g(v);
+      c.width = look.width + (look.outline ? 2.0 * look.outline_width : 0.0);
+      c.closed = c.polyline.size() > 2 && c.polyline.front() == c.polyline.back();
+      c.drawn = d.show.curve && look.display == CurveDisplay::solid;
+      in.curves.push_back(std::move(c));
+    }
   }
   return make_cut(in);
 }

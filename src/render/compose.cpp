@@ -261,35 +261,49 @@ void curve_path(cairo_t* cr, const SampledCurve& s) {
   if (s.closed) cairo_close_path(cr);
 }
 
+// One curve in its look.
+void draw_curve(const Drawing& d, cairo_t* cr, const CurveLook& look, const SampledCurve& s) {
+  if (look.display == CurveDisplay::hidden) return;
+  if (look.display == CurveDisplay::points) {
+    set_colour(cr, look.color);
+    for (Vec2 v : s.points) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, v.x, v.y, std::max(look.width, hairline(d)) / 2.0, 0.0, 2.0 * std::numbers::pi);
+    }
+    cairo_fill(cr);
+    return;
+  }
+  if (look.outline) {
+    curve_path(cr, s);
+    set_colour(cr, look.outline_color);
+    cairo_set_line_width(cr, look.width + 2.0 * look.outline_width);
+    cairo_stroke(cr);
+  }
+  if (look.width > 0.0) {
+    curve_path(cr, s);
+    set_colour(cr, look.color);
+    cairo_set_line_width(cr, look.width);
+    cairo_stroke(cr);
+  }
+}
+
 void draw_curves(const Drawing& d, cairo_t* cr) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (std::size_t i = 0; i < d.curves.size() && i < d.layout->sampled.size(); ++i) {
-    const CurveLook& look = d.curves[i];
-    const SampledCurve& s = d.layout->sampled[i];
-    if (look.display == CurveDisplay::hidden) continue;
-    if (look.display == CurveDisplay::points) {
-      set_colour(cr, look.color);
-      for (Vec2 v : s.points) {
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, v.x, v.y, std::max(look.width, hairline(d)) / 2.0, 0.0,
-                  2.0 * std::numbers::pi);
-      }
-      cairo_fill(cr);
-      continue;
+  // Each curve as it is, then under each map of the layout's symmetry (a mirrored half, a
+  // band's neighbours).
+  std::vector<Isometry> maps{Isometry{}};
+  maps.insert(maps.end(), d.layout->symmetry.begin(), d.layout->symmetry.end());
+  for (const Isometry& g : maps) {
+    cairo_save(cr);
+    cairo_matrix_t m;
+    cairo_matrix_init(&m, g.linear[0][0], g.linear[0][1], g.linear[1][0], g.linear[1][1],
+                      g.offset.x, g.offset.y);
+    cairo_transform(cr, &m);
+    for (std::size_t i = 0; i < d.curves.size() && i < d.layout->sampled.size(); ++i) {
+      draw_curve(d, cr, d.curves[i], d.layout->sampled[i]);
     }
-    if (look.outline) {
-      curve_path(cr, s);
-      set_colour(cr, look.outline_color);
-      cairo_set_line_width(cr, look.width + 2.0 * look.outline_width);
-      cairo_stroke(cr);
-    }
-    if (look.width > 0.0) {
-      curve_path(cr, s);
-      set_colour(cr, look.color);
-      cairo_set_line_width(cr, look.width);
-      cairo_stroke(cr);
-    }
+    cairo_restore(cr);
   }
 }
 

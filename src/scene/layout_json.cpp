@@ -65,6 +65,7 @@ void append_proxy(std::string& s, const Proxy& p) {
   append_number(s, p.angle);
   s += ",\"flip\":";
   s += p.flip ? "true" : "false";
+  if (p.place == Place::image) s += ",\"image\":true";
   s += '}';
 }
 
@@ -120,6 +121,15 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input) {
   s += "  \"canvas\": " + dump(canvas) + ",\n";
   s += "  \"curves\": " + lines(curves) + ",\n";
   s += "  \"no_draw\": " + lines(no_draw) + ",\n";
+  if (!layout.symmetry.empty()) {
+    // Each map as SVG's matrix(a b c d e f), the curves drawn under each too.
+    std::vector<Json> maps;
+    for (const Isometry& g : layout.symmetry) {
+      maps.push_back(Json::array({g.linear[0][0], g.linear[0][1], g.linear[1][0], g.linear[1][1],
+                                  g.offset.x, g.offset.y}));
+    }
+    s += "  \"symmetry\": " + lines(maps) + ",\n";
+  }
   // The proxies, the bulk of the text, are written in place: no copy of megabytes.
   s.reserve(s.size() + layout.proxies.size() * 160 + 1024);
   s += "  \"proxies\": ";

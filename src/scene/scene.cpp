@@ -71,6 +71,7 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
     in.focal.push_back(
         {.center = f.at, .radius = f.radius, .motif = 0, .angle = f.rotate, .flip = f.flip});
   }
+  in.symmetry = scene.symmetry;
   in.seed = scene.seed;
   return in;
 }
@@ -148,7 +149,7 @@ bool Scene::operator==(const Scene& o) const {
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
          invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends &&
-         focal == o.focal;
+         focal == o.focal && symmetry == o.symmetry;
 }
 
 Scene default_scene() {

@@ -38,6 +38,16 @@ constexpr std::pair<std::string_view, Balance> kBalances[] = {{"none", Balance::
                                                               {"radius", Balance::radius},
                                                               {"area", Balance::area},
                                                               {"ink", Balance::ink}};
+constexpr std::pair<std::string_view, Repeat> kRepeats[] = {{"band", Repeat::band},
+                                                            {"plane", Repeat::plane}};
+constexpr std::pair<std::string_view, Mirror> kMirrors[] = {
+    {"vertical", Mirror::vertical}, {"horizontal", Mirror::horizontal}, {"both", Mirror::both}};
+constexpr std::pair<std::string_view, SymmetryGroup> kGroups[] = {
+    {"p1", SymmetryGroup::p1},     {"p2", SymmetryGroup::p2},     {"pm", SymmetryGroup::pm},
+    {"pg", SymmetryGroup::pg},     {"cm", SymmetryGroup::cm},     {"pmm", SymmetryGroup::pmm},
+    {"pmg", SymmetryGroup::pmg},   {"pgg", SymmetryGroup::pgg},   {"cmm", SymmetryGroup::cmm},
+    {"p11g", SymmetryGroup::p11g}, {"p1m1", SymmetryGroup::p1m1}, {"p11m", SymmetryGroup::p11m},
+    {"p2mg", SymmetryGroup::p2mg}, {"p2mm", SymmetryGroup::p2mm}};
 constexpr std::pair<std::string_view, Fit> kFits[] = {{"contain", Fit::contain},
                                                       {"square", Fit::square}};
 constexpr std::pair<std::string_view, CutMode> kCutModes[] = {
@@ -143,9 +153,9 @@ class SceneParser {
               "expected 1 (the only scene format version), got " + detail::describe(version));
     }
     r_.object(root, "",
-              {"flourish", "seed", "canvas", "curves", "no_draw", "no_draw_active", "seeding",
-               "radius", "balance", "elements", "style", "motifs", "show", "invert", "imports",
-               "cut", "ends", "focal"});
+              {"flourish", "seed",    "canvas",   "curves", "no_draw",  "no_draw_active", "seeding",
+               "radius",   "balance", "elements", "style",  "motifs",   "show",           "invert",
+               "imports",  "cut",     "ends",     "focal",  "template", "mirror"});
     if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
     if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
     if (auto v = JsonReader::member(root, "curves")) curves(*v);
@@ -167,6 +177,8 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "cut")) cut(*v);
     if (auto v = JsonReader::member(root, "ends")) s_.ends = read_ends(r_, *v);
     if (auto v = JsonReader::member(root, "focal")) focal(*v);
+    if (auto v = JsonReader::member(root, "template")) repeat(*v);
+    if (auto v = JsonReader::member(root, "mirror")) mirror(*v);
     size_default_radius(s_);
 
     // The ranges, for this scene as for any other (one validator: scene_problem). A file
@@ -334,6 +346,28 @@ class SceneParser {
       if (auto b = JsonReader::member(v[i], "flip")) f.flip = r_.boolean(*b, p + "/flip");
       s_.focal.push_back(std::move(f));
     }
+  }
+
+  // "template": {"kind": "band" | "plane", "group": NAME}, the pattern repeating.
+  void repeat(const Json& v) {
+    const std::string p = "/template";
+    r_.object(v, p, {"kind", "group"});
+    s_.symmetry.repeat = read_choice(
+        r_, r_.required(v, p, "kind", "\"band\" (repeating along x) or \"plane\" (a tile)"),
+        p + "/kind", kRepeats);
+    if (auto g = JsonReader::member(v, "group")) {
+      s_.symmetry.group = read_choice(r_, *g, p + "/group", kGroups);
+    }
+  }
+
+  // "mirror": {"axis": "vertical" | "horizontal" | "both", "center": [x, y]}.
+  void mirror(const Json& v) {
+    const std::string p = "/mirror";
+    r_.object(v, p, {"axis", "center"});
+    s_.symmetry.mirror =
+        read_choice(r_, r_.required(v, p, "axis", "\"vertical\", \"horizontal\" or \"both\""),
+                    p + "/axis", kMirrors);
+    if (auto c = JsonReader::member(v, "center")) s_.symmetry.center = r_.point(*c, p + "/center");
   }
 
   void cut(const Json& v) {
@@ -605,6 +639,15 @@ std::string scene_to_json(const Scene& s) {
                        {"flip", f.flip}});
     }
     root["focal"] = std::move(focal);
+  }
+  const SymmetryOptions& sym = s.symmetry;
+  if (sym.repeat != Repeat::none) {
+    root["template"] = {{"kind", name_of(kRepeats, sym.repeat)},
+                        {"group", name_of(kGroups, sym.group)}};
+  }
+  if (sym.mirror != Mirror::none) {
+    root["mirror"] = {{"axis", name_of(kMirrors, sym.mirror)}};
+    if (sym.center) root["mirror"]["center"] = point(*sym.center);
   }
   const CutSettings& c = s.cut;
   root["cut"] = {{"mode", name_of(kCutModes, c.mode)},
