@@ -160,6 +160,10 @@ struct LayoutInput {
   std::vector<MotifRange> motifs;
   EndMotifs ends;
   std::vector<FocalElement> focal;  // first in Layout::proxies, side none, Place::focal
+  // A panel (thesis 7.3, "Constrain to Region"): the index of a closed curve whose inside is
+  // the only place the ornament grows, instead of the whole canvas (a heart, a shield, a
+  // label). Its outside is an obstacle as the canvas edge is; the curve is drawn as any other.
+  std::optional<std::size_t> panel;
   SymmetryOptions symmetry;
   std::uint64_t seed = 1;
 };

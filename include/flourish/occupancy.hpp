@@ -67,6 +67,9 @@ class OccupancyGrid {
   void add_circle(Vec2 center, double radius);
   // An even-odd polygon (self-intersections allowed); its inside is taken. Closed implicitly.
   void add_polygon(std::span<const Vec2> points);
+  // A boundary: everything outside the even-odd polygon is taken, so that the ornament grows
+  // inside a shape (a panel: a heart, a shield, a label) instead of the canvas rectangle.
+  void add_boundary(std::span<const Vec2> points);
   void set_raster(const CoverageMask& mask);
 
   // Signed distance from p to the nearest taken point: negative inside an obstacle or
@@ -95,6 +98,7 @@ class OccupancyGrid {
   std::size_t obstacle_count() const;
 
  private:
+  void add_region(std::span<const Vec2> points, bool outside);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

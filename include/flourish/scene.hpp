@@ -141,6 +141,8 @@ struct Scene {
   std::vector<SceneFocal> focal;                  // motifs placed by hand
   // "template" (band or plane, with its group) and "mirror": the symmetry the layout keeps.
   SymmetryOptions symmetry;
+  // "template": {"kind": "panel", "curve": K}: the closed curve inside which all grows.
+  std::optional<std::size_t> panel;
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;

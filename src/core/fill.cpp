@@ -276,12 +276,29 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
     polygons.insert(polygons.end(), in.no_draw.begin(), in.no_draw.end());
     for (auto& image : symmetry.polygon_images(in.no_draw)) polygons.push_back(std::move(image));
   }
+  // A panel's outline and its images: the ornament stays inside each (outside rows below).
+  std::vector<std::vector<Vec2>> bounds;
+  if (in.panel) {
+    bounds.push_back(sampled[*in.panel].polyline);
+    for (const Isometry& g : symmetry.maps()) {
+      std::vector<Vec2> image = sampled[*in.panel].polyline;
+      for (Vec2& v : image) v = g(v);
+      bounds.push_back(std::move(image));
+    }
+  }
+  const std::size_t holes = polygons.size();
+  polygons.insert(polygons.end(), bounds.begin(), bounds.end());
   for (const auto& polygon : polygons) {
     if (polygon.size() < 3) continue;
     rings.emplace_back(polygon);
     rings.back().push_back(polygon.front());
   }
   for (const auto& ring : rings) chains.push_back({ring, 0.0});
+  std::vector<bool> is_bound(rings.size(), false);
+  for (std::size_t k = 0, r = 0; k < polygons.size(); ++k) {
+    if (polygons[k].size() < 3) continue;
+    is_bound[r++] = k >= holes;
+  }
   constexpr std::size_t kChunk = 16;
   // Calls visit(chain, first, last, lo, hi) for runs of kChunk segments with their boxes.
   auto for_each_chunk = [&](auto&& visit) {
@@ -344,7 +361,8 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
     }
   });
   std::vector<double> xs;
-  for (const auto& ring : rings) {
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const auto& ring = rings[r];
     for (std::size_t b = 0; b < ny; ++b) {
       const double y = (static_cast<double>(b) + 0.5) * hy;
       xs.clear();
@@ -353,6 +371,10 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
         if (crosses_row(p, q, y)) xs.push_back(p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y));
       }
       std::sort(xs.begin(), xs.end());
+      if (is_bound[r]) {  // the spans between the insides: before, between and after them
+        xs.insert(xs.begin(), -std::numeric_limits<double>::infinity());
+        xs.push_back(std::numeric_limits<double>::infinity());
+      }
       for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
         const double a0 = std::max(0.0, std::ceil(xs[k] / hx - 0.5));
         const double a1 = std::min(static_cast<double>(nx) - 1.0, std::floor(xs[k + 1] / hx - 0.5));

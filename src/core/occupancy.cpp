@@ -642,10 +642,14 @@ using detail::kReferenceOffset;
 
 }  // namespace
 
-void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
+void OccupancyGrid::add_polygon(std::span<const Vec2> points) { add_region(points, false); }
+void OccupancyGrid::add_boundary(std::span<const Vec2> points) { add_region(points, true); }
+
+void OccupancyGrid::add_region(std::span<const Vec2> points, bool outside) {
   for (Vec2 p : points) {
     if (!(std::isfinite(p.x) && std::isfinite(p.y))) {
-      throw InputError("occupancy grid", "add_polygon", "a point is not a finite number");
+      throw InputError("occupancy grid", outside ? "add_boundary" : "add_polygon",
+                       "a point is not a finite number");
     }
   }
   Impl& m = *impl_;
@@ -777,8 +781,10 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
     plo = glm::min(plo, v);
     phi = glm::max(phi, v);
   }
-  const int i_lo = m.bucket_x(plo.x), i_hi = m.bucket_x(phi.x);
-  for (int j = m.bucket_y(plo.y); j <= m.bucket_y(phi.y); ++j) {
+  // A boundary holds the points outside its ring: every bucket beyond the ring's box too.
+  const int i_lo = outside ? 0 : m.bucket_x(plo.x), i_hi = outside ? m.nx - 1 : m.bucket_x(phi.x);
+  const int j_lo = outside ? 0 : m.bucket_y(plo.y), j_hi = outside ? m.ny - 1 : m.bucket_y(phi.y);
+  for (int j = j_lo; j <= j_hi; ++j) {
     auto& xs = rows[static_cast<std::size_t>(j)];
     std::sort(xs.begin(), xs.end());
     std::size_t next = 0;  // first crossing right of the reference point, moving right
@@ -791,7 +797,8 @@ void OccupancyGrid::add_polygon(std::span<const Vec2> points) {
         while (next < xs.size() && xs[next] <= m.reference[bi].x) ++next;
         inside = (xs.size() - next) % 2 == 1;
       }
-      if (inside) m.centre_inside[bi].push_back(k);  // ids grow, so each list stays sorted
+      // ids grow, so each list stays sorted
+      if (inside != outside) m.centre_inside[bi].push_back(k);
     }
   }
 }

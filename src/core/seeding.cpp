@@ -63,6 +63,7 @@ void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sample
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
   }
   for (const FocalElement& f : input.focal) grid.add_circle(f.center, f.radius);
+  if (input.panel) grid.add_boundary(sampled[*input.panel].polyline);
   if (symmetry.active()) {
     symmetry.add_obstacles(input, sampled, grid);  // the raster too, made symmetric
   } else if (input.raster) {

@@ -296,6 +296,14 @@ void Symmetry::add_obstacles(const LayoutInput& in, const std::vector<SampledCur
   if (in.no_draw_active) {
     for (const auto& polygon : polygon_images(in.no_draw)) grid.add_polygon(polygon);
   }
+  // A panel's images bound it too: what grows stays inside the shape and each image of it.
+  if (in.panel && *in.panel < sampled.size()) {
+    for (const Isometry& g : maps_) {
+      std::vector<Vec2> image = sampled[*in.panel].polyline;
+      for (Vec2& v : image) v = g(v);
+      grid.add_boundary(image);
+    }
+  }
   for (const FocalElement& f : in.focal) {
     for_each_image(f.center, margin_ + f.radius, [&](Vec2 q, const Isometry&) {
       if (glm::length(q - f.center) >= 2.0 * f.radius) grid.add_circle(q, f.radius);

@@ -288,6 +288,18 @@ std::optional<InputProblem> symmetry_problem(const LayoutInput& in) {
     return InputProblem{"/template/group", std::string("a plane takes a wallpaper group (") +
                                                kWallpaperGroups + "), got " + group};
   }
+  if (in.panel) {
+    if (*in.panel >= in.curves.size() || !in.curves[*in.panel].shape.closed) {
+      return InputProblem{"/template/curve",
+                          "a panel is the inside of a closed curve: expected the index of one of "
+                          "the " +
+                              std::to_string(in.curves.size()) + " curves that is closed, got " +
+                              std::to_string(*in.panel)};
+    }
+    if (s.repeat != Repeat::none) {
+      return InputProblem{"/template", "a panel does not repeat: a band or a plane has no panel"};
+    }
+  }
   if (s.repeat != Repeat::none && s.mirror != Mirror::none) {
     return InputProblem{"/mirror",
                         "a band or a plane takes its mirrors from its group (p1m1, p11m, p2mm; "
@@ -421,10 +433,17 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
   }
   if (auto e = check_work(in.seeding, length)) return e;
   if (auto e = symmetry_problem(in)) return e;
-  if (!in.symmetry.any()) return polygon_work(in, in.no_draw);
-  // The grid holds the regions' images too, and the parts a mirror keeps clear.
+  if (!in.symmetry.any() && !in.panel) return polygon_work(in, in.no_draw);
+  // The grid holds the regions' images too, the parts a mirror keeps clear, and a panel
+  // (each image of it: its control polygon stands for it, as long as its sampled outline
+  // within a bucket row or two).
   const detail::Symmetry symmetry(in);
   std::vector<std::vector<Vec2>> polygons = symmetry.blocked();
+  if (in.panel) {
+    const std::vector<Vec2>& outline = in.curves[*in.panel].shape.points;
+    polygons.push_back(outline);
+    for (auto& image : symmetry.polygon_images({outline})) polygons.push_back(std::move(image));
+  }
   if (in.no_draw_active) {
     polygons.insert(polygons.end(), in.no_draw.begin(), in.no_draw.end());
     for (auto& image : symmetry.polygon_images(in.no_draw)) polygons.push_back(std::move(image));

@@ -72,6 +72,7 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
         {.center = f.at, .radius = f.radius, .motif = 0, .angle = f.rotate, .flip = f.flip});
   }
   in.symmetry = scene.symmetry;
+  in.panel = scene.panel;
   in.seed = scene.seed;
   return in;
 }
@@ -149,7 +150,7 @@ bool Scene::operator==(const Scene& o) const {
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
          invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends &&
-         focal == o.focal && symmetry == o.symmetry;
+         focal == o.focal && symmetry == o.symmetry && panel == o.panel;
 }
 
 Scene default_scene() {

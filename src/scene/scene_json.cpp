@@ -40,6 +40,9 @@ constexpr std::pair<std::string_view, Balance> kBalances[] = {{"none", Balance::
                                                               {"ink", Balance::ink}};
 constexpr std::pair<std::string_view, Repeat> kRepeats[] = {{"band", Repeat::band},
                                                             {"plane", Repeat::plane}};
+// A template's kind: a repeat, or a panel (Repeat::none stands for it here).
+constexpr std::pair<std::string_view, Repeat> kTemplates[] = {
+    {"band", Repeat::band}, {"plane", Repeat::plane}, {"panel", Repeat::none}};
 constexpr std::pair<std::string_view, Mirror> kMirrors[] = {
     {"vertical", Mirror::vertical}, {"horizontal", Mirror::horizontal}, {"both", Mirror::both}};
 constexpr std::pair<std::string_view, SymmetryGroup> kGroups[] = {
@@ -348,13 +351,28 @@ class SceneParser {
     }
   }
 
-  // "template": {"kind": "band" | "plane", "group": NAME}, the pattern repeating.
+  // "template": {"kind": "band" | "plane", "group": NAME}, the pattern repeating, or
+  // {"kind": "panel", "curve": K}, the ornament inside a closed curve.
   void repeat(const Json& v) {
     const std::string p = "/template";
-    r_.object(v, p, {"kind", "group"});
-    s_.symmetry.repeat = read_choice(
-        r_, r_.required(v, p, "kind", "\"band\" (repeating along x) or \"plane\" (a tile)"),
-        p + "/kind", kRepeats);
+    r_.object(v, p, {"kind", "group", "curve"});
+    const Repeat kind = read_choice(
+        r_,
+        r_.required(v, p, "kind",
+                    "\"band\" (repeating along x), \"plane\" (a tile) or \"panel\" (inside a "
+                    "closed curve)"),
+        p + "/kind", kTemplates);
+    s_.symmetry.repeat = kind;
+    if (kind == Repeat::none) {
+      s_.panel = 0;
+      if (auto c = JsonReader::member(v, "curve")) {
+        s_.panel = static_cast<std::size_t>(
+            r_.number(*c, p + "/curve",
+                      Range{.lo = 0, .hi = static_cast<double>(kMaxCurves - 1), .whole = true}));
+      }
+    } else if (JsonReader::member(v, "curve")) {
+      r_.fail(p + "/curve", "only a panel names a curve");
+    }
     if (auto g = JsonReader::member(v, "group")) {
       s_.symmetry.group = read_choice(r_, *g, p + "/group", kGroups);
     }
@@ -644,6 +662,8 @@ std::string scene_to_json(const Scene& s) {
   if (sym.repeat != Repeat::none) {
     root["template"] = {{"kind", name_of(kRepeats, sym.repeat)},
                         {"group", name_of(kGroups, sym.group)}};
+  } else if (s.panel) {
+    root["template"] = {{"kind", "panel"}, {"curve", *s.panel}};
   }
   if (sym.mirror != Mirror::none) {
     root["mirror"] = {{"axis", name_of(kMirrors, sym.mirror)}};

@@ -1,7 +1,7 @@
-// Repeats and symmetries (LayoutInput::symmetry): mirrored halves, seamless bands and
-// wallpaper tiles in every frieze and wallpaper group, tested as a person uses them: tiled
-// 3 x 3, nothing overlaps across a tile's edge, the tiling is invariant under the group, and
-// a fill leaves no room for another circle at the seams.
+// Templates and symmetries: panels (LayoutInput::panel), mirrored halves, seamless bands and
+// wallpaper tiles in every frieze and wallpaper group (LayoutInput::symmetry), tested as a
+// person uses them: tiled 3 x 3, nothing overlaps across a tile's edge, the tiling is
+// invariant under the group, and a fill leaves no room for another circle at the seams.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include "flourish/error.hpp"
 #include "flourish/layout.hpp"
 #include "flourish/scene.hpp"
+#include "geometry_oracle.hpp"
 
 namespace flourish {
 namespace {
@@ -326,6 +327,61 @@ TEST(Symmetry, NoDrawRegionsAndTheirImagesStayEmpty) {
   }
 }
 
+// A panel: whatever the seeding, every element lies inside the closed curve, clear of its
+// stroke, and a fill fills the inside (not the canvas).
+TEST(Panel, EverythingGrowsInsideTheClosedCurve) {
+  for (const SeedingMode mode :
+       {SeedingMode::curve, SeedingMode::scatter, SeedingMode::blue_noise, SeedingMode::fill}) {
+    for (const bool mirrored : {false, true}) {
+      SCOPED_TRACE(static_cast<int>(mode) * 10 + mirrored);
+      LayoutInput in;
+      in.width = 500;
+      in.height = 480;
+      in.min_radius = 5;
+      in.max_radius = 28;
+      in.seeding.mode = mode;
+      in.seeding.scatter_count = 400;
+      if (mode == SeedingMode::fill) in.seeding.scatter_count.reset();
+      LayoutCurve heart;  // an unsymmetric heart: the mirror keeps inside it and its image
+      heart.shape.points = {{250, 150}, {310, 80},  {420, 70}, {470, 170}, {430, 290}, {330, 390},
+                            {250, 450}, {170, 390}, {80, 300}, {60, 180},  {110, 90},  {200, 90}};
+      heart.shape.closed = true;
+      heart.half_width = 2;
+      in.curves.push_back(heart);
+      in.panel = 0;
+      if (mirrored) in.symmetry.mirror = Mirror::vertical;
+      const Layout l = layout(in);
+      ASSERT_GT(l.proxies.size(), 15u);
+      const std::vector<Vec2>& outline = l.sampled[0].polyline;
+      std::vector<Vec2> reflected = outline;
+      for (Vec2& v : reflected) v.x = in.width - v.x;
+      double area = 0.0;
+      for (const Proxy& p : l.proxies) {
+        EXPECT_TRUE(testing::inside_even_odd(p.center, outline))
+            << p.center.x << ", " << p.center.y;
+        EXPECT_GE(testing::polyline_distance(p.center, outline),
+                  p.radius + heart.half_width - 1e-6);
+        if (mirrored) {
+          EXPECT_TRUE(testing::inside_even_odd(p.center, reflected));
+          EXPECT_GE(testing::polyline_distance(p.center, reflected),
+                    p.radius + heart.half_width - 1e-6);
+        }
+        area += std::numbers::pi * p.radius * p.radius;
+      }
+      if (mode == SeedingMode::fill && !mirrored) {
+        // A fill covers most of the heart (not a tenth of the canvas outside it).
+        double inside = 0.0;
+        for (std::size_t k = 0; k + 1 < outline.size(); ++k) {
+          inside += outline[k].x * outline[k + 1].y - outline[k + 1].x * outline[k].y;
+        }
+        inside = std::abs(inside) / 2.0;
+        EXPECT_GT(area, 0.6 * inside);
+        EXPECT_LT(area, inside);
+      }
+    }
+  }
+}
+
 TEST(Symmetry, OutOfRangeSymmetryIsRefusedByItsPointer) {
   auto problem = [](auto change) {
     LayoutInput in;
@@ -374,6 +430,15 @@ TEST(Symmetry, OutOfRangeSymmetryIsRefusedByItsPointer) {
             "/mirror/center: expected a point on the canvas (0 to 800, 0 to 800), got [900, 10]");
   EXPECT_EQ(problem([](LayoutInput& in) { in.symmetry.repeat = static_cast<Repeat>(9); }),
             "/template: not a repeat, mirror or symmetry group");
+  EXPECT_EQ(problem([](LayoutInput& in) {
+              in.curves.push_back({});
+              in.curves[0].shape.points = {{10, 10}, {200, 40}, {90, 300}};
+              in.panel = 0;  // open
+            }),
+            "/template/curve: a panel is the inside of a closed curve: expected the index of one "
+            "of the 1 curves that is closed, got 0");
+  EXPECT_EQ(problem([](LayoutInput& in) { in.panel = 3; }).substr(0, 36),
+            "/template/curve: a panel is the insi");
 }
 
 TEST(Symmetry, ScenesReadAndWriteTemplateAndMirror) {
@@ -408,6 +473,15 @@ TEST(Symmetry, ScenesReadAndWriteTemplateAndMirror) {
                 .find("/template: missing key 'kind'"),
             std::string::npos)
       << error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"group": "p1"}})");
+  const Scene panel = parse_scene(R"({"flourish": 1, "seeding": {"mode": "fill"},
+      "curves": [{"points": [[10, 10], [300, 20], [200, 300]], "closed": true}],
+      "template": {"kind": "panel"}})",
+                                  "panel.json");
+  EXPECT_EQ(panel.panel, std::optional<std::size_t>(0));
+  EXPECT_EQ(parse_scene(scene_to_json(panel), "again.json"), panel);
+  EXPECT_EQ(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "band",
+      "curve": 0}})"),
+            "s.json: /template/curve: only a panel names a curve");
   EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "mirror": {"axis": "left"}})")
                 .find("/mirror/axis"),
             std::string::npos);
