@@ -85,6 +85,16 @@ struct SceneFocal {
   bool operator==(const SceneFocal&) const = default;
 };
 
+// "template": {"kind": "border", "margin": M, "width": W}: the ornament runs round the page
+// on a rectangle M inside its edge, its corners the curve's corners (ends.corner shows a
+// corner piece there; none named: the list's largest motif), drawn W wide (absent: the
+// page's shorter side / 350, as a printed rule is).
+struct SceneBorder {
+  double margin = 0.0;
+  std::optional<double> width{};
+  bool operator==(const SceneBorder&) const = default;
+};
+
 struct Import {
   std::string file;
   Vec2 at{};
@@ -143,6 +153,7 @@ struct Scene {
   SymmetryOptions symmetry;
   // "template": {"kind": "panel", "curve": K}: the closed curve inside which all grows.
   std::optional<std::size_t> panel;
+  std::optional<SceneBorder> border;  // "template": {"kind": "border", ...}
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;
@@ -150,6 +161,9 @@ struct Scene {
 
   bool operator==(const Scene&) const;
 };
+
+// The curves a scene lays out and draws: its own, then a border template's rectangle.
+std::vector<SceneCurve> drawn_curves(const Scene& scene);
 
 struct SceneReadOptions {
   // The settings for a guide drawing, which brings the canvas, curves and no-draw regions:

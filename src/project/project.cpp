@@ -376,7 +376,7 @@ SceneLayout lay_out_project(const Project& project, const OpenOptions& options) 
 }
 
 SceneLayout prepare_project(const Project& project, const OpenOptions& options) {
-  if (project.kind == InputKind::guide && project.scene.curves.empty() &&
+  if (project.kind == InputKind::guide && project.scene.curves.empty() && !project.scene.border &&
       project.scene.seeding.mode == SeedingMode::curve) {
     throw InputError(project.name, "",
                      "no structural curve in the drawing: " + std::string(svg::kHowToMarkCurves));
@@ -511,7 +511,7 @@ Drawing drawing_for(const Project& project, const SceneLayout& result,
   d.title = project.name;
   if (const fs::path named(project.name); named.has_extension()) d.title = named.stem().string();
   d.show = s.show;
-  for (const SceneCurve& c : s.curves) {
+  for (const SceneCurve& c : drawn_curves(s)) {
     CurveLook look;
     look.display = c.display;
     look.width = c.width;

@@ -45,7 +45,7 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   LayoutInput in;
   in.width = scene.canvas.width;
   in.height = scene.canvas.height;
-  for (const SceneCurve& c : scene.curves) {
+  for (const SceneCurve& c : drawn_curves(scene)) {
     in.curves.push_back({.shape = {.points = c.points,
                                    .tension = c.tension,
                                    .parameterization = c.parameterization,
@@ -76,6 +76,24 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   in.seed = scene.seed;
   return in;
 }
+
+}  // namespace
+
+std::vector<SceneCurve> drawn_curves(const Scene& scene) {
+  std::vector<SceneCurve> curves = scene.curves;
+  if (scene.border) {
+    const double w = scene.canvas.width, h = scene.canvas.height, m = scene.border->margin;
+    SceneCurve c;
+    c.points = {{m, m}, {w - m, m}, {w - m, h - m}, {m, h - m}};
+    c.closed = true;
+    c.tension = 0.0;  // straight sides, sharp corners
+    c.width = scene.border->width.value_or(std::min(w, h) / 350.0);
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+namespace {
 
 // The motif of `motifs` that `name` names: its file as written, its file name, or its stem.
 std::optional<std::size_t> motif_named(const std::vector<MotifEntry>& motifs,
@@ -124,7 +142,17 @@ EndMotifs end_motifs(const Scene& scene, const std::optional<Style>& style,
     const auto [name_of, index_of] = keys[k];
     const bool own = !(scene.ends.*name_of).empty();
     const std::string& name = own ? scene.ends.*name_of : style ? style->ends.*name_of : "";
-    if (name.empty()) continue;
+    if (name.empty()) {
+      // A border's corners show a corner piece: none named, the list's largest motif.
+      if (index_of == &EndMotifs::corner && scene.border) {
+        for (std::size_t i = 0; i < motifs.size(); ++i) {
+          if (motifs[i].enabled && (!ends.corner || motifs[i].max > motifs[*ends.corner].max)) {
+            ends.corner = i;
+          }
+        }
+      }
+      continue;
+    }
     ends.*index_of = motif_named(motifs, name);
     if (!(ends.*index_of)) {
       throw InputError(
@@ -150,7 +178,7 @@ bool Scene::operator==(const Scene& o) const {
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
          invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends &&
-         focal == o.focal && symmetry == o.symmetry && panel == o.panel;
+         focal == o.focal && symmetry == o.symmetry && panel == o.panel && border == o.border;
 }
 
 Scene default_scene() {
@@ -587,7 +615,21 @@ std::optional<InputProblem> detail::motif_list_problem(const std::vector<MotifEn
 
 std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& check) {
   if (auto e = scene_only_problem(s)) return e;
-  if (!check.settings_only && s.seeding.mode == SeedingMode::curve && s.curves.empty()) {
+  if (s.border && !check.settings_only) {
+    // A guide's settings wait for the drawing's page.
+    const double most = std::min(s.canvas.width, s.canvas.height) / 2.0;
+    if (!(s.border->margin > 0.0 && s.border->margin < most)) {
+      return InputProblem{"/template/margin",
+                          "expected a margin above 0 and under half the "
+                          "page's shorter side (" +
+                              format_number(most, 6) + "), got " + format_number(s.border->margin)};
+    }
+  }
+  if (s.border && s.border->width) {
+    if (auto e = range_problem(limits::kStroke, *s.border->width, "/template/width")) return e;
+  }
+  const bool has_curves = !s.curves.empty() || s.border;
+  if (!check.settings_only && s.seeding.mode == SeedingMode::curve && !has_curves) {
     return InputProblem{
         "/curves", "seeding mode \"curve\" needs at least one curve" +
                        (check.no_curve_hint.empty() ? std::string() : ": " + check.no_curve_hint)};

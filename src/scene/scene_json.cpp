@@ -41,8 +41,12 @@ constexpr std::pair<std::string_view, Balance> kBalances[] = {{"none", Balance::
 constexpr std::pair<std::string_view, Repeat> kRepeats[] = {{"band", Repeat::band},
                                                             {"plane", Repeat::plane}};
 // A template's kind: a repeat, or a panel (Repeat::none stands for it here).
-constexpr std::pair<std::string_view, Repeat> kTemplates[] = {
-    {"band", Repeat::band}, {"plane", Repeat::plane}, {"panel", Repeat::none}};
+enum class TemplateKind { band, plane, panel, border };
+constexpr std::pair<std::string_view, TemplateKind> kTemplates[] = {
+    {"band", TemplateKind::band},
+    {"plane", TemplateKind::plane},
+    {"panel", TemplateKind::panel},
+    {"border", TemplateKind::border}};
 constexpr std::pair<std::string_view, Mirror> kMirrors[] = {
     {"vertical", Mirror::vertical}, {"horizontal", Mirror::horizontal}, {"both", Mirror::both}};
 constexpr std::pair<std::string_view, SymmetryGroup> kGroups[] = {
@@ -351,30 +355,51 @@ class SceneParser {
     }
   }
 
-  // "template": {"kind": "band" | "plane", "group": NAME}, the pattern repeating, or
-  // {"kind": "panel", "curve": K}, the ornament inside a closed curve.
+  // "template": {"kind": "band" | "plane", "group": NAME}, the pattern repeating;
+  // {"kind": "panel", "curve": K}, the ornament inside a closed curve; {"kind": "border",
+  // "margin": M, "width": W}, round the page.
   void repeat(const Json& v) {
     const std::string p = "/template";
-    r_.object(v, p, {"kind", "group", "curve"});
-    const Repeat kind = read_choice(
+    r_.object(v, p, {"kind", "group", "curve", "margin", "width"});
+    const TemplateKind kind = read_choice(
         r_,
         r_.required(v, p, "kind",
-                    "\"band\" (repeating along x), \"plane\" (a tile) or \"panel\" (inside a "
-                    "closed curve)"),
+                    "\"band\" (repeating along x), \"plane\" (a tile), \"panel\" (inside a "
+                    "closed curve) or \"border\" (round the page)"),
         p + "/kind", kTemplates);
-    s_.symmetry.repeat = kind;
-    if (kind == Repeat::none) {
+    // Each key belongs to its kinds; another's is an error, not ignored.
+    auto only = [&](const char* key, bool allowed, const char* owner) {
+      if (!allowed && JsonReader::member(v, key)) {
+        r_.fail(p + "/" + key, std::string("only ") + owner + " takes " + key);
+      }
+    };
+    const bool repeats = kind == TemplateKind::band || kind == TemplateKind::plane;
+    only("group", repeats, "a band or a plane");
+    only("curve", kind == TemplateKind::panel, "a panel");
+    only("margin", kind == TemplateKind::border, "a border");
+    only("width", kind == TemplateKind::border, "a border");
+    if (kind == TemplateKind::band) s_.symmetry.repeat = Repeat::band;
+    if (kind == TemplateKind::plane) s_.symmetry.repeat = Repeat::plane;
+    if (auto g = JsonReader::member(v, "group")) {
+      s_.symmetry.group = read_choice(r_, *g, p + "/group", kGroups);
+    }
+    if (kind == TemplateKind::panel) {
       s_.panel = 0;
       if (auto c = JsonReader::member(v, "curve")) {
         s_.panel = static_cast<std::size_t>(
             r_.number(*c, p + "/curve",
                       Range{.lo = 0, .hi = static_cast<double>(kMaxCurves - 1), .whole = true}));
       }
-    } else if (JsonReader::member(v, "curve")) {
-      r_.fail(p + "/curve", "only a panel names a curve");
     }
-    if (auto g = JsonReader::member(v, "group")) {
-      s_.symmetry.group = read_choice(r_, *g, p + "/group", kGroups);
+    if (kind == TemplateKind::border) {
+      SceneBorder b;
+      b.margin =
+          r_.number(r_.required(v, p, "margin", "how far inside the page's edge it runs"),
+                    p + "/margin", Range{.lo = 0, .hi = limits::kCanvasSide.hi, .lo_open = true});
+      if (auto w = JsonReader::member(v, "width")) {
+        b.width = r_.number(*w, p + "/width", limits::kStroke);
+      }
+      s_.border = b;
     }
   }
 
@@ -664,6 +689,9 @@ std::string scene_to_json(const Scene& s) {
                         {"group", name_of(kGroups, sym.group)}};
   } else if (s.panel) {
     root["template"] = {{"kind", "panel"}, {"curve", *s.panel}};
+  } else if (s.border) {
+    root["template"] = {{"kind", "border"}, {"margin", number(s.border->margin)}};
+    if (s.border->width) root["template"]["width"] = number(*s.border->width);
   }
   if (sym.mirror != Mirror::none) {
     root["mirror"] = {{"axis", name_of(kMirrors, sym.mirror)}};

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <string>
@@ -382,6 +383,53 @@ TEST(Panel, EverythingGrowsInsideTheClosedCurve) {
   }
 }
 
+// A border: a rectangle the margin inside the page, its corners showing a corner piece (the
+// list's largest motif when none is named), its sides the ornament's run.
+TEST(Border, RunsRoundThePageWithCornerPieces) {
+  const std::string page = R"({"flourish": 1, "canvas": {"width": 297, "height": 210, "unit": "mm"},
+      "radius": {"min": 1.2, "max": 10}, "style": "celtic", "seeding": {"group_sizes": "both"},
+      "template": {"kind": "border", "margin": 20)";
+  const Scene scene = parse_scene(page + "}}", "border.json");
+  ASSERT_TRUE(scene.border);
+  EXPECT_TRUE(scene.curves.empty());  // the rectangle is the template's, not written back
+  EXPECT_EQ(parse_scene(scene_to_json(scene), "again.json"), scene);
+  const std::vector<SceneCurve> curves = drawn_curves(scene);
+  ASSERT_EQ(curves.size(), 1u);
+  EXPECT_EQ(curves[0].points, (std::vector<Vec2>{{20, 20}, {277, 20}, {277, 190}, {20, 190}}));
+  EXPECT_TRUE(curves[0].closed);
+  EXPECT_NEAR(curves[0].width, 0.6, 1e-9);  // 210 / 350
+  const SceneLayout laid = lay_out_scene(scene, "border.json", ".");
+  ASSERT_TRUE(laid.input.ends.corner);
+  EXPECT_EQ(std::filesystem::path(laid.motifs.at(*laid.input.ends.corner).file).filename(),
+            "rosette.svg");
+  std::size_t corners = 0;
+  for (const Proxy& p : laid.layout.proxies) {
+    if (p.place != Place::corner) continue;
+    ++corners;
+    // On a corner's bisector: as far from the nearer side as from the nearer end.
+    const double dx = std::min(std::abs(p.center.x - 20), std::abs(p.center.x - 277));
+    const double dy = std::min(std::abs(p.center.y - 20), std::abs(p.center.y - 190));
+    EXPECT_NEAR(dx, dy, 1e-6);
+  }
+  EXPECT_EQ(corners, 8u);  // inside and outside each of the four
+  EXPECT_GT(laid.layout.proxies.size(), 100u);
+  // A named corner motif wins; the margin must leave a page inside it.
+  const Scene named = parse_scene(page + R"(}, "ends": {"corner": "ring"}})", "border.json");
+  const SceneLayout ring = lay_out_scene(named, "border.json", ".");
+  EXPECT_EQ(std::filesystem::path(ring.motifs.at(*ring.input.ends.corner).file).filename(),
+            "ring.svg");
+  try {
+    parse_scene(R"({"flourish": 1, "canvas": {"width": 297, "height": 210},
+        "template": {"kind": "border", "margin": 105}})",
+                "b.json");
+    ADD_FAILURE() << "a margin with no page inside it was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "b.json: /template/margin: expected a margin above 0 and under half the page's "
+              "shorter side (105), got 105");
+  }
+}
+
 TEST(Symmetry, OutOfRangeSymmetryIsRefusedByItsPointer) {
   auto problem = [](auto change) {
     LayoutInput in;
@@ -481,7 +529,7 @@ TEST(Symmetry, ScenesReadAndWriteTemplateAndMirror) {
   EXPECT_EQ(parse_scene(scene_to_json(panel), "again.json"), panel);
   EXPECT_EQ(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "band",
       "curve": 0}})"),
-            "s.json: /template/curve: only a panel names a curve");
+            "s.json: /template/curve: only a panel takes curve");
   EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "mirror": {"axis": "left"}})")
                 .find("/mirror/axis"),
             std::string::npos);
