@@ -85,13 +85,14 @@ struct SceneFocal {
   bool operator==(const SceneFocal&) const = default;
 };
 
-// "template": {"kind": "border", "margin": M, "width": W}: the ornament runs round the page
-// on a rectangle M inside its edge, its corners the curve's corners (ends.corner shows a
-// corner piece there; none named: the list's largest motif), drawn W wide (absent: the
-// page's shorter side / 350, as a printed rule is).
+// "template": {"kind": "border", "margin": M, "width": W, "color": C}: the ornament runs
+// round the page on a rectangle M inside its edge, its corners the curve's corners
+// (ends.corner shows a corner piece there; none named: the list's largest motif), drawn W wide
+// (absent: the page's shorter side / 350, as a printed rule is) in C (absent: the style's).
 struct SceneBorder {
   double margin = 0.0;
   std::optional<double> width{};
+  std::optional<std::string> color{};
   bool operator==(const SceneBorder&) const = default;
 };
 

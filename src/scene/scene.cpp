@@ -88,6 +88,7 @@ std::vector<SceneCurve> drawn_curves(const Scene& scene) {
     c.closed = true;
     c.tension = 0.0;  // straight sides, sharp corners
     c.width = scene.border->width.value_or(std::min(w, h) / 350.0);
+    c.color = scene.border->color;
     curves.push_back(std::move(c));
   }
   return curves;
@@ -628,6 +629,9 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
   if (s.border && s.border->width) {
     if (auto e = range_problem(limits::kStroke, *s.border->width, "/template/width")) return e;
   }
+  if (s.border) {
+    if (auto e = colour_problem(s.border->color, "/template/color")) return e;
+  }
   const bool has_curves = !s.curves.empty() || s.border;
   if (!check.settings_only && s.seeding.mode == SeedingMode::curve && !has_curves) {
     return InputProblem{
@@ -640,6 +644,8 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
   // known (focal_motifs): their places and sizes are checked here.
   for (FocalElement& f : input.focal) f.motif = 0;
   if (input.motifs.empty() && !input.focal.empty()) input.motifs.push_back({});
+  // A guide's settings bring no curves: a panel's curve is the guide's, checked with it.
+  if (check.settings_only) input.panel.reset();
   if (check.settings_only && input.seeding.mode == SeedingMode::curve) {
     // A guide's settings bring no curves: the samples budget waits for the guide's.
     input.seeding.mode = SeedingMode::fill;

@@ -360,7 +360,7 @@ class SceneParser {
   // "margin": M, "width": W}, round the page.
   void repeat(const Json& v) {
     const std::string p = "/template";
-    r_.object(v, p, {"kind", "group", "curve", "margin", "width"});
+    r_.object(v, p, {"kind", "group", "curve", "margin", "width", "color"});
     const TemplateKind kind = read_choice(
         r_,
         r_.required(v, p, "kind",
@@ -378,6 +378,7 @@ class SceneParser {
     only("curve", kind == TemplateKind::panel, "a panel");
     only("margin", kind == TemplateKind::border, "a border");
     only("width", kind == TemplateKind::border, "a border");
+    only("color", kind == TemplateKind::border, "a border");
     if (kind == TemplateKind::band) s_.symmetry.repeat = Repeat::band;
     if (kind == TemplateKind::plane) s_.symmetry.repeat = Repeat::plane;
     if (auto g = JsonReader::member(v, "group")) {
@@ -399,6 +400,7 @@ class SceneParser {
       if (auto w = JsonReader::member(v, "width")) {
         b.width = r_.number(*w, p + "/width", limits::kStroke);
       }
+      if (auto c = JsonReader::member(v, "color")) b.color = r_.colour(*c, p + "/color");
       s_.border = b;
     }
   }
@@ -692,6 +694,7 @@ std::string scene_to_json(const Scene& s) {
   } else if (s.border) {
     root["template"] = {{"kind", "border"}, {"margin", number(s.border->margin)}};
     if (s.border->width) root["template"]["width"] = number(*s.border->width);
+    if (s.border->color) root["template"]["color"] = *s.border->color;
   }
   if (sym.mirror != Mirror::none) {
     root["mirror"] = {{"axis", name_of(kMirrors, sym.mirror)}};

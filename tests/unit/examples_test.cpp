@@ -78,15 +78,22 @@ TEST(Examples, StandingElementsTouchTheirCurve) {
       ++standing;
       const Vec2 at = t->apply(m.anchor);
       const auto c = static_cast<std::size_t>(proxy.curve);
-      const std::vector<Vec2>& line = r.layout.sampled[c].polyline;
+      // The curve as drawn: itself and its images under the layout's symmetry (an image
+      // stands on the curve's image).
+      std::vector<Isometry> maps{Isometry{}};
+      maps.insert(maps.end(), r.layout.symmetry.begin(), r.layout.symmetry.end());
       double best = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-        const Vec2 a = line[k], b = line[k + 1], ab = b - a;
-        const double len2 = ab.x * ab.x + ab.y * ab.y;
-        const double u =
-            len2 > 0 ? std::clamp(((at.x - a.x) * ab.x + (at.y - a.y) * ab.y) / len2, 0.0, 1.0)
-                     : 0.0;
-        best = std::min(best, std::hypot(at.x - (a.x + u * ab.x), at.y - (a.y + u * ab.y)));
+      for (const Isometry& g : maps) {
+        std::vector<Vec2> line = r.layout.sampled[c].polyline;
+        for (Vec2& v : line) v = g(v);
+        for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+          const Vec2 a = line[k], b = line[k + 1], ab = b - a;
+          const double len2 = ab.x * ab.x + ab.y * ab.y;
+          const double u =
+              len2 > 0 ? std::clamp(((at.x - a.x) * ab.x + (at.y - a.y) * ab.y) / len2, 0.0, 1.0)
+                       : 0.0;
+          best = std::min(best, std::hypot(at.x - (a.x + u * ab.x), at.y - (a.y + u * ab.y)));
+        }
       }
       const double off = best - r.input.curves[c].half_width;
       if (off > half_px) {

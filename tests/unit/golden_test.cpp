@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -204,6 +205,103 @@ INSTANTIATE_TEST_SUITE_P(Cases, Golden, testing::ValuesIn(cases()),
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
+
+// What a person checks by eye, in pixels: a mirrored ornament reads the same in a mirror,
+// and a tile's opposite edges continue each other as its inner columns do.
+Image rendered(const std::string& input, double dpi) {
+  OpenOptions options;
+  const Project project = open_input(kSource / input, options);
+  const SceneLayout result = lay_out_project(project, options);
+  return decode(render(drawing_for(project, result), RenderFormat::png, {.dpi = dpi}));
+}
+
+int channel_gap(const Image& im, int x0, int y0, int x1, int y1) {
+  const std::uint8_t* a = &im.rgba[(static_cast<std::size_t>(y0) * im.width + x0) * 4];
+  const std::uint8_t* b = &im.rgba[(static_cast<std::size_t>(y1) * im.width + x1) * 4];
+  int worst = 0;
+  for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(int(a[k]) - int(b[k])));
+  return worst;
+}
+
+TEST(GoldenSymmetry, AMirroredHeadpieceReadsTheSameInAMirror) {
+  const Image im = rendered("examples/mirrored-headpiece.json", 96);
+  ASSERT_GT(im.width, 100);
+  std::size_t differing = 0, pixels = 0;
+  for (int y = 0; y < im.height; ++y) {
+    for (int x = 0; x < im.width / 2; ++x) {
+      // The centrepiece, a rose on the axis, is drawn once as it is: not compared.
+      if (std::abs(x - im.width / 2) < 60 && y < 300) continue;
+      ++pixels;
+      if (channel_gap(im, x, y, im.width - 1 - x, y) > kChannelTolerance) ++differing;
+    }
+  }
+  EXPECT_LT(static_cast<double>(differing) / static_cast<double>(pixels), 0.002)
+      << differing << " of " << pixels << " pixels differ from their mirror image";
+}
+
+// Across the seam (last column to first, last row to first) the picture changes no more
+// than between neighbouring columns inside it, and the strips either side of it hold as much
+// ink as the tile does on the whole (a layout that keeps off its edges leaves an empty band
+// there when tiled).
+void expect_seamless_png(const Image& im, bool rows_too) {
+  std::map<std::uint32_t, std::size_t> counts;
+  for (std::size_t i = 0; i < im.rgba.size(); i += 4) {
+    std::uint32_t v;
+    std::memcpy(&v, &im.rgba[i], 4);
+    ++counts[v];
+  }
+  const std::uint32_t page =
+      std::max_element(counts.begin(), counts.end(), [](const auto& a, const auto& b) {
+        return a.second < b.second;
+      })->first;
+  auto ink = [&](int x, int y) {
+    std::uint32_t v;
+    std::memcpy(&v, &im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4], 4);
+    return v != page;
+  };
+  double all = 0.0;
+  for (int y = 0; y < im.height; ++y) {
+    for (int x = 0; x < im.width; ++x) all += ink(x, y);
+  }
+  all /= static_cast<double>(im.width) * im.height;
+  const int strip = 24;
+  double seam = 0.0;
+  for (int y = 0; y < im.height; ++y) {
+    for (int k = 0; k < strip; ++k) seam += ink(k, y) + ink(im.width - 1 - k, y);
+  }
+  seam /= 2.0 * strip * im.height;
+  EXPECT_GT(seam, 0.6 * all) << "the strips along the left and right edges are nearly empty";
+  auto mean_gap = [&](int x0, int x1) {  // columns
+    double sum = 0.0;
+    for (int y = 0; y < im.height; ++y) sum += channel_gap(im, x0, y, x1, y);
+    return sum / im.height;
+  };
+  double inner = 0.0;
+  for (int x = 1; x < im.width; ++x) inner += mean_gap(x - 1, x);
+  inner /= im.width - 1;
+  EXPECT_LT(mean_gap(im.width - 1, 0), 2.0 * inner + 1.0) << "a seam down the tile's edge";
+  if (!rows_too) return;
+  double seam_rows = 0.0;
+  for (int x = 0; x < im.width; ++x) {
+    for (int k = 0; k < strip; ++k) seam_rows += ink(x, k) + ink(x, im.height - 1 - k);
+  }
+  seam_rows /= 2.0 * strip * im.width;
+  EXPECT_GT(seam_rows, 0.6 * all) << "the strips along the top and bottom edges are nearly empty";
+  auto row_gap = [&](int y0, int y1) {
+    double sum = 0.0;
+    for (int x = 0; x < im.width; ++x) sum += channel_gap(im, x, y0, x, y1);
+    return sum / im.width;
+  };
+  double inner_rows = 0.0;
+  for (int y = 1; y < im.height; ++y) inner_rows += row_gap(y - 1, y);
+  inner_rows /= im.height - 1;
+  EXPECT_LT(row_gap(im.height - 1, 0), 2.0 * inner_rows + 1.0) << "a seam along the tile's edge";
+}
+
+TEST(GoldenSymmetry, BandsAndTilesHaveNoSeamInPixels) {
+  expect_seamless_png(rendered("examples/seamless-band.json", 96), false);
+  expect_seamless_png(rendered("examples/wallpaper-tile.json", 96), true);
+}
 
 TEST(GoldenComparison, NoticesACorruptedReference) {
   const std::vector<std::string> names = cases();
