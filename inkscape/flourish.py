@@ -57,6 +57,11 @@ LABELS = {
     "/elements/orient": "Face the curve",
     "/invert": "Invert colours",
     "/seed": "Random seed",
+    "/template/group": "Band or tile group",
+    "/template": "Symmetry",
+    "/mirror": "Symmetry",
+    "/canvas/width": "Symmetry",
+    "/canvas/height": "Symmetry",
 }
 
 SIDES = {
@@ -131,6 +136,8 @@ class Flourish(inkex.EffectExtension):
         pars.add_argument("--orient", type=inkex.Boolean, default=True)
         pars.add_argument("--invert", type=inkex.Boolean, default=False)
         pars.add_argument("--seed", type=int, default=1)
+        pars.add_argument("--symmetry", default="none")
+        pars.add_argument("--group", default="p1")
         pars.add_argument("--shapes", default="keep-clear")
         pars.add_argument("--insert_as", default="layer")
         pars.add_argument("--guide", default="keep")
@@ -212,7 +219,13 @@ class Flourish(inkex.EffectExtension):
             seeding["scatter_count"] = o.count
         elif o.placement == "fill":
             seeding["scatter_count"] = FILL_LIMIT
+        symmetry = {}
+        if o.symmetry in ("vertical", "horizontal", "both"):
+            symmetry["mirror"] = {"axis": o.symmetry}
+        elif o.symmetry in ("band", "plane"):
+            symmetry["template"] = {"kind": o.symmetry, "group": o.group}
         return {
+            **symmetry,
             "flourish": 1,
             "seed": o.seed,
             "seeding": seeding,
@@ -372,6 +385,28 @@ class Flourish(inkex.EffectExtension):
             holder.append(group)
         return holder
 
+    def clone_curves(self, holder, curves):
+        """A symmetric ornament's paths drawn again under each of its maps (a mirrored half,
+        a band's or a tile's neighbours), as clones that follow the person's edits."""
+        for group in holder.findall("{http://www.w3.org/2000/svg}g"):
+            maps = group.attrib.pop("data-flourish-symmetry", None)
+            if not maps:
+                continue
+            # The group draws in flourish's canvas coordinates, the viewBox's origin at 0.
+            x, y = self.svg.get_viewbox()[:2]
+            to_canvas = inkex.Transform(translate=(-x, -y))
+            for element_id in curves:
+                path = self.svg.getElementById(element_id)
+                if path is None or path.getparent() is None:
+                    continue
+                placed = to_canvas @ composed_below_root(path.getparent())
+                for text in maps.split(";"):
+                    a, b, c, d, e, f = (float(v) for v in text.split())
+                    clone = inkex.Use()
+                    clone.set("xlink:href", "#" + element_id)
+                    clone.transform = inkex.Transform((a, b, c, d, e, f)) @ placed
+                    group.append(clone)
+
     def top_level(self, element):
         """The child of the root that holds `element`."""
         while element.getparent() is not None and element.getparent() != self.svg:
@@ -440,6 +475,7 @@ class Flourish(inkex.EffectExtension):
             previous.getparent().remove(previous)  # made as the other kind: put anew
             previous = None
         holder = self.result_element(fragment, key)
+        self.clone_curves(holder, curves)
         self.place(holder, chosen, previous)
         if self.options.guide == "hide":
             for element_id in curves:

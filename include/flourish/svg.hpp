@@ -243,9 +243,13 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
 
 // A document of one group, <g id="PREFIXornament">, holding `pieces` (an instances_layer) at
 // `origin`: the elements in the coordinates of a drawing whose viewBox is `origin`, `width` x
-// `height`, and whose size is `width_pt` x `height_pt` points.
+// `height`, and whose size is `width_pt` x `height_pt` points. The maps of a symmetric layout
+// (Layout::symmetry), in the group's coordinates, go in its data-flourish-symmetry attribute,
+// "a b c d e f" each (SVG's matrix order), separated by ";": what draws the curves again
+// (the Inkscape effect clones the selected paths under each).
 std::string group_document(const LayerPieces& pieces, Vec2 origin, double width, double height,
-                           double width_pt, double height_pt, const std::string& prefix);
+                           double width_pt, double height_pt, const std::string& prefix,
+                           const std::vector<Isometry>& symmetry = {});
 
 // A person's own drawing as the artwork layer keeps it: the document (as normalized_svg
 // writes it), its viewport (0 0 width height, where its viewBox is fitted) and the matrix

@@ -707,7 +707,8 @@ std::string render_elements(const Drawing& d, const std::string& prefix) {
   Progress progress(d, quiet, RenderFormat::svg);
   const svg::LayerPieces pieces =
       d.layout ? elements_svg(d, 1.0, prefix, progress, false) : svg::LayerPieces{};
-  return svg::group_document(pieces, d.origin, d.width, d.height, d.width_pt, d.height_pt, prefix);
+  return svg::group_document(pieces, d.origin, d.width, d.height, d.width_pt, d.height_pt, prefix,
+                             d.layout ? d.layout->symmetry : std::vector<Isometry>{});
 }
 
 ElementFit contain_fit(const Motif& m, double r, bool may_stand) {

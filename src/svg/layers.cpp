@@ -513,7 +513,8 @@ LayerPieces instances_layer(const std::vector<MotifDocument>& motifs,
 }
 
 std::string group_document(const LayerPieces& pieces, Vec2 origin, double width, double height,
-                           double width_pt, double height_pt, const std::string& prefix) {
+                           double width_pt, double height_pt, const std::string& prefix,
+                           const std::vector<Isometry>& symmetry) {
   pugi::xml_document out;
   pugi::xml_node root = svg_root(out);
   root.append_attribute("xmlns:inkscape") = xml::kInkscapeNs;
@@ -529,6 +530,15 @@ std::string group_document(const LayerPieces& pieces, Vec2 origin, double width,
   if (origin != Vec2{}) {
     group.append_attribute("transform") =
         ("translate(" + number(origin.x) + "," + number(origin.y) + ")").c_str();
+  }
+  if (!symmetry.empty()) {
+    std::string maps;
+    for (const Isometry& g : symmetry) {
+      if (!maps.empty()) maps += ";";
+      maps += number(g.linear[0][0]) + " " + number(g.linear[0][1]) + " " + number(g.linear[1][0]) +
+              " " + number(g.linear[1][1]) + " " + number(g.offset.x) + " " + number(g.offset.y);
+    }
+    group.append_attribute("data-flourish-symmetry") = maps.c_str();
   }
   mark_piece(group, 1);
   return spliced(saved(out), {&pieces.defs, &pieces.body});

@@ -107,6 +107,8 @@ def box_centres(document):
     uses = [u for holder in result_of(document) for u in holder.iter(f"{SVG}use")]
     for use in uses:
         href = use.get("{http://www.w3.org/1999/xlink}href") or use.get("href")
+        if href[1:] not in sizes:
+            continue  # a clone of a selected path (a symmetric ornament's curve drawn again)
         w, h = sizes[href[1:]]
         centres.append(use.composed_transform().apply_to_point((w / 2, h / 2)))
     return centres
@@ -407,6 +409,39 @@ class Effect(unittest.TestCase):
                                                                "--radius_min=3", "--radius_max=12"])
         self.assertEqual(status, 0, message)
         self.assertGreater(len(box_centres(load(out))), 20)
+
+
+    def test_a_mirrored_ornament_reads_the_same_in_a_mirror(self):
+        drawing = self.copy("card-mm.svg")
+        status, out, message = run_effect(drawing, ["vine"], ["--symmetry=vertical"])
+        self.assertEqual(status, 0, message)
+        document = load(out)
+        x, _y, width, _h = document.getroot().get_viewbox()
+        middle = x + width / 2
+        centres = box_centres(document)
+        self.assertGreater(len(centres), 20)
+        # Each element's mirror image is an element (its box centre mirrored about the page's
+        # middle), and some stand on the far side of the vine's own half.
+        for cx, cy in centres:
+            nearest = min(math.hypot(mx - (2 * middle - cx), my - cy) for mx, my in centres)
+            self.assertLess(nearest, 0.05, f"no mirror image of ({cx:.2f}, {cy:.2f})")
+        # The vine is drawn again as its mirror image: a clone of it in the result, which
+        # lands on the vine's points mirrored (in the root's user units).
+        clones = [u for holder in result_of(document) for u in holder.iter(f"{SVG}use")
+                  if (u.get("{http://www.w3.org/1999/xlink}href") or "") == "#vine"]
+        self.assertEqual(len(clones), 1)
+        vine = document.getroot().getElementById("vine")
+        local = Path(vine.get_path()).to_absolute().transform(vine.transform)
+        drawn = local.transform(clones[0].composed_transform())
+        original = points_of(vine)
+        for point in list(drawn.end_points)[::4]:
+            mirrored = (2 * middle - point[0], point[1])
+            self.assertLess(distance_to_polyline(mirrored, original), 0.01)
+
+    def test_a_band_with_a_tiles_group_is_refused_in_the_dialogs_words(self):
+        drawing = self.copy("card-mm.svg")
+        self.check_refused(drawing, ["vine"], ["--symmetry=band", "--group=pmm"],
+                           says="Band or tile group: a band takes a frieze group")
 
 
 class RealInkscape(unittest.TestCase):
