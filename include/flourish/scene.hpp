@@ -96,6 +96,26 @@ struct SceneBorder {
   bool operator==(const SceneBorder&) const = default;
 };
 
+// "branches" (thesis 7.3, "Multiple Curves"; gesture-based strokes): secondary curves that
+// sprout from every structural curve, each leaving at `angle` degrees off the curve's
+// direction towards its side, growing `length` units and curling `curl` degrees in all, ever
+// tighter towards its tip (a tendril, an acanthus scroll), bending forward along the curve.
+// They start every `every` units of arc length (the first half of that from the start) or
+// at the fractions `at` of each curve's length; on the left, the right, both, or alternating
+// sides. Each is a curve of its own, drawn like its parent at `width` (default 0.6 of the
+// parent's), seeded like any curve. `length` absent: five of the largest radius.
+enum class BranchSides { alternate, left, right, both };
+struct SceneBranches {
+  std::optional<double> every{};
+  std::vector<double> at{};
+  std::optional<double> length{};
+  double angle = 40.0;
+  double curl = 270.0;
+  BranchSides sides = BranchSides::alternate;
+  std::optional<double> width{};
+  bool operator==(const SceneBranches&) const = default;
+};
+
 struct Import {
   std::string file;
   Vec2 at{};
@@ -155,6 +175,7 @@ struct Scene {
   // "template": {"kind": "panel", "curve": K}: the closed curve inside which all grows.
   std::optional<std::size_t> panel;
   std::optional<SceneBorder> border;  // "template": {"kind": "border", ...}
+  std::optional<SceneBranches> branches;
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;
@@ -163,7 +184,8 @@ struct Scene {
   bool operator==(const Scene&) const;
 };
 
-// The curves a scene lays out and draws: its own, then a border template's rectangle.
+// The curves a scene lays out and draws: its own, then a border template's rectangle, then
+// the branches that sprout from these.
 std::vector<SceneCurve> drawn_curves(const Scene& scene);
 
 struct SceneReadOptions {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <mutex>
+#include <numbers>
 #include <system_error>
 
 #include "../io/read_file.hpp"
@@ -77,6 +78,83 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   return in;
 }
 
+// The branches of `parent` (SceneBranches), appended to `out`.
+void add_branches(const SceneCurve& parent, const SceneBranches& b, double max_radius,
+                  std::vector<SceneCurve>& out) {
+  // A curve the layout will refuse (no length) is refused there, by its own pointer.
+  const bool usable = parent.beziers.empty() ? usable_points(parent.points, parent.closed).size() >=
+                                                   (parent.closed ? 3u : 2u)
+                                             : !usable_beziers(parent.beziers).empty();
+  if (!usable) return;
+  for (Vec2 v : parent.points) {
+    if (!(std::abs(v.x) <= limits::kCoordinate.hi && std::abs(v.y) <= limits::kCoordinate.hi))
+      return;
+  }
+  const Curve curve({.points = parent.points,
+                     .tension = parent.tension,
+                     .parameterization = parent.parameterization,
+                     .closed = parent.closed,
+                     .beziers = parent.beziers});
+  const double length = curve.length();
+  std::vector<double> where;
+  if (!b.at.empty()) {
+    for (double f : b.at) where.push_back(f * length);
+  } else if (b.every) {
+    for (double s = *b.every / 2.0; s <= length - *b.every / 4.0 && where.size() < kMaxCurves;
+         s += *b.every) {
+      where.push_back(s);
+    }
+  }
+  constexpr int kSteps = 24;  // control points along a branch
+  for (std::size_t k = 0; k < where.size() && out.size() < kMaxCurves; ++k) {
+    const double s = std::clamp(where[k], 0.0, length);
+    std::vector<double> signs;  // +1 left, -1 right
+    switch (b.sides) {
+      case BranchSides::alternate:
+        signs = {k % 2 == 0 ? 1.0 : -1.0};
+        break;
+      case BranchSides::left:
+        signs = {1.0};
+        break;
+      case BranchSides::right:
+        signs = {-1.0};
+        break;
+      case BranchSides::both:
+        signs = {1.0, -1.0};
+        break;
+    }
+    const Vec2 start = curve.point_at_length(s);
+    const Vec2 t = curve.tangent_at_length(s);
+    // Headings on screen (y down): the left normal is (t.y, -t.x), a turn towards it is a
+    // negative angle.
+    const double along = std::atan2(t.y, t.x);
+    for (const double sign : signs) {
+      if (out.size() >= kMaxCurves) break;
+      const double rad = std::numbers::pi / 180.0;
+      const double off = -sign * b.angle * rad;
+      // Curling on towards the side it left to: the scroll's eye lies away from the parent.
+      const double turn = -sign * b.curl * rad;
+      SceneCurve c;
+      c.display = parent.display;
+      c.width = b.width.value_or(0.6 * parent.width);
+      c.color = parent.color;
+      c.outline = parent.outline;
+      Vec2 p = start;
+      c.points.push_back(p);
+      const double step = b.length.value_or(5.0 * max_radius) / kSteps;
+      for (int i = 0; i < kSteps; ++i) {
+        // The heading turns ever faster towards the tip: its turn grows as the square of the
+        // length grown, `curl` in all.
+        const double u = (i + 0.5) / kSteps;
+        const double heading = along + off + turn * u * u;
+        p += step * Vec2{std::cos(heading), std::sin(heading)};
+        c.points.push_back(p);
+      }
+      out.push_back(std::move(c));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<SceneCurve> drawn_curves(const Scene& scene) {
@@ -90,6 +168,12 @@ std::vector<SceneCurve> drawn_curves(const Scene& scene) {
     c.width = scene.border->width.value_or(std::min(w, h) / 350.0);
     c.color = scene.border->color;
     curves.push_back(std::move(c));
+  }
+  if (scene.branches) {
+    const std::size_t parents = curves.size();
+    for (std::size_t k = 0; k < parents; ++k) {
+      add_branches(curves[k], *scene.branches, scene.max_radius, curves);
+    }
   }
   return curves;
 }
@@ -179,7 +263,8 @@ bool Scene::operator==(const Scene& o) const {
          orient == o.orient && fit == o.fit && style == o.style && smart_ranges == o.smart_ranges &&
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
          invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends &&
-         focal == o.focal && symmetry == o.symmetry && panel == o.panel && border == o.border;
+         focal == o.focal && symmetry == o.symmetry && panel == o.panel && border == o.border &&
+         branches == o.branches;
 }
 
 Scene default_scene() {
@@ -631,6 +716,41 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
   }
   if (s.border) {
     if (auto e = colour_problem(s.border->color, "/template/color")) return e;
+  }
+  if (s.branches) {
+    const SceneBranches& b = *s.branches;
+    const std::string p = "/branches";
+    if (b.every) {
+      if (auto e = range_problem(Range{.lo = 1, .hi = kMaxCurveLength}, *b.every, p + "/every")) {
+        return e;
+      }
+    }
+    if (b.at.size() > kMaxCurves) {
+      return InputProblem{p + "/at", "expected at most " + std::to_string(kMaxCurves) +
+                                         " places, got " + std::to_string(b.at.size())};
+    }
+    for (std::size_t i = 0; i < b.at.size(); ++i) {
+      if (auto e = range_problem(limits::kFraction, b.at[i], p + "/at/" + std::to_string(i))) {
+        return e;
+      }
+    }
+    if (!b.every && b.at.empty()) {
+      return InputProblem{p, "say where branches start: \"every\" or \"at\""};
+    }
+    if (b.length) {
+      if (auto e = range_problem(Range{.lo = 0, .hi = kMaxCurveLength, .lo_open = true}, *b.length,
+                                 p + "/length")) {
+        return e;
+      }
+    }
+    if (auto e = range_problem(Range{.lo = -180, .hi = 180}, b.angle, p + "/angle")) return e;
+    if (auto e = range_problem(Range{.lo = -3600, .hi = 3600}, b.curl, p + "/curl")) return e;
+    if (b.width) {
+      if (auto e = range_problem(limits::kStroke, *b.width, p + "/width")) return e;
+    }
+    if (static_cast<unsigned>(b.sides) > static_cast<unsigned>(BranchSides::both)) {
+      return InputProblem{p + "/sides", "not a choice of sides"};
+    }
   }
   const bool has_curves = !s.curves.empty() || s.border;
   if (!check.settings_only && s.seeding.mode == SeedingMode::curve && !has_curves) {

@@ -41,6 +41,11 @@ constexpr std::pair<std::string_view, Balance> kBalances[] = {{"none", Balance::
 constexpr std::pair<std::string_view, Repeat> kRepeats[] = {{"band", Repeat::band},
                                                             {"plane", Repeat::plane}};
 // A template's kind: a repeat, or a panel (Repeat::none stands for it here).
+constexpr std::pair<std::string_view, BranchSides> kBranchSides[] = {
+    {"alternate", BranchSides::alternate},
+    {"left", BranchSides::left},
+    {"right", BranchSides::right},
+    {"both", BranchSides::both}};
 enum class TemplateKind { band, plane, panel, border };
 constexpr std::pair<std::string_view, TemplateKind> kTemplates[] = {
     {"band", TemplateKind::band},
@@ -159,10 +164,10 @@ class SceneParser {
       r_.fail("/flourish",
               "expected 1 (the only scene format version), got " + detail::describe(version));
     }
-    r_.object(root, "",
-              {"flourish", "seed",    "canvas",   "curves", "no_draw",  "no_draw_active", "seeding",
-               "radius",   "balance", "elements", "style",  "motifs",   "show",           "invert",
-               "imports",  "cut",     "ends",     "focal",  "template", "mirror"});
+    r_.object(root, "", {"flourish", "seed",   "canvas",  "curves",   "no_draw", "no_draw_active",
+                         "seeding",  "radius", "balance", "elements", "style",   "motifs",
+                         "show",     "invert", "imports", "cut",      "ends",    "focal",
+                         "template", "mirror", "branches"});
     if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
     if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
     if (auto v = JsonReader::member(root, "curves")) curves(*v);
@@ -186,6 +191,7 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "focal")) focal(*v);
     if (auto v = JsonReader::member(root, "template")) repeat(*v);
     if (auto v = JsonReader::member(root, "mirror")) mirror(*v);
+    if (auto v = JsonReader::member(root, "branches")) branches(*v);
     size_default_radius(s_);
 
     // The ranges, for this scene as for any other (one validator: scene_problem). A file
@@ -387,9 +393,11 @@ class SceneParser {
     if (kind == TemplateKind::panel) {
       s_.panel = 0;
       if (auto c = JsonReader::member(v, "curve")) {
-        s_.panel = static_cast<std::size_t>(
-            r_.number(*c, p + "/curve",
-                      Range{.lo = 0, .hi = static_cast<double>(kMaxCurves - 1), .whole = true}));
+        const Range index{.lo = 0, .hi = static_cast<double>(kMaxCurves - 1), .whole = true};
+        const double k = r_.number(*c, p + "/curve", index);
+        if (!index.holds(k))
+          r_.fail(p + "/curve", "expected " + expectation(index) + ", got " + format_number(k));
+        s_.panel = static_cast<std::size_t>(k);
       }
     }
     if (kind == TemplateKind::border) {
@@ -403,6 +411,44 @@ class SceneParser {
       if (auto c = JsonReader::member(v, "color")) b.color = r_.colour(*c, p + "/color");
       s_.border = b;
     }
+  }
+
+  // "branches": {"every": D | "at": [fractions], "length", "angle", "curl", "sides", "width"}.
+  void branches(const Json& v) {
+    const std::string p = "/branches";
+    r_.object(v, p, {"every", "at", "length", "angle", "curl", "sides", "width"});
+    SceneBranches b;
+    if (auto e = JsonReader::member(v, "every")) {
+      b.every = r_.number(*e, p + "/every", Range{.lo = 1, .hi = kMaxCurveLength});
+    }
+    if (auto a = JsonReader::member(v, "at")) {
+      r_.array(*a, p + "/at", kMaxCurves, "places");
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        b.at.push_back(r_.number((*a)[i], p + "/at/" + std::to_string(i), limits::kFraction));
+      }
+    }
+    if (!b.every && b.at.empty()) {
+      r_.fail(p,
+              "say where branches start: \"every\" (arc length between them) or \"at\" "
+              "(fractions of each curve's length)");
+    }
+    if (b.every && !b.at.empty()) r_.fail(p + "/at", "give \"every\" or \"at\", not both");
+    if (auto l = JsonReader::member(v, "length")) {
+      b.length =
+          r_.number(*l, p + "/length", Range{.lo = 0, .hi = kMaxCurveLength, .lo_open = true});
+    }
+    if (auto a = JsonReader::member(v, "angle")) {
+      b.angle = r_.number(*a, p + "/angle", Range{.lo = -180, .hi = 180});
+    }
+    if (auto c = JsonReader::member(v, "curl")) {
+      b.curl = r_.number(*c, p + "/curl", Range{.lo = -3600, .hi = 3600});
+    }
+    if (auto d = JsonReader::member(v, "sides")) {
+      b.sides = read_choice(r_, *d, p + "/sides", kBranchSides);
+    }
+    if (auto w = JsonReader::member(v, "width"))
+      b.width = r_.number(*w, p + "/width", limits::kStroke);
+    s_.branches = std::move(b);
   }
 
   // "mirror": {"axis": "vertical" | "horizontal" | "both", "center": [x, y]}.
@@ -695,6 +741,21 @@ std::string scene_to_json(const Scene& s) {
     root["template"] = {{"kind", "border"}, {"margin", number(s.border->margin)}};
     if (s.border->width) root["template"]["width"] = number(*s.border->width);
     if (s.border->color) root["template"]["color"] = *s.border->color;
+  }
+  if (s.branches) {
+    const SceneBranches& b = *s.branches;
+    Json j;
+    if (b.every) j["every"] = number(*b.every);
+    if (!b.at.empty()) {
+      j["at"] = Json::array();
+      for (double f : b.at) j["at"].push_back(number(f));
+    }
+    if (b.length) j["length"] = number(*b.length);
+    j["angle"] = number(b.angle);
+    j["curl"] = number(b.curl);
+    j["sides"] = name_of(kBranchSides, b.sides);
+    if (b.width) j["width"] = number(*b.width);
+    root["branches"] = std::move(j);
   }
   if (sym.mirror != Mirror::none) {
     root["mirror"] = {{"axis", name_of(kMirrors, sym.mirror)}};

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
 #include <string>
@@ -428,6 +429,67 @@ TEST(Border, RunsRoundThePageWithCornerPieces) {
               "b.json: /template/margin: expected a margin above 0 and under half the page's "
               "shorter side (105), got 105");
   }
+}
+
+// Branches: a tendril sprouts every so often on alternating sides, leaves at its angle,
+// grows its length, curls its curl away from the parent, and the ornament grows along it.
+TEST(Branches, SproutAlongEachCurveCurlAwayAndGrowOrnament) {
+  const Scene scene = parse_scene(R"({"flourish": 1, "canvas": {"width": 1200, "height": 500},
+      "curves": [{"points": [[100, 250], [1100, 250]], "width": 4}],
+      "radius": {"min": 4, "max": 20}, "seeding": {"sample_distance": 8},
+      "branches": {"every": 250, "length": 120, "angle": 40, "curl": 240}})",
+                                  "b.json");
+  EXPECT_EQ(parse_scene(scene_to_json(scene), "again.json"), scene);
+  const std::vector<SceneCurve> curves = drawn_curves(scene);
+  ASSERT_EQ(curves.size(), 1u + 4u);  // at 125, 375, 625, 875 of the 1000-unit line
+  for (std::size_t k = 1; k < curves.size(); ++k) {
+    SCOPED_TRACE(k);
+    const std::vector<Vec2>& b = curves[k].points;
+    EXPECT_NEAR(b.front().y, 250.0, 1e-9);  // on the parent
+    EXPECT_NEAR(b.front().x, 100.0 + 125.0 + 250.0 * (k - 1), 1e-6);
+    EXPECT_NEAR(curves[k].width, 2.4, 1e-12);
+    const double side = k % 2 == 1 ? -1.0 : 1.0;  // the first on the left: up the page
+    // Leaves at 40 degrees off the line's direction, towards its side.
+    const Vec2 d = b[1] - b[0];
+    EXPECT_NEAR(std::atan2(side * d.y, d.x) * 180.0 / std::numbers::pi, 40.0, 1.0);
+    double length = 0.0, turned = 0.0;
+    for (std::size_t i = 1; i < b.size(); ++i) length += glm::length(b[i] - b[i - 1]);
+    for (std::size_t i = 2; i < b.size(); ++i) {
+      const Vec2 u = b[i - 1] - b[i - 2], v = b[i] - b[i - 1];
+      turned += std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v));
+    }
+    EXPECT_NEAR(length, 120.0, 1e-6);
+    // Turning on towards its side, 240 degrees in all (the last half-step short of it).
+    EXPECT_NEAR(side * turned * 180.0 / std::numbers::pi, 240.0 * (1 - 1.0 / 576), 15.0);
+    for (const Vec2& v : b) EXPECT_GE(side * (v.y - 250.0), -1e-9);  // never back over the line
+  }
+  const SceneLayout laid = lay_out_scene(scene, "b.json", ".");
+  std::size_t on_branches = 0;
+  std::vector<Disc> discs;
+  for (const Proxy& p : laid.layout.proxies) {
+    on_branches += p.curve >= 1;
+    discs.push_back({p.center, p.radius});
+  }
+  EXPECT_GT(on_branches, 20u);
+  EXPECT_EQ(first_overlap(discs, 0.0, 1e-6), "");
+  auto error = [](const std::string& text) {
+    try {
+      parse_scene(text, "s.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"length": 9}})")
+                .find("s.json: /branches: say where branches start"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"every": 50,
+      "at": [0.5]}})")
+                .find("/branches/at: give \"every\" or \"at\", not both"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"at": [1.5]}})")
+                .find("/branches/at/0"),
+            std::string::npos);
 }
 
 TEST(Symmetry, OutOfRangeSymmetryIsRefusedByItsPointer) {
