@@ -278,7 +278,7 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
   }
   // A panel's outline and its images: the ornament stays inside each (outside rows below).
   std::vector<std::vector<Vec2>> bounds;
-  if (in.panel) {
+  if (in.panel && *in.panel < sampled.size()) {
     bounds.push_back(sampled[*in.panel].polyline);
     for (const Isometry& g : symmetry.maps()) {
       std::vector<Vec2> image = sampled[*in.panel].polyline;
@@ -439,12 +439,12 @@ Spot best_spot(const Candidates& c, const OccupancyGrid& grid, std::size_t i, st
     if (i > 0 && i + 1 < c.nx) {
       const double l = c.value(i - 1, j), m = c.value(i, j), r = c.value(i + 1, j);
       const double d = l - 2.0 * m + r;
-      if (d < 0.0) shift.x = std::clamp(0.5 * (l - r) / d, -0.5, 0.5) * c.hx;
+      if (d < 0.0 && std::isfinite(d)) shift.x = std::clamp(0.5 * (l - r) / d, -0.5, 0.5) * c.hx;
     }
     if (j > 0 && j + 1 < c.ny) {
       const double u = c.value(i, j - 1), m = c.value(i, j), b = c.value(i, j + 1);
       const double d = u - 2.0 * m + b;
-      if (d < 0.0) shift.y = std::clamp(0.5 * (u - b) / d, -0.5, 0.5) * c.hy;
+      if (d < 0.0 && std::isfinite(d)) shift.y = std::clamp(0.5 * (u - b) / d, -0.5, 0.5) * c.hy;
     }
     if (shift != Vec2{0.0, 0.0}) try_at(s.centre + shift);
     return s;

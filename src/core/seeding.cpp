@@ -63,7 +63,9 @@ void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sample
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
   }
   for (const FocalElement& f : input.focal) grid.add_circle(f.center, f.radius);
-  if (input.panel) grid.add_boundary(sampled[*input.panel].polyline);
+  if (input.panel && *input.panel < sampled.size()) {
+    grid.add_boundary(sampled[*input.panel].polyline);
+  }
   if (symmetry.active()) {
     symmetry.add_obstacles(input, sampled, grid);  // the raster too, made symmetric
   } else if (input.raster) {
@@ -92,8 +94,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   // margin nothing could be measured.
   const bool repeat = input.symmetry.repeat != Repeat::none;
   auto on_canvas = [&](const std::optional<Proxy>& p) {
-    if (p && repeat && !(symmetry.distance_to_canvas(p->center) < p->radius))
-      return std::optional<Proxy>{};
+    if (p && repeat && !symmetry.shows(p->center, p->radius)) return std::optional<Proxy>{};
     return p;
   };
   proxies.clear();
@@ -106,7 +107,9 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   auto grow = [&](std::size_t ci, std::size_t i, Side side, double cap) -> std::optional<Proxy> {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     const SampledCurve& sc = sampled[ci];
-    const Vec2 foot = sc.foot(i);
+    // With a repeat, a sample past the canvas's edge grows at its image on the canvas (the
+    // curve's image lies there, in the grid and drawn).
+    const Vec2 foot = sc.foot(i) + symmetry.wrap(sc.foot(i));
     const Vec2 n = side == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
     Proxy proxy;
     proxy.side = side;
@@ -180,18 +183,19 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     const std::size_t next = (i + 1) % sc.size();
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     const double sign = side == Side::left ? 1.0 : -1.0;
-    const Vec2 a = sc.foot(i), b = sc.foot(next);
+    const Vec2 shift = symmetry.wrap(sc.points[i]);  // onto the canvas, as grow() does
+    const Vec2 a = sc.foot(i) + shift, b = sc.foot(next) + shift;
     const Vec2 na = sc.foot_normal(i) * sign, nb = sc.foot_normal(next) * sign;
     // The apex: where the edges through the two feet meet (their tangents are the normals
     // turned a quarter), else the sample itself.
     const Vec2 ta{-na.y, na.x}, tb{-nb.y, nb.x};
     const double det = ta.x * tb.y - ta.y * tb.x;
-    Vec2 apex = sc.points[i];
+    Vec2 apex = sc.points[i] + shift;
     if (std::abs(det) > 1e-9) {
       const Vec2 d = b - a;
       const double t = (d.x * tb.y - d.y * tb.x) / det;
       const Vec2 q = a + ta * t;
-      if (glm::length(q - sc.points[i]) <= 2.0 * sc.step) apex = q;
+      if (glm::length(q - apex) <= 2.0 * sc.step) apex = q;
     }
     const Vec2 sum = na + nb;
     if (glm::length(sum) < 1e-9) return std::nullopt;  // a turn right back: no inside

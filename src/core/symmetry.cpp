@@ -10,6 +10,8 @@
 #include <span>
 #include <string_view>
 
+#include "flourish/limits.hpp"
+
 namespace flourish {
 namespace {
 
@@ -169,14 +171,15 @@ Symmetry::Symmetry(const LayoutInput& in) : width_(in.width), height_(in.height)
         const Vec2 a = g({0.0, 0.0}), b = g({in.width, in.height});
         // Images that only touch the near box matter as little as those beyond it.
         const Box image{glm::min(a, b), glm::max(a, b)};
-        if (!(image.hi.x > near.lo.x && image.lo.x < near.hi.x && image.hi.y > near.lo.y &&
-              image.lo.y < near.hi.y)) {
+        // (A mirror's image is the canvas reflected: always kept, even where it only touches.)
+        if (s.repeat != Repeat::none && !(image.hi.x > near.lo.x && image.lo.x < near.hi.x &&
+                                          image.hi.y > near.lo.y && image.lo.y < near.hi.y)) {
           continue;
         }
         maps_.push_back(g);
         const double pad = half_width + 1.0;
-        if (image.hi.x > -pad && image.lo.x < in.width + pad && image.hi.y > -pad &&
-            image.lo.y < in.height + pad) {
+        if (s.repeat == Repeat::none || (image.hi.x > -pad && image.lo.x < in.width + pad &&
+                                         image.hi.y > -pad && image.lo.y < in.height + pad)) {
           drawn_.push_back(g);
         }
         // What the map leaves in place: a mirror's line, a half turn's centre; a glide too
@@ -228,6 +231,13 @@ double Symmetry::distance_to_canvas(Vec2 p) const {
   const double dx = std::max({0.0, -p.x, p.x - width_});
   const double dy = std::max({0.0, -p.y, p.y - height_});
   return std::hypot(dx, dy);
+}
+
+Vec2 Symmetry::wrap(Vec2 p) const {
+  Vec2 shift{};
+  if (open_.x && std::isfinite(p.x)) shift.x = -std::floor(p.x / width_) * width_;
+  if (open_.y && std::isfinite(p.y)) shift.y = -std::floor(p.y / height_) * height_;
+  return shift;
 }
 
 void Symmetry::add_disc(OccupancyGrid& grid, Vec2 center, double radius) const {
@@ -304,17 +314,30 @@ void Symmetry::add_obstacles(const LayoutInput& in, const std::vector<SampledCur
       grid.add_boundary(image);
     }
   }
+  // A focal element's images keep clear too, even one that overlaps it (it stands across a
+  // mirror line and is drawn once): what grows there would land on it in the mirror.
   for (const FocalElement& f : in.focal) {
-    for_each_image(f.center, margin_ + f.radius, [&](Vec2 q, const Isometry&) {
-      if (glm::length(q - f.center) >= 2.0 * f.radius) grid.add_circle(q, f.radius);
-    });
+    for_each_image(f.center, margin_ + f.radius,
+                   [&](Vec2 q, const Isometry&) { grid.add_circle(q, f.radius); });
   }
   if (!in.raster) return;
   // The raster made symmetric: a cell is taken where any image of its centre is (and, for
   // the images, its neighbours too, since an image's cell is found by its centre alone).
   const CoverageMask& m = *in.raster;
-  CoverageMask sym = m;
-  std::vector<std::uint8_t> hit(m.coverage.size(), 0);
+  // Over the grid's margin too on the axes that repeat, where the artwork's images beyond the
+  // edges lie (unless that would pass the raster's size limit: then the canvas alone).
+  const int ex = open_.x ? static_cast<int>(std::ceil(margin_ / m.cell)) : 0;
+  const int ey = open_.y ? static_cast<int>(std::ceil(margin_ / m.cell)) : 0;
+  const bool extend = double(m.width + 2 * ex) * double(m.height + 2 * ey) <= kMaxRasterCells;
+  CoverageMask sym;
+  sym.cell = m.cell;
+  sym.width = m.width + (extend ? 2 * ex : 0);
+  sym.height = m.height + (extend ? 2 * ey : 0);
+  sym.origin = m.origin - Vec2{extend ? ex : 0, extend ? ey : 0} * m.cell;
+  sym.coverage.assign(static_cast<std::size_t>(sym.width) * static_cast<std::size_t>(sym.height),
+                      0);
+  const std::size_t sw = static_cast<std::size_t>(sym.width);
+  std::vector<std::uint8_t> hit(sym.coverage.size(), 0);
   auto taken = [&](Vec2 q) {
     const double fi = std::floor((q.x - m.origin.x) / m.cell);
     const double fj = std::floor((q.y - m.origin.y) / m.cell);
@@ -322,30 +345,27 @@ void Symmetry::add_obstacles(const LayoutInput& in, const std::vector<SampledCur
     return m.coverage[static_cast<std::size_t>(fj) * static_cast<std::size_t>(m.width) +
                       static_cast<std::size_t>(fi)] != 0;
   };
-  for (int j = 0; j < m.height; ++j) {
-    for (int i = 0; i < m.width; ++i) {
-      const Vec2 p = m.origin + Vec2{i + 0.5, j + 0.5} * m.cell;
+  for (int j = 0; j < sym.height; ++j) {
+    for (int i = 0; i < sym.width; ++i) {
+      const Vec2 p = sym.origin + Vec2{i + 0.5, j + 0.5} * m.cell;
+      const std::size_t k = static_cast<std::size_t>(j) * sw + static_cast<std::size_t>(i);
+      if (taken(p)) sym.coverage[k] = 255;  // the artwork itself, exactly
       for (const Isometry& g : maps_) {
         if (taken(g(p))) {
-          hit[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.width) +
-              static_cast<std::size_t>(i)] = 1;
+          hit[k] = 1;
           break;
         }
       }
     }
   }
-  for (int j = 0; j < m.height; ++j) {
-    for (int i = 0; i < m.width; ++i) {
-      if (!hit[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.width) +
-               static_cast<std::size_t>(i)]) {
-        continue;
-      }
+  for (int j = 0; j < sym.height; ++j) {
+    for (int i = 0; i < sym.width; ++i) {
+      if (!hit[static_cast<std::size_t>(j) * sw + static_cast<std::size_t>(i)]) continue;
       for (int dj = -1; dj <= 1; ++dj) {
         for (int di = -1; di <= 1; ++di) {
           const int a = i + di, b = j + dj;
-          if (a < 0 || b < 0 || a >= m.width || b >= m.height) continue;
-          sym.coverage[static_cast<std::size_t>(b) * static_cast<std::size_t>(m.width) +
-                       static_cast<std::size_t>(a)] = 255;
+          if (a < 0 || b < 0 || a >= sym.width || b >= sym.height) continue;
+          sym.coverage[static_cast<std::size_t>(b) * sw + static_cast<std::size_t>(a)] = 255;
         }
       }
     }
@@ -360,7 +380,7 @@ void Symmetry::expand(std::vector<Proxy>& proxies) const {
   for (const Proxy& p : proxies) {
     for (const Isometry& g : maps_) {
       const Vec2 q = g(p.center);
-      if (!(distance_to_canvas(q) < p.radius)) continue;
+      if (!shows(q, p.radius)) continue;
       if (p.place == Place::focal && glm::length(q - p.center) < 2.0 * p.radius) continue;
       Proxy image = p;
       image.center = q;
@@ -372,6 +392,11 @@ void Symmetry::expand(std::vector<Proxy>& proxies) const {
         const double phi = std::atan2(-l[0][1], -l[0][0]) * 180.0 / std::numbers::pi;
         image.angle = normalised(phi - p.angle);
         image.flip = !p.flip;
+        // Mirrored, the curve's left is its image's right.
+        if (p.side == Side::left)
+          image.side = Side::right;
+        else if (p.side == Side::right)
+          image.side = Side::left;
       } else {
         const double theta = std::atan2(l[0][1], l[0][0]) * 180.0 / std::numbers::pi;
         image.angle = normalised(p.angle + theta);
@@ -381,8 +406,7 @@ void Symmetry::expand(std::vector<Proxy>& proxies) const {
     }
   }
   if (repeat) {
-    std::erase_if(proxies,
-                  [&](const Proxy& p) { return !(distance_to_canvas(p.center) < p.radius); });
+    std::erase_if(proxies, [&](const Proxy& p) { return !shows(p.center, p.radius); });
   }
   proxies.insert(proxies.end(), images.begin(), images.end());
 }

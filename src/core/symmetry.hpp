@@ -63,6 +63,13 @@ class Symmetry {
 
   // Distance from p to the canvas rectangle (0 inside).
   double distance_to_canvas(Vec2 p) const;
+  // Whether an element on a proxy at `center` of radius r may show on the canvas: its
+  // drawing reaches past the proxy (a square fit's corners, a standing stem), so up to half
+  // its radius beyond it.
+  bool shows(Vec2 center, double r) const { return distance_to_canvas(center) < 1.5 * r; }
+  // The shift of the repeat's lattice that brings p onto the canvas (none without a repeat,
+  // or on an axis that does not repeat).
+  Vec2 wrap(Vec2 p) const;
 
  private:
   double width_, height_;

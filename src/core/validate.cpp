@@ -324,12 +324,29 @@ std::optional<InputProblem> symmetry_problem(const LayoutInput& in) {
     }
   }
   if (s.mirror != Mirror::none && s.center) {
+    // Strictly inside on each axis a mirror uses: on the edge its image would only touch the
+    // canvas, and near it nearly all would be kept clear.
     const Vec2 c = *s.center;
-    if (!(c.x >= 0.0 && c.x <= in.width && c.y >= 0.0 && c.y <= in.height)) {
+    const bool across = s.mirror != Mirror::horizontal, down = s.mirror != Mirror::vertical;
+    if ((across && !(c.x > 0.0 && c.x < in.width)) || (down && !(c.y > 0.0 && c.y < in.height)) ||
+        !std::isfinite(c.x) || !std::isfinite(c.y)) {
       return InputProblem{"/mirror/center",
-                          "expected a point on the canvas (0 to " + format_number(in.width) +
-                              ", 0 to " + format_number(in.height) + "), got [" +
+                          "expected a point inside the canvas (0 to " + format_number(in.width) +
+                              ", 0 to " + format_number(in.height) + ", not on its edge), got [" +
                               format_number(c.x) + ", " + format_number(c.y) + "]"};
+    }
+  }
+  if (s.repeat != Repeat::none) {
+    // A focal element wider than half the period would meet its own shifted copy.
+    for (std::size_t k = 0; k < in.focal.size(); ++k) {
+      const double most =
+          std::min(in.width, s.repeat == Repeat::plane ? in.height : in.width) / 4.0;
+      if (in.focal[k].radius > most) {
+        return InputProblem{
+            at("/focal", k) + "/radius",
+            "a repeating tile takes focal elements up to a quarter of its period (" +
+                format_number(most, 6) + "), got " + format_number(in.focal[k].radius)};
+      }
     }
   }
   return std::nullopt;

@@ -76,19 +76,43 @@ Cut Plan::cut(const SceneLayout& laid_out) const {
       if (auto t = element_transform(d, p)) in.elements.push_back({*p.motif, *t});
     }
   }
-  // Each curve, then its images under the layout's symmetry, as render draws them.
-  std::vector<Isometry> maps{Isometry{}};
-  maps.insert(maps.end(), laid_out.layout.symmetry.begin(), laid_out.layout.symmetry.end());
-  for (const Isometry& g : maps) {
-    for (std::size_t k = 0; k < d.curves.size() && k < laid_out.layout.sampled.size(); ++k) {
-      const CurveLook& look = d.curves[k];
-      CutCurve c;
-      c.polyline = laid_out.layout.sampled[k].polyline;
-      for (Vec2& v : c.polyline) v = g(v);
-      c.width = look.width + (look.outline ? 2.0 * look.outline_width : 0.0);
-      c.closed = c.polyline.size() > 2 && c.polyline.front() == c.polyline.back();
-      c.drawn = d.show.curve && look.display == CurveDisplay::solid;
-      in.curves.push_back(std::move(c));
+  for (std::size_t k = 0; k < d.curves.size() && k < laid_out.layout.sampled.size(); ++k) {
+    const CurveLook& look = d.curves[k];
+    CutCurve c;
+    c.polyline = laid_out.layout.sampled[k].polyline;
+    c.width = look.width + (look.outline ? 2.0 * look.outline_width : 0.0);
+    c.closed = c.polyline.size() > 2 && c.polyline.front() == c.polyline.back();
+    c.drawn = d.show.curve && look.display == CurveDisplay::solid;
+    in.curves.push_back(std::move(c));
+  }
+  // Their images under the layout's symmetry, as render draws them: only the runs that come
+  // within a stroke of the page (the cut is clipped to it), so that a repeat's many images of
+  // a long curve are not all united.
+  const std::size_t own = in.curves.size();
+  for (const Isometry& g : laid_out.layout.symmetry) {
+    for (std::size_t k = 0; k < own; ++k) {
+      const CutCurve c = in.curves[k];  // a copy: the runs are added to the same list
+      if (!c.drawn) continue;
+      const double pad = c.width + 1.0;
+      auto near = [&](Vec2 a, Vec2 b) {
+        return std::max(a.x, b.x) >= -pad && std::min(a.x, b.x) <= d.width + pad &&
+               std::max(a.y, b.y) >= -pad && std::min(a.y, b.y) <= d.height + pad;
+      };
+      CutCurve run{.polyline = {}, .width = c.width, .closed = false, .drawn = true};
+      auto flush = [&] {
+        if (run.polyline.size() >= 2) in.curves.push_back(run);
+        run.polyline.clear();
+      };
+      for (std::size_t v = 0; v + 1 < c.polyline.size(); ++v) {
+        const Vec2 a = g(c.polyline[v]), b = g(c.polyline[v + 1]);
+        if (!near(a, b)) {
+          flush();
+          continue;
+        }
+        if (run.polyline.empty()) run.polyline.push_back(a);
+        run.polyline.push_back(b);
+      }
+      flush();
     }
   }
   return make_cut(in);

@@ -764,8 +764,18 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
   // known (focal_motifs): their places and sizes are checked here.
   for (FocalElement& f : input.focal) f.motif = 0;
   if (input.motifs.empty() && !input.focal.empty()) input.motifs.push_back({});
-  // A guide's settings bring no curves: a panel's curve is the guide's, checked with it.
-  if (check.settings_only) input.panel.reset();
+  // A guide's settings bring no curves and no page: a panel's curve is the guide's, and what
+  // a symmetry asks of the page (a mirror's centre on it, a period wide enough) is checked
+  // with the guide's page.
+  if (check.settings_only) {
+    input.panel.reset();
+    input.symmetry.center.reset();
+    if (input.symmetry.repeat != Repeat::none) {
+      const double least = 4.0 * (input.max_radius + input.seeding.gap);
+      input.width = std::max(input.width, least);
+      input.height = std::max(input.height, least);
+    }
+  }
   if (check.settings_only && input.seeding.mode == SeedingMode::curve) {
     // A guide's settings bring no curves: the samples budget waits for the guide's.
     input.seeding.mode = SeedingMode::fill;

@@ -144,17 +144,39 @@ void expect_seamless(const LayoutInput& in, const std::string& group, bool fill)
   // Nothing overlaps within a tile or across its edges, tiled 3 x 3.
   const std::vector<Disc> discs = tiled(l, in, 3, plane ? 3 : 1);
   EXPECT_EQ(first_overlap(discs, in.seeding.gap, tol), "") << "overlap in the 3 x 3 tiling";
+  // Exact centres, to find a proxy's shifted copies.
+  std::map<std::pair<long long, long long>, const Proxy*> exact;
+  auto round_key = [](Vec2 v) {
+    return std::pair{std::llround(v.x * 1e6), std::llround(v.y * 1e6)};
+  };
+  for (const Proxy& p : l.proxies) exact[round_key(p.center)] = &p;
   for (const Proxy& p : l.proxies) {
-    // Each proxy meets the tile; a band's stay between its top and bottom edges.
-    EXPECT_LT(std::max({0.0, -p.center.x, p.center.x - in.width}), p.radius);
+    // Each proxy may show on the tile (its element reaches up to half its radius past it);
+    // a band's stay between its top and bottom edges.
+    EXPECT_LT(std::max({0.0, -p.center.x, p.center.x - in.width}), 1.5 * p.radius);
+    // Its shifted copies that may show on the tile are given too, the same in all but place.
+    for (int kx = -1; kx <= 1; ++kx) {
+      for (int ky = plane ? -1 : 0; ky <= (plane ? 1 : 0); ++ky) {
+        if (kx == 0 && ky == 0) continue;
+        const Vec2 q = p.center + Vec2{kx * W, ky * H};
+        const double dx = std::max({0.0, -q.x, q.x - W}), dy = std::max({0.0, -q.y, q.y - H});
+        if (!(std::hypot(dx, dy) < 1.5 * p.radius - 1e-6)) continue;
+        const auto it = exact.find(round_key(q));
+        ASSERT_NE(it, exact.end()) << "no copy of (" << p.center.x << ", " << p.center.y
+                                   << ") shifted by (" << kx << ", " << ky << ")";
+        EXPECT_EQ(it->second->motif, p.motif);
+        EXPECT_EQ(it->second->flip, p.flip);
+        EXPECT_NEAR(std::remainder(it->second->angle - p.angle, 360.0), 0.0, 1e-9);
+      }
+    }
     if (!plane) {
       EXPECT_GE(p.center.y - p.radius, -tol);
       EXPECT_LE(p.center.y + p.radius, in.height + tol);
     }
   }
   // The tiling is invariant under every map of the group: each disc's image is a disc.
-  std::map<std::pair<long long, long long>, double> at;
-  for (const Proxy& p : l.proxies) at[key(p.center, in, plane)] = p.radius;
+  std::map<std::pair<long long, long long>, const Proxy*> at;
+  for (const Proxy& p : l.proxies) at[key(p.center, in, plane)] = &p;
   const auto& ops = plane ? wallpaper_ops().at(group) : frieze_ops().at(group);
   std::size_t checked = 0;
   for (const Proxy& p : l.proxies) {
@@ -162,7 +184,15 @@ void expect_seamless(const LayoutInput& in, const std::string& group, bool fill)
       const Vec2 q{op.sx * p.center.x + op.tx * in.width, op.sy * p.center.y + op.ty * in.height};
       const auto it = at.find(key(q, in, plane));
       ASSERT_NE(it, at.end()) << "no image of (" << p.center.x << ", " << p.center.y << ")";
-      EXPECT_NEAR(it->second, p.radius, 1e-9);
+      const Proxy& o = *it->second;
+      EXPECT_NEAR(o.radius, p.radius, 1e-9);
+      EXPECT_EQ(o.motif, p.motif);
+      // A mirror or glide flips the element and reverses its turn; a half turn adds 180.
+      const bool mirrored = op.sx * op.sy < 0;
+      EXPECT_EQ(o.flip, mirrored ? !p.flip : p.flip);
+      const double want =
+          mirrored ? (op.sx < 0 ? -p.angle : 180.0 - p.angle) : p.angle + (op.sx < 0 ? 180.0 : 0.0);
+      EXPECT_NEAR(std::remainder(o.angle - want, 360.0), 0.0, 1e-9);
       ++checked;
     }
   }
@@ -293,6 +323,8 @@ TEST(Symmetry, MirrorMakesOneHalfTheImageOfTheOther) {
           EXPECT_EQ(it->motif, p.motif);
           // A mirror flips the element and reverses its turn; a half turn adds 180 degrees.
           const bool mirrored = sx * sy < 0;
+          // Mirrored, the curve's left is its image's right.
+          if (p.side != Side::none) EXPECT_EQ(it->side == p.side, !mirrored);
           EXPECT_EQ(it->flip, mirrored ? !p.flip : p.flip);
           double want = mirrored ? (sx < 0 ? -p.angle : 180.0 - p.angle) : p.angle + 180.0;
           want = std::fmod(std::fmod(want, 360.0) + 360.0, 360.0);
@@ -306,6 +338,76 @@ TEST(Symmetry, MirrorMakesOneHalfTheImageOfTheOther) {
       EXPECT_EQ(l.symmetry.size(), flips.size());
     }
   }
+}
+
+// A fill with focal elements anywhere (a given-up candidate beside a spot once made its
+// parabola's vertex NaN), mirrored or not, and a focal element across an axis off its centre:
+// nothing grows over it or over its image.
+TEST(Symmetry, FocalElementsAnywhereInAFill) {
+  for (int k = 0; k < 40; ++k) {
+    for (const bool mirrored : {false, true}) {
+      LayoutInput in;
+      in.width = 600;
+      in.height = 400;
+      in.min_radius = 4;
+      in.max_radius = 20;
+      in.seeding.mode = SeedingMode::fill;
+      if (mirrored) in.symmetry.mirror = Mirror::vertical;
+      in.motifs.push_back({.min = 0, .max = 100});
+      const Vec2 at{280.0 + 3.7 * k, 120.0 + 4.1 * k};
+      in.focal.push_back({.center = at, .radius = 40, .motif = 0});
+      const Layout l = layout(in);  // throws on a NaN centre
+      for (const Proxy& p : l.proxies) {
+        if (p.place == Place::focal) continue;
+        for (const Vec2 f : {at, Vec2{600 - at.x, at.y}}) {
+          if (!mirrored && f != at) continue;
+          if (glm::length(p.center - f) < 1e-6) continue;  // the focal element's own image
+          EXPECT_GE(glm::length(p.center - f), p.radius + 40 - 1e-6)
+              << "over the focal element or its image at " << at.x;
+        }
+      }
+    }
+  }
+}
+
+// Artwork near a band's edge keeps the ornament off it on the tile, across the seam too.
+TEST(Symmetry, ArtworkKeepsClearAcrossABandsSeam) {
+  LayoutInput in;
+  in.width = 400;
+  in.height = 120;
+  in.min_radius = 4;
+  in.max_radius = 16;
+  in.seeding.mode = SeedingMode::fill;
+  in.symmetry.repeat = Repeat::band;
+  CoverageMask mask;
+  mask.width = 400;
+  mask.height = 120;
+  mask.cell = 1.0;
+  mask.coverage.assign(400 * 120, 0);
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 30; ++x) mask.coverage[static_cast<std::size_t>(y) * 400 + x] = 255;
+  }
+  in.raster = mask;
+  const Layout l = layout(in);
+  ASSERT_GT(l.proxies.size(), 20u);
+  for (const Proxy& p : l.proxies) {
+    // The artwork is x in [0, 30] on every tile: its copies at [-400, -370] and [400, 430].
+    for (const double x0 : {-400.0, 0.0, 400.0}) {
+      const double dx = std::max({x0 - p.center.x, 0.0, p.center.x - (x0 + 30)});
+      EXPECT_GE(dx, p.radius - 1.5) << p.center.x << ", " << p.center.y;  // a raster cell's slack
+    }
+  }
+}
+
+// A guide's settings may ask for a band or a mirror before the guide brings its page.
+TEST(Symmetry, GuideSettingsWaitForTheGuidesPage) {
+  const SceneReadOptions settings{.settings_only = true};
+  EXPECT_NO_THROW(parse_scene(R"({"flourish": 1, "radius": {"min": 10, "max": 300},
+      "template": {"kind": "band"}})",
+                              "wide.settings.json", settings));
+  EXPECT_NO_THROW(parse_scene(R"({"flourish": 1, "mirror": {"axis": "both",
+      "center": [1000, 150]}})",
+                              "wide.settings.json", settings));
 }
 
 // A no-draw region on one side keeps the other side's images out of it too.
@@ -537,7 +639,20 @@ TEST(Symmetry, OutOfRangeSymmetryIsRefusedByItsPointer) {
               in.symmetry.mirror = Mirror::both;
               in.symmetry.center = Vec2{900, 10};
             }),
-            "/mirror/center: expected a point on the canvas (0 to 800, 0 to 800), got [900, 10]");
+            "/mirror/center: expected a point inside the canvas (0 to 800, 0 to 800, not on its "
+            "edge), got [900, 10]");
+  EXPECT_EQ(problem([](LayoutInput& in) {
+              in.symmetry.mirror = Mirror::vertical;
+              in.symmetry.center = Vec2{0, 400};  // on the edge: no image would meet the canvas
+            }).substr(0, 50),
+            "/mirror/center: expected a point inside the canvas");
+  EXPECT_EQ(problem([](LayoutInput& in) {
+              in.symmetry.repeat = Repeat::band;
+              in.motifs.push_back({.min = 0, .max = 100});
+              in.focal.push_back({.center = {400, 400}, .radius = 250, .motif = 0});
+            }),
+            "/focal/0/radius: a repeating tile takes focal elements up to a quarter of its period "
+            "(200), got 250");
   EXPECT_EQ(problem([](LayoutInput& in) { in.symmetry.repeat = static_cast<Repeat>(9); }),
             "/template: not a repeat, mirror or symmetry group");
   EXPECT_EQ(problem([](LayoutInput& in) {
