@@ -172,7 +172,8 @@ std::vector<SceneCurve> drawn_curves(const Scene& scene) {
   if (scene.branches) {
     const std::size_t parents = curves.size();
     for (std::size_t k = 0; k < parents; ++k) {
-      add_branches(curves[k], *scene.branches, scene.max_radius, curves);
+      const SceneCurve parent = curves[k];  // a copy: the branches are added to the same list
+      add_branches(parent, *scene.branches, scene.max_radius, curves);
     }
   }
   return curves;
