@@ -192,8 +192,9 @@ struct Totals {
 
 struct Layout {
   // What grew (focal elements first), then the images of those under `symmetry` (Place::image)
-  // that meet the canvas. With a repeat, a proxy that grew wholly outside the canvas (from a
-  // curve drawn past its edge) is left out and only its images are given.
+  // whose elements may show on the canvas (within half their radius of it). With a repeat, a
+  // proxy whose element cannot show there is left out, its images given (a curve drawn past
+  // the canvas's edge grows at its image on the canvas).
   std::vector<Proxy> proxies;
   std::vector<SampledCurve> sampled;  // per curve: samples (with sides), obstacle polyline
   // The symmetry's maps, the identity left out, whose image of the canvas comes within a

@@ -271,34 +271,22 @@ void bound_by_chains(Candidates& c, const LayoutInput& in, const std::vector<Sam
     image_widths.push_back(0.0);
   }
   for (std::size_t k = 0; k < images.size(); ++k) chains.push_back({images[k], image_widths[k]});
+  // Rings: the regions whose inside is taken, then the panel's outlines, whose outside is.
   std::vector<std::vector<Vec2>> polygons = symmetry.blocked();
   if (in.no_draw_active) {
     polygons.insert(polygons.end(), in.no_draw.begin(), in.no_draw.end());
     for (auto& image : symmetry.polygon_images(in.no_draw)) polygons.push_back(std::move(image));
   }
-  // A panel's outline and its images: the ornament stays inside each (outside rows below).
-  std::vector<std::vector<Vec2>> bounds;
-  if (in.panel && *in.panel < sampled.size()) {
-    bounds.push_back(sampled[*in.panel].polyline);
-    for (const Isometry& g : symmetry.maps()) {
-      std::vector<Vec2> image = sampled[*in.panel].polyline;
-      for (Vec2& v : image) v = g(v);
-      bounds.push_back(std::move(image));
-    }
-  }
-  const std::size_t holes = polygons.size();
-  polygons.insert(polygons.end(), bounds.begin(), bounds.end());
-  for (const auto& polygon : polygons) {
-    if (polygon.size() < 3) continue;
+  std::vector<bool> is_bound;
+  auto add_ring = [&](const std::vector<Vec2>& polygon, bool bound) {
+    if (polygon.size() < 3) return;
     rings.emplace_back(polygon);
     rings.back().push_back(polygon.front());
-  }
+    is_bound.push_back(bound);
+  };
+  for (const auto& polygon : polygons) add_ring(polygon, false);
+  for (const auto& outline : symmetry.panel_outlines(in, sampled)) add_ring(outline, true);
   for (const auto& ring : rings) chains.push_back({ring, 0.0});
-  std::vector<bool> is_bound(rings.size(), false);
-  for (std::size_t k = 0, r = 0; k < polygons.size(); ++k) {
-    if (polygons[k].size() < 3) continue;
-    is_bound[r++] = k >= holes;
-  }
   constexpr std::size_t kChunk = 16;
   // Calls visit(chain, first, last, lo, hi) for runs of kChunk segments with their boxes.
   auto for_each_chunk = [&](auto&& visit) {

@@ -63,9 +63,7 @@ void make_grid(const LayoutInput& input, const std::vector<SampledCurve>& sample
     for (const auto& polygon : input.no_draw) grid.add_polygon(polygon);
   }
   for (const FocalElement& f : input.focal) grid.add_circle(f.center, f.radius);
-  if (input.panel && *input.panel < sampled.size()) {
-    grid.add_boundary(sampled[*input.panel].polyline);
-  }
+  for (const auto& outline : symmetry.panel_outlines(input, sampled)) grid.add_boundary(outline);
   if (symmetry.active()) {
     symmetry.add_obstacles(input, sampled, grid);  // the raster too, made symmetric
   } else if (input.raster) {
@@ -89,14 +87,6 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   // Each proxy goes into the grid with its images under the symmetry (none without one).
   const detail::Symmetry symmetry(input);
   auto add = [&](const Proxy& p) { symmetry.add_disc(grid, p.center, p.radius); };
-  // With a repeat, what grows off the canvas (from a curve drawn past its edge) is not kept:
-  // its images on the canvas grow there from the curve's own samples, and beyond the grid's
-  // margin nothing could be measured.
-  const bool repeat = input.symmetry.repeat != Repeat::none;
-  auto on_canvas = [&](const std::optional<Proxy>& p) {
-    if (p && repeat && !symmetry.shows(p->center, p->radius)) return std::optional<Proxy>{};
-    return p;
-  };
   proxies.clear();
   std::size_t samples = 0;
   for (const SampledCurve& s : sampled) samples += s.size();
@@ -239,7 +229,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       for (const Side side : {Side::left, Side::right}) {
         if (!uses_side[ci][side == Side::left ? 0 : 1]) continue;
         const double cap = cap_at(ci, i);
-        std::optional<Proxy> p = on_canvas(grow_at_corner(ci, i, side, cap));
+        std::optional<Proxy> p = grow_at_corner(ci, i, side, cap);
         if (!p) continue;
         p->place = Place::corner;
         add(*p);
@@ -265,7 +255,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       return;
     }
     if (!both) {
-      if (auto p = on_canvas(grow(ci, i, sampled[ci].sides[i], cap))) place(*p);
+      if (auto p = grow(ci, i, sampled[ci].sides[i], cap)) place(*p);
       return;
     }
     // Both sides: a pair of one size, the smaller of what each side has room for (a
@@ -273,11 +263,10 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     // room, it grows alone. Left first, unless the sides are swapped.
     const Side first = input.seeding.swap_sides ? Side::right : Side::left;
     const Side second = first == Side::left ? Side::right : Side::left;
-    std::optional<Proxy> a = on_canvas(grow(ci, i, first, cap));
-    std::optional<Proxy> b = on_canvas(grow(ci, i, second, cap));
+    std::optional<Proxy> a = grow(ci, i, first, cap), b = grow(ci, i, second, cap);
     if (a && b && a->radius != b->radius) {
       const double r = std::min(a->radius, b->radius);
-      (a->radius > r ? a : b) = on_canvas(grow(ci, i, a->radius > r ? first : second, r));
+      (a->radius > r ? a : b) = grow(ci, i, a->radius > r ? first : second, r);
     }
     if (a) place(*a);
     if (b) place(*b);

@@ -292,6 +292,19 @@ std::vector<std::vector<Vec2>> Symmetry::polygon_images(
   return out;
 }
 
+std::vector<std::vector<Vec2>> Symmetry::panel_outlines(
+    const LayoutInput& in, const std::vector<SampledCurve>& sampled) const {
+  std::vector<std::vector<Vec2>> out;
+  if (!in.panel || *in.panel >= sampled.size()) return out;
+  const std::vector<Vec2>& outline = sampled[*in.panel].polyline;
+  out.push_back(outline);
+  for (const Isometry& g : maps_) {
+    std::vector<Vec2>& image = out.emplace_back(outline);
+    for (Vec2& v : image) v = g(v);
+  }
+  return out;
+}
+
 void Symmetry::add_obstacles(const LayoutInput& in, const std::vector<SampledCurve>& sampled,
                              OccupancyGrid& grid) const {
   for (const auto& line : lines_) grid.add_polyline(line, 0.0);
@@ -305,14 +318,6 @@ void Symmetry::add_obstacles(const LayoutInput& in, const std::vector<SampledCur
   }
   if (in.no_draw_active) {
     for (const auto& polygon : polygon_images(in.no_draw)) grid.add_polygon(polygon);
-  }
-  // A panel's images bound it too: what grows stays inside the shape and each image of it.
-  if (in.panel && *in.panel < sampled.size()) {
-    for (const Isometry& g : maps_) {
-      std::vector<Vec2> image = sampled[*in.panel].polyline;
-      for (Vec2& v : image) v = g(v);
-      grid.add_boundary(image);
-    }
   }
   // A focal element's images keep clear too, even one that overlaps it (it stands across a
   // mirror line and is drawn once): what grows there would land on it in the mirror.

@@ -26,9 +26,8 @@ class Symmetry {
   double margin() const { return margin_; }
 
   // Where a proxy's own image would meet it: mirror lines (a proxy may touch them, its image
-  // then touches it) and half-turn centres. Segments of the lines within the margin.
+  // then touches it), segments within the margin. (Half-turn centres too, in the grid only.)
   const std::vector<std::array<Vec2, 2>>& fixed_lines() const { return lines_; }
-  const std::vector<Vec2>& fixed_points() const { return points_; }
   // Parts of the canvas whose images fall outside it (a mirror off the canvas's centre):
   // nothing may grow there, or its image would be cut off by the page. Rectangles.
   const std::vector<std::vector<Vec2>>& blocked() const { return blocked_; }
@@ -45,13 +44,18 @@ class Symmetry {
   void add_disc(OccupancyGrid& grid, Vec2 center, double radius) const;
   // Everything the symmetry adds to a grid before seeding: the images of the obstacle curves,
   // of the active no-draw polygons and of the focal elements, the fixed lines and points,
-  // the blocked parts; and the raster, made symmetric (call instead of grid.set_raster).
+  // the blocked parts; and the raster, made symmetric (call instead of grid.set_raster). The
+  // panel's outlines are panel_outlines().
   void add_obstacles(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                      OccupancyGrid& grid) const;
   // The images of the no-draw polygons that come near the canvas, for the fill's lattice and
   // the polygon budget.
   std::vector<std::vector<Vec2>> polygon_images(
       const std::vector<std::vector<Vec2>>& polygons) const;
+  // A panel's outline (LayoutInput::panel) and its images under every map: the ornament stays
+  // inside each. None without a panel (or with an index past `sampled`).
+  std::vector<std::vector<Vec2>> panel_outlines(const LayoutInput& input,
+                                                const std::vector<SampledCurve>& sampled) const;
   // Runs of `polyline`'s image under g that come within the margin of the canvas.
   std::vector<std::vector<Vec2>> polyline_images(const std::vector<Vec2>& polyline,
                                                  double half_width) const;
@@ -65,7 +69,7 @@ class Symmetry {
   double distance_to_canvas(Vec2 p) const;
   // Whether an element on a proxy at `center` of radius r may show on the canvas: its
   // drawing reaches past the proxy (a square fit's corners, a standing stem), so up to half
-  // its radius beyond it.
+  // its radius beyond it. With a repeat, expand() keeps what shows and only that.
   bool shows(Vec2 center, double r) const { return distance_to_canvas(center) < 1.5 * r; }
   // The shift of the repeat's lattice that brings p onto the canvas (none without a repeat,
   // or on an axis that does not repeat).

@@ -239,10 +239,25 @@ TEST(GoldenSymmetry, AMirroredHeadpieceReadsTheSameInAMirror) {
       << differing << " of " << pixels << " pixels differ from their mirror image";
 }
 
-// Across the seam (last column to first, last row to first) the picture changes no more
-// than between neighbouring columns inside it, and the strips either side of it hold as much
-// ink as the tile does on the whole (a layout that keeps off its edges leaves an empty band
-// there when tiled).
+// The image turned on its diagonal: its rows as columns.
+Image transposed(const Image& im) {
+  Image t;
+  t.width = im.height;
+  t.height = im.width;
+  t.rgba.resize(im.rgba.size());
+  for (int y = 0; y < im.height; ++y) {
+    for (int x = 0; x < im.width; ++x) {
+      std::memcpy(&t.rgba[(static_cast<std::size_t>(x) * t.width + y) * 4],
+                  &im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4], 4);
+    }
+  }
+  return t;
+}
+
+// Across the seam from the last column to the first the picture changes no more than between
+// neighbouring columns inside it, and the strips either side of it hold as much ink as the
+// tile does on the whole (a layout that keeps off its edges leaves an empty band there when
+// tiled). With `rows_too`, the same from the last row to the first.
 void expect_seamless_png(const Image& im, bool rows_too) {
   std::map<std::uint32_t, std::size_t> counts;
   for (std::size_t i = 0; i < im.rgba.size(); i += 4) {
@@ -270,7 +285,7 @@ void expect_seamless_png(const Image& im, bool rows_too) {
     for (int k = 0; k < strip; ++k) seam += ink(k, y) + ink(im.width - 1 - k, y);
   }
   seam /= 2.0 * strip * im.height;
-  EXPECT_GT(seam, 0.6 * all) << "the strips along the left and right edges are nearly empty";
+  EXPECT_GT(seam, 0.6 * all) << "the strips along two opposite edges are nearly empty";
   auto mean_gap = [&](int x0, int x1) {  // columns
     double sum = 0.0;
     for (int y = 0; y < im.height; ++y) sum += channel_gap(im, x0, y, x1, y);
@@ -279,23 +294,8 @@ void expect_seamless_png(const Image& im, bool rows_too) {
   double inner = 0.0;
   for (int x = 1; x < im.width; ++x) inner += mean_gap(x - 1, x);
   inner /= im.width - 1;
-  EXPECT_LT(mean_gap(im.width - 1, 0), 2.0 * inner + 1.0) << "a seam down the tile's edge";
-  if (!rows_too) return;
-  double seam_rows = 0.0;
-  for (int x = 0; x < im.width; ++x) {
-    for (int k = 0; k < strip; ++k) seam_rows += ink(x, k) + ink(x, im.height - 1 - k);
-  }
-  seam_rows /= 2.0 * strip * im.width;
-  EXPECT_GT(seam_rows, 0.6 * all) << "the strips along the top and bottom edges are nearly empty";
-  auto row_gap = [&](int y0, int y1) {
-    double sum = 0.0;
-    for (int x = 0; x < im.width; ++x) sum += channel_gap(im, x, y0, x, y1);
-    return sum / im.width;
-  };
-  double inner_rows = 0.0;
-  for (int y = 1; y < im.height; ++y) inner_rows += row_gap(y - 1, y);
-  inner_rows /= im.height - 1;
-  EXPECT_LT(row_gap(im.height - 1, 0), 2.0 * inner_rows + 1.0) << "a seam along the tile's edge";
+  EXPECT_LT(mean_gap(im.width - 1, 0), 2.0 * inner + 1.0) << "a seam along the tile's edge";
+  if (rows_too) expect_seamless_png(transposed(im), false);
 }
 
 TEST(GoldenSymmetry, BandsAndTilesHaveNoSeamInPixels) {

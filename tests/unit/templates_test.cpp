@@ -25,6 +25,27 @@ struct Disc {
   double r;
 };
 
+// The message parse_scene gives for `text` (named s.json), or "no error".
+std::string parse_error(const std::string& text) {
+  try {
+    parse_scene(text, "s.json");
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
+// A fill of a w x h canvas with radii lo to hi, no symmetry yet.
+LayoutInput fill_input(double w, double h, double lo, double hi) {
+  LayoutInput in;
+  in.width = w;
+  in.height = h;
+  in.min_radius = lo;
+  in.max_radius = hi;
+  in.seeding.mode = SeedingMode::fill;
+  return in;
+}
+
 // The first pair of discs that overlap by more than `tol`, as "i j", or "".
 std::string first_overlap(std::vector<Disc> d, double gap, double tol) {
   std::sort(d.begin(), d.end(), [](const Disc& a, const Disc& b) { return a.c.x < b.c.x; });
@@ -346,12 +367,7 @@ TEST(Symmetry, MirrorMakesOneHalfTheImageOfTheOther) {
 TEST(Symmetry, FocalElementsAnywhereInAFill) {
   for (int k = 0; k < 40; ++k) {
     for (const bool mirrored : {false, true}) {
-      LayoutInput in;
-      in.width = 600;
-      in.height = 400;
-      in.min_radius = 4;
-      in.max_radius = 20;
-      in.seeding.mode = SeedingMode::fill;
+      LayoutInput in = fill_input(600, 400, 4, 20);
       if (mirrored) in.symmetry.mirror = Mirror::vertical;
       in.motifs.push_back({.min = 0, .max = 100});
       const Vec2 at{280.0 + 3.7 * k, 120.0 + 4.1 * k};
@@ -372,12 +388,7 @@ TEST(Symmetry, FocalElementsAnywhereInAFill) {
 
 // Artwork near a band's edge keeps the ornament off it on the tile, across the seam too.
 TEST(Symmetry, ArtworkKeepsClearAcrossABandsSeam) {
-  LayoutInput in;
-  in.width = 400;
-  in.height = 120;
-  in.min_radius = 4;
-  in.max_radius = 16;
-  in.seeding.mode = SeedingMode::fill;
+  LayoutInput in = fill_input(400, 120, 4, 16);
   in.symmetry.repeat = Repeat::band;
   CoverageMask mask;
   mask.width = 400;
@@ -412,12 +423,7 @@ TEST(Symmetry, GuideSettingsWaitForTheGuidesPage) {
 
 // A no-draw region on one side keeps the other side's images out of it too.
 TEST(Symmetry, NoDrawRegionsAndTheirImagesStayEmpty) {
-  LayoutInput in;
-  in.width = 400;
-  in.height = 300;
-  in.min_radius = 4;
-  in.max_radius = 20;
-  in.seeding.mode = SeedingMode::fill;
+  LayoutInput in = fill_input(400, 300, 4, 20);
   in.symmetry.mirror = Mirror::vertical;
   in.no_draw.push_back({{40, 40}, {140, 40}, {140, 140}, {40, 140}});
   const Layout l = layout(in);
@@ -574,24 +580,18 @@ TEST(Branches, SproutAlongEachCurveCurlAwayAndGrowOrnament) {
   }
   EXPECT_GT(on_branches, 20u);
   EXPECT_EQ(first_overlap(discs, 0.0, 1e-6), "");
-  auto error = [](const std::string& text) {
-    try {
-      parse_scene(text, "s.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"length": 9}})")
-                .find("s.json: /branches: say where branches start"),
-            std::string::npos);
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"every": 50,
+  EXPECT_NE(
+      parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"length": 9}})")
+          .find("s.json: /branches: say where branches start"),
+      std::string::npos);
+  EXPECT_NE(parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"every": 50,
       "at": [0.5]}})")
                 .find("/branches/at: give \"every\" or \"at\", not both"),
             std::string::npos);
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"at": [1.5]}})")
-                .find("/branches/at/0"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "branches": {"at": [1.5]}})")
+          .find("/branches/at/0"),
+      std::string::npos);
 }
 
 TEST(Symmetry, OutOfRangeSymmetryIsRefusedByItsPointer) {
@@ -679,40 +679,37 @@ TEST(Symmetry, ScenesReadAndWriteTemplateAndMirror) {
   EXPECT_EQ(m.symmetry.mirror, Mirror::both);
   EXPECT_EQ(m.symmetry.center, Vec2(300, 420));
   EXPECT_EQ(parse_scene(scene_to_json(m), "again.json"), m);
-  auto error = [](const std::string& text) {
-    try {
-      parse_scene(text, "s.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "band",
+  EXPECT_EQ(parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "band",
       "group": "pmm"}})"),
             "s.json: /template/group: a band takes a frieze group (p1, p11g, p1m1, p2, p2mg, "
             "p11m, p2mm), got pmm");
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "tile"}})")
-                .find("/template/kind"),
-            std::string::npos);
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"group": "p1"}})")
-                .find("/template: missing key 'kind'"),
-            std::string::npos)
-      << error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"group": "p1"}})");
+  EXPECT_NE(
+      parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "tile"}})")
+          .find("/template/kind"),
+      std::string::npos);
+  EXPECT_NE(
+      parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"group": "p1"}})")
+          .find("/template: missing key 'kind'"),
+      std::string::npos)
+      << parse_error(
+             R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"group": "p1"}})");
   const Scene panel = parse_scene(R"({"flourish": 1, "seeding": {"mode": "fill"},
       "curves": [{"points": [[10, 10], [300, 20], [200, 300]], "closed": true}],
       "template": {"kind": "panel"}})",
                                   "panel.json");
   EXPECT_EQ(panel.panel, std::optional<std::size_t>(0));
   EXPECT_EQ(parse_scene(scene_to_json(panel), "again.json"), panel);
-  EXPECT_EQ(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "band",
+  EXPECT_EQ(parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "template": {"kind": "band",
       "curve": 0}})"),
             "s.json: /template/curve: only a panel takes curve");
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "mirror": {"axis": "left"}})")
-                .find("/mirror/axis"),
-            std::string::npos);
-  EXPECT_NE(error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "mirror": {"axes": "both"}})")
-                .find("unknown key 'axes'"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "mirror": {"axis": "left"}})")
+          .find("/mirror/axis"),
+      std::string::npos);
+  EXPECT_NE(
+      parse_error(R"({"flourish": 1, "seeding": {"mode": "fill"}, "mirror": {"axes": "both"}})")
+          .find("unknown key 'axes'"),
+      std::string::npos);
 }
 
 }  // namespace
