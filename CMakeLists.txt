@@ -37,6 +37,7 @@ add_library(flourish_core
   src/core/mapping.cpp
   src/core/layout.cpp
   src/core/symmetry.cpp
+  src/core/regions.cpp
   src/core/validate.cpp
   src/core/error.cpp)
 add_library(flourish::core ALIAS flourish_core)

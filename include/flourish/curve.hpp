@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "flourish/geometry.hpp"
@@ -121,6 +122,10 @@ struct SamplingOptions {
   double spacing = 10.0;              // arc length between samples, > 0
   bool interpolate = false;           // halve the spacing: n samples become 2n-1
   double max_polyline_spacing = 1.0;  // obstacle polyline vertex spacing bound, > 0
+  // The spacing from a sample at a point to the next (a density region's sample distance),
+  // each at least `spacing_floor`; none: `spacing` everywhere. Interpolation halves each.
+  std::function<double(Vec2)> spacing_at{};
+  double spacing_floor = 1.0;  // > 0: with spacing_at, the least spacing it gives
 };
 
 // A curve's samples and its obstacle polyline. A layout may hold a hundred thousand
@@ -140,7 +145,9 @@ struct SampledCurve {
   std::vector<Vec2> polyline;
   std::vector<Bezier> path;  // the curve itself, segment by segment, to draw it exactly
   double length = 0.0;
-  double step = 0.0;  // arc length between consecutive samples
+  double step = 0.0;  // arc length between consecutive samples (with `arcs`, the longest)
+  // Sample i's arc length when the spacing varies (SamplingOptions::spacing_at); empty: i * step.
+  std::vector<double> arcs;
   bool closed = false;
 
   std::size_t size() const { return points.size(); }

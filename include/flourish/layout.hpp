@@ -144,6 +144,22 @@ struct FocalElement {
   bool flip = false;
 };
 
+// A density region (thesis 7.3, "Area Alterations"): an even-odd polygon inside which the
+// ornament takes settings of its own. A proxy belongs to the region its foot lies in (its
+// centre when it has no foot: scattered, filled); where regions overlap, the one listed
+// last. Along a curve, a sample in a region is followed by the next at the region's sample
+// distance; a proxy grows between the region's radii and is given a motif by the region's
+// ranges. A setting left out is the input's.
+struct DensityRegion {
+  std::vector<Vec2> polygon;  // 3 or more points, even-odd
+  std::optional<double> sample_distance;
+  std::optional<double> min_radius, max_radius;
+  // The region's own motif ranges, one per LayoutInput::motifs (the motifs it does not use
+  // disabled), tiled onto its radii by smart ranges as the input's are. Empty: the input's
+  // motifs and ranges, smart ranges stretching the first and last over the region's radii.
+  std::vector<MotifRange> motifs;
+};
+
 struct LayoutInput {
   double width = 800.0;
   double height = 800.0;
@@ -165,6 +181,7 @@ struct LayoutInput {
   // label). Its outside is an obstacle as the canvas edge is; the curve is drawn as any other.
   std::optional<std::size_t> panel;
   SymmetryOptions symmetry;
+  std::vector<DensityRegion> regions;
   std::uint64_t seed = 1;
 };
 
@@ -179,6 +196,7 @@ struct Proxy {
   double angle = 0.0;                // degrees clockwise, 0 = motif upright
   bool flip = false;                 // mirrored about the motif's vertical axis before rotation
   Place place = Place::run;          // where on its curve (EndMotifs)
+  int region = -1;                   // index into LayoutInput::regions; -1 when in none
 };
 
 struct Totals {

@@ -95,6 +95,11 @@ class OccupancyGrid {
   // ObstacleKind bit set); +infinity when none is within `limit`.
   double clearance_of(unsigned kinds, Vec2 p, double limit) const;
 
+  // The polygons whose even-odd inside holds p, into `out` in increasing order: add_polygon's
+  // and add_boundary's (of three points or more), numbered from 0 in the order added. Exact
+  // (to rounding) for p on the canvas or within its open edges' margin.
+  void polygons_at(Vec2 p, std::vector<std::uint32_t>& out) const;
+
   std::size_t obstacle_count() const;
 
  private:

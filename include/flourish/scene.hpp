@@ -116,6 +116,20 @@ struct SceneBranches {
   bool operator==(const SceneBranches&) const = default;
 };
 
+// "regions" (thesis 7.3, "Area Alterations"): a density region, inside `polygon` (even-odd)
+// the ornament's own settings (DensityRegion): the sample distance, the radii, and the motifs,
+// from a style (a built-in name or a path ending .json, its ranges mapped onto the region's
+// radii as the scene's style is onto the scene's) or a list of its own (as motifs.list, as
+// given). Anything left out is the scene's: a region with radii only shows the scene's motifs.
+struct SceneRegion {
+  std::vector<Vec2> polygon;
+  std::optional<double> sample_distance{};
+  std::optional<double> min_radius{}, max_radius{};
+  std::optional<std::string> style{};
+  std::optional<std::vector<MotifEntry>> motifs{};
+  bool operator==(const SceneRegion&) const = default;
+};
+
 struct Import {
   std::string file;
   Vec2 at{};
@@ -176,6 +190,7 @@ struct Scene {
   std::optional<std::size_t> panel;
   std::optional<SceneBorder> border;  // "template": {"kind": "border", ...}
   std::optional<SceneBranches> branches;
+  std::vector<SceneRegion> regions;  // density regions, the last listed on top
   Show show;
   std::optional<bool> invert{};  // absent: the style's, else false
   std::vector<Import> imports;
@@ -332,15 +347,23 @@ std::string layout_to_json(const Layout& layout, const LayoutInput& input);
 struct SceneLayout {
   std::string name;  // the scene as messages name it
   Scene scene;
-  std::vector<MotifEntry> motifs;  // the effective motif list; Proxy::motif indexes it
-  std::optional<Style> style;      // the style it draws with (colours, inversion), if any
-  // Where the motifs' relative files resolve first (the scene's folder, or the style file's
-  // when the list is the style's; then the motif library), and who named them, for messages:
-  // the scene with JSON pointer prefix "/motifs/list", or the style file with "/motifs".
-  std::filesystem::path motif_dir;
-  std::filesystem::path motif_root;  // the folder they must lie in (or the library)
-  std::string motif_source;
-  std::string motif_pointer;
+  // The effective motif list; Proxy::motif indexes it. The scene's (or its style's) first,
+  // then the density regions' own, region by region (disabled in LayoutInput::motifs, enabled
+  // in their region's ranges).
+  std::vector<MotifEntry> motifs;
+  std::optional<Style> style;  // the style it draws with (colours, inversion), if any
+  // Where a motif's relative file resolves first (the scene's folder, or the style file's
+  // when the list is a style's; then the motif library), the folder it must lie in (or the
+  // library), and who named it, for messages: the scene and its entry's JSON pointer
+  // ("/motifs/list/2", "/regions/0/motifs/1"), or the style file and "/motifs/2".
+  struct MotifOrigin {
+    std::filesystem::path dir;
+    std::filesystem::path root;
+    std::string source;
+    std::string pointer;
+    int region = -1;  // the density region whose own motif it is; -1: the scene's
+  };
+  std::vector<MotifOrigin> motif_origins;  // one per motif
   LayoutInput input;
   Layout layout;  // warnings: the scene's (style lookup) first, then the layout's
 };
@@ -357,7 +380,7 @@ struct SceneLayoutOptions {
   // Draw with this style instead of the one the scene names (its own motifs.list too).
   std::optional<Style> style{};
   // For ink balance: MotifRange::ink of each motif of the effective list, given the result so
-  // far (motifs, style, motif_dir). A scene balanced by ink without it is an InputError.
+  // far (motifs, style, motif_origins). A scene balanced by ink without it is an InputError.
   std::function<std::vector<double>(const SceneLayout&)> ink{};
 };
 

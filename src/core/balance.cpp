@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "flourish/layout.hpp"
+#include "regions.hpp"
 
 namespace flourish {
 namespace {
@@ -116,30 +117,17 @@ class Weigher {
   const std::vector<MotifRange>& ranges_;
 };
 
-}  // namespace
-
-const char* balance_name(Balance by) {
-  switch (by) {
-    case Balance::radius:
-      return "radius";
-    case Balance::area:
-      return "area";
-    case Balance::ink:
-      return "ink";
-    default:
-      return "none";
-  }
-}
-
-Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
-                       const std::vector<LayoutCurve>& curves, Warnings& warnings,
-                       const std::vector<MotifRange>& ranges) {
-  const Weigher weight(by, ranges);
+// Balancing with each proxy's own weigher (its region's ranges, by ink) and least radius:
+// weigh(p) and floor(p).
+template <class Weigh, class Floor>
+Totals balance_each(std::vector<Proxy>& proxies, Balance by, double gap,
+                    const std::vector<LayoutCurve>& curves, Warnings& warnings, Weigh&& weigh,
+                    Floor&& floor) {
   Totals totals{.by = by};
   bool any_scattered = false;
   for (const Proxy& p : proxies) {
-    if (p.side == Side::left) totals.left += weight(p.radius);
-    if (p.side == Side::right) totals.right += weight(p.radius);
+    if (p.side == Side::left) totals.left += weigh(p)(p.radius);
+    if (p.side == Side::right) totals.right += weigh(p)(p.radius);
     any_scattered = any_scattered || (p.side == Side::none && p.place != Place::focal);
   }
   totals.before_left = totals.left;
@@ -164,9 +152,10 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   for (std::size_t i = 0; i < proxies.size(); ++i) {
     // A corner's tile keeps its size (it counts on its side): shrunk towards its foot, the
     // apex, one inside a corner would cross the edges.
-    if (proxies[i].side != heavy_side || proxies[i].place == Place::corner) continue;
+    const Proxy& p = proxies[i];
+    if (p.side != heavy_side || p.place == Place::corner) continue;
     heavy_proxies.push_back(i);
-    heavy_floor += weight(weight.lightest(min_radius, proxies[i].radius));
+    heavy_floor += weigh(p)(weigh(p).lightest(floor(p), p.radius));
   }
 
   auto resize = [&](Proxy& p, double r) {
@@ -181,7 +170,7 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   };
   auto total = [&] {
     double sum = 0.0;
-    for (std::size_t i : heavy_proxies) sum += weight(proxies[i].radius);
+    for (std::size_t i : heavy_proxies) sum += weigh(proxies[i])(proxies[i].radius);
     return sum;
   };
   auto totals_text = [&](double h) {
@@ -193,7 +182,7 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
   if (heavy_floor > light) {
     for (std::size_t i : heavy_proxies) {
       Proxy& p = proxies[i];
-      if (p.radius > min_radius) resize(p, weight.lightest(min_radius, p.radius));
+      if (p.radius > floor(p)) resize(p, weigh(p).lightest(floor(p), p.radius));
     }
     heavy = total();
     warnings.push_back(
@@ -206,7 +195,9 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
       bool shrunk = false;
       for (std::size_t i : heavy_proxies) {
         Proxy& p = proxies[i];
-        const double next = std::max(min_radius, p.radius - 1.0);
+        const Weigher& weight = weigh(p);
+        const double least = floor(p);
+        const double next = std::max(least, p.radius - 1.0);
         if (next >= p.radius) continue;
         const double lost = weight(p.radius) - weight(next);
         // By ink the least weight on the way to `next` may lie between (a sparser motif).
@@ -215,7 +206,7 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
         if (heavy - std::max(lost, most_lost) <= light) {
           const double target = light - (heavy - weight(p.radius));
           if (by != Balance::ink) {
-            resize(p, std::clamp(weight.radius_for(target), min_radius, p.radius));
+            resize(p, std::clamp(weight.radius_for(target), least, p.radius));
             done = true;
             break;
           }
@@ -250,6 +241,46 @@ Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radiu
                 "cannot be fully balanced (balanced as much as possible): " + totals_text(heavy)});
   }
   return totals;
+}
+
+}  // namespace
+
+const char* balance_name(Balance by) {
+  switch (by) {
+    case Balance::radius:
+      return "radius";
+    case Balance::area:
+      return "area";
+    case Balance::ink:
+      return "ink";
+    default:
+      return "none";
+  }
+}
+
+Totals balance_proxies(std::vector<Proxy>& proxies, Balance by, double min_radius, double gap,
+                       const std::vector<LayoutCurve>& curves, Warnings& warnings,
+                       const std::vector<MotifRange>& ranges) {
+  const Weigher weight(by, ranges);
+  return balance_each(
+      proxies, by, gap, curves, warnings, [&](const Proxy&) -> const Weigher& { return weight; },
+      [&](const Proxy&) { return min_radius; });
+}
+
+Totals detail::balance_proxies(std::vector<Proxy>& proxies, const LayoutInput& input,
+                               const Regions& regions, Warnings& warnings) {
+  // One weigher a region (by ink each weighs by its own ranges), the input's first.
+  std::vector<Weigher> weighers;
+  weighers.reserve(input.regions.size() + 1);
+  for (int k = -1; k < static_cast<int>(input.regions.size()); ++k) {
+    weighers.emplace_back(input.balance, regions.ranges(k));
+  }
+  return balance_each(
+      proxies, input.balance, input.seeding.gap, input.curves, warnings,
+      [&](const Proxy& p) -> const Weigher& {
+        return weighers[static_cast<std::size_t>(p.region + 1)];
+      },
+      [&](const Proxy& p) { return regions.min_radius(p.region); });
 }
 
 }  // namespace flourish

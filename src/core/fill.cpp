@@ -182,18 +182,18 @@ struct Candidates {
 Candidates lattice_for(const LayoutInput& in, double cap, Warnings& warnings) {
   // check_layout_input keeps min_radius above 0; a step that still rounds to nothing would
   // never grow below, so it starts at a canvas at the least.
-  double h = in.min_radius / 2.0;
+  const double least = least_radius(in);
+  double h = least / 2.0;
   if (!(h > 0.0)) h = std::max(in.width, in.height);
   auto lattice = [&](double step) {
     return std::max(1.0, std::floor(in.width / step)) * std::max(1.0, std::floor(in.height / step));
   };
   if (lattice(h) > static_cast<double>(kMaxLattice)) {
     while (lattice(h) > static_cast<double>(kMaxLattice)) h *= 1.25;
-    warnings.push_back(
-        Warning{"fill-lattice-coarse", "fill: the canvas is large for radius " +
-                                           format_number(in.min_radius, 6) + ": candidates are " +
-                                           format_number(h, 6) + " apart instead of " +
-                                           format_number(in.min_radius / 2.0, 6)});
+    warnings.push_back(Warning{"fill-lattice-coarse",
+                               "fill: the canvas is large for radius " + format_number(least, 6) +
+                                   ": candidates are " + format_number(h, 6) +
+                                   " apart instead of " + format_number(least / 2.0, 6)});
   }
   Candidates c;
   c.nx = static_cast<std::size_t>(std::max(1.0, std::floor(in.width / h)));
@@ -516,10 +516,11 @@ void lower_around(Candidates& c, const Proxy& placed, double room, double cap, d
 }  // namespace
 
 std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& sampled,
-                        OccupancyGrid& grid, Warnings& warnings) {
+                        OccupancyGrid& grid, const Regions& regions, Warnings& warnings) {
   const double gap = in.seeding.gap;
-  const double cap = in.max_radius + gap;
-  const double need = in.min_radius + gap;
+  // The largest and the least circle anywhere; each region's own are asked where one goes.
+  const double cap = greatest_radius(in) + gap;
+  const double need = least_radius(in) + gap;
   Candidates c = lattice_for(in, cap, warnings);
   Random rng(in.seed);
   const Symmetry symmetry(in);
@@ -527,7 +528,7 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
   bound_by_chains(c, in, sampled, grid, cap, symmetry);
   c.tree.refresh_all();
 
-  const double tol = touch_tolerance(std::max({in.width, in.height, in.max_radius}));
+  const double tol = touch_tolerance(std::max({in.width, in.height, greatest_radius(in)}));
   // A circle of the minimum radius may fit between lattice points: candidates down to this
   // value are searched around before they are given up. Never below zero: a candidate
   // inside something is not searched around (that matters only when a huge canvas forced
@@ -547,14 +548,16 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
       continue;
     }
     const Spot s = best_spot(c, grid, i, j, cap, need);
-    const double r = std::min(in.max_radius, s.room - gap);
-    if (r < in.min_radius - tol) {  // no room here after all: give the candidate up
+    const int region = regions.at(s.centre);
+    const double r = std::min(regions.max_radius(region), s.room - gap);
+    if (r < regions.min_radius(region) - tol) {  // no room here after all: give it up
       c.set(i, j, -std::numeric_limits<double>::infinity());
       continue;
     }
     Proxy proxy;
     proxy.center = s.centre;
-    proxy.radius = std::max(r, in.min_radius);
+    proxy.radius = std::max(r, regions.min_radius(region));
+    proxy.region = region;
     grid.add_circle(proxy.center, proxy.radius);
     out.push_back(proxy);
     lower_around(c, proxy, s.room, cap, marginal);

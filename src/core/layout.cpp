@@ -7,6 +7,7 @@
 
 #include "flourish/error.hpp"
 #include "random.hpp"
+#include "regions.hpp"
 #include "symmetry.hpp"
 
 namespace flourish {
@@ -26,13 +27,14 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
     throw InputError("layout input", problem->pointer, problem->reason);
   }
   out.warnings.clear();
-  sample_curves(input, out.sampled);
+  const detail::Regions regions(input);
+  detail::sample_curves(input, regions, out.sampled);
   make_grid(input, out.sampled, grid);
 
   if (input.seeding.mode == SeedingMode::curve) {
-    seed_along_curves(input, out.sampled, grid, out.proxies);
+    detail::seed_along_curves(input, out.sampled, grid, regions, out.proxies);
   } else {
-    out.proxies = scatter(input, out.sampled, grid, out.warnings);
+    out.proxies = detail::scatter(input, out.sampled, grid, regions, out.warnings);
   }
   // The focal elements first, as placed.
   out.proxies.insert(out.proxies.begin(), input.focal.size(), Proxy{});
@@ -46,13 +48,8 @@ void lay_out(const LayoutInput& input, Layout& out, OccupancyGrid& grid) {
     p.flip = f.flip;
     p.place = Place::focal;
   }
-  out.totals = balance_proxies(
-      out.proxies, input.balance, input.min_radius, input.seeding.gap, input.curves, out.warnings,
-      input.balance == Balance::ink
-          ? effective_ranges(input.motifs, input.smart_ranges, input.min_radius, input.max_radius)
-          : std::vector<MotifRange>{});
-  map_motifs(out.proxies, input.motifs, input.smart_ranges, input.min_radius, input.max_radius,
-             out.warnings, input.ends);
+  out.totals = detail::balance_proxies(out.proxies, input, regions, out.warnings);
+  detail::map_motifs(out.proxies, input, regions, out.warnings);
 
   detail::Random rng(input.seed ^ detail::kElementStream);
   for (Proxy& p : out.proxies) {

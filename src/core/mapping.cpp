@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "flourish/layout.hpp"
+#include "regions.hpp"
 
 namespace flourish {
 
@@ -33,11 +34,13 @@ std::optional<std::size_t> motif_for_radius(const std::vector<MotifRange>& range
   return std::nullopt;
 }
 
-void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
-                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings,
-                const EndMotifs& ends) {
-  const std::vector<MotifRange> ranges =
-      effective_ranges(motifs, smart_ranges, min_radius, max_radius);
+namespace {
+
+// Sets each proxy's motif: the one `ends` names for its place, else by its radius in the
+// ranges ranges_of(proxy) gives; counts the unmapped in a warning.
+template <class RangesOf>
+void map_each(std::vector<Proxy>& proxies, std::size_t motif_count, const EndMotifs& ends,
+              Warnings& warnings, RangesOf&& ranges_of) {
   auto named = [&](Place place) -> std::optional<std::size_t> {
     switch (place) {
       case Place::first:
@@ -54,7 +57,7 @@ void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& moti
   for (Proxy& p : proxies) {
     if (p.place == Place::focal) continue;  // its motif is the one placed
     const std::optional<std::size_t> own = named(p.place);
-    p.motif = own && *own < motifs.size() ? own : motif_for_radius(ranges, p.radius);
+    p.motif = own && *own < motif_count ? own : motif_for_radius(ranges_of(p), p.radius);
     if (!p.motif) ++unmapped;
   }
   if (unmapped > 0) {
@@ -64,6 +67,24 @@ void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& moti
                                       " no motif: no enabled motif's range holds " +
                                       (unmapped == 1 ? "its radius" : "their radii")});
   }
+}
+
+}  // namespace
+
+void map_motifs(std::vector<Proxy>& proxies, const std::vector<MotifRange>& motifs,
+                bool smart_ranges, double min_radius, double max_radius, Warnings& warnings,
+                const EndMotifs& ends) {
+  const std::vector<MotifRange> ranges =
+      effective_ranges(motifs, smart_ranges, min_radius, max_radius);
+  map_each(proxies, motifs.size(), ends, warnings,
+           [&](const Proxy&) -> const std::vector<MotifRange>& { return ranges; });
+}
+
+void detail::map_motifs(std::vector<Proxy>& proxies, const LayoutInput& input,
+                        const Regions& regions, Warnings& warnings) {
+  map_each(
+      proxies, input.motifs.size(), input.ends, warnings,
+      [&](const Proxy& p) -> const std::vector<MotifRange>& { return regions.ranges(p.region); });
 }
 
 }  // namespace flourish

@@ -883,6 +883,13 @@ double OccupancyGrid::growth_limit(Vec2 base, Vec2 direction, double gap, double
 double OccupancyGrid::clearance_of(unsigned kinds, Vec2 p, double limit) const {
   return impl_->query(p + impl_->shift, limit, kinds);
 }
+void OccupancyGrid::polygons_at(Vec2 p, std::vector<std::uint32_t>& out) const {
+  if (!(std::isfinite(p.x) && std::isfinite(p.y))) {
+    throw InputError("occupancy grid", "polygons_at", "a point is not a finite number");
+  }
+  const Vec2 q = p + impl_->shift;
+  impl_->polygons_holding(q, impl_->bucket_x(q.x), impl_->bucket_y(q.y), out);
+}
 std::size_t OccupancyGrid::obstacle_count() const {
   return impl_->runs.size() + impl_->circles.size();
 }

@@ -27,15 +27,18 @@ SampledCurve sample_curve(const Curve& curve, const SamplingOptions& options) {
 }
 
 void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCurve& out) {
-  if (!(options.spacing > 0.0 && options.max_polyline_spacing > 0.0 &&
-        std::isfinite(options.spacing) && std::isfinite(options.max_polyline_spacing) &&
-        curve.length() / std::min(options.spacing, options.max_polyline_spacing) <= 1e8)) {
+  const bool varies = static_cast<bool>(options.spacing_at);
+  const double least = varies ? std::min(options.spacing, options.spacing_floor) : options.spacing;
+  if (!(least > 0.0 && options.max_polyline_spacing > 0.0 && std::isfinite(options.spacing) &&
+        std::isfinite(least) && std::isfinite(options.max_polyline_spacing) &&
+        curve.length() / std::min(least, options.max_polyline_spacing) <= 1e8)) {
     throw InputError("sampling", "",
                      "expected spacings above 0 that give at most 100000000 points on the curve");
   }
   out.points.clear();
   out.polyline.clear();
   out.path.clear();
+  out.arcs.clear();
   for (std::size_t s = 0; s < curve.segment_count(); ++s) out.path.push_back(curve.bezier(s));
   const double length = curve.length();
   out.length = length;
@@ -45,15 +48,37 @@ void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCur
   // Sample positions: every `spacing` from the start; interpolation adds the midpoints
   // (n samples become 2n-1 on an open curve). A closed curve stops short of its start.
   const double eps = 1e-9 * (1.0 + length);
-  const auto whole = static_cast<std::size_t>(std::floor((length + eps) / options.spacing));
-  const std::size_t n =
-      closed ? std::max<std::size_t>(
-                   1, static_cast<std::size_t>(std::ceil((length - eps) / options.spacing)))
-             : whole + 1;
-  out.step = options.interpolate ? options.spacing / 2.0 : options.spacing;
-  std::size_t m = options.interpolate ? (closed ? 2 * n : 2 * n - 1) : n;
+  std::size_t m = 0;
+  if (!varies) {
+    const auto whole = static_cast<std::size_t>(std::floor((length + eps) / options.spacing));
+    const std::size_t n =
+        closed ? std::max<std::size_t>(
+                     1, static_cast<std::size_t>(std::ceil((length - eps) / options.spacing)))
+               : whole + 1;
+    out.step = options.interpolate ? options.spacing / 2.0 : options.spacing;
+    m = options.interpolate ? (closed ? 2 * n : 2 * n - 1) : n;
+  } else {
+    // Each sample's own spacing to the next, from where it lies; the midpoints between.
+    Curve::Cursor walk;
+    double longest = 0.0;
+    for (double s = 0.0; closed ? (s < length - eps || out.arcs.empty()) : s <= length + eps;) {
+      if (options.interpolate && !out.arcs.empty()) out.arcs.push_back(0.5 * (out.arcs.back() + s));
+      out.arcs.push_back(std::min(s, length));
+      const double d = options.spacing_at(curve.point_at_length(s, walk));
+      if (!(d >= least && std::isfinite(d))) {
+        throw InputError("sampling", "",
+                         "a spacing from spacing_at is below spacing_floor or not a number");
+      }
+      longest = std::max(longest, d);
+      s += d;
+    }
+    if (options.interpolate && closed) out.arcs.push_back(0.5 * (out.arcs.back() + length));
+    out.step = options.interpolate ? longest / 2.0 : longest;
+    m = out.arcs.size();
+  }
   if (closed) {
     while (m > 1 && out.arc(m - 1) >= length - eps) --m;
+    if (varies) out.arcs.resize(m);
   }
 
   // Foot positions in arc length: midway to the preceding sample; the start for the
@@ -115,6 +140,7 @@ void sample_curve(const Curve& curve, const SamplingOptions& options, SampledCur
 }
 
 double SampledCurve::arc(std::size_t i) const {
+  if (!arcs.empty()) return arcs[i];
   return std::min(static_cast<double>(i) * step, length);
 }
 

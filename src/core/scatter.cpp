@@ -10,6 +10,7 @@
 #include "fill.hpp"
 #include "flourish/layout.hpp"
 #include "random.hpp"
+#include "regions.hpp"
 #include "symmetry.hpp"
 #include "tolerance.hpp"
 
@@ -23,17 +24,19 @@ Vec2 random_point(detail::Random& rng, const LayoutInput& in) {
   return {x, rng.uniform(0.0, in.height)};
 }
 
-Proxy scattered(Vec2 c, double r) {
+Proxy scattered(Vec2 c, double r, int region) {
   Proxy p;
   p.center = c;
   p.radius = r;
+  p.region = region;
   return p;
 }
 
 // Thesis scattering: a seed on the curve is drawn again (up to fifty times); a seed whose
 // minimum-radius proxy does not fit is not drawn; otherwise it grows until it touches.
 std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, detail::Random& rng,
-                                  const detail::Symmetry& symmetry) {
+                                  const detail::Symmetry& symmetry,
+                                  const detail::Regions& regions) {
   const double gap = in.seeding.gap;
   std::vector<Proxy> out;
   for (int k = 0; k < in.seeding.count(); ++k) {
@@ -44,9 +47,10 @@ std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, de
       found = grid.clearance_of(kStrokes, p, 0.0) >= 0.0;
     }
     if (!found) continue;
-    const double room = grid.clearance(p, in.max_radius + gap) - gap;
-    if (room < in.min_radius) continue;
-    const Proxy proxy = scattered(p, std::min(in.max_radius, room));
+    const int region = regions.at(p);
+    const double room = grid.clearance(p, regions.max_radius(region) + gap) - gap;
+    if (room < regions.min_radius(region)) continue;
+    const Proxy proxy = scattered(p, std::min(regions.max_radius(region), room), region);
     symmetry.add_disc(grid, proxy.center, proxy.radius);
     out.push_back(proxy);
   }
@@ -56,9 +60,11 @@ std::vector<Proxy> scatter_thesis(const LayoutInput& in, OccupancyGrid& grid, de
 // Mitchell's best candidate: of `candidates` random points, keep the one farthest from
 // everything placed so far.
 std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid,
-                                      detail::Random& rng, const detail::Symmetry& symmetry) {
+                                      detail::Random& rng, const detail::Symmetry& symmetry,
+                                      const detail::Regions& regions) {
   const double gap = in.seeding.gap;
-  const double reach = 4.0 * in.max_radius + gap;  // far enough to tell candidates apart
+  // Far enough to tell candidates apart.
+  const double reach = 4.0 * detail::greatest_radius(in) + gap;
   std::vector<Proxy> out;
   for (int k = 0; k < in.seeding.count(); ++k) {
     Vec2 best{};
@@ -71,9 +77,10 @@ std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid
         best = p;
       }
     }
-    const double r = std::min(in.max_radius, best_room - gap);
-    if (r < in.min_radius) continue;
-    const Proxy proxy = scattered(best, r);
+    const int region = regions.at(best);
+    const double r = std::min(regions.max_radius(region), best_room - gap);
+    if (r < regions.min_radius(region)) continue;
+    const Proxy proxy = scattered(best, r, region);
     symmetry.add_disc(grid, proxy.center, proxy.radius);
     out.push_back(proxy);
   }
@@ -84,15 +91,21 @@ std::vector<Proxy> scatter_blue_noise(const LayoutInput& in, OccupancyGrid& grid
 
 std::vector<Proxy> scatter(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                            OccupancyGrid& grid, Warnings& warnings) {
+  return detail::scatter(input, sampled, grid, detail::Regions(input), warnings);
+}
+
+std::vector<Proxy> detail::scatter(const LayoutInput& input,
+                                   const std::vector<SampledCurve>& sampled, OccupancyGrid& grid,
+                                   const Regions& regions, Warnings& warnings) {
   detail::Random rng(input.seed ^ detail::kScatterStream);
   const detail::Symmetry symmetry(input);
   switch (input.seeding.mode) {
     case SeedingMode::scatter:
-      return scatter_thesis(input, grid, rng, symmetry);
+      return scatter_thesis(input, grid, rng, symmetry, regions);
     case SeedingMode::blue_noise:
-      return scatter_blue_noise(input, grid, rng, symmetry);
+      return scatter_blue_noise(input, grid, rng, symmetry, regions);
     case SeedingMode::fill:
-      return detail::fill(input, sampled, grid, warnings);
+      return detail::fill(input, sampled, grid, regions, warnings);
     case SeedingMode::curve:
       break;
   }

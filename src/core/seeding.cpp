@@ -15,6 +15,7 @@
 
 #include "flourish/layout.hpp"
 #include "grid.hpp"
+#include "regions.hpp"
 #include "symmetry.hpp"
 #include "tolerance.hpp"
 
@@ -33,14 +34,25 @@ std::vector<SampledCurve> sample_curves(const LayoutInput& input) {
 }
 
 void sample_curves(const LayoutInput& input, std::vector<SampledCurve>& out) {
+  detail::sample_curves(input, detail::Regions(input), out);
+}
+
+void detail::sample_curves(const LayoutInput& input, const Regions& regions,
+                           std::vector<SampledCurve>& out) {
+  SamplingOptions options{.spacing = input.seeding.sample_distance,
+                          .interpolate = input.seeding.interpolate,
+                          .max_polyline_spacing = 1.0};
+  // A region with a sample distance of its own spaces the samples that lie in it.
+  const bool varies = std::any_of(input.regions.begin(), input.regions.end(),
+                                  [](const DensityRegion& g) { return g.sample_distance; });
+  if (varies) {
+    options.spacing_at = [&](Vec2 p) { return regions.sample_distance(regions.at(p)); };
+    options.spacing_floor = least_sample_distance(input);
+  }
   out.resize(input.curves.size());
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     const Curve curve(input.curves[i].shape);
-    sample_curve(curve,
-                 {.spacing = input.seeding.sample_distance,
-                  .interpolate = input.seeding.interpolate,
-                  .max_polyline_spacing = 1.0},
-                 out[i]);
+    sample_curve(curve, options, out[i]);
     assign_sides(out[i], input.seeding.group_sizes, input.seeding.swap_sides);
   }
 }
@@ -81,7 +93,15 @@ std::vector<Proxy> seed_along_curves(const LayoutInput& input,
 
 void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
                        OccupancyGrid& grid, std::vector<Proxy>& proxies) {
-  const double min_r = input.min_radius, max_r = input.max_radius;
+  detail::seed_along_curves(input, sampled, grid, detail::Regions(input), proxies);
+}
+
+void detail::seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>& sampled,
+                               OccupancyGrid& grid, const Regions& regions,
+                               std::vector<Proxy>& proxies) {
+  // The largest radius anywhere: how far a proxy reaches (a region may allow more than the
+  // input does).
+  const double max_r = detail::greatest_radius(input);
   const double gap = input.seeding.gap;
   const double tol = detail::touch_tolerance(std::max({input.width, input.height, max_r}));
   // Each proxy goes into the grid with its images under the symmetry (none without one).
@@ -92,19 +112,26 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   for (const SampledCurve& s : sampled) samples += s.size();
   const bool both = input.seeding.both_sides;
   proxies.reserve(both ? 2 * samples : samples);
+  // Where sample i of curve ci grows from: its foot, or with a repeat, for a sample past the
+  // canvas's edge, its image on the canvas (the curve's image lies there, in the grid and
+  // drawn).
+  auto foot_of = [&](std::size_t ci, std::size_t i) {
+    const Vec2 foot = sampled[ci].foot(i);
+    return foot + symmetry.wrap(foot);
+  };
   // The proxy of sample i of curve ci grows on `side`, at most `cap` in radius; none if not
-  // even the smallest fits.
+  // even the smallest its region allows fits.
   auto grow = [&](std::size_t ci, std::size_t i, Side side, double cap) -> std::optional<Proxy> {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     const SampledCurve& sc = sampled[ci];
-    // With a repeat, a sample past the canvas's edge grows at its image on the canvas (the
-    // curve's image lies there, in the grid and drawn).
-    const Vec2 foot = sc.foot(i) + symmetry.wrap(sc.foot(i));
+    const Vec2 foot = foot_of(ci, i);
     const Vec2 n = side == Side::left ? sc.foot_normal(i) : -sc.foot_normal(i);
     Proxy proxy;
     proxy.side = side;
     proxy.curve = static_cast<int>(ci);
     proxy.foot = foot;
+    proxy.region = regions.at(foot);
+    const double min_r = regions.min_radius(proxy.region);
     if (input.seeding.hug_curve) {
       // The hugging discs are nested, so the radius that fits is an interval from zero:
       // the grid says exactly where it ends.
@@ -136,14 +163,16 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     proxy.tangent = r >= cap;
     return proxy;
   };
-  // The largest radius sample i of curve ci may grow to: max_r, or less near the ends of an
-  // open curve that tapers.
+  // The largest radius sample i of curve ci may grow to: its region's largest, or less near
+  // the ends of an open curve that tapers.
   const double taper = input.seeding.taper;
-  auto cap_at = [&](std::size_t ci, std::size_t i) {
+  auto cap_at = [&](std::size_t ci, std::size_t i, Vec2 foot) {
     const SampledCurve& sc = sampled[ci];
-    if (!(taper > 0.0) || sc.closed || sc.size() == 0) return max_r;
+    const int region = regions.at(foot);
+    const double lo = regions.min_radius(region), hi = regions.max_radius(region);
+    if (!(taper > 0.0) || sc.closed || sc.size() == 0) return hi;
     const double from_end = std::min(sc.arc(i), sc.arc(sc.size() - 1) - sc.arc(i));
-    return min_r + (max_r - min_r) * std::clamp(from_end / taper, 0.0, 1.0);
+    return lo + (hi - lo) * std::clamp(from_end / taper, 0.0, 1.0);
   };
   // Corners (EndMotifs::corner): where the feet on either side of a sample, a sample
   // distance apart, face directions more than the corner angle apart. Only with a corner
@@ -185,7 +214,8 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       const Vec2 d = b - a;
       const double t = (d.x * tb.y - d.y * tb.x) / det;
       const Vec2 q = a + ta * t;
-      if (glm::length(q - apex) <= 2.0 * sc.step) apex = q;
+      const double spacing = i + 1 < sc.size() ? sc.arc(i + 1) - sc.arc(i) : sc.step;
+      if (glm::length(q - apex) <= 2.0 * std::max(sc.step, spacing)) apex = q;
     }
     const Vec2 sum = na + nb;
     if (glm::length(sum) < 1e-9) return std::nullopt;  // a turn right back: no inside
@@ -195,6 +225,8 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     // bisector a unit along it.
     const double sine = inside ? glm::dot(bis, na) : 1.0;
     if (!(sine > 1e-6)) return std::nullopt;
+    const int region = regions.at(apex);
+    const double min_r = regions.min_radius(region);
     auto centre = [&](double r) { return apex + bis * ((r + hw + gap) / sine); };
     auto fits = [&](double r) { return r + gap - grid.clearance(centre(r), r + gap) <= tol; };
     if (!fits(min_r)) return std::nullopt;
@@ -208,6 +240,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
     proxy.side = side;
     proxy.curve = static_cast<int>(ci);
     proxy.foot = apex;
+    proxy.region = region;
     proxy.center = centre(lo);
     proxy.radius = lo;
     proxy.tangent = true;
@@ -228,7 +261,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
       std::vector<Proxy>& here = corner_proxies[{ci, i}];
       for (const Side side : {Side::left, Side::right}) {
         if (!uses_side[ci][side == Side::left ? 0 : 1]) continue;
-        const double cap = cap_at(ci, i);
+        const double cap = cap_at(ci, i, foot_of(ci, i));
         std::optional<Proxy> p = grow_at_corner(ci, i, side, cap);
         if (!p) continue;
         p->place = Place::corner;
@@ -239,7 +272,7 @@ void seed_along_curves(const LayoutInput& input, const std::vector<SampledCurve>
   }
   // Sample i of curve ci seeded into `into` (and the grid).
   auto seed = [&](std::size_t ci, std::size_t i, std::vector<Proxy>& into) {
-    const double cap = cap_at(ci, i);
+    const double cap = cap_at(ci, i, foot_of(ci, i));
     const SampledCurve& sc = sampled[ci];
     Place where = Place::run;
     if (!sc.closed && i == 0) where = Place::first;

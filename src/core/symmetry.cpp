@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "flourish/limits.hpp"
+#include "regions.hpp"
 
 namespace flourish {
 namespace {
@@ -138,7 +139,7 @@ Symmetry::Symmetry(const LayoutInput& in) : width_(in.width), height_(in.height)
   for (const LayoutCurve& c : in.curves) {
     if (c.obstacle) half_width = std::max(half_width, c.half_width);
   }
-  const double reach = in.max_radius + in.seeding.gap;
+  const double reach = greatest_radius(in) + in.seeding.gap;  // a region's may be larger
   margin_ = 2.0 * reach + half_width + 1.0;
   std::vector<Op> ops;
   int shifts_x = 0, shifts_y = 0;

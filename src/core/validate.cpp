@@ -10,6 +10,7 @@
 #include "flourish/layout.hpp"
 #include "flourish/limits.hpp"
 #include "grid.hpp"
+#include "regions.hpp"
 #include "symmetry.hpp"
 
 namespace flourish {
@@ -183,12 +184,14 @@ Problem seeding(const SeedingOptions& o, double width, double height) {
 
 // The work budgets: samples along curves whose control polygons are `curve_length` long,
 // blue-noise candidates.
-std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_length) {
-  const double samples = curve_length / o.sample_distance * (o.interpolate ? 2.0 : 1.0);
+// (A density region's sample distance counts as if it held the whole length.)
+std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_length,
+                                       double least_distance) {
+  const double samples = curve_length / least_distance * (o.interpolate ? 2.0 : 1.0);
   if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
     return InputProblem{"/seeding/sample_distance",
                         "the curves would need about " + format_number(std::round(samples)) +
-                            " samples at sample distance " + format_number(o.sample_distance) +
+                            " samples at sample distance " + format_number(least_distance) +
                             "; at most " + format_number(kMaxSamples) +
                             " are allowed (raise the sample distance or shorten the curves)"};
   }
@@ -207,7 +210,9 @@ std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_len
 // counted (the second row by row, from the edges' crossings, never bucket by bucket) and held
 // to kMaxPolygonWork, so that overlapping regions at a fine grid are refused, not hours.
 std::optional<InputProblem> polygon_work(const LayoutInput& in,
-                                         const std::vector<std::vector<Vec2>>& polygons) {
+                                         const std::vector<std::vector<Vec2>>& polygons,
+                                         const char* pointer = "/no_draw",
+                                         const char* what = "no-draw regions") {
   if (polygons.empty()) return std::nullopt;
   double bucket = detail::grid_bucket_size(in);
   while (std::ceil(in.width / bucket) * std::ceil(in.height / bucket) > detail::kMaxGridBuckets) {
@@ -222,13 +227,13 @@ std::optional<InputProblem> polygon_work(const LayoutInput& in,
   };
   auto refuse = [&](double work) {
     return InputProblem{
-        "/no_draw", "the no-draw regions would take " + format_number(std::round(work)) +
-                        " cells of the layout's grid (their edges' rows, and the cells each holds, "
-                        "counted once a region); at most " +
-                        format_number(kMaxPolygonWork) +
-                        ": use fewer or smaller overlapping regions, or larger radii (the grid's "
-                        "cells are " +
-                        format_number(bucket, 3) + " units)"};
+        pointer, std::string("the ") + what + " would take " + format_number(std::round(work)) +
+                     " cells of the layout's grid (their edges' rows, and the cells each holds, "
+                     "counted once a region); at most " +
+                     format_number(kMaxPolygonWork) +
+                     ": use fewer or smaller overlapping regions, or larger radii (the grid's "
+                     "cells are " +
+                     format_number(bucket, 3) + " units)"};
   };
   double work = 0.0;
   for (const std::vector<Vec2>& poly : polygons) {
@@ -262,6 +267,61 @@ std::optional<InputProblem> polygon_work(const LayoutInput& in,
       }
     }
     if (work > kMaxPolygonWork) return refuse(work);
+  }
+  return std::nullopt;
+}
+
+// One motif's range and ink, at `p`.
+std::optional<InputProblem> motif_range_problem(const MotifRange& m, const std::string& p) {
+  if (auto e = range_problem(limits::kMotifRadius, m.min, p + "/min")) return e;
+  if (auto e = range_problem(limits::kMotifRadius, m.max, p + "/max")) return e;
+  if (m.min > m.max) {
+    return InputProblem{p, "expected min \u2264 max, got min " + format_number(m.min) +
+                               " and max " + format_number(m.max)};
+  }
+  if (!(m.ink >= 0.0 && m.ink <= 1e6)) {
+    return InputProblem{p,
+                        "expected an ink coverage from 0 to 1000000, got " + format_number(m.ink)};
+  }
+  return std::nullopt;
+}
+
+// The density regions: their outlines, and each setting in the range the input's own has.
+std::optional<InputProblem> regions_problem(const LayoutInput& in, const Range& radius) {
+  if (auto e = count(in.regions.size(), 0, kMaxPolygons, "/regions", "density regions")) return e;
+  for (std::size_t i = 0; i < in.regions.size(); ++i) {
+    const DensityRegion& g = in.regions[i];
+    const std::string p = at("/regions", i);
+    if (auto e = count(g.polygon.size(), 3, kMaxPolygonPoints, p + "/polygon", "points [x, y]")) {
+      return e;
+    }
+    if (auto e = points(g.polygon, p + "/polygon")) return e;
+    if (g.sample_distance) {
+      if (auto e =
+              range_problem(limits::kSampleDistance, *g.sample_distance, p + "/sample_distance"))
+        return e;
+    }
+    if (g.min_radius) {
+      if (auto e = range_problem(radius, *g.min_radius, p + "/radius/min")) return e;
+    }
+    if (g.max_radius) {
+      if (auto e = range_problem(radius, *g.max_radius, p + "/radius/max")) return e;
+    }
+    const double lo = g.min_radius.value_or(in.min_radius);
+    const double hi = g.max_radius.value_or(in.max_radius);
+    if (lo > hi) {
+      return InputProblem{p + "/radius",
+                          "expected min \u2264 max (the scene's where not given), got min " +
+                              format_number(lo) + " and max " + format_number(hi)};
+    }
+    if (!g.motifs.empty() && g.motifs.size() != in.motifs.size()) {
+      return InputProblem{p + "/motifs",
+                          "expected a range for each of the " + std::to_string(in.motifs.size()) +
+                              " motifs of the list, got " + std::to_string(g.motifs.size())};
+    }
+    for (std::size_t k = 0; k < g.motifs.size(); ++k) {
+      if (auto e = motif_range_problem(g.motifs[k], at(p + "/motifs/list", k))) return e;
+    }
   }
   return std::nullopt;
 }
@@ -307,7 +367,7 @@ std::optional<InputProblem> symmetry_problem(const LayoutInput& in) {
   }
   if (s.repeat != Repeat::none) {
     // A period shorter than this would let a proxy meet its own shifted or glided image.
-    const double least = 4.0 * (in.max_radius + in.seeding.gap);
+    const double least = 4.0 * (detail::greatest_radius(in) + in.seeding.gap);
     const char* what = s.repeat == Repeat::band ? "a band" : "a plane";
     if (in.width < least) {
       return InputProblem{"/canvas/width", std::string(what) +
@@ -409,18 +469,7 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
   }
   if (auto e = count(in.motifs.size(), 0, kMaxMotifs, "/motifs/list", "motifs")) return e;
   for (std::size_t i = 0; i < in.motifs.size(); ++i) {
-    const MotifRange& m = in.motifs[i];
-    const std::string p = at("/motifs/list", i);
-    if (auto e = range_problem(limits::kMotifRadius, m.min, p + "/min")) return e;
-    if (auto e = range_problem(limits::kMotifRadius, m.max, p + "/max")) return e;
-    if (m.min > m.max) {
-      return InputProblem{p, "expected min \u2264 max, got min " + format_number(m.min) +
-                                 " and max " + format_number(m.max)};
-    }
-    if (!(m.ink >= 0.0 && m.ink <= 1e6)) {
-      return InputProblem{
-          p, "expected an ink coverage from 0 to 1000000, got " + format_number(m.ink)};
-    }
+    if (auto e = motif_range_problem(in.motifs[i], at("/motifs/list", i))) return e;
   }
   const std::pair<const std::optional<std::size_t>*, const char*> ends[] = {
       {&in.ends.first, "/ends/first"},
@@ -448,7 +497,15 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
                                             " of a list of " + std::to_string(in.motifs.size())};
     }
   }
-  if (auto e = check_work(in.seeding, length)) return e;
+  if (auto e = regions_problem(in, radius)) return e;
+  if (auto e = check_work(in.seeding, length, detail::least_sample_distance(in))) return e;
+  if (!in.regions.empty()) {
+    // The regions' own index, a grid of the layout's cells.
+    std::vector<std::vector<Vec2>> outlines;
+    outlines.reserve(in.regions.size());
+    for (const DensityRegion& g : in.regions) outlines.push_back(g.polygon);
+    if (auto e = polygon_work(in, outlines, "/regions", "density regions")) return e;
+  }
   if (auto e = symmetry_problem(in)) return e;
   if (!in.symmetry.any() && !in.panel) return polygon_work(in, in.no_draw);
   // The grid holds the regions' images too, the parts a mirror keeps clear, and a panel

@@ -57,8 +57,8 @@ std::optional<Motif> listed_motif(const MotifEntry& m, const fs::path& dir, cons
 
 std::optional<Motif> scene_motif(const SceneLayout& r, std::size_t i,
                                  const std::string& language = "en") {
-  return listed_motif(r.motifs[i], r.motif_dir, r.motif_root, r.motif_source,
-                      r.motif_pointer + "/" + std::to_string(i) + "/file", language);
+  const SceneLayout::MotifOrigin& o = r.motif_origins[i];
+  return listed_motif(r.motifs[i], o.dir, o.root, o.source, o.pointer + "/file", language);
 }
 
 }  // namespace
@@ -458,9 +458,9 @@ std::vector<fs::path> files_read(const Project& project, const SceneLayout& resu
   for (std::size_t i = 0; i < result.motifs.size(); ++i) {
     if (result.motifs[i].file.empty()) continue;
     try {
+      const SceneLayout::MotifOrigin& o = result.motif_origins[i];
       const fs::path file =
-          find_scene_file(result.motifs[i].file, result.motif_dir, result.motif_source, "",
-                          "motif file", result.motif_root);
+          find_scene_file(result.motifs[i].file, o.dir, o.source, "", "motif file", o.root);
       files.push_back(file);
       const std::vector<fs::path> named =
           svg::referenced_files(svg::read_svg_text(file), file.string(), file.parent_path());

@@ -66,6 +66,7 @@ void append_proxy(std::string& s, const Proxy& p) {
   s += ",\"flip\":";
   s += p.flip ? "true" : "false";
   if (p.place == Place::image) s += ",\"image\":true";
+  if (p.region >= 0) s += ",\"region\":" + std::to_string(p.region);
   s += '}';
 }
 

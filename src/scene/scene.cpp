@@ -74,6 +74,15 @@ LayoutInput make_input(const Scene& scene, const std::vector<MotifEntry>& motifs
   }
   in.symmetry = scene.symmetry;
   in.panel = scene.panel;
+  // The regions' outlines and settings; their own motifs are appended to the list and given
+  // ranges by region_motifs.
+  for (const SceneRegion& g : scene.regions) {
+    in.regions.push_back({.polygon = g.polygon,
+                          .sample_distance = g.sample_distance,
+                          .min_radius = g.min_radius,
+                          .max_radius = g.max_radius,
+                          .motifs = {}});
+  }
   in.seed = scene.seed;
   return in;
 }
@@ -265,7 +274,7 @@ bool Scene::operator==(const Scene& o) const {
          scale_ranges == o.scale_ranges && motifs == o.motifs && show == o.show &&
          invert == o.invert && imports == o.imports && cut == o.cut && ends == o.ends &&
          focal == o.focal && symmetry == o.symmetry && panel == o.panel && border == o.border &&
-         branches == o.branches;
+         branches == o.branches && regions == o.regions;
 }
 
 Scene default_scene() {
@@ -478,9 +487,27 @@ std::vector<MotifEntry> effective_motifs(const Scene& scene, const std::optional
 
 namespace {
 
-// The motif list of `scene` and where its files are, into `result`.
-void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
-                    std::optional<Style> override_style, SceneLayout& result, Warnings& warnings) {
+// Where a style's motif files resolve: a style made in code reads the library only; a style
+// file its own folder first. The files a style names lie where it does: beside the scene that
+// names it (anywhere in the scene's folder), in the library, or (given on the command line)
+// in its folder.
+SceneLayout::MotifOrigin style_origin(const Style& style, const fs::path& scene_dir,
+                                      bool given_by_scene) {
+  SceneLayout::MotifOrigin o;
+  o.dir = style.file.empty() ? motif_library_dir() : style.file.parent_path();
+  o.root = o.dir;
+  if (given_by_scene && !style.file.empty() && is_within(style.file, scene_dir)) o.root = scene_dir;
+  o.source = style.file.empty() ? style.name : style.file.string();
+  o.pointer = "/motifs";
+  return o;
+}
+
+// The motif list of `scene` and where its files are, into `result`: the scene's own (or its
+// style's), then each density region's.
+// Returns where each region's own entries are in the list ([begin, end), empty for none).
+std::vector<std::pair<std::size_t, std::size_t>> resolve_motifs(
+    const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
+    std::optional<Style> override_style, SceneLayout& result, Warnings& warnings) {
   // An override style replaces the scene's own list too.
   const bool override = override_style.has_value();
   result.style = override ? std::move(override_style) : scene_style(scene, scene_name, scene_dir);
@@ -488,23 +515,64 @@ void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs:
                   : scene.scale_ranges
                       ? style_ranges_for(result.style->motifs, scene.min_radius, scene.max_radius)
                       : result.style->motifs;
+  SceneLayout::MotifOrigin origin;
   if (scene.motifs && !override) {
-    result.motif_dir = scene_dir;
-    result.motif_root = scene_dir;
-    result.motif_source = scene_name;
-    result.motif_pointer = "/motifs/list";
+    origin = {scene_dir, scene_dir, scene_name, "/motifs/list"};
   } else if (result.style) {
-    const Style& style = *result.style;
-    // A style made in code reads the library only; a style file its own folder first. The
-    // files a style names lie where it does: beside the scene that names it (anywhere in
-    // the scene's folder), in the library, or (given on the command line) in its folder.
-    result.motif_dir = style.file.empty() ? motif_library_dir() : style.file.parent_path();
-    result.motif_root = result.motif_dir;
-    if (!override && !style.file.empty() && is_within(style.file, scene_dir)) {
-      result.motif_root = scene_dir;
+    origin = style_origin(*result.style, scene_dir, !override);
+  }
+  result.motif_origins.clear();
+  for (std::size_t i = 0; i < result.motifs.size(); ++i) {
+    SceneLayout::MotifOrigin o = origin;
+    o.pointer += "/" + std::to_string(i);
+    result.motif_origins.push_back(std::move(o));
+  }
+  // The regions' own lists, after the scene's.
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  for (std::size_t k = 0; k < scene.regions.size(); ++k) {
+    const SceneRegion& g = scene.regions[k];
+    const std::string p = "/regions/" + std::to_string(k);
+    std::vector<MotifEntry> own;
+    SceneLayout::MotifOrigin o;
+    if (g.motifs) {
+      own = *g.motifs;
+      o = {scene_dir, scene_dir, scene_name, p + "/motifs"};
+    } else if (g.style) {
+      const Style style = detail::is_style_name(*g.style)
+                              ? load_builtin_style(*g.style, scene_name, p + "/style")
+                              : load_style(find_scene_file(*g.style, scene_dir, scene_name,
+                                                           p + "/style", "style file"));
+      const double lo = g.min_radius.value_or(scene.min_radius);
+      const double hi = g.max_radius.value_or(scene.max_radius);
+      own = scene.scale_ranges ? style_ranges_for(style.motifs, lo, hi) : style.motifs;
+      o = style_origin(style, scene_dir, true);
     }
-    result.motif_source = style.file.empty() ? style.name : style.file.string();
-    result.motif_pointer = "/motifs";
+    spans.emplace_back(result.motifs.size(), result.motifs.size() + own.size());
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      result.motifs.push_back(own[i]);
+      SceneLayout::MotifOrigin oi = o;
+      oi.pointer += "/" + std::to_string(i);
+      oi.region = static_cast<int>(k);
+      result.motif_origins.push_back(std::move(oi));
+    }
+  }
+  return spans;
+}
+
+// The density regions' motif ranges into `in` (made by make_input from the list
+// resolve_motifs gave, their ink measured): a region with a list of its own maps by its
+// entries only (`spans`, one per region, empty for none), which the rest of the ornament does
+// not use.
+void region_motifs(const std::vector<std::pair<std::size_t, std::size_t>>& spans, LayoutInput& in) {
+  for (std::size_t k = 0; k < spans.size() && k < in.regions.size(); ++k) {
+    const auto [begin, end] = spans[k];
+    if (begin == end) continue;
+    std::vector<MotifRange>& own = in.regions[k].motifs;
+    own = in.motifs;
+    for (std::size_t i = 0; i < own.size(); ++i) own[i].enabled &= i >= begin && i < end;
+  }
+  for (const auto& [begin, end] : spans) {
+    for (std::size_t i = begin; i < end && i < in.motifs.size(); ++i) in.motifs[i].enabled = false;
   }
 }
 
@@ -520,8 +588,9 @@ LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
   check_scene(scene, scene_name, kAddACurve);
   check_imports_drawn(scene, scene_name, std::nullopt);
   SceneLayout r;
-  resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
+  const auto spans = resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
   LayoutInput in = make_input(scene, r.motifs);
+  region_motifs(spans, in);
   in.ends = end_motifs(scene, r.style, r.motifs, scene_name);
   focal_motifs(scene, r.motifs, scene_name, in);
   return in;
@@ -553,7 +622,8 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
                      "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
                      "scene out with flourish::lay_out_input (project.hpp)");
   }
-  resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
+  const auto spans =
+      resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
   result.input = make_input(scene, result.motifs);
   result.input.ends = end_motifs(scene, result.style, result.motifs, name);
   focal_motifs(scene, result.motifs, name, result.input);
@@ -563,6 +633,7 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
       result.input.motifs[i].ink = ink[i];
     }
   }
+  region_motifs(spans, result.input);
   result.input.raster = std::move(options.artwork);
   // Accepted: layout() of this input cannot refuse it.
   if (auto problem = check_layout_input(result.input)) {
@@ -636,6 +707,23 @@ Problem scene_only_problem(const Scene& s) {
   }
   if (s.motifs) {
     if (auto e = detail::motif_list_problem(*s.motifs, "/motifs/list")) return e;
+  }
+  for (std::size_t k = 0; k < s.regions.size() && k < kMaxPolygons; ++k) {
+    const SceneRegion& g = s.regions[k];
+    const std::string p = "/regions/" + std::to_string(k);
+    if (g.style && g.motifs) {
+      return InputProblem{p, "give a region a style or a list of motifs, not both"};
+    }
+    if (g.style && !detail::is_style_name(*g.style) &&
+        !(g.style->size() > 5 && g.style->ends_with(".json"))) {
+      return InputProblem{p + "/style",
+                          "expected a built-in style name (letters, digits, '-', '_') or a path "
+                          "ending .json, got \"" +
+                              g.style->substr(0, 40) + (g.style->size() > 40 ? "...\"" : "\"")};
+    }
+    if (g.motifs) {
+      if (auto e = detail::motif_list_problem(*g.motifs, p + "/motifs")) return e;
+    }
   }
   if (s.imports.size() > kMaxImports) {
     return InputProblem{"/imports", "expected an array of at most " + std::to_string(kMaxImports) +
@@ -772,7 +860,11 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
     input.panel.reset();
     input.symmetry.center.reset();
     if (input.symmetry.repeat != Repeat::none) {
-      const double least = 4.0 * (input.max_radius + input.seeding.gap);
+      double largest = input.max_radius;
+      for (const DensityRegion& g : input.regions) {
+        largest = std::max(largest, g.max_radius.value_or(largest));
+      }
+      const double least = 4.0 * (largest + input.seeding.gap);
       input.width = std::max(input.width, least);
       input.height = std::max(input.height, least);
     }
@@ -824,19 +916,30 @@ std::string layout_summary(const SceneLayout& r) {
          fixed(t.right) + " (before: left " + fixed(t.before_left) + ", right " +
          fixed(t.before_right) + ")" + (t.balanced ? "" : ", not fully balanced") + "\n";
   }
-  s += "proxies per motif:";
-  for (std::size_t i = 0; i < r.motifs.size(); ++i) {
-    const MotifEntry& m = r.motifs[i];
-    std::string label = "#";  // (in steps: GCC 12 warns falsely on "#" + ... + "...")
-    if (m.file.empty()) {
-      label += std::to_string(i);
-      label += " (no file)";
-    } else {
-      label = fs::path(m.file).filename().string();
+  // The scene's motifs, then each density region's own.
+  auto list = [&](int region) {
+    std::string line;
+    for (std::size_t i = 0; i < r.motifs.size(); ++i) {
+      if ((i < r.motif_origins.size() ? r.motif_origins[i].region : -1) != region) continue;
+      const MotifEntry& m = r.motifs[i];
+      std::string label = "#";  // (in steps: GCC 12 warns falsely on "#" + ... + "...")
+      if (m.file.empty()) {
+        label += std::to_string(i);
+        label += " (no file)";
+      } else {
+        label = fs::path(m.file).filename().string();
+      }
+      line += (line.empty() ? " " : ", ") + label + " " + std::to_string(per_motif[i]);
     }
-    s += (i == 0 ? " " : ", ") + label + " " + std::to_string(per_motif[i]);
+    return line;
+  };
+  s += "proxies per motif:";
+  const std::string scene_motifs = list(-1);
+  s += scene_motifs.empty() ? " none" : scene_motifs;
+  for (std::size_t k = 0; k < r.scene.regions.size(); ++k) {
+    const std::string own = list(static_cast<int>(k));
+    if (!own.empty()) s += "; region " + std::to_string(k) + "'s own:" + own;
   }
-  if (r.motifs.empty()) s += " none";
   if (unmapped > 0) s += "; " + std::to_string(unmapped) + " without a motif";
   s += "\n";
   return s;

@@ -164,10 +164,10 @@ class SceneParser {
       r_.fail("/flourish",
               "expected 1 (the only scene format version), got " + detail::describe(version));
     }
-    r_.object(root, "", {"flourish", "seed",   "canvas",  "curves",   "no_draw", "no_draw_active",
-                         "seeding",  "radius", "balance", "elements", "style",   "motifs",
-                         "show",     "invert", "imports", "cut",      "ends",    "focal",
-                         "template", "mirror", "branches"});
+    r_.object(root, "", {"flourish", "seed",   "canvas",   "curves",   "no_draw", "no_draw_active",
+                         "seeding",  "radius", "balance",  "elements", "style",   "motifs",
+                         "show",     "invert", "imports",  "cut",      "ends",    "focal",
+                         "template", "mirror", "branches", "regions"});
     if (auto v = JsonReader::member(root, "seed")) s_.seed = r_.unsigned_whole(*v, "/seed");
     if (auto v = JsonReader::member(root, "canvas")) canvas(*v);
     if (auto v = JsonReader::member(root, "curves")) curves(*v);
@@ -192,6 +192,7 @@ class SceneParser {
     if (auto v = JsonReader::member(root, "template")) repeat(*v);
     if (auto v = JsonReader::member(root, "mirror")) mirror(*v);
     if (auto v = JsonReader::member(root, "branches")) branches(*v);
+    if (auto v = JsonReader::member(root, "regions")) regions(*v);
     size_default_radius(s_);
 
     // The ranges, for this scene as for any other (one validator: scene_problem). A file
@@ -281,6 +282,36 @@ class SceneParser {
       r_.object(v[i], p, {"polygon"});
       s_.no_draw.push_back(r_.points(r_.required(v[i], p, "polygon", "the region's outline"),
                                      p + "/polygon", 3, kMaxPolygonPoints, "points"));
+    }
+  }
+
+  // "regions": [{"polygon": [...], "sample_distance", "radius": {"min", "max"}, "style" |
+  // "motifs": [...]}], density regions.
+  void regions(const Json& v) {
+    r_.array(v, "/regions", kMaxPolygons, "density regions");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = pointer_to("/regions", i);
+      r_.object(v[i], p, {"polygon", "sample_distance", "radius", "style", "motifs"});
+      SceneRegion g;
+      g.polygon = r_.points(r_.required(v[i], p, "polygon", "the region's outline"), p + "/polygon",
+                            3, kMaxPolygonPoints, "points");
+      if (auto d = JsonReader::member(v[i], "sample_distance")) {
+        g.sample_distance = r_.number(*d, p + "/sample_distance", limits::kSampleDistance);
+      }
+      if (auto r = JsonReader::member(v[i], "radius")) {
+        const std::string rp = p + "/radius";
+        r_.object(*r, rp, {"min", "max"});
+        if (auto m = JsonReader::member(*r, "min"))
+          g.min_radius = r_.number(*m, rp + "/min", up_to_diagonal(0, true));
+        if (auto m = JsonReader::member(*r, "max"))
+          g.max_radius = r_.number(*m, rp + "/max", up_to_diagonal(0, true));
+      }
+      if (auto st = JsonReader::member(v[i], "style"))
+        g.style = r_.string(*st, p + "/style", false);
+      if (auto m = JsonReader::member(v[i], "motifs")) {
+        g.motifs = read_motif_list(r_, *m, p + "/motifs");
+      }
+      s_.regions.push_back(std::move(g));
     }
   }
 
@@ -756,6 +787,22 @@ std::string scene_to_json(const Scene& s) {
     j["sides"] = name_of(kBranchSides, b.sides);
     if (b.width) j["width"] = number(*b.width);
     root["branches"] = std::move(j);
+  }
+  if (!s.regions.empty()) {
+    Json regions = Json::array();
+    for (const SceneRegion& g : s.regions) {
+      Json j = {{"polygon", points(g.polygon)}};
+      if (g.sample_distance) j["sample_distance"] = number(*g.sample_distance);
+      if (g.min_radius || g.max_radius) {
+        j["radius"] = Json::object();
+        if (g.min_radius) j["radius"]["min"] = number(*g.min_radius);
+        if (g.max_radius) j["radius"]["max"] = number(*g.max_radius);
+      }
+      if (g.style) j["style"] = *g.style;
+      if (g.motifs) j["motifs"] = motif_list_json(*g.motifs);
+      regions.push_back(std::move(j));
+    }
+    root["regions"] = std::move(regions);
   }
   if (sym.mirror != Mirror::none) {
     root["mirror"] = {{"axis", name_of(kMirrors, sym.mirror)}};

@@ -34,6 +34,8 @@ Scene fill_scene() {
 
 MotifEntry motif() { return {.file = "floral/bud.svg", .min = 4, .max = 36}; }
 
+std::vector<Vec2> square() { return {{100, 100}, {300, 100}, {300, 300}, {100, 300}}; }
+
 std::vector<Case> cases() {
   return {
       {"canvas width 0", [](Scene& s) { s.canvas.width = 0; }, "/canvas/width"},
@@ -218,6 +220,59 @@ std::vector<Case> cases() {
        "/imports/0/at/0"},
       {"too many imports", [](Scene& s) { s.imports.assign(1001, Import{.file = "a.svg"}); },
        "/imports"},
+      {"region of two points",
+       [](Scene& s) {
+         s.regions = {{.polygon = {{1, 1}, {5, 5}}}};
+       },
+       "/regions/0/polygon"},
+      {"region point infinite",
+       [](Scene& s) {
+         s.regions = {{.polygon = {{1, 1}, {9, 1}, {kInf, 5}}}};
+       },
+       "/regions/0/polygon/2/0"},
+      {"too many regions", [](Scene& s) { s.regions.assign(1001, {.polygon = square()}); },
+       "/regions"},
+      {"region sample distance 0.5",
+       [](Scene& s) { s.regions = {{.polygon = square(), .sample_distance = 0.5}}; },
+       "/regions/0/sample_distance"},
+      {"region sample distance NaN",
+       [](Scene& s) { s.regions = {{.polygon = square(), .sample_distance = kNaN}}; },
+       "/regions/0/sample_distance"},
+      {"region radius min 0",
+       [](Scene& s) { s.regions = {{.polygon = square(), .min_radius = 0.0}}; },
+       "/regions/0/radius/min"},
+      {"region radius max beyond the diagonal",
+       [](Scene& s) { s.regions = {{.polygon = square(), .max_radius = 1e7}}; },
+       "/regions/0/radius/max"},
+      // Its min above the scene's max, its own max not given.
+      {"region radius min above the scene's max",
+       [](Scene& s) { s.regions = {{.polygon = square(), .min_radius = 50.0}}; },
+       "/regions/0/radius"},
+      {"region with a style and motifs",
+       [](Scene& s) {
+         s.regions = {{.polygon = square(), .style = "floral", .motifs = {{motif()}}}};
+       },
+       "/regions/0"},
+      {"region style reaching out",
+       [](Scene& s) { s.regions = {{.polygon = square(), .style = "../x"}}; }, "/regions/0/style"},
+      {"region motif min above max",
+       [](Scene& s) {
+         MotifEntry m = motif();
+         m.min = 90;
+         s.regions = {{.polygon = square(), .motifs = {{motif(), m}}}};
+       },
+       "/regions/0/motifs/1"},
+      {"region motifs empty",
+       [](Scene& s) { s.regions = {{.polygon = square(), .motifs = std::vector<MotifEntry>{}}}; },
+       "/regions/0/motifs"},
+      // A fine region on a long curve: the samples budget counts it over the whole length.
+      {"region sampling past the budget",
+       [](Scene& s) {
+         s.curves[0].points = {{0, 0}, {700, 700}, {0, 700}, {700, 0}};
+         for (int i = 0; i < 60; ++i) s.curves.push_back(s.curves[0]);
+         s.regions = {{.polygon = square(), .sample_distance = 1}};
+       },
+       "/seeding/sample_distance"},
   };
 }
 
@@ -325,6 +380,32 @@ TEST(Validate, TheCoreRefusesALayoutInputOutOfRange) {
          in.raster = CoverageMask{.width = 1, .height = 1, .cell = 0, .coverage = {0}};
        },
        "/imports"},
+      {"region of two points",
+       [](LayoutInput& in) {
+         in.regions = {{.polygon = {{1, 1}, {2, 2}}}};
+       },
+       "/regions/0/polygon"},
+      {"region point NaN",
+       [](LayoutInput& in) {
+         in.regions = {{.polygon = {{1, 1}, {kNaN, 2}, {5, 1}}}};
+       },
+       "/regions/0/polygon/1/0"},
+      {"region radius max below its min",
+       [](LayoutInput& in) {
+         in.regions = {
+             {.polygon = {{1, 1}, {90, 2}, {5, 80}}, .min_radius = 20.0, .max_radius = 15.0}};
+       },
+       "/regions/0/radius"},
+      {"region ranges for another list",
+       [](LayoutInput& in) {
+         in.regions = {{.polygon = {{1, 1}, {90, 2}, {5, 80}}, .motifs = {{}, {}}}};
+       },
+       "/regions/0/motifs"},
+      {"region range NaN",
+       [](LayoutInput& in) {
+         in.regions = {{.polygon = {{1, 1}, {90, 2}, {5, 80}}, .motifs = {{.min = kNaN}}}};
+       },
+       "/regions/0/motifs/list/0/min"},
   };
   Layouter layouter;
   for (const InputCase& c : input_cases) {
