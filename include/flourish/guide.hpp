@@ -3,7 +3,9 @@
 // a group) whose name begins with "curve", or whose own id does, are structural curves, one
 // per subpath, kept as drawn (one drawn without a stroke is a hidden curve); filled shapes in
 // a layer or group named "no-draw" are no-draw polygons, one per subpath (a hole inside a
-// shape is taken too); every other visible element is artwork, which librsvg draws into the
+// shape is taken too); shapes in a layer or group whose name begins with "region" or "density"
+// are the outlines of density regions, one per shape (its subpaths even-odd), which the
+// settings name by id; every other visible element is artwork, which librsvg draws into the
 // occupancy grid's raster. Coordinates are those of svg::Document: the viewBox's user units
 // from its top-left corner.
 #pragma once
@@ -43,9 +45,12 @@ struct Guide {
   Document document;  // everything read, and the warnings
   std::vector<GuideCurve> curves;
   std::vector<GuidePolygon> no_draw;
+  // Density regions' outlines, one per shape (its subpaths joined into one even-odd ring),
+  // in drawing order; the settings' "regions" name them by id.
+  std::vector<GuidePolygon> regions;
   std::size_t artwork_items = 0;  // visible elements that are neither curve nor no-draw
   std::size_t artwork_texts = 0;  // ... of which text
-  // The guide without its curves and no-draw layers: what librsvg draws as artwork. Empty
+  // The guide without its curves, no-draw and regions layers: what librsvg draws as artwork. Empty
   // when there is no artwork.
   std::string artwork_svg;
 };

@@ -121,8 +121,11 @@ struct SceneBranches {
 // from a style (a built-in name or a path ending .json, its ranges mapped onto the region's
 // radii as the scene's style is onto the scene's) or a list of its own (as motifs.list, as
 // given). Anything left out is the scene's: a region with radii only shows the scene's motifs.
+// A guide's settings may give `id` instead of the polygon: the outline is then the drawing's
+// shape of that id in its regions layer (replacing any polygon given).
 struct SceneRegion {
   std::vector<Vec2> polygon;
+  std::string id{};
   std::optional<double> sample_distance{};
   std::optional<double> min_radius{}, max_radius{};
   std::optional<std::string> style{};

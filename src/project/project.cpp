@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
+#include <set>
 #include <system_error>
 
 #include "../io/read_file.hpp"
@@ -283,6 +284,41 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
   }
   s.no_draw.clear();
   for (const svg::GuidePolygon& poly : guide.no_draw) s.no_draw.push_back(poly.points);
+  // The density regions: the settings name the drawing's shapes by id; a shape they do not
+  // name has no settings of its own, and is said.
+  for (const svg::GuidePolygon& poly : guide.regions) {
+    for (Vec2 v : poly.points) check_point(v, poly.id, poly.line);
+  }
+  std::set<std::string, std::less<>> named;
+  for (std::size_t k = 0; k < s.regions.size(); ++k) {
+    SceneRegion& region = s.regions[k];
+    if (region.id.empty()) continue;
+    const auto shape = std::find_if(guide.regions.begin(), guide.regions.end(),
+                                    [&](const svg::GuidePolygon& g) { return g.id == region.id; });
+    if (shape == guide.regions.end()) {
+      std::string ids;
+      for (const svg::GuidePolygon& g : guide.regions) {
+        if (!g.id.empty()) ids += (ids.empty() ? "" : ", ") + g.id;
+      }
+      throw InputError(
+          p.settings_name, "/regions/" + std::to_string(k) + "/id",
+          "names \"" + region.id + "\", but the drawing's regions layer has " +
+              (ids.empty() ? std::string("no shape with an id") : "the shapes " + ids) +
+              " (a layer labelled \"regions\"; the id is in Object > Object "
+              "Properties)");
+    }
+    region.polygon = shape->points;
+    named.insert(region.id);
+  }
+  for (const svg::GuidePolygon& g : guide.regions) {
+    if (named.contains(g.id)) continue;
+    p.warnings.push_back(
+        {"guide-region-unset",
+         p.name + ": line " + std::to_string(g.line) +
+             (g.id.empty() ? std::string(": a shape") : ": the shape \"" + g.id + "\"") +
+             " in the regions layer has no settings (name it by id in the settings' "
+             "\"regions\"): not used"});
+  }
   p.artwork_items = guide.artwork_items;
   p.crossings = guide.document.crossings;
   p.referenced = guide.document.referenced;

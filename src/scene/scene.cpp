@@ -869,6 +869,17 @@ std::optional<InputProblem> scene_problem(const Scene& s, const SceneCheck& chec
       input.height = std::max(input.height, least);
     }
   }
+  for (std::size_t k = 0; k < s.regions.size() && k < input.regions.size(); ++k) {
+    if (s.regions[k].id.empty() || !s.regions[k].polygon.empty()) continue;
+    if (!check.settings_only) {
+      return InputProblem{"/regions/" + std::to_string(k) + "/id",
+                          "names the shape \"" + s.regions[k].id +
+                              "\" of a guide drawing, but there is none: give the region a "
+                              "polygon"};
+    }
+    // A guide's settings: the drawing brings the outline.
+    input.regions[k].polygon = {{0, 0}, {1, 0}, {0, 1}};
+  }
   if (check.settings_only && input.seeding.mode == SeedingMode::curve) {
     // A guide's settings bring no curves: the samples budget waits for the guide's.
     input.seeding.mode = SeedingMode::fill;

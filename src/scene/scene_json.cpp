@@ -291,10 +291,17 @@ class SceneParser {
     r_.array(v, "/regions", kMaxPolygons, "density regions");
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string p = pointer_to("/regions", i);
-      r_.object(v[i], p, {"polygon", "sample_distance", "radius", "style", "motifs"});
+      r_.object(v[i], p, {"polygon", "id", "sample_distance", "radius", "style", "motifs"});
       SceneRegion g;
-      g.polygon = r_.points(r_.required(v[i], p, "polygon", "the region's outline"), p + "/polygon",
-                            3, kMaxPolygonPoints, "points");
+      // Its outline: drawn here, or (a guide's settings) the drawing's shape of this id.
+      if (auto id = JsonReader::member(v[i], "id")) g.id = r_.string(*id, p + "/id", false);
+      if (g.id.empty() || JsonReader::member(v[i], "polygon")) {
+        g.polygon = r_.points(
+            r_.required(
+                v[i], p, "polygon",
+                "the region's outline (or, in a guide's settings, the \"id\" of its shape)"),
+            p + "/polygon", 3, kMaxPolygonPoints, "points");
+      }
       if (auto d = JsonReader::member(v[i], "sample_distance")) {
         g.sample_distance = r_.number(*d, p + "/sample_distance", limits::kSampleDistance);
       }
@@ -791,7 +798,9 @@ std::string scene_to_json(const Scene& s) {
   if (!s.regions.empty()) {
     Json regions = Json::array();
     for (const SceneRegion& g : s.regions) {
-      Json j = {{"polygon", points(g.polygon)}};
+      Json j = Json::object();
+      if (!g.id.empty()) j["id"] = g.id;
+      if (!g.polygon.empty() || g.id.empty()) j["polygon"] = points(g.polygon);
       if (g.sample_distance) j["sample_distance"] = number(*g.sample_distance);
       if (g.min_radius || g.max_radius) {
         j["radius"] = Json::object();

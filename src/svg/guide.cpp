@@ -6,7 +6,8 @@
 // - a group names what it holds: a layer by its label (its id when unlabelled), another
 //   container (g, a, switch, svg, symbol, use) by its id;
 // - a name beginning with "curve" (any case) marks curves; "no-draw" (also no_draw, nodraw,
-//   "no draw", any case) marks no-draw regions;
+//   "no draw", any case) marks no-draw regions; one beginning with "region" or "density"
+//   marks density regions (by these names alone, with a selection by id too);
 // - an element whose own id begins with "curve" is a curve, and so is every clone of it.
 // The artwork document keeps every element (so that clones of geometry drawn elsewhere, and
 // switches, still draw as the reader saw them) and makes the marked ones transparent: an
@@ -41,6 +42,11 @@ bool marks_no_draw(std::string_view name) {
   return l == "no-draw" || l == "no_draw" || l == "nodraw" || l == "no draw";
 }
 
+bool marks_regions(std::string_view name) {
+  const std::string l = lower(name);
+  return l.starts_with("region") || l.starts_with("density");
+}
+
 bool is_group_tag(std::string_view tag) {
   return tag == "g" || tag == "a" || tag == "switch" || tag == "svg" || tag == "symbol" ||
          tag == "use";
@@ -64,9 +70,10 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
         std::string_view(child.attribute((inkscape + ":groupmode").c_str()).value()) == "layer") {
       const pugi::xml_attribute label = child.attribute((inkscape + ":label").c_str());
       const std::string_view name = label ? std::string_view(label.value()) : id;
-      geometry = marks_curves(name) || marks_no_draw(name);
+      geometry = marks_curves(name) || marks_no_draw(name) || marks_regions(name);
     } else {
-      geometry = marks_curves(id) || (is_group_tag(tag) && marks_no_draw(id));
+      geometry =
+          marks_curves(id) || (is_group_tag(tag) && (marks_no_draw(id) || marks_regions(id)));
     }
     if (geometry) {
       child.remove_attribute("opacity");
@@ -191,10 +198,13 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   // the group holding it). Chosen by id, the nearest group named decides, and a clone's copy
   // of a group is not the group.
   std::vector<std::uint8_t> marks(doc.groups.size(), 0);
+  // Density regions by their groups' names in either case (a clone's copy included).
+  std::vector<std::uint8_t> in_regions(doc.groups.size(), 0);
   constexpr std::uint8_t kCurves = 1, kNoDraw = 2;
   for (std::size_t i = 0; i < doc.groups.size(); ++i) {
     const Group& gr = doc.groups[i];
     const std::uint8_t inherited = gr.parent == kNoGroup ? 0 : marks[gr.parent];
+    in_regions[i] = (gr.parent != kNoGroup && in_regions[gr.parent]) || marks_regions(gr.name);
     if (by_id) {
       const bool own = !gr.cloned && !gr.id.empty();
       marks[i] = own && chosen.curves.contains(gr.id)    ? kCurves
@@ -206,7 +216,54 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     }
   }
   std::size_t outline_points = 0;
+  // Flattens `item`'s outline within the polygon budget shared by no-draw and regions.
+  auto outline = [&](const Item& item, const char* as) {
+    // Bounded before flattening: a shape drawn huge, or many of them, cannot take memory
+    // beyond the scene's polygon limits.
+    outline_points += flattened_size(item.path, kGuideTolerance);
+    if (outline_points > kMaxGuidePolygons * kMaxGuidePolygonPoints ||
+        g.no_draw.size() + g.regions.size() + item.path.size() > kMaxGuidePolygons) {
+      throw InputError(name, "line " + std::to_string(item.line),
+                       describe(item) + ": the no-draw and density regions would be more than " +
+                           std::to_string(kMaxGuidePolygons) + " polygons of at most " +
+                           std::to_string(kMaxGuidePolygonPoints) + " points");
+    }
+    std::vector<std::vector<Vec2>> rings;
+    for (auto& ring : flatten(item.path, kGuideTolerance)) {
+      if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+      if (ring.size() < 3) continue;
+      if (ring.size() > kMaxGuidePolygonPoints) {
+        throw InputError(name, "line " + std::to_string(item.line),
+                         describe(item) + " as " + as + " takes " + std::to_string(ring.size()) +
+                             " points to outline; at most " +
+                             std::to_string(kMaxGuidePolygonPoints));
+      }
+      rings.push_back(std::move(ring));
+    }
+    return rings;
+  };
   for (const Item& item : doc.items) {
+    if (item.group != kNoGroup && in_regions[item.group]) {
+      if (item.path.empty()) {
+        skip(item, "is in a density regions layer but is not a shape: skipped");
+        continue;
+      }
+      // One region a shape: its rings joined into one even-odd ring, each closed and the
+      // first point again after it, so that the joins, walked both ways, cross nothing.
+      std::vector<Vec2> joined;
+      for (const std::vector<Vec2>& ring : outline(item, "a density region")) {
+        joined.insert(joined.end(), ring.begin(), ring.end());
+        joined.push_back(ring.front());
+      }
+      if (joined.size() > kMaxGuidePolygonPoints) {
+        throw InputError(name, "line " + std::to_string(item.line),
+                         describe(item) + " as a density region takes " +
+                             std::to_string(joined.size()) + " points to outline; at most " +
+                             std::to_string(kMaxGuidePolygonPoints));
+      }
+      if (joined.size() >= 4) g.regions.push_back({item.id, item.line, std::move(joined)});
+      continue;
+    }
     const std::uint8_t m = item.group == kNoGroup ? 0 : marks[item.group];
     bool curve = marks_curves(item.source_id) || (m & kCurves) != 0;
     bool no_draw = !curve && (m & kNoDraw) != 0;
@@ -276,25 +333,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
              "a no-draw region)");
         continue;
       }
-      // Bounded before flattening: a shape drawn huge, or many of them, cannot take memory
-      // beyond the scene's polygon limits.
-      outline_points += flattened_size(item.path, kGuideTolerance);
-      if (outline_points > kMaxGuidePolygons * kMaxGuidePolygonPoints ||
-          g.no_draw.size() + item.path.size() > kMaxGuidePolygons) {
-        throw InputError(name, "line " + std::to_string(item.line),
-                         describe(item) + ": the no-draw regions would be more than " +
-                             std::to_string(kMaxGuidePolygons) + " polygons of at most " +
-                             std::to_string(kMaxGuidePolygonPoints) + " points");
-      }
-      for (auto& ring : flatten(item.path, kGuideTolerance)) {
-        if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-        if (ring.size() < 3) continue;
-        if (ring.size() > kMaxGuidePolygonPoints) {
-          throw InputError(name, "line " + std::to_string(item.line),
-                           describe(item) + " as a no-draw region takes " +
-                               std::to_string(ring.size()) + " points to outline; at most " +
-                               std::to_string(kMaxGuidePolygonPoints));
-        }
+      for (auto& ring : outline(item, "a no-draw region")) {
         g.no_draw.push_back({item.id, item.line, std::move(ring)});
       }
     } else {

@@ -9,11 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 
 #include "flourish/error.hpp"
 #include "flourish/layout.hpp"
+#include "flourish/project.hpp"
 #include "flourish/scene.hpp"
 
 namespace flourish {
@@ -323,6 +326,73 @@ TEST(Regions, AScenesRegionsBringTheirStyleOrList) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "/regions/1/style");
     EXPECT_NE(std::string(e.what()).find("celtic"), std::string::npos) << e.what();
+  }
+}
+
+// A guide drawn as in Inkscape: a layer labelled "regions" holds the outlines, named by id in
+// the settings; a shape with a hole is one region without the hole; the regions are neither
+// artwork nor obstacles.
+TEST(Regions, AGuidesRegionsLayerGivesTheOutlines) {
+  const std::filesystem::path dir = testing::TempDir() + "/regions-guide";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const auto svg = write("guide.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
+      xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 1000 400">
+    <g inkscape:groupmode="layer" inkscape:label="curves">
+      <path d="M 20 200 C 300 100 700 300 980 200" stroke="#000" stroke-width="3" fill="none"/>
+    </g>
+    <g inkscape:groupmode="layer" inkscape:label="Regions">
+      <path id="ring" d="M 300 0 H 700 V 400 H 300 Z M 450 0 H 550 V 400 H 450 Z" fill="#ccc"/>
+      <rect id="spare" x="900" y="0" width="100" height="100"/>
+    </g>
+  </svg>)");
+  const auto settings = write("guide.json", R"({"flourish": 1, "radius": {"min": 5, "max": 30},
+    "seeding": {"sample_distance": 12},
+    "regions": [{"id": "ring", "sample_distance": 3, "radius": {"min": 2, "max": 6}}]})");
+  const Project project = open_input(svg, {.settings = settings});
+  EXPECT_EQ(project.artwork_items, 0u);  // the regions layer is not artwork
+  ASSERT_EQ(project.scene.regions.size(), 1u);
+  const SceneLayout r = lay_out_project(project, {});
+  std::size_t ring = 0, hole = 0;
+  for (const Proxy& p : r.layout.proxies) {
+    const double x = p.foot->x;
+    const bool in_ring = (x > 300 && x < 450) || (x > 550 && x < 700);
+    if (x > 452 && x < 548) {
+      EXPECT_EQ(p.region, -1) << x;
+      ++hole;
+    }
+    if (in_ring && std::abs(x - 450) > 2 && std::abs(x - 550) > 2) {
+      EXPECT_EQ(p.region, 0) << x;
+      EXPECT_LE(p.radius, 6.0 + 1e-9);
+      ++ring;
+    }
+  }
+  EXPECT_GT(ring, 40u);
+  EXPECT_GT(hole, 2u);
+  const bool said = std::any_of(r.layout.warnings.begin(), r.layout.warnings.end(),
+                                [](const Warning& w) { return w.code == "guide-region-unset"; });
+  EXPECT_TRUE(said) << "the spare shape";
+  // A name the drawing does not have is the settings' error, by pointer.
+  const auto typo = write("typo.json", R"({"flourish": 1, "regions": [{"id": "rimg"}]})");
+  try {
+    (void)open_input(svg, {.settings = typo});
+    ADD_FAILURE() << "opened";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), typo.string());
+    EXPECT_EQ(e.where(), "/regions/0/id");
+    EXPECT_NE(std::string(e.what()).find("ring, spare"), std::string::npos) << e.what();
+  }
+  // And without a guide, an id is no outline.
+  try {
+    (void)parse_scene(R"({"flourish": 1, "curves": [{"points": [[0, 0], [9, 9]]}],
+        "regions": [{"id": "ring"}]})",
+                      "s.json");
+    ADD_FAILURE() << "parsed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/regions/0/id");
   }
 }
 
