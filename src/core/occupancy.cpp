@@ -23,6 +23,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <tuple>
@@ -402,35 +403,42 @@ struct OccupancyGrid::Impl {
     return std::sqrt(out * out + in * in);
   }
 
-  // Polygons (indices) whose even-odd inside holds p.
+  // Polygons (indices, increasing) whose even-odd inside holds p: those holding the bucket's
+  // reference point, each flipped by every one of its edges in the bucket that the segment
+  // from there to p crosses. One pass over the bucket's edges, however many polygons meet
+  // there.
   void polygons_holding(Vec2 p, int bx, int by, std::vector<std::uint32_t>& out) const {
     out.clear();
     if (polygon_count == 0) return;
     const std::size_t b =
         static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(bx);
     const Vec2 c = reference[b];
-    std::vector<std::uint32_t> candidates =
-        centre_inside.empty() ? std::vector<std::uint32_t>{} : centre_inside[b];
+    thread_local std::vector<std::uint32_t> flips;
+    flips.clear();
     for (std::uint32_t e : buckets[b]) {
-      if ((e & 1u) == 0 && runs[e >> 1].polygon >= 0) {
-        candidates.push_back(static_cast<std::uint32_t>(runs[e >> 1].polygon));
-      }
-    }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    for (std::uint32_t k : candidates) {
-      bool inside = !centre_inside.empty() &&
-                    std::binary_search(centre_inside[b].begin(), centre_inside[b].end(), k);
-      for (std::uint32_t e : buckets[b]) {
-        if ((e & 1u) != 0) continue;
-        const Run& run = runs[e >> 1];
-        if (run.polygon != static_cast<std::int32_t>(k)) continue;
-        for (std::uint32_t i = run.first; i < run.last; ++i) {
-          if (crosses(c, p, points[i], points[i + 1])) inside = !inside;
+      if ((e & 1u) != 0) continue;
+      const Run& run = runs[e >> 1];
+      if (run.polygon < 0) continue;
+      for (std::uint32_t i = run.first; i < run.last; ++i) {
+        if (crosses(c, p, points[i], points[i + 1])) {
+          flips.push_back(static_cast<std::uint32_t>(run.polygon));
         }
       }
-      if (inside) out.push_back(k);
     }
+    // The polygons crossed an odd number of times change sides.
+    std::sort(flips.begin(), flips.end());
+    std::size_t odd = 0;
+    for (std::size_t i = 0; i < flips.size();) {
+      std::size_t j = i;
+      while (j < flips.size() && flips[j] == flips[i]) ++j;
+      if ((j - i) % 2 == 1) flips[odd++] = flips[i];
+      i = j;
+    }
+    flips.resize(odd);
+    static const std::vector<std::uint32_t> kNone;
+    const std::vector<std::uint32_t>& held = centre_inside.empty() ? kNone : centre_inside[b];
+    std::set_symmetric_difference(held.begin(), held.end(), flips.begin(), flips.end(),
+                                  std::back_inserter(out));
   }
 
   double growth(Vec2 a, Vec2 n, double gap, double limit, double floor) const {
