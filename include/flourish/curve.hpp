@@ -122,10 +122,11 @@ struct SamplingOptions {
   double spacing = 10.0;              // arc length between samples, > 0
   bool interpolate = false;           // halve the spacing: n samples become 2n-1
   double max_polyline_spacing = 1.0;  // obstacle polyline vertex spacing bound, > 0
-  // The spacing from a sample at a point to the next (a density region's sample distance),
-  // each at least `spacing_floor`; none: `spacing` everywhere. Interpolation halves each.
+  // The spacing from a sample at a point to the next (a density region's sample distance);
+  // none: `spacing` everywhere. Interpolation halves each. It may give no less than
+  // min(spacing, spacing_floor) (an InputError otherwise), which bounds the samples' count.
   std::function<double(Vec2)> spacing_at{};
-  double spacing_floor = 1.0;  // > 0: with spacing_at, the least spacing it gives
+  double spacing_floor = 1.0;  // > 0
 };
 
 // A curve's samples and its obstacle polyline. A layout may hold a hundred thousand
@@ -145,8 +146,11 @@ struct SampledCurve {
   std::vector<Vec2> polyline;
   std::vector<Bezier> path;  // the curve itself, segment by segment, to draw it exactly
   double length = 0.0;
-  double step = 0.0;  // arc length between consecutive samples (with `arcs`, the longest)
-  // Sample i's arc length when the spacing varies (SamplingOptions::spacing_at); empty: i * step.
+  // Arc length between consecutive samples (halved by interpolation); with `arcs`, the
+  // longest spacing spacing_at gave (halved by interpolation too).
+  double step = 0.0;
+  // Sample i's arc length when the spacing varies (SamplingOptions::spacing_at); empty:
+  // min(i * step, length).
   std::vector<double> arcs;
   bool closed = false;
 

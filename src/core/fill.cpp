@@ -542,12 +542,17 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
     if (c.q.value(c.tree.top()) < marginal) break;
     const auto [i, j] = c.tree.argmax(rng.next());
     const std::size_t k = j * c.nx + i;
+    // In a density region the room that matters ends at its largest circle: the queries
+    // look no further, and the candidate's value is at most that.
+    const double reach =
+        regions.any() ? std::min(cap, regions.max_radius(regions.at(c.point(i, j))) + gap) : cap;
     if (!c.is_measured(k)) {
       c.measured[k] = 1;
-      c.set(i, j, std::min(c.value(i, j), grid.clearance(c.point(i, j), cap)));
+      const double room = grid.clearance(c.point(i, j), reach);
+      c.set(i, j, std::min(c.value(i, j), regions.any() ? std::min(room, reach) : room));
       continue;
     }
-    const Spot s = best_spot(c, grid, i, j, cap, need);
+    const Spot s = best_spot(c, grid, i, j, reach, need);
     const int region = regions.at(s.centre);
     const double r = std::min(regions.max_radius(region), s.room - gap);
     if (r < regions.min_radius(region) - tol) {  // no room here after all: give it up

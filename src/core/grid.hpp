@@ -6,13 +6,15 @@
 #include <cmath>
 
 #include "flourish/layout.hpp"
+#include "regions.hpp"
 
 namespace flourish::detail {
 
-// Buckets near half the farthest a query looks (the largest radius plus the gap), never so
-// small that tiny proxies crowd the index nor so many that an empty canvas costs memory.
+// Buckets near half the farthest a query looks (the largest radius, a density region's too,
+// plus the gap), never so small that tiny proxies crowd the index nor so many that an empty
+// canvas costs memory.
 inline double grid_bucket_size(const LayoutInput& input) {
-  return std::max({(input.max_radius + input.seeding.gap) / 2.0, input.min_radius * 4.0,
+  return std::max({(greatest_radius(input) + input.seeding.gap) / 2.0, input.min_radius * 4.0,
                    std::hypot(input.width, input.height) / 1024.0});
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "flourish/layout.hpp"
@@ -34,13 +35,17 @@ inline double least_sample_distance(const LayoutInput& in) {
   return d;
 }
 
-// Region -1 stands for "in none": the input's own settings.
+// Region -1 stands for "in none": the input's own settings. Under a symmetry each region
+// holds its images too (those that come near the canvas), so that an element and its images,
+// which share their radius and motif, are all in one region: a region drawn on one half of a
+// mirror acts on both, one drawn across a band's seam on both sides of it.
 class Regions {
  public:
   explicit Regions(const LayoutInput& input);
 
   bool any() const { return !settings_.empty(); }
-  // The region holding p (the last listed of those that do), or -1; -1 off the canvas.
+  // The region holding p (the last listed of those that do), or -1. With a repeat, p is
+  // first shifted onto the canvas; -1 for a point off it still.
   int at(Vec2 p) const;
   double min_radius(int region) const { return of(region).min_radius; }
   double max_radius(int region) const { return of(region).max_radius; }
@@ -60,9 +65,13 @@ class Regions {
   }
 
   double width_ = 0.0, height_ = 0.0;
+  bool wrap_x_ = false, wrap_y_ = false;  // the axes a repeat runs along
   Settings input_;
   std::vector<Settings> settings_;
-  OccupancyGrid grid_;  // the regions' polygons, numbered as listed
+  // The regions' polygons and their images (none without regions), and the region each of
+  // its polygons outlines, in the order added.
+  std::optional<OccupancyGrid> grid_;
+  std::vector<int> owner_;
 };
 
 // The stages that ask the regions, given them built once (the public ones build their own).

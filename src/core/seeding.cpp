@@ -120,8 +120,9 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
     return foot + symmetry.wrap(foot);
   };
   // The proxy of sample i of curve ci grows on `side`, at most `cap` in radius; none if not
-  // even the smallest its region allows fits.
-  auto grow = [&](std::size_t ci, std::size_t i, Side side, double cap) -> std::optional<Proxy> {
+  // even the smallest its region (that of its foot) allows fits.
+  auto grow = [&](std::size_t ci, std::size_t i, Side side, double cap,
+                  int region) -> std::optional<Proxy> {
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
     const SampledCurve& sc = sampled[ci];
     const Vec2 foot = foot_of(ci, i);
@@ -130,8 +131,8 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
     proxy.side = side;
     proxy.curve = static_cast<int>(ci);
     proxy.foot = foot;
-    proxy.region = regions.at(foot);
-    const double min_r = regions.min_radius(proxy.region);
+    proxy.region = region;
+    const double min_r = regions.min_radius(region);
     if (input.seeding.hug_curve) {
       // The hugging discs are nested, so the radius that fits is an interval from zero:
       // the grid says exactly where it ends.
@@ -166,9 +167,8 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
   // The largest radius sample i of curve ci may grow to: its region's largest, or less near
   // the ends of an open curve that tapers.
   const double taper = input.seeding.taper;
-  auto cap_at = [&](std::size_t ci, std::size_t i, Vec2 foot) {
+  auto cap_at = [&](std::size_t ci, std::size_t i, int region) {
     const SampledCurve& sc = sampled[ci];
-    const int region = regions.at(foot);
     const double lo = regions.min_radius(region), hi = regions.max_radius(region);
     if (!(taper > 0.0) || sc.closed || sc.size() == 0) return hi;
     const double from_end = std::min(sc.arc(i), sc.arc(sc.size() - 1) - sc.arc(i));
@@ -196,8 +196,7 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
   // around lets them be: inside, touching both edges (a proxy at the foot would meet the
   // other edge at once); outside, touching the apex. The radii that fit inside are not
   // nested, so the largest is searched for and then confirmed.
-  auto grow_at_corner = [&](std::size_t ci, std::size_t i, Side side,
-                            double cap) -> std::optional<Proxy> {
+  auto grow_at_corner = [&](std::size_t ci, std::size_t i, Side side) -> std::optional<Proxy> {
     const SampledCurve& sc = sampled[ci];
     const std::size_t next = (i + 1) % sc.size();
     const double hw = input.curves[ci].obstacle ? input.curves[ci].half_width : 0.0;
@@ -225,8 +224,10 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
     // bisector a unit along it.
     const double sine = inside ? glm::dot(bis, na) : 1.0;
     if (!(sine > 1e-6)) return std::nullopt;
+    // Its foot is the apex: the region there gives its radii.
     const int region = regions.at(apex);
     const double min_r = regions.min_radius(region);
+    const double cap = cap_at(ci, i, region);
     auto centre = [&](double r) { return apex + bis * ((r + hw + gap) / sine); };
     auto fits = [&](double r) { return r + gap - grid.clearance(centre(r), r + gap) <= tol; };
     if (!fits(min_r)) return std::nullopt;
@@ -261,8 +262,7 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
       std::vector<Proxy>& here = corner_proxies[{ci, i}];
       for (const Side side : {Side::left, Side::right}) {
         if (!uses_side[ci][side == Side::left ? 0 : 1]) continue;
-        const double cap = cap_at(ci, i, foot_of(ci, i));
-        std::optional<Proxy> p = grow_at_corner(ci, i, side, cap);
+        std::optional<Proxy> p = grow_at_corner(ci, i, side);
         if (!p) continue;
         p->place = Place::corner;
         add(*p);
@@ -272,7 +272,8 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
   }
   // Sample i of curve ci seeded into `into` (and the grid).
   auto seed = [&](std::size_t ci, std::size_t i, std::vector<Proxy>& into) {
-    const double cap = cap_at(ci, i, foot_of(ci, i));
+    const int region = regions.at(foot_of(ci, i));
+    const double cap = cap_at(ci, i, region);
     const SampledCurve& sc = sampled[ci];
     Place where = Place::run;
     if (!sc.closed && i == 0) where = Place::first;
@@ -288,7 +289,7 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
       return;
     }
     if (!both) {
-      if (auto p = grow(ci, i, sampled[ci].sides[i], cap)) place(*p);
+      if (auto p = grow(ci, i, sampled[ci].sides[i], cap, region)) place(*p);
       return;
     }
     // Both sides: a pair of one size, the smaller of what each side has room for (a
@@ -296,10 +297,10 @@ void detail::seed_along_curves(const LayoutInput& input, const std::vector<Sampl
     // room, it grows alone. Left first, unless the sides are swapped.
     const Side first = input.seeding.swap_sides ? Side::right : Side::left;
     const Side second = first == Side::left ? Side::right : Side::left;
-    std::optional<Proxy> a = grow(ci, i, first, cap), b = grow(ci, i, second, cap);
+    std::optional<Proxy> a = grow(ci, i, first, cap, region), b = grow(ci, i, second, cap, region);
     if (a && b && a->radius != b->radius) {
       const double r = std::min(a->radius, b->radius);
-      (a->radius > r ? a : b) = grow(ci, i, a->radius > r ? first : second, r);
+      (a->radius > r ? a : b) = grow(ci, i, a->radius > r ? first : second, r, region);
     }
     if (a) place(*a);
     if (b) place(*b);

@@ -182,18 +182,85 @@ Problem seeding(const SeedingOptions& o, double width, double height) {
   return std::nullopt;
 }
 
-// The work budgets: samples along curves whose control polygons are `curve_length` long,
-// blue-noise candidates.
-// (A density region's sample distance counts as if it held the whole length.)
-std::optional<InputProblem> check_work(const SeedingOptions& o, double curve_length,
-                                       double least_distance) {
-  const double samples = curve_length / least_distance * (o.interpolate ? 2.0 : 1.0);
+// The length of the segment a-b inside the box [lo, hi] (Liang and Barsky's clipping).
+double length_inside(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double p0 = a[axis], dp = d[axis];
+    if (dp == 0.0) {
+      if (p0 < lo[axis] || p0 > hi[axis]) return 0.0;
+      continue;
+    }
+    double ta = (lo[axis] - p0) / dp, tb = (hi[axis] - p0) / dp;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 >= t1) return 0.0;
+  }
+  return (t1 - t0) * glm::length(d);
+}
+
+// Calls f(a, b) for each segment of a curve's control polygon (a drawn curve's Bezier hulls).
+template <class F>
+void each_control_segment(const CurveShape& c, F&& f) {
+  if (!c.beziers.empty()) {
+    for (const Bezier& b : c.beziers) {
+      f(b[0], b[1]);
+      f(b[1], b[2]);
+      f(b[2], b[3]);
+    }
+    return;
+  }
+  for (std::size_t k = 1; k < c.points.size(); ++k) f(c.points[k - 1], c.points[k]);
+  if (c.closed && c.points.size() > 1) f(c.points.back(), c.points.front());
+}
+
+// The work budgets: samples along curves whose control polygons are `curve_length` long (at
+// the sample distance, and each density region's share at its own: the control polygons'
+// length within its bounding box, or the whole length where that is too long to work out or a
+// symmetry may bring the curve into it elsewhere; never more than the whole length at the
+// finest distance), blue-noise candidates.
+std::optional<InputProblem> check_work(const LayoutInput& in, double curve_length) {
+  const SeedingOptions& o = in.seeding;
+  const double per = o.interpolate ? 2.0 : 1.0;
+  double samples = curve_length / o.sample_distance * per;
+  double segments = 0.0;
+  for (const LayoutCurve& c : in.curves) {
+    segments +=
+        double(c.shape.beziers.empty() ? c.shape.points.size() : 3 * c.shape.beziers.size());
+  }
+  const bool clip = !in.symmetry.any() && segments * double(in.regions.size()) <= 1e7;
+  double most = 0.0;
+  std::size_t finest = 0;
+  for (std::size_t k = 0; k < in.regions.size(); ++k) {
+    const DensityRegion& g = in.regions[k];
+    if (!g.sample_distance) continue;
+    double inside = curve_length;
+    if (clip) {
+      Vec2 lo = g.polygon.front(), hi = lo;
+      for (Vec2 v : g.polygon) lo = glm::min(lo, v), hi = glm::max(hi, v);
+      inside = 0.0;
+      for (const LayoutCurve& c : in.curves) {
+        each_control_segment(c.shape,
+                             [&](Vec2 a, Vec2 b) { inside += length_inside(a, b, lo, hi); });
+      }
+    }
+    const double share = inside / *g.sample_distance * per;
+    samples += share;
+    if (share > most) most = share, finest = k;
+  }
+  // Nowhere are samples closer than the finest distance (overlapping regions overcount).
+  samples = std::min(samples, curve_length / detail::least_sample_distance(in) * per);
   if (o.mode == SeedingMode::curve && samples > kMaxSamples) {
-    return InputProblem{"/seeding/sample_distance",
-                        "the curves would need about " + format_number(std::round(samples)) +
-                            " samples at sample distance " + format_number(least_distance) +
-                            "; at most " + format_number(kMaxSamples) +
-                            " are allowed (raise the sample distance or shorten the curves)"};
+    const bool region = most > curve_length / o.sample_distance * per;
+    return InputProblem{
+        region ? at("/regions", finest) + "/sample_distance" : "/seeding/sample_distance",
+        "the curves would need about " + format_number(std::round(samples)) +
+            " samples at sample distance " + format_number(o.sample_distance) +
+            (in.regions.empty() ? "" : " and the density regions' own") + "; at most " +
+            format_number(kMaxSamples) + " are allowed (raise " +
+            (region ? "this region's" : "the") + " sample distance or shorten the curves)"};
   }
   const double trials = double(o.count()) * double(o.candidates);
   if (o.mode == SeedingMode::blue_noise && trials > kMaxCandidateTrials) {
@@ -320,7 +387,7 @@ std::optional<InputProblem> regions_problem(const LayoutInput& in, const Range& 
                               " motifs of the list, got " + std::to_string(g.motifs.size())};
     }
     for (std::size_t k = 0; k < g.motifs.size(); ++k) {
-      if (auto e = motif_range_problem(g.motifs[k], at(p + "/motifs/list", k))) return e;
+      if (auto e = motif_range_problem(g.motifs[k], at(p + "/motifs", k))) return e;
     }
   }
   return std::nullopt;
@@ -367,20 +434,23 @@ std::optional<InputProblem> symmetry_problem(const LayoutInput& in) {
   }
   if (s.repeat != Repeat::none) {
     // A period shorter than this would let a proxy meet its own shifted or glided image.
-    const double least = 4.0 * (detail::greatest_radius(in) + in.seeding.gap);
+    const double largest = detail::greatest_radius(in);
+    const double least = 4.0 * (largest + in.seeding.gap);
+    const std::string term = largest > in.max_radius
+                                 ? "(the largest density region's radius.max + gap)"
+                                 : "(radius.max + gap)";
     const char* what = s.repeat == Repeat::band ? "a band" : "a plane";
     if (in.width < least) {
-      return InputProblem{"/canvas/width", std::string(what) +
-                                               " repeats every canvas width: expected at least 4 × "
-                                               "(radius.max + gap) = " +
-                                               format_number(least, 6) + ", got " +
-                                               format_number(in.width)};
+      return InputProblem{"/canvas/width",
+                          std::string(what) +
+                              " repeats every canvas width: expected at least 4 × " + term + " = " +
+                              format_number(least, 6) + ", got " + format_number(in.width)};
     }
     if (s.repeat == Repeat::plane && in.height < least) {
       return InputProblem{"/canvas/height",
-                          "a plane repeats every canvas height: expected at least 4 × "
-                          "(radius.max + gap) = " +
-                              format_number(least, 6) + ", got " + format_number(in.height)};
+                          "a plane repeats every canvas height: expected at least 4 × " + term +
+                              " = " + format_number(least, 6) + ", got " +
+                              format_number(in.height)};
     }
   }
   if (s.mirror != Mirror::none && s.center) {
@@ -498,29 +568,31 @@ std::optional<InputProblem> check_layout_input(const LayoutInput& in) {
     }
   }
   if (auto e = regions_problem(in, radius)) return e;
-  if (auto e = check_work(in.seeding, length, detail::least_sample_distance(in))) return e;
+  if (auto e = check_work(in, length)) return e;
+  if (auto e = symmetry_problem(in)) return e;
+  std::optional<detail::Symmetry> symmetry;
+  if (in.symmetry.any() || in.panel || !in.regions.empty()) symmetry.emplace(in);
   if (!in.regions.empty()) {
-    // The regions' own index, a grid of the layout's cells.
+    // The regions' own index, a grid of the layout's cells, holds their images too.
     std::vector<std::vector<Vec2>> outlines;
     outlines.reserve(in.regions.size());
     for (const DensityRegion& g : in.regions) outlines.push_back(g.polygon);
+    for (auto& image : symmetry->polygon_images(outlines)) outlines.push_back(std::move(image));
     if (auto e = polygon_work(in, outlines, "/regions", "density regions")) return e;
   }
-  if (auto e = symmetry_problem(in)) return e;
   if (!in.symmetry.any() && !in.panel) return polygon_work(in, in.no_draw);
-  // The grid holds the regions' images too, the parts a mirror keeps clear, and a panel
-  // (each image of it: its control polygon stands for it, as long as its sampled outline
-  // within a bucket row or two).
-  const detail::Symmetry symmetry(in);
-  std::vector<std::vector<Vec2>> polygons = symmetry.blocked();
+  // The grid holds the no-draw regions' images too, the parts a mirror keeps clear, and a
+  // panel (each image of it: its control polygon stands for it, as long as its sampled
+  // outline within a bucket row or two).
+  std::vector<std::vector<Vec2>> polygons = symmetry->blocked();
   if (in.panel) {
     const std::vector<Vec2>& outline = in.curves[*in.panel].shape.points;
     polygons.push_back(outline);
-    for (auto& image : symmetry.polygon_images({outline})) polygons.push_back(std::move(image));
+    for (auto& image : symmetry->polygon_images({outline})) polygons.push_back(std::move(image));
   }
   if (in.no_draw_active) {
     polygons.insert(polygons.end(), in.no_draw.begin(), in.no_draw.end());
-    for (auto& image : symmetry.polygon_images(in.no_draw)) polygons.push_back(std::move(image));
+    for (auto& image : symmetry->polygon_images(in.no_draw)) polygons.push_back(std::move(image));
   }
   return polygon_work(in, polygons);
 }

@@ -236,6 +236,103 @@ TEST(Regions, ALargerRegionKeepsABandSeamless) {
   EXPECT_EQ(check_layout_input(in)->pointer, "/canvas/width");
 }
 
+// A corner's tiles take the radii of the region their foot, the corner's apex, lies in, in
+// every arrangement of a region round a corner.
+TEST(Regions, ACornersTilesTakeTheirApexsRegion) {
+  for (const auto& outline :
+       {rect(54, 54, 66, 66), rect(32, 32, 88, 88), rect(40, 61, 80, 120), rect(61, 40, 120, 80)}) {
+    LayoutInput in;
+    in.width = 600;  // a loop of 64 samples, its first foot 15 before the corner
+    in.height = 600;
+    in.seeding.sample_distance = 30;
+    in.min_radius = 5;
+    in.max_radius = 40;
+    in.curves = {{.shape = {.points = {{60, 60}, {540, 60}, {540, 540}, {60, 540}},
+                            .tension = 0.0,
+                            .closed = true}}};
+    in.motifs = {{.min = 5, .max = 40}};
+    in.ends.corner = 0;
+    in.regions = {{.polygon = outline, .min_radius = 2.0, .max_radius = 6.0}};
+    const Layout l = layout(in);
+    std::size_t corners = 0;
+    for (const Proxy& p : l.proxies) {
+      const int want = region_of(in, *p.foot);
+      EXPECT_EQ(p.region, want);
+      const double lo = want < 0 ? 5.0 : 2.0, hi = want < 0 ? 40.0 : 6.0;
+      EXPECT_GE(p.radius, lo - 1e-9) << p.foot->x << ", " << p.foot->y;
+      EXPECT_LE(p.radius, hi + 1e-9) << p.foot->x << ", " << p.foot->y;
+      corners += p.place == Place::corner;
+    }
+    EXPECT_GE(corners, 6u);
+    EXPECT_EQ(first_overlap(l.proxies, 0.0), "");
+  }
+}
+
+// Under a symmetry a region holds its images: a region on one side of a mirror acts on both
+// (an element and its image share a size), and one over a band's edge on both sides of it.
+TEST(Regions, ARegionHoldsItsImagesUnderASymmetry) {
+  LayoutInput in;
+  in.width = 900;
+  in.height = 400;
+  in.seeding.mode = SeedingMode::fill;
+  in.min_radius = 8;
+  in.max_radius = 30;
+  in.symmetry.mirror = Mirror::vertical;
+  in.regions = {{.polygon = rect(0, 0, 300, 400), .min_radius = 2.0, .max_radius = 6.0}};
+  const Layout l = layout(in);
+  std::size_t sides = 0, middle = 0;
+  for (const Proxy& p : l.proxies) {
+    const double x = p.center.x;
+    if (x < 295 || x > 605) {
+      EXPECT_EQ(p.region, 0) << x;
+      EXPECT_LE(p.radius, 6.0 + 1e-9) << x;
+      ++sides;
+    } else if (x > 305 && x < 595) {
+      EXPECT_EQ(p.region, -1) << x;
+      EXPECT_GE(p.radius, 8.0 - 1e-9) << x;
+      ++middle;
+    }
+  }
+  EXPECT_GT(sides, 200u);
+  EXPECT_GT(middle, 20u);
+  EXPECT_EQ(first_overlap(l.proxies, 0.0), "");
+
+  // A band: the curve runs on past the right edge, where it grows at its image on the
+  // canvas's left, in the region there; its samples are spaced as the region says.
+  LayoutInput band;
+  band.width = 1200;
+  band.height = 300;
+  band.min_radius = 3;
+  band.max_radius = 20;
+  band.seeding.sample_distance = 30;
+  band.symmetry.repeat = Repeat::band;
+  band.curves = {{.shape = {.points = {{100, 150}, {1300, 150}}}}};
+  band.regions = {{.polygon = rect(0, 0, 400, 300), .sample_distance = 3, .max_radius = 6.0}};
+  const std::vector<SampledCurve> sampled = sample_curves(band);
+  std::size_t past = 0;
+  for (std::size_t i = 0; i + 1 < sampled[0].size(); ++i) {
+    const double x = sampled[0].points[i].x;
+    if (x > 1205 && x < 1290) {
+      EXPECT_NEAR(sampled[0].arc(i + 1) - sampled[0].arc(i), 3.0, 1e-6) << x;
+      ++past;
+    }
+  }
+  EXPECT_GT(past, 20u);
+  const Layout bl = layout(band);
+  std::size_t wrapped = 0;
+  for (const Proxy& p : bl.proxies) {
+    if (p.place == Place::image || !p.foot) continue;
+    EXPECT_GE(p.foot->x, 0.0);
+    EXPECT_LT(p.foot->x, 1200.0);
+    if (p.foot->x < 95) {
+      EXPECT_EQ(p.region, 0);
+      EXPECT_LE(p.radius, 6.0 + 1e-9);
+      ++wrapped;
+    }
+  }
+  EXPECT_GT(wrapped, 10u);
+}
+
 // The scene form: read, written back, resolved into the layout's list, and refused by pointer.
 TEST(Regions, AScenesRegionsBringTheirStyleOrList) {
   const std::string text = R"({

@@ -265,12 +265,22 @@ std::vector<Case> cases() {
       {"region motifs empty",
        [](Scene& s) { s.regions = {{.polygon = square(), .motifs = std::vector<MotifEntry>{}}}; },
        "/regions/0/motifs"},
-      // A fine region on a long curve: the samples budget counts it over the whole length.
+      // A fine region over long curves: the samples budget counts the curves' length in it at
+      // its distance, and names it.
       {"region sampling past the budget",
        [](Scene& s) {
          s.curves[0].points = {{0, 0}, {700, 700}, {0, 700}, {700, 0}};
          for (int i = 0; i < 60; ++i) s.curves.push_back(s.curves[0]);
-         s.regions = {{.polygon = square(), .sample_distance = 1}};
+         s.regions = {{.polygon = {{0, 0}, {800, 0}, {800, 800}, {0, 800}}, .sample_distance = 1}};
+       },
+       "/regions/0/sample_distance"},
+      // The curves' length outside it counts at the scene's distance.
+      {"sampling past the budget beside a region",
+       [](Scene& s) {
+         s.curves[0].points = {{0, 0}, {700, 700}, {0, 700}, {700, 0}};
+         for (int i = 0; i < 60; ++i) s.curves.push_back(s.curves[0]);
+         s.seeding.sample_distance = 1;
+         s.regions = {{.polygon = square(), .sample_distance = 50}};
        },
        "/seeding/sample_distance"},
   };
@@ -405,7 +415,7 @@ TEST(Validate, TheCoreRefusesALayoutInputOutOfRange) {
        [](LayoutInput& in) {
          in.regions = {{.polygon = {{1, 1}, {90, 2}, {5, 80}}, .motifs = {{.min = kNaN}}}};
        },
-       "/regions/0/motifs/list/0/min"},
+       "/regions/0/motifs/0/min"},
   };
   Layouter layouter;
   for (const InputCase& c : input_cases) {
