@@ -734,9 +734,14 @@ std::string describe_input(const fs::path& input, const OpenOptions& options,
   if (s.seeding.mode == SeedingMode::curve && s.seeding.sample_distance > 0.0) {
     const double samples = length / s.seeding.sample_distance * (s.seeding.interpolate ? 2.0 : 1.0);
     limits += ", about " + number(std::round(samples)) + " of " + number(kMaxSamples) + " samples";
+    if (!s.regions.empty()) limits += " at the scene's distance (the density regions' own apart)";
   }
   limits += ", " + std::to_string(s.no_draw.size()) + " of " + std::to_string(kMaxPolygons) +
             " no-draw polygons";
+  if (!s.regions.empty()) {
+    limits += ", " + std::to_string(s.regions.size()) + " of " + std::to_string(kMaxPolygons) +
+              " density regions";
+  }
   if (p.kind == InputKind::guide) {
     limits += ", " + std::to_string(p.crossings) + " of " + std::to_string(svg::kMaxPathCrossings) +
               " path crossings, " + std::to_string(p.referenced) + " of " +
