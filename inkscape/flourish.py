@@ -62,6 +62,12 @@ LABELS = {
     "/mirror": "Symmetry",
     "/canvas/width": "Symmetry",
     "/canvas/height": "Symmetry",
+    "/regions/0/sample_distance": "Sample distance inside",
+    "/regions/0/radius/min": "Smallest radius inside",
+    "/regions/0/radius/max": "Largest radius inside",
+    "/regions/0/radius": "Radius inside",
+    "/regions/0/style": "Style inside",
+    "/regions": "Regions",
 }
 
 SIDES = {
@@ -139,6 +145,10 @@ class Flourish(inkex.EffectExtension):
         pars.add_argument("--symmetry", default="none")
         pars.add_argument("--group", default="p1")
         pars.add_argument("--shapes", default="keep-clear")
+        pars.add_argument("--region_sample_distance", type=float, default=1.5)
+        pars.add_argument("--region_radius_min", type=float, default=0.6)
+        pars.add_argument("--region_radius_max", type=float, default=3.0)
+        pars.add_argument("--region_style", default="same")
         pars.add_argument("--insert_as", default="layer")
         pars.add_argument("--guide", default="keep")
 
@@ -162,9 +172,9 @@ class Flourish(inkex.EffectExtension):
         return [element]
 
     def classify(self):
-        """The selection as (top-level ids, curve ids, no-draw ids)."""
+        """The selection as (top-level ids, curve ids, no-draw ids, density region ids)."""
         chosen = [e for e in self.svg.selection.values() if not inside_result(e)]
-        curves, no_draw = [], []
+        curves, no_draw, regions = [], [], []
         for element in chosen:
             for leaf in self.leaves(element):
                 if inside_result(leaf):
@@ -180,8 +190,11 @@ class Flourish(inkex.EffectExtension):
                 is_curve = (name == "path" and not shape) or (
                     shape and self.options.shapes == "curves"
                 )
-                (curves if is_curve else no_draw).append(leaf.get("id"))
-        return chosen, curves, no_draw
+                if shape and self.options.shapes == "regions" and local_name(leaf) != "use":
+                    regions.append(leaf.get("id"))
+                else:
+                    (curves if is_curve else no_draw).append(leaf.get("id"))
+        return chosen, curves, no_draw, regions
 
     # --- the settings ------------------------------------------------------------------
 
@@ -208,7 +221,34 @@ class Flourish(inkex.EffectExtension):
             f"got {value:g} {unit}."
         )
 
-    def settings(self):
+    def region_settings(self, regions):
+        """The density regions' entries: each selected shape, by id, with the Regions tab's
+        settings."""
+        o = self.options
+        diagonal = self.diagonal()
+        entries = []
+        for element_id in regions:
+            entry = {
+                "id": element_id,
+                "radius": {
+                    "min": self.length("Smallest radius inside", o.region_radius_min, 1e-9,
+                                       diagonal),
+                    "max": self.length("Largest radius inside", o.region_radius_max, 1e-9,
+                                       diagonal),
+                },
+            }
+            if o.placement == "curve":
+                entry["sample_distance"] = self.length(
+                    "Sample distance inside", o.region_sample_distance, 1, 100)
+            # The same style is the whole style at the region's sizes (a style file of one's
+            # own, which lies outside the settings' folder, keeps the outside's motifs).
+            style = o.style if o.region_style == "same" else o.region_style
+            if o.region_style != "same" or not o.style_file:
+                entry["style"] = style
+            entries.append(entry)
+        return {"regions": entries} if entries else {}
+
+    def settings(self, regions=()):
         o = self.options
         diagonal = self.diagonal()
         seeding = {"mode": o.placement, "group_sizes": SIDES.get(o.sides, [1, 1])}
@@ -226,6 +266,7 @@ class Flourish(inkex.EffectExtension):
             symmetry["template"] = {"kind": o.symmetry, "group": o.group}
         return {
             **symmetry,
+            **self.region_settings(regions),
             "flourish": 1,
             "seed": o.seed,
             "seeding": seeding,
@@ -260,6 +301,8 @@ class Flourish(inkex.EffectExtension):
             return "Flourish failed without saying why."
         for path, name in names.items():
             text = text.replace(path + ": ", name + ": ").replace(path, name)
+        # Every region has the Regions tab's settings: the first stands for them all.
+        text = re.sub(r"the dialog: /regions/\d+", "the dialog: /regions/0", text)
         for pointer, label in sorted(LABELS.items(), key=lambda kv: -len(kv[0])):
             text = text.replace("the dialog: " + pointer + ":", label + ":")
         # Lines and columns are those of the copy flourish read, not of the drawing.
@@ -285,7 +328,7 @@ class Flourish(inkex.EffectExtension):
             image.set(key, f"data:{kind};base64,{data}")
             image.attrib.pop("href", None)
 
-    def run_flourish(self, curves, no_draw, folder):
+    def run_flourish(self, curves, no_draw, folder, regions=()):
         drawing = os.path.join(folder, "drawing.svg")
         copy = inkex.load_svg(self.svg.tostring())
         root = copy.getroot()
@@ -306,7 +349,7 @@ class Flourish(inkex.EffectExtension):
             copy.write(stream)
         settings = os.path.join(folder, "settings.json")
         with open(settings, "w", encoding="utf-8") as stream:
-            json.dump(self.settings(), stream)
+            json.dump(self.settings(regions), stream)
         output = os.path.join(folder, "ornament.svg")
         # The ink of what keeps clear (text, images) read at a quarter of a millimetre, or at
         # a 2500th of the page's diagonal where that is coarser (a poster).
@@ -319,6 +362,8 @@ class Flourish(inkex.EffectExtension):
         ]
         if no_draw:
             args += ["--no-draw", ",".join(no_draw)]
+        if regions:
+            args += ["--regions", ",".join(regions)]
         try:
             done = subprocess.run(args, capture_output=True, text=True, timeout=600, check=False)
         except subprocess.TimeoutExpired as error:
@@ -452,7 +497,7 @@ class Flourish(inkex.EffectExtension):
             holder.transform = inverse
 
     def effect(self):
-        chosen, curves, no_draw = self.classify()
+        chosen, curves, no_draw, regions = self.classify()
         if self.options.placement == "curve" and not curves:
             raise inkex.AbortExtension(
                 "Select one or more paths for the ornament to grow along (other selected "
@@ -462,7 +507,7 @@ class Flourish(inkex.EffectExtension):
         chosen.sort(key=lambda e: order.get(id(e), 0))
         key = " ".join(sorted(e.get("id") for e in chosen))
         with tempfile.TemporaryDirectory(prefix="flourish-") as folder:
-            fragment = self.run_flourish(curves, no_draw, folder)
+            fragment = self.run_flourish(curves, no_draw, folder, regions)
         previous = None
         for element in self.svg.iter():
             if isinstance(element.tag, str) and element.get(MARK) == key:

@@ -67,6 +67,9 @@ struct GuideSelection {
   // Chosen by id even with both lists empty: nothing is a curve or keeps clear (a fill of the
   // whole page, whatever the drawing holds).
   bool by_id = false;
+  // Shapes that are density regions' outlines besides those in a regions layer, chosen this
+  // way or by the names; not in either list above.
+  std::vector<std::string> regions{};
 
   bool empty() const { return !by_id && curves.empty() && no_draw.empty(); }
 };

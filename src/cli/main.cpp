@@ -231,6 +231,7 @@ struct InputOptions {
   std::string language = "en";
   std::vector<std::string> curves;   // --curves: a guide's curves by id
   std::vector<std::string> no_draw;  // --no-draw: what keeps clear, by id
+  std::vector<std::string> regions;  // --regions: density regions' outlines, by id
 
   flourish::OpenOptions open() const {
     flourish::OpenOptions o;
@@ -246,7 +247,8 @@ struct InputOptions {
       std::erase(ids, std::string());
       return ids;
     };
-    o.selection = {named(curves), named(no_draw), !curves.empty() || !no_draw.empty()};
+    o.selection = {named(curves), named(no_draw), !curves.empty() || !no_draw.empty(),
+                   named(regions)};
     return o;
   }
   std::optional<fs::path> path() const {
@@ -372,6 +374,11 @@ void add_input_options(CLI::App* sub, InputOptions& o) {
                   "each draws (a stroke, text, an image, a clone), and a filled shape's area")
       ->type_name("ID,...")
       ->delimiter(',');
+  sub->add_option("--regions", o.regions,
+                  "Shapes of a guide drawing that are density regions' outlines, by id (as its "
+                  "regions layer's are), named by the settings' \"regions\"")
+      ->type_name("ID,...")
+      ->delimiter(',');
 }
 
 // flourish layout [INPUT] [--scene FILE] [--seed N] [--json] [-o FILE] ...
@@ -441,6 +448,8 @@ std::string elements_prefix(const InputOptions& in) {
   for (const std::string& id : in.curves) mix(id);
   mix("--no-draw");
   for (const std::string& id : in.no_draw) mix(id);
+  if (!in.regions.empty()) mix("--regions");
+  for (const std::string& id : in.regions) mix(id);
   char hex[9];
   std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(h));
   return std::string("flourish-") + hex + "-";

@@ -60,7 +60,8 @@ std::string describe(const Item& item) {
 
 // Makes what the guide uses as geometry transparent, leaving its artwork (the rules at the
 // top).
-void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
+void hide_geometry(pugi::xml_node node, const std::string& inkscape,
+                   const std::set<std::string, std::less<>>& regions) {
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
     const std::string_view id = child.attribute("id").value();
@@ -75,13 +76,14 @@ void hide_geometry(pugi::xml_node node, const std::string& inkscape) {
       geometry =
           marks_curves(id) || (is_group_tag(tag) && (marks_no_draw(id) || marks_regions(id)));
     }
+    geometry = geometry || regions.contains(id);
     if (geometry) {
       child.remove_attribute("opacity");
       pugi::xml_attribute style = child.attribute("style");
       if (!style) style = child.append_attribute("style");
       style.set_value((std::string(style.value()) + xml::kHiddenGeometry).c_str());
     }
-    hide_geometry(child, inkscape);
+    hide_geometry(child, inkscape, regions);
   }
 }
 
@@ -131,17 +133,26 @@ void show_only(pugi::xml_node node, const std::set<std::string, std::less<>>& sh
 
 // What a selection names, each id once, for quick tests; throws for an id in both lists.
 struct Chosen {
-  std::set<std::string, std::less<>> curves, no_draw;
+  std::set<std::string, std::less<>> curves, no_draw, regions;
 };
 
 Chosen chosen_ids(const GuideSelection& selection, const std::string& name) {
   Chosen c;
   c.curves.insert(selection.curves.begin(), selection.curves.end());
   c.no_draw.insert(selection.no_draw.begin(), selection.no_draw.end());
+  c.regions.insert(selection.regions.begin(), selection.regions.end());
   for (const std::string& id : c.curves) {
     if (c.no_draw.contains(id)) {
       throw InputError(name, "id \"" + id + "\"",
                        "selected both as a curve and as a no-draw region; choose one");
+    }
+  }
+  for (const std::string& id : c.regions) {
+    if (c.curves.contains(id) || c.no_draw.contains(id)) {
+      throw InputError(name, "id \"" + id + "\"",
+                       std::string("selected both as a density region and as ") +
+                           (c.curves.contains(id) ? "a curve" : "a no-draw region") +
+                           "; choose one");
     }
   }
   return c;
@@ -166,6 +177,7 @@ void check_found(const pugi::xml_document& doc, const GuideSelection& selection,
   };
   check(selection.curves, "a curve");
   check(selection.no_draw, "a no-draw region");
+  check(selection.regions, "a density region");
 }
 
 }  // namespace
@@ -179,10 +191,10 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   g.document = read_svg(text, name, options);
   const Document& doc = g.document;
   const bool by_id = !selection.empty();
-  const Chosen chosen = by_id ? chosen_ids(selection, name) : Chosen{};
+  const Chosen chosen = chosen_ids(selection, name);
   // Chosen by id, the tree is read once, for the ids and then for the artwork document.
   std::optional<xml::Parsed> tree;
-  if (by_id) {
+  if (by_id || !selection.regions.empty()) {
     tree = xml::parse(text, name);
     check_found(tree->doc, selection, name);
   }
@@ -204,7 +216,8 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
   for (std::size_t i = 0; i < doc.groups.size(); ++i) {
     const Group& gr = doc.groups[i];
     const std::uint8_t inherited = gr.parent == kNoGroup ? 0 : marks[gr.parent];
-    in_regions[i] = (gr.parent != kNoGroup && in_regions[gr.parent]) || marks_regions(gr.name);
+    in_regions[i] = (gr.parent != kNoGroup && in_regions[gr.parent]) || marks_regions(gr.name) ||
+                    (!gr.cloned && !gr.id.empty() && chosen.regions.contains(gr.id));
     if (by_id) {
       const bool own = !gr.cloned && !gr.id.empty();
       marks[i] = own && chosen.curves.contains(gr.id)    ? kCurves
@@ -243,7 +256,9 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     return rings;
   };
   for (const Item& item : doc.items) {
-    if (item.group != kNoGroup && in_regions[item.group]) {
+    const bool own_id = !item.cloned || item.id != item.source_id;
+    if ((item.group != kNoGroup && in_regions[item.group]) ||
+        (own_id && chosen.regions.contains(item.id))) {
       if (item.path.empty()) {
         skip(item, "is in a density regions layer but is not a shape: skipped");
         continue;
@@ -354,7 +369,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
       style.set_value((std::string(style.value()) + ";visibility:hidden").c_str());
       show_only(root, chosen.no_draw, cloned);
     } else {
-      hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"));
+      hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"), chosen.regions);
     }
     xml::resolve_switches(root, xml::languages(options.language));
     g.artwork_svg = xml::serialize(parsed.doc);

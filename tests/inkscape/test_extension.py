@@ -50,15 +50,17 @@ def layout_of(drawing, ids, options=()):
     ext.parse_arguments([f"--id={i}" for i in ids] + list(options) + [drawing])
     ext.load_raw()
     ext.clean_up()
-    chosen, curves, no_draw = ext.classify()
+    chosen, curves, no_draw, regions = ext.classify()
     with tempfile.TemporaryDirectory() as folder:
         settings = os.path.join(folder, "settings.json")
         with open(settings, "w", encoding="utf-8") as stream:
-            json.dump(ext.settings(), stream)
+            json.dump(ext.settings(regions), stream)
         args = [COMMAND, "layout", "--json", drawing, "--scene", settings,
                 "--style", ext.options.style, "--curves", ",".join(curves)]
         if no_draw:
             args += ["--no-draw", ",".join(no_draw)]
+        if regions:
+            args += ["--regions", ",".join(regions)]
         done = subprocess.run(args, capture_output=True, text=True, timeout=300, check=True)
     return json.loads(done.stdout), ext.svg
 
@@ -285,7 +287,7 @@ class Effect(unittest.TestCase):
             ext.parse_arguments([f"--id={i}" for i in ids] + [f"--shapes={shapes}", drawing])
             ext.load_raw()
             ext.clean_up()
-            _, got_curves, got_no_draw = ext.classify()
+            _, got_curves, got_no_draw, _ = ext.classify()
             self.assertEqual(sorted(got_curves), sorted(curves), shapes)
             self.assertEqual(sorted(got_no_draw), sorted(no_draw), shapes)
 
@@ -410,6 +412,31 @@ class Effect(unittest.TestCase):
         self.assertEqual(status, 0, message)
         self.assertGreater(len(box_centres(load(out))), 20)
 
+
+    def test_selected_shapes_as_regions_grow_finer_ornament_inside(self):
+        drawing = self.copy("card-mm.svg")
+        with open(drawing, encoding="utf-8") as stream:
+            text = stream.read()
+        # An ellipse over the vine's middle, in the translated layer.
+        text = text.replace('<text id="title"', '<ellipse id="dense" cx="105" cy="80" rx="28" '
+                            'ry="40" fill="#ddd"/>\n    <text id="title"')
+        with open(drawing, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        options = ["--shapes=regions", "--region_radius_min=0.5", "--region_radius_max=2",
+                   "--region_sample_distance=1.2", "--taper=0"]
+        layout, _svg = layout_of(drawing, ["vine", "dense"], options)
+        inside = [p for p in layout["proxies"] if p.get("region") == 0]
+        outside = [p for p in layout["proxies"] if "region" not in p]
+        self.assertGreater(len(inside), 5)
+        self.assertGreater(len(outside), 20)
+        for p in inside:
+            self.assertLessEqual(p["r"], 2 + 1e-9)
+            self.assertGreaterEqual(p["r"], 0.5 - 1e-9)
+        self.assertGreater(min(p["r"] for p in outside), 1.5 - 1e-9)
+        # The box is no obstacle now, and is not drawn over: the whole effect runs.
+        status, out, message = run_effect(drawing, ["vine", "dense"], options)
+        self.assertEqual(status, 0, message)
+        self.assertGreater(len(box_centres(load(out))), len(inside))
 
     def test_a_mirrored_ornament_reads_the_same_in_a_mirror(self):
         drawing = self.copy("card-mm.svg")

@@ -482,6 +482,37 @@ TEST(Regions, AGuidesRegionsLayerGivesTheOutlines) {
     EXPECT_EQ(e.where(), "/regions/0/id");
     EXPECT_NE(std::string(e.what()).find("ring, spare"), std::string::npos) << e.what();
   }
+  // A shape anywhere named by --regions (the Inkscape effect's selected shapes) is one too,
+  // whether the rest is chosen by the layers' names or by id; named twice, it is refused.
+  const auto drawn = write("drawn.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
+      viewBox="0 0 1000 400">
+    <path id="curve-vine" d="M 20 200 C 300 100 700 300 980 200" stroke="#000" fill="none"/>
+    <ellipse id="oval" cx="500" cy="200" rx="150" ry="150" fill="#eee"/>
+  </svg>)");
+  const auto oval = write("oval.json", R"({"flourish": 1, "radius": {"min": 5, "max": 30},
+    "regions": [{"id": "oval", "radius": {"min": 2, "max": 4}}]})");
+  for (const bool by_id : {false, true}) {
+    svg::GuideSelection chosen{.regions = {"oval"}};
+    if (by_id) chosen.curves = {"curve-vine"};
+    const Project named = open_input(drawn, {.settings = oval, .selection = chosen});
+    EXPECT_EQ(named.artwork_items, 0u) << by_id;  // not artwork, nor in the way
+    const SceneLayout laid = lay_out_project(named, {});
+    std::size_t in_oval = 0;
+    for (const Proxy& p : laid.layout.proxies) {
+      if (p.region != 0) continue;
+      ++in_oval;
+      EXPECT_LE(p.radius, 4.0 + 1e-9);
+    }
+    EXPECT_GT(in_oval, 10u) << by_id;
+  }
+  try {
+    (void)open_input(drawn,
+                     {.settings = oval, .selection = {.no_draw = {"oval"}, .regions = {"oval"}}});
+    ADD_FAILURE() << "opened";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("choose one"), std::string::npos) << e.what();
+  }
+
   // And without a guide, an id is no outline.
   try {
     (void)parse_scene(R"({"flourish": 1, "curves": [{"points": [[0, 0], [9, 9]]}],
