@@ -67,6 +67,7 @@ LABELS = {
     "/regions/0/radius/max": "Largest radius inside",
     "/regions/0/radius": "Radius inside",
     "/regions/0/style": "Style inside",
+    "/regions/0/id": "Regions",
     "/regions": "Regions",
 }
 
@@ -190,7 +191,7 @@ class Flourish(inkex.EffectExtension):
                 is_curve = (name == "path" and not shape) or (
                     shape and self.options.shapes == "curves"
                 )
-                if shape and self.options.shapes == "regions" and local_name(leaf) != "use":
+                if shape and self.options.shapes == "regions":
                     regions.append(leaf.get("id"))
                 else:
                     (curves if is_curve else no_draw).append(leaf.get("id"))
@@ -338,7 +339,7 @@ class Flourish(inkex.EffectExtension):
                 result.remove(part)
         self.embed_images(root)
         # A guide hidden by an earlier run is read again (flourish reads what is visible).
-        for element_id in curves:
+        for element_id in list(curves) + list(regions):
             element = root.getElementById(element_id)
             if element is not None and element.style.get("display") == "none":
                 element.style["display"] = "inline"

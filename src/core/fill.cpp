@@ -552,7 +552,12 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
       c.set(i, j, std::min(c.value(i, j), regions.any() ? std::min(room, reach) : room));
       continue;
     }
-    const Spot s = best_spot(c, grid, i, j, reach, need);
+    Spot s = best_spot(c, grid, i, j, reach, need);
+    // Moved into a region of larger circles: its room counted as far as they reach.
+    if (regions.any()) {
+      const double there = std::min(cap, regions.max_radius(regions.at(s.centre)) + gap);
+      if (there > reach) s.room = grid.clearance(s.centre, there);
+    }
     const int region = regions.at(s.centre);
     const double r = std::min(regions.max_radius(region), s.room - gap);
     if (r < regions.min_radius(region) - tol) {  // no room here after all: give it up

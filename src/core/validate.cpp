@@ -182,45 +182,45 @@ Problem seeding(const SeedingOptions& o, double width, double height) {
   return std::nullopt;
 }
 
-// The length of the segment a-b inside the box [lo, hi] (Liang and Barsky's clipping).
-double length_inside(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d = b - a;
-  for (int axis = 0; axis < 2; ++axis) {
-    const double p0 = a[axis], dp = d[axis];
-    if (dp == 0.0) {
-      if (p0 < lo[axis] || p0 > hi[axis]) return 0.0;
-      continue;
-    }
-    double ta = (lo[axis] - p0) / dp, tb = (hi[axis] - p0) / dp;
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 >= t1) return 0.0;
-  }
-  return (t1 - t0) * glm::length(d);
-}
-
-// Calls f(a, b) for each segment of a curve's control polygon (a drawn curve's Bezier hulls).
+// Calls f(lo, hi, length) for each span of a curve: a box that holds it and a length at
+// least its own. A drawn curve's Bezier lies in its control points' box, no longer than its
+// control polygon; a Catmull-Rom span from P[k] to P[k+1] lies within its four points' box
+// grown by half the longer chord across them (its tangents' reach), and is no longer than its
+// chord and those two chords' halves.
 template <class F>
-void each_control_segment(const CurveShape& c, F&& f) {
+void each_span(const CurveShape& c, F&& f) {
   if (!c.beziers.empty()) {
     for (const Bezier& b : c.beziers) {
-      f(b[0], b[1]);
-      f(b[1], b[2]);
-      f(b[2], b[3]);
+      Vec2 lo = b[0], hi = b[0];
+      for (Vec2 v : b) lo = glm::min(lo, v), hi = glm::max(hi, v);
+      f(lo, hi, glm::length(b[1] - b[0]) + glm::length(b[2] - b[1]) + glm::length(b[3] - b[2]));
     }
     return;
   }
-  for (std::size_t k = 1; k < c.points.size(); ++k) f(c.points[k - 1], c.points[k]);
-  if (c.closed && c.points.size() > 1) f(c.points.back(), c.points.front());
+  const std::size_t n = c.points.size();
+  if (n < 2) return;
+  const std::size_t spans = c.closed ? n : n - 1;
+  auto at = [&](std::ptrdiff_t k) {
+    const auto m = static_cast<std::ptrdiff_t>(n);
+    if (c.closed) return c.points[static_cast<std::size_t>(((k % m) + m) % m)];
+    return c.points[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, m - 1))];
+  };
+  for (std::size_t s = 0; s < spans; ++s) {
+    const auto k = static_cast<std::ptrdiff_t>(s);
+    const Vec2 p0 = at(k - 1), p1 = at(k), p2 = at(k + 1), p3 = at(k + 2);
+    const double a = glm::length(p2 - p0), b = glm::length(p3 - p1);
+    const double grow = 0.5 * std::max(a, b);
+    const Vec2 lo = glm::min(glm::min(p0, p1), glm::min(p2, p3)) - Vec2{grow};
+    const Vec2 hi = glm::max(glm::max(p0, p1), glm::max(p2, p3)) + Vec2{grow};
+    f(lo, hi, glm::length(p2 - p1) + 0.5 * (a + b));
+  }
 }
 
 // The work budgets: samples along curves whose control polygons are `curve_length` long (at
-// the sample distance, and each density region's share at its own: the control polygons'
-// length within its bounding box, or the whole length where that is too long to work out or a
-// symmetry may bring the curve into it elsewhere; never more than the whole length at the
-// finest distance), blue-noise candidates.
+// the sample distance, and each density region's share at its own: the length of the spans
+// whose boxes meet its bounding box (each_span), or the whole length where that is too long to
+// work out or a symmetry may bring the curve into it elsewhere; never more than the whole length at
+// the finest distance), blue-noise candidates.
 std::optional<InputProblem> check_work(const LayoutInput& in, double curve_length) {
   const SeedingOptions& o = in.seeding;
   const double per = o.interpolate ? 2.0 : 1.0;
@@ -242,8 +242,9 @@ std::optional<InputProblem> check_work(const LayoutInput& in, double curve_lengt
       for (Vec2 v : g.polygon) lo = glm::min(lo, v), hi = glm::max(hi, v);
       inside = 0.0;
       for (const LayoutCurve& c : in.curves) {
-        each_control_segment(c.shape,
-                             [&](Vec2 a, Vec2 b) { inside += length_inside(a, b, lo, hi); });
+        each_span(c.shape, [&](Vec2 slo, Vec2 shi, double length) {
+          if (slo.x <= hi.x && shi.x >= lo.x && slo.y <= hi.y && shi.y >= lo.y) inside += length;
+        });
       }
     }
     const double share = inside / *g.sample_distance * per;

@@ -302,10 +302,11 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
       }
       throw InputError(
           p.settings_name, "/regions/" + std::to_string(k) + "/id",
-          "names \"" + region.id + "\", but the drawing's regions layer has " +
-              (ids.empty() ? std::string("no shape with an id") : "the shapes " + ids) +
-              " (a layer labelled \"regions\"; the id is in Object > Object "
-              "Properties)");
+          "names \"" + region.id +
+              "\", but no visible shape with an area among the drawing's density regions (a "
+              "layer labelled \"regions\", or --regions) has this id; " +
+              (ids.empty() ? std::string("they have none") : "they are " + ids) +
+              " (an id is in Object > Object Properties)");
     }
     region.polygon = shape->points;
     named.insert(region.id);
@@ -316,7 +317,7 @@ Project open_guide(const fs::path& path, const OpenOptions& options) {
         {"guide-region-unset",
          p.name + ": line " + std::to_string(g.line) +
              (g.id.empty() ? std::string(": a shape") : ": the shape \"" + g.id + "\"") +
-             " in the regions layer has no settings (name it by id in the settings' "
+             " among the density regions has no settings (name it by id in the settings' "
              "\"regions\"): not used"});
   }
   p.artwork_items = guide.artwork_items;

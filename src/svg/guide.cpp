@@ -131,6 +131,20 @@ void show_only(pugi::xml_node node, const std::set<std::string, std::less<>>& sh
   }
 }
 
+// Hides the elements named in `ids` wherever they stand (density regions' outlines inside a
+// group shown as artwork).
+void hide_named(pugi::xml_node node, const std::set<std::string, std::less<>>& ids) {
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    if (ids.contains(std::string_view(child.attribute("id").value()))) {
+      pugi::xml_attribute style = child.attribute("style");
+      if (!style) style = child.append_attribute("style");
+      style.set_value((std::string(style.value()) + ";visibility:hidden").c_str());
+    }
+    hide_named(child, ids);
+  }
+}
+
 // What a selection names, each id once, for quick tests; throws for an id in both lists.
 struct Chosen {
   std::set<std::string, std::less<>> curves, no_draw, regions;
@@ -260,7 +274,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
     if ((item.group != kNoGroup && in_regions[item.group]) ||
         (own_id && chosen.regions.contains(item.id))) {
       if (item.path.empty()) {
-        skip(item, "is in a density regions layer but is not a shape: skipped");
+        skip(item, "is a density region's outline but is not a shape: skipped");
         continue;
       }
       // One region a shape: its rings joined into one even-odd ring, each closed and the
@@ -276,7 +290,11 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
                              std::to_string(joined.size()) + " points to outline; at most " +
                              std::to_string(kMaxGuidePolygonPoints));
       }
-      if (joined.size() >= 4) g.regions.push_back({item.id, item.line, std::move(joined)});
+      if (joined.size() < 4) {
+        skip(item, "is a density region's outline but encloses no area: skipped");
+        continue;
+      }
+      g.regions.push_back({item.id, item.line, std::move(joined)});
       continue;
     }
     const std::uint8_t m = item.group == kNoGroup ? 0 : marks[item.group];
@@ -368,6 +386,7 @@ Guide read_guide(std::string_view text, const std::string& name, const ReadOptio
       if (!style) style = root.append_attribute("style");
       style.set_value((std::string(style.value()) + ";visibility:hidden").c_str());
       show_only(root, chosen.no_draw, cloned);
+      hide_named(root, chosen.regions);
     } else {
       hide_geometry(root, xml::prefix_for(root, xml::kInkscapeNs, "inkscape"), chosen.regions);
     }

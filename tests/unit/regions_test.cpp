@@ -444,6 +444,7 @@ TEST(Regions, AGuidesRegionsLayerGivesTheOutlines) {
     <g inkscape:groupmode="layer" inkscape:label="Regions">
       <path id="ring" d="M 300 0 H 700 V 400 H 300 Z M 450 0 H 550 V 400 H 450 Z" fill="#ccc"/>
       <rect id="spare" x="900" y="0" width="100" height="100"/>
+      <line id="flat" x1="0" y1="390" x2="100" y2="390" stroke="#000"/>
     </g>
   </svg>)");
   const auto settings = write("guide.json", R"({"flourish": 1, "radius": {"min": 5, "max": 30},
@@ -472,6 +473,12 @@ TEST(Regions, AGuidesRegionsLayerGivesTheOutlines) {
   const bool said = std::any_of(r.layout.warnings.begin(), r.layout.warnings.end(),
                                 [](const Warning& w) { return w.code == "guide-region-unset"; });
   EXPECT_TRUE(said) << "the spare shape";
+  const bool flat =
+      std::any_of(project.warnings.begin(), project.warnings.end(), [](const Warning& w) {
+        return w.code == "guide-element-skipped" &&
+               w.message.find("encloses no area") != std::string::npos;
+      });
+  EXPECT_TRUE(flat) << "a line has no inside";
   // A name the drawing does not have is the settings' error, by pointer.
   const auto typo = write("typo.json", R"({"flourish": 1, "regions": [{"id": "rimg"}]})");
   try {
@@ -487,13 +494,16 @@ TEST(Regions, AGuidesRegionsLayerGivesTheOutlines) {
   const auto drawn = write("drawn.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"
       viewBox="0 0 1000 400">
     <path id="curve-vine" d="M 20 200 C 300 100 700 300 980 200" stroke="#000" fill="none"/>
-    <ellipse id="oval" cx="500" cy="200" rx="150" ry="150" fill="#eee"/>
+    <g id="keep">
+      <ellipse id="oval" cx="500" cy="200" rx="150" ry="150" fill="#eee"/>
+    </g>
   </svg>)");
   const auto oval = write("oval.json", R"({"flourish": 1, "radius": {"min": 5, "max": 30},
     "regions": [{"id": "oval", "radius": {"min": 2, "max": 4}}]})");
+  // (By id, the group holding it is named as what keeps clear: its own id decides.)
   for (const bool by_id : {false, true}) {
     svg::GuideSelection chosen{.regions = {"oval"}};
-    if (by_id) chosen.curves = {"curve-vine"};
+    if (by_id) chosen.curves = {"curve-vine"}, chosen.no_draw = {"keep"};
     const Project named = open_input(drawn, {.settings = oval, .selection = chosen});
     EXPECT_EQ(named.artwork_items, 0u) << by_id;  // not artwork, nor in the way
     const SceneLayout laid = lay_out_project(named, {});

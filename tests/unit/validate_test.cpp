@@ -411,6 +411,20 @@ TEST(Validate, TheCoreRefusesALayoutInputOutOfRange) {
          in.regions = {{.polygon = {{1, 1}, {90, 2}, {5, 80}}, .motifs = {{}, {}}}};
        },
        "/regions/0/motifs"},
+      // The curves' arches pass through the region, their control polygons round it: the
+      // budget counts what the curves can reach, not what the polygons cross.
+      {"region sampling arches past the budget",
+       [](LayoutInput& in) {
+         in.seeding.mode = SeedingMode::curve;
+         in.seeding.sample_distance = 100;
+         LayoutCurve arch;
+         arch.shape.points = {{0, 0}, {1000, 0}};
+         arch.shape.beziers = {Bezier{Vec2{0, 0}, Vec2{0, 1000}, Vec2{1000, 1000}, Vec2{1000, 0}}};
+         in.curves.assign(150, arch);
+         in.regions = {
+             {.polygon = {{50, 300}, {950, 300}, {950, 900}, {50, 900}}, .sample_distance = 1}};
+       },
+       "/regions/0/sample_distance"},
       {"region range NaN",
        [](LayoutInput& in) {
          in.regions = {{.polygon = {{1, 1}, {90, 2}, {5, 80}}, .motifs = {{.min = kNaN}}}};
