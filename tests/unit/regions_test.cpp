@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <set>
 #include <string>
 
@@ -142,6 +143,11 @@ TEST(Regions, ProxiesTakeTheRadiiAndMotifsOfTheirRegion) {
       const double hi = want < 0 ? in.max_radius : *in.regions[want].max_radius;
       EXPECT_GE(p.radius, lo - 1e-9);
       EXPECT_LE(p.radius, hi + 1e-9);
+      // Along the curve each touches it at its foot, whatever its region's size.
+      if (mode == SeedingMode::curve) {
+        EXPECT_TRUE(p.tangent);
+        EXPECT_NEAR(glm::length(p.center - *p.foot), p.radius + 1.5, 1e-6);
+      }
       ASSERT_TRUE(p.motif.has_value());
       // The second region maps by its own list only; the rest by the scene's.
       if (want == 1) {
