@@ -553,12 +553,13 @@ std::vector<Proxy> fill(const LayoutInput& in, const std::vector<SampledCurve>& 
       continue;
     }
     Spot s = best_spot(c, grid, i, j, reach, need);
-    // Moved into a region of larger circles: its room counted as far as they reach.
+    int region = -1;
     if (regions.any()) {
-      const double there = std::min(cap, regions.max_radius(regions.at(s.centre)) + gap);
+      // Moved into a region of larger circles: its room counted as far as they reach.
+      region = regions.at(s.centre);
+      const double there = std::min(cap, regions.max_radius(region) + gap);
       if (there > reach) s.room = grid.clearance(s.centre, there);
     }
-    const int region = regions.at(s.centre);
     const double r = std::min(regions.max_radius(region), s.room - gap);
     if (r < regions.min_radius(region) - tol) {  // no room here after all: give it up
       c.set(i, j, -std::numeric_limits<double>::infinity());
