@@ -415,24 +415,33 @@ Style load_builtin_style(std::string_view name, const std::string& source,
   throw InputError(source, where, reason + "; or give a style file's path ending .json");
 }
 
-std::optional<Style> scene_style(const Scene& scene, const std::string& scene_name,
-                                 const fs::path& scene_dir) {
-  if (!scene.style.ends_with(".json") && !detail::is_style_name(scene.style)) {
+namespace {
+
+// The style `name` names at `pointer` of a scene (its own, or a density region's).
+std::optional<Style> named_style(const std::string& name, const std::string& scene_name,
+                                 const fs::path& scene_dir, const std::string& pointer) {
+  if (!name.ends_with(".json") && !detail::is_style_name(name)) {
     // parse_scene never gives such a scene, but a scene built in code might.
-    throw InputError(
-        scene_name, "/style",
-        "expected a built-in style name or a path ending .json, got \"" + scene.style + "\"");
+    throw InputError(scene_name, pointer,
+                     "expected a built-in style name or a path ending .json, got \"" + name + "\"");
   }
-  if (!detail::is_style_name(scene.style)) {
-    return load_style(find_scene_file(scene.style, scene_dir, scene_name, "/style", "style file"));
+  if (!detail::is_style_name(name)) {
+    return load_style(find_scene_file(name, scene_dir, scene_name, pointer, "style file"));
   }
   // A library without styles (not installed) lays out with one motif and a warning
   // (effective_motifs); a style the library lacks is a typo, and an error.
   std::error_code ec;
-  if (!fs::exists(builtin_style_file(scene.style), ec) && builtin_style_names().empty()) {
+  if (!fs::exists(builtin_style_file(name), ec) && builtin_style_names().empty()) {
     return std::nullopt;
   }
-  return load_builtin_style(scene.style, scene_name, "/style");
+  return load_builtin_style(name, scene_name, pointer);
+}
+
+}  // namespace
+
+std::optional<Style> scene_style(const Scene& scene, const std::string& scene_name,
+                                 const fs::path& scene_dir) {
+  return named_style(scene.style, scene_name, scene_dir, "/style");
 }
 
 void size_default_radius(Scene& scene) {
@@ -503,11 +512,9 @@ SceneLayout::MotifOrigin style_origin(const Style& style, const fs::path& scene_
 }
 
 // The motif list of `scene` and where its files are, into `result`: the scene's own (or its
-// style's), then each density region's.
-// Returns where each region's own entries are in the list ([begin, end), empty for none).
-std::vector<std::pair<std::size_t, std::size_t>> resolve_motifs(
-    const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
-    std::optional<Style> override_style, SceneLayout& result, Warnings& warnings) {
+// style's), then each density region's (MotifOrigin::region says whose).
+void resolve_motifs(const Scene& scene, const std::string& scene_name, const fs::path& scene_dir,
+                    std::optional<Style> override_style, SceneLayout& result, Warnings& warnings) {
   // An override style replaces the scene's own list too.
   const bool override = override_style.has_value();
   result.style = override ? std::move(override_style) : scene_style(scene, scene_name, scene_dir);
@@ -528,7 +535,6 @@ std::vector<std::pair<std::size_t, std::size_t>> resolve_motifs(
     result.motif_origins.push_back(std::move(o));
   }
   // The regions' own lists, after the scene's.
-  std::vector<std::pair<std::size_t, std::size_t>> spans;
   for (std::size_t k = 0; k < scene.regions.size(); ++k) {
     const SceneRegion& g = scene.regions[k];
     const std::string p = "/regions/" + std::to_string(k);
@@ -538,16 +544,14 @@ std::vector<std::pair<std::size_t, std::size_t>> resolve_motifs(
       own = *g.motifs;
       o = {scene_dir, scene_dir, scene_name, p + "/motifs"};
     } else if (g.style) {
-      const Style style = detail::is_style_name(*g.style)
-                              ? load_builtin_style(*g.style, scene_name, p + "/style")
-                              : load_style(find_scene_file(*g.style, scene_dir, scene_name,
-                                                           p + "/style", "style file"));
-      const double lo = g.min_radius.value_or(scene.min_radius);
-      const double hi = g.max_radius.value_or(scene.max_radius);
-      own = scene.scale_ranges ? style_ranges_for(style.motifs, lo, hi) : style.motifs;
-      o = style_origin(style, scene_dir, true);
+      // (No style in the library, as for the scene's: the scene's motifs.)
+      if (const auto style = named_style(*g.style, scene_name, scene_dir, p + "/style")) {
+        const double lo = g.min_radius.value_or(scene.min_radius);
+        const double hi = g.max_radius.value_or(scene.max_radius);
+        own = scene.scale_ranges ? style_ranges_for(style->motifs, lo, hi) : style->motifs;
+        o = style_origin(*style, scene_dir, true);
+      }
     }
-    spans.emplace_back(result.motifs.size(), result.motifs.size() + own.size());
     for (std::size_t i = 0; i < own.size(); ++i) {
       result.motifs.push_back(own[i]);
       SceneLayout::MotifOrigin oi = o;
@@ -556,23 +560,26 @@ std::vector<std::pair<std::size_t, std::size_t>> resolve_motifs(
       result.motif_origins.push_back(std::move(oi));
     }
   }
-  return spans;
 }
 
 // The density regions' motif ranges into `in` (made by make_input from the list
-// resolve_motifs gave, their ink measured): a region with a list of its own maps by its
-// entries only (`spans`, one per region, empty for none), which the rest of the ornament does
-// not use.
-void region_motifs(const std::vector<std::pair<std::size_t, std::size_t>>& spans, LayoutInput& in) {
-  for (std::size_t k = 0; k < spans.size() && k < in.regions.size(); ++k) {
-    const auto [begin, end] = spans[k];
-    if (begin == end) continue;
+// resolve_motifs gave, their ink measured): a region with motifs of its own (by `origins`)
+// maps by those only, which the rest of the ornament does not use.
+void region_motifs(const std::vector<SceneLayout::MotifOrigin>& origins, LayoutInput& in) {
+  const std::size_t n = std::min(origins.size(), in.motifs.size());
+  for (std::size_t k = 0; k < in.regions.size(); ++k) {
+    const auto region = static_cast<int>(k);
+    const bool owns =
+        std::any_of(origins.begin(), origins.begin() + static_cast<std::ptrdiff_t>(n),
+                    [&](const SceneLayout::MotifOrigin& o) { return o.region == region; });
+    if (!owns) continue;
     std::vector<MotifRange>& own = in.regions[k].motifs;
     own = in.motifs;
-    for (std::size_t i = 0; i < own.size(); ++i) own[i].enabled &= i >= begin && i < end;
+    for (std::size_t i = 0; i < own.size(); ++i)
+      own[i].enabled &= i < n && origins[i].region == region;
   }
-  for (const auto& [begin, end] : spans) {
-    for (std::size_t i = begin; i < end && i < in.motifs.size(); ++i) in.motifs[i].enabled = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (origins[i].region >= 0) in.motifs[i].enabled = false;
   }
 }
 
@@ -588,9 +595,9 @@ LayoutInput to_layout_input(const Scene& scene, const std::string& scene_name,
   check_scene(scene, scene_name, kAddACurve);
   check_imports_drawn(scene, scene_name, std::nullopt);
   SceneLayout r;
-  const auto spans = resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
+  resolve_motifs(scene, scene_name, scene_dir, std::nullopt, r, warnings);
   LayoutInput in = make_input(scene, r.motifs);
-  region_motifs(spans, in);
+  region_motifs(r.motif_origins, in);
   in.ends = end_motifs(scene, r.style, r.motifs, scene_name);
   focal_motifs(scene, r.motifs, scene_name, in);
   return in;
@@ -622,8 +629,7 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
                      "balance \"ink\" measures the motifs' ink, which needs them drawn: lay the "
                      "scene out with flourish::lay_out_input (project.hpp)");
   }
-  const auto spans =
-      resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
+  resolve_motifs(scene, name, scene_dir, std::move(options.style), result, warnings);
   result.input = make_input(scene, result.motifs);
   result.input.ends = end_motifs(scene, result.style, result.motifs, name);
   focal_motifs(scene, result.motifs, name, result.input);
@@ -633,7 +639,7 @@ SceneLayout prepare_scene(Scene scene, const std::string& name, const fs::path& 
       result.input.motifs[i].ink = ink[i];
     }
   }
-  region_motifs(spans, result.input);
+  region_motifs(result.motif_origins, result.input);
   result.input.raster = std::move(options.artwork);
   // Accepted: layout() of this input cannot refuse it.
   if (auto problem = check_layout_input(result.input)) {
@@ -670,6 +676,17 @@ Problem point_problem(Vec2 v, const std::string& pointer) {
   return range_problem(limits::kCoordinate, v.y, pointer + "/1");
 }
 
+// A style as a scene names one: a built-in name or a path ending .json.
+Problem style_name_problem(const std::string& style, const std::string& pointer) {
+  if (detail::is_style_name(style) || (style.size() > 5 && style.ends_with(".json"))) {
+    return std::nullopt;
+  }
+  return InputProblem{pointer,
+                      "expected a built-in style name (letters, digits, '-', '_') or a path "
+                      "ending .json, got \"" +
+                          style.substr(0, 40) + (style.size() > 40 ? "...\"" : "\"")};
+}
+
 // What the scene has beyond the layout's values: units, colours, displays, the style's name,
 // the motif list, imports.
 Problem scene_only_problem(const Scene& s) {
@@ -699,12 +716,7 @@ Problem scene_only_problem(const Scene& s) {
   if (static_cast<unsigned>(s.fit) > static_cast<unsigned>(Fit::square)) {
     return InputProblem{"/elements/fit", "not a fit"};
   }
-  if (!detail::is_style_name(s.style) && !(s.style.size() > 5 && s.style.ends_with(".json"))) {
-    return InputProblem{"/style",
-                        "expected a built-in style name (letters, digits, '-', '_') or a path "
-                        "ending .json, got \"" +
-                            s.style.substr(0, 40) + (s.style.size() > 40 ? "...\"" : "\"")};
-  }
+  if (auto e = style_name_problem(s.style, "/style")) return e;
   if (s.motifs) {
     if (auto e = detail::motif_list_problem(*s.motifs, "/motifs/list")) return e;
   }
@@ -714,12 +726,8 @@ Problem scene_only_problem(const Scene& s) {
     if (g.style && g.motifs) {
       return InputProblem{p, "give a region a style or a list of motifs, not both"};
     }
-    if (g.style && !detail::is_style_name(*g.style) &&
-        !(g.style->size() > 5 && g.style->ends_with(".json"))) {
-      return InputProblem{p + "/style",
-                          "expected a built-in style name (letters, digits, '-', '_') or a path "
-                          "ending .json, got \"" +
-                              g.style->substr(0, 40) + (g.style->size() > 40 ? "...\"" : "\"")};
+    if (g.style) {
+      if (auto e = style_name_problem(*g.style, p + "/style")) return e;
     }
     if (g.motifs) {
       if (auto e = detail::motif_list_problem(*g.motifs, p + "/motifs")) return e;
